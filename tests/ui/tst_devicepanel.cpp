@@ -18,6 +18,7 @@
 #include "store/UnitRepository.h"
 
 #include <QComboBox>
+#include <QLabel>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -166,6 +167,8 @@ private Q_SLOTS:
         const auto stat = std::find_if(recs.begin(), recs.end(), [](const auto &r) { return r.sampleCount == 300; });
         QVERIFY(stat != recs.end());
         ui::DevicePanel panel(&db);
+        ui::RecordPanel record(&db, &panel);
+        ui::AcquisitionStatus status(&panel, &record);
         ui::DeviceSettings s;
         s.kind = ui::DeviceSettings::Kind::Replay;
         s.recordingId = stat->id;
@@ -178,6 +181,12 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(!panel.isConnected(), 10000); // finished by itself
         QCOMPARE(panel.buffer()->size(), std::size_t(300));
         QCOMPARE(panel.counters().samples, quint64(300));
+        // Disconnected: no rate is claimed; the counts stay, greyed, as the last connection's.
+        auto *rate = status.findChild<QLabel *>(QStringLiteral("statusRate"));
+        auto *frames = status.findChild<QLabel *>(QStringLiteral("statusFrames"));
+        QCOMPARE(rate->text(), QStringLiteral("— Hz"));
+        QVERIFY(!frames->isEnabled());
+        QVERIFY(status.text().contains(QStringLiteral("Not connected")));
     }
 
     void aRawCaptureReplaysThroughItsDecoder()

@@ -63,7 +63,9 @@ void AcquisitionStatus::update()
     const auto &c = m_device->counters();
     const QLocale l;
     m_state->setText(m_device->stateText());
-    m_rate->setText(tr("%1 Hz").arg(l.toString(c.rateHz, 'f', 1)));
+    // Disconnected, there is no rate; the counts stay, greyed, as those of the last connection.
+    const bool live = m_device->isConnected();
+    m_rate->setText(live ? tr("%1 Hz").arg(l.toString(c.rateHz, 'f', 1)) : tr("— Hz"));
     m_frames->setText(tr("%1 frames").arg(l.toString(qulonglong(c.frames))));
     m_checksum->setText(tr("%1 checksum errors").arg(l.toString(qulonglong(c.checksumErrors))));
     m_missing->setText(tr("%1 missing").arg(l.toString(qulonglong(c.missingSamples))));
@@ -71,8 +73,8 @@ void AcquisitionStatus::update()
     const auto *rec = m_record->recorder();
     m_recording->setText(rec->isRecording() ? tr("● REC #%1").arg(rec->recordingId()) : tr("not recording"));
     m_recording->setStyleSheet(rec->isRecording() ? QStringLiteral("color:#d9534f;font-weight:bold") : QString());
-    for (QLabel *lab : {m_checksum, m_missing, m_reconnects})
-        lab->setVisible(true);
+    for (QLabel *lab : {m_frames, m_checksum, m_missing, m_reconnects})
+        lab->setEnabled(live);
 }
 
 QString AcquisitionStatus::text() const
