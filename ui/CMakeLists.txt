@@ -45,6 +45,8 @@ qt_add_library(imulab_ui STATIC
   allan/AllanResults.cpp
   live/LiveView.h
   live/LiveView.cpp
+  calibration/DeviceProbe.h
+  calibration/DeviceProbe.cpp
   calibration/SixPositionRun.h
   calibration/SixPositionRun.cpp
   calibration/PosePicture.h

@@ -1,5 +1,6 @@
 #include "io/RecordingSink.h"
 
+#include "io/TimeMapper.h"
 #include "store/RecordingRepository.h"
 #include "store/Sql.h"
 
@@ -14,19 +15,6 @@ namespace imulab::io {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::io::RecordingSink", s); }
-
-/// The nominal rate from a measured one. The first one-second window is noisy (a burst buffered
-/// before the port opened, scheduling), so a rate within 3 % of an output rate IMUs are configured to
-/// is taken as that rate (405 → 400); otherwise whole hertz.
-double nominal(double measured)
-{
-    static const double kRates[] = {1, 2, 4, 5, 8, 10, 16, 20, 25, 32, 40, 50, 64, 80, 100, 125, 128, 160, 200, 250,
-                                    256, 400, 500, 800, 1000, 1600, 2000, 3200, 4000, 8000};
-    for (double r : kRates)
-        if (std::abs(measured - r) <= 0.03 * r)
-            return r;
-    return measured >= 1 ? std::round(measured) : measured;
-}
 } // namespace
 
 RecordingSink::RecordingSink(QString databasePath, qint64 recordingId, store::WriterOptions options, Rate rate)
@@ -101,7 +89,7 @@ void RecordingSink::counters(const AcquisitionCounters &c)
 {
     m_counters = c;
     if (!m_writer && m_error.isEmpty() && !m_finished && c.rateHz > 0)
-        startWriter(nominal(c.rateHz));
+        startWriter(nominalRate(c.rateHz));
     if (m_writer)
         m_writer->setSourceCounters(static_cast<qint64>(c.frames), static_cast<qint64>(c.checksumErrors),
                                     static_cast<qint64>(c.reconnections));
@@ -126,7 +114,7 @@ void RecordingSink::finish()
             n += b.size();
         }
         if (n > 1 && t1 > t0)
-            rate = nominal(double(n - 1) / (t1 - t0));
+            rate = nominalRate(double(n - 1) / (t1 - t0));
         if (startWriter(rate))
             m_writer->setSourceCounters(static_cast<qint64>(m_counters.frames), static_cast<qint64>(m_counters.checksumErrors),
                                         static_cast<qint64>(m_counters.reconnections));

@@ -11,6 +11,16 @@ constexpr double kCreep = 200e-6;   // max offset drift per second of device tim
 constexpr double kSmoothing = 0.01; // EMA weight of one interval
 } // namespace
 
+double nominalRate(double measured)
+{
+    static const double kRates[] = {1, 2, 4, 5, 8, 10, 16, 20, 25, 32, 40, 50, 64, 80, 100, 125, 128, 160, 200, 250,
+                                    256, 400, 500, 800, 1000, 1600, 2000, 3200, 4000, 8000};
+    for (double r : kRates)
+        if (std::abs(measured - r) <= 0.03 * r)
+            return r;
+    return measured >= 1 ? std::round(measured) : measured;
+}
+
 void TimeMapper::reset() { *this = TimeMapper(); }
 
 double TimeMapper::jitter() const { return std::sqrt(std::max(0.0, m_var)); }

@@ -7,6 +7,11 @@
 
 namespace imulab::io {
 
+/// The nominal rate from a measured one, Hz. The first one-second window is noisy (a burst buffered
+/// before the port opened, scheduling), so a rate within 3 % of an output rate IMUs are configured to
+/// is taken as that rate (405 → 400); otherwise whole hertz.
+double nominalRate(double measured);
+
 /// Puts device-stamped samples on the host clock and measures the rate and timing jitter.
 ///
 /// With a device clock: host = device + offset, where offset tracks the smallest observed

@@ -145,6 +145,8 @@ void SixPositionPositionsPage::initializePage()
     if (!run->start(&error))
         m_message->setText(tr("Cannot start the acquisition: %1").arg(error));
     m_fixture->setSource(run->source());
+    // The fixture turns the virtual unit only; a real unit is turned by hand.
+    m_fixture->setVisible(run->source() != nullptr);
     const auto &c = p->config();
     m_demo->setVisible(c.demo());
     m_demo->setText(tr("DEMO time factor ×%1: each position dwells %2 instead of %3 — not for qualification")

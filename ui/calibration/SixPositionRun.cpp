@@ -99,6 +99,15 @@ bool SixPositionRun::start(QString *error)
 {
     if (!m_procedure)
         return false;
+    if (m_settings.source == SixPositionSettings::Source::Device) {
+        if (!m_device) {
+            if (error)
+                *error = tr("The bench device is not connected: connect it on the Live tab");
+            return false;
+        }
+        m_started = true; // the recording opens with the first batch, which tells the channels
+        return true;
+    }
     if (m_source)
         return true;
     const auto &m = m_settings.model;
@@ -108,20 +117,88 @@ bool SixPositionRun::start(QString *error)
     m_source->setSpeed(m_settings.sourceSpeed);
     // Unpaced (tests, replays of the virtual unit): bigger batches, fewer events per simulated second.
     m_source->setBatchMs(m_settings.sourceSpeed > 0 ? 25 : 200);
-    const QJsonObject src{{QStringLiteral("preset"), m.name},
-                          {QStringLiteral("seed"), QString::number(m_settings.seed)},
-                          {QStringLiteral("time_factor"), m_settings.procedure.timeFactor}};
-    // The virtual unit's data can be made again from its seed: no fsync per chunk.
-    if (!m_store->beginRecording(m.sampleRate, m.temperature.enabled, QStringLiteral("virtual"), src, false, error))
+    if (!beginRecording(m.temperature.enabled, error))
         return false;
     connect(m_source.get(), &io::ImuSource::samplesReady, this, &SixPositionRun::onSamples);
     connect(m_source.get(), &io::ImuSource::errorOccurred, this, &SixPositionRun::message);
+    m_started = true;
     m_source->start();
     return true;
 }
 
+bool SixPositionRun::beginRecording(bool hasTemperature, QString *error)
+{
+    if (m_settings.source == SixPositionSettings::Source::Device) {
+        QJsonObject src = m_settings.deviceDescription;
+        src.insert(QStringLiteral("time_factor"), m_settings.procedure.timeFactor);
+        const QString kind = src.value(QStringLiteral("kind")).toString(QStringLiteral("serial"));
+        // Live hardware cannot be made again: every chunk is made durable.
+        return m_store->beginRecording(m_settings.deviceRate, hasTemperature, kind, src, true, error);
+    }
+    const auto &m = m_settings.model;
+    const QJsonObject src{{QStringLiteral("preset"), m.name},
+                          {QStringLiteral("seed"), QString::number(m_settings.seed)},
+                          {QStringLiteral("time_factor"), m_settings.procedure.timeFactor}};
+    // The virtual unit's data can be made again from its seed: no fsync per chunk.
+    return m_store->beginRecording(m.sampleRate, hasTemperature, QStringLiteral("virtual"), src, false, error);
+}
+
+void SixPositionRun::attachDevice(io::ImuSource *device, const QJsonObject &description)
+{
+    if (device && device == m_device)
+        return;
+    for (const auto &c : m_deviceConnections)
+        disconnect(c);
+    m_deviceConnections.clear();
+    if (m_started)
+        onLinkLost(tr("The bench device was disconnected"), true);
+    m_device = device;
+    if (!device)
+        return;
+    if (!description.isEmpty())
+        m_settings.deviceDescription = description;
+    // Queued: the device emits on its acquisition thread, the procedure and the store live here.
+    m_deviceConnections << connect(device, &io::ImuSource::samplesReady, this, &SixPositionRun::onSamples,
+                                   Qt::QueuedConnection)
+                        << connect(device, &io::ImuSource::gapDetected, this, [this](const io::GapEvent &) {
+                               onLinkLost(tr("The link was lost for a moment"), false);
+                           }, Qt::QueuedConnection);
+}
+
+void SixPositionRun::onLinkLost(const QString &why, bool closeRecording)
+{
+    if (!m_procedure)
+        return;
+    const auto phase = m_procedure->phase();
+    if (phase == calibration::SixPositionProcedure::Phase::Acquiring
+        || phase == calibration::SixPositionProcedure::Phase::Disturbed) {
+        const auto target = m_procedure->status().target;
+        m_procedure->restartPose();
+        Q_EMIT message(tr("%1 during the dwell of %2: that dwell starts again once the unit is still. "
+                          "The positions acquired so far are kept.")
+                           .arg(why, target ? target->name() : QString()));
+    } else {
+        Q_EMIT message(tr("%1. The positions acquired so far are kept.").arg(why));
+    }
+    if (closeRecording) {
+        QString e;
+        if (!m_store->finishRecording(&e))
+            qCWarning(lcWizard) << "closing the recording:" << e;
+    }
+}
+
 void SixPositionRun::onSamples(const SampleBlock &block)
 {
+    if (!m_started || !m_procedure || block.empty())
+        return;
+    if (!m_store->recording() && m_settings.source == SixPositionSettings::Source::Device) {
+        QString e;
+        if (!beginRecording(block.hasTemperature(), &e)) {
+            m_started = false;
+            Q_EMIT message(tr("Cannot record the bench device: %1").arg(e));
+            return;
+        }
+    }
     if (!m_store->append(block) && m_store->recording())
         Q_EMIT message(tr("The recording stopped; the positions acquired so far are kept"));
     m_samples += qint64(block.size());
@@ -130,6 +207,7 @@ void SixPositionRun::onSamples(const SampleBlock &block)
 
 void SixPositionRun::stop()
 {
+    m_started = false;
     if (m_source) {
         m_source->stop();
         m_source.reset();
@@ -153,6 +231,7 @@ std::optional<calibration::SixPositionResult> SixPositionRun::compute(QString *e
 
 std::optional<qint64> SixPositionRun::save(const calibration::SixPositionResult &r, QString *error)
 {
+    m_started = false;
     if (m_source) {
         m_source->stop();
         m_source.reset();
@@ -167,6 +246,9 @@ std::optional<qint64> SixPositionRun::save(const calibration::SixPositionResult 
                                  {QStringLiteral("max_tilt_deg"), c.maxTiltDeg},
                                  {QStringLiteral("dwell_tilt_deg"), c.dwellTiltDeg},
                                  {QStringLiteral("fixed_order"), c.fixedOrder},
+                                 {QStringLiteral("source"), m_settings.source == SixPositionSettings::Source::Device
+                                                                ? QStringLiteral("device")
+                                                                : QStringLiteral("virtual")},
                                  {QStringLiteral("latitude_rad"), m_settings.latitude ? QJsonValue(*m_settings.latitude) : QJsonValue()}};
     const auto id = m_store->saveResult(r, parameters, error);
     if (!id)

@@ -2,11 +2,14 @@
 
 #include "analysis/calibration/SixPosition.h"
 #include "analysis/calibration/SixPositionProcedure.h"
+#include "io/ImuSource.h"
 #include "sim/ImuModel.h"
 #include "store/Entities.h"
 
 #include <QLoggingCategory>
+#include <QJsonObject>
 #include <QObject>
+#include <QPointer>
 
 #include <memory>
 #include <optional>
@@ -15,6 +18,7 @@ Q_DECLARE_LOGGING_CATEGORY(lcWizard)
 
 namespace imulab::io {
 class SimulatedSource;
+struct GapEvent;
 }
 namespace imulab::store {
 class Connection;
@@ -32,10 +36,16 @@ struct SixPositionSettings
     QString stepKind = QStringLiteral("six_position");
     calibration::ProcedureConfig procedure;
     std::optional<double> latitude; ///< rad, for the gyro Earth-rate removal
-    // The virtual IMU (the only source the wizard drives today).
+    /// Where the samples come from: the wizard's own virtual IMU (with the fixture), or the bench
+    /// device connected on the Live tab (serial port, replay, capture), attached with attachDevice().
+    enum class Source { Virtual, Device } source = Source::Virtual;
+    // The virtual IMU.
     sim::ImuModel model;
     std::uint64_t seed = 1;
     double sourceSpeed = 1.0;   ///< 1 = real time; 0 = unpaced (tests)
+    // The bench device: its description (as recordings store it) and nominal rate, Hz.
+    QJsonObject deviceDescription;
+    double deviceRate = 0;
 };
 
 /// One run of the six-position wizard, without widgets: the database step, the source, the state
@@ -51,10 +61,15 @@ public:
     /// Opens the database, finds or adds the unit, the session and its step, and loads the positions
     /// acquired earlier. False with a reason.
     bool open(const SixPositionSettings &settings, QString *error);
-    /// Starts recording and the source.
+    /// Starts recording and the source (the virtual IMU), or the recording of the attached device.
     bool start(QString *error);
     /// Stops the source and closes the recording (what was acquired stays in the store).
     void stop();
+    /// The bench device to take samples from (it lives on its acquisition thread; its batches reach
+    /// the run queued). Null detaches: a dwell in progress is restarted (the unit may have been moved
+    /// while no samples came) and the run's recording is closed; attaching again goes on in a new one.
+    void attachDevice(io::ImuSource *device, const QJsonObject &description);
+    [[nodiscard]] bool hasDevice() const { return m_device != nullptr; }
 
     [[nodiscard]] bool isOpen() const { return m_procedure != nullptr; }
     [[nodiscard]] calibration::SixPositionProcedure *procedure() const { return m_procedure.get(); }
@@ -78,12 +93,17 @@ Q_SIGNALS:
 
 private:
     void onSamples(const SampleBlock &block);
+    void onLinkLost(const QString &why, bool closeRecording);
+    bool beginRecording(bool hasTemperature, QString *error);
 
     SixPositionSettings m_settings;
     std::unique_ptr<store::Connection> m_db;
     std::unique_ptr<store::SixPositionStepStore> m_store;
     std::unique_ptr<calibration::SixPositionProcedure> m_procedure;
     std::unique_ptr<io::SimulatedSource> m_source;
+    QPointer<io::ImuSource> m_device;
+    QList<QMetaObject::Connection> m_deviceConnections;
+    bool m_started = false;
     qint64 m_unitId = 0, m_sessionId = 0, m_stepId = 0;
     int m_resumed = 0;
     qint64 m_samples = 0;

@@ -1,7 +1,9 @@
 #include "calibration/SixPositionSetupPage.h"
 
+#include "calibration/DeviceProbe.h"
 #include "calibration/PoseTile.h"
 #include "calibration/SixPositionWizard.h"
+#include "devices/DevicePanel.h"
 #include "sim/Presets.h"
 #include "store/Database.h"
 #include "store/SessionRepository.h"
@@ -20,6 +22,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QSpinBox>
 #include <QTimer>
 
@@ -72,27 +75,63 @@ SixPositionSetupPage::SixPositionSetupPage(SixPositionWizard *wizard) : QWizardP
     connect(m_serial, &QLineEdit::editingFinished, this, &SixPositionSetupPage::refreshSessions);
     connect(m_database, &QLineEdit::editingFinished, this, &SixPositionSetupPage::refreshSessions);
 
-    auto *srcBox = new QGroupBox(tr("Source: virtual IMU"), this);
-    auto *sf = new QFormLayout(srcBox);
-    m_preset = new QComboBox(srcBox);
+    auto *srcBox = new QGroupBox(tr("Source"), this);
+    auto *sv = new QVBoxLayout(srcBox);
+    m_useDevice = new QRadioButton(tr("Bench device (the Live tab's connection: serial port, replay, capture)"), srcBox);
+    m_useDevice->setObjectName(QStringLiteral("useDevice"));
+    m_useVirtual = new QRadioButton(tr("Virtual IMU (built in, turned by a fixture control)"), srcBox);
+    m_useVirtual->setObjectName(QStringLiteral("useVirtual"));
+    m_useVirtual->setChecked(true);
+    sv->addWidget(m_useDevice);
+    auto *deviceRow = new QHBoxLayout;
+    deviceRow->setContentsMargins(20, 0, 0, 0);
+    m_deviceLabel = new QLabel(srcBox);
+    m_deviceLabel->setObjectName(QStringLiteral("deviceLabel"));
+    m_deviceLabel->setWordWrap(true);
+    m_deviceLabel->setToolTip(tr("The device's state, its sample rate measured from the samples' times, and the "
+                                 "accelerometer noise (largest per-axis standard deviation over the last 2 s)"));
+    m_deviceConnect = new QPushButton(tr("Connect"), srcBox);
+    m_deviceConnect->setObjectName(QStringLiteral("deviceConnect"));
+    m_deviceConnect->setToolTip(tr("Connect the device chosen on the Live tab"));
+    deviceRow->addWidget(m_deviceLabel, 1);
+    deviceRow->addWidget(m_deviceConnect);
+    sv->addLayout(deviceRow);
+    sv->addWidget(m_useVirtual);
+    m_virtualBox = new QWidget(srcBox);
+    auto *sf = new QFormLayout(m_virtualBox);
+    sf->setContentsMargins(20, 0, 0, 0);
+    m_preset = new QComboBox(m_virtualBox);
     m_preset->setObjectName(QStringLiteral("preset"));
     for (const QString &n : sim::presetNames())
         m_preset->addItem(n, n);
     m_preset->setCurrentIndex(m_preset->findData(sim::defaultPresetName()));
-    m_seed = new QSpinBox(srcBox);
+    m_seed = new QSpinBox(m_virtualBox);
     m_seed->setObjectName(QStringLiteral("seed"));
     m_seed->setRange(1, 1000000);
+    sf->addRow(tr("Preset:"), m_preset);
+    sf->addRow(tr("Seed:"), m_seed);
+    sv->addWidget(m_virtualBox);
+    auto *tf0 = new QFormLayout;
     m_timeFactor = spin(srcBox, QStringLiteral("timeFactor"), 1, 100000, 0, 1, QString());
     m_timeFactor->setPrefix(QStringLiteral("×"));
     m_timeFactor->setToolTip(tr("Demo only: divides the dwell so that a 20 min position takes seconds"));
     m_demoLabel = new QLabel(srcBox);
     m_demoLabel->setObjectName(QStringLiteral("demoLabel"));
     m_demoLabel->setWordWrap(true);
-    sf->addRow(tr("Preset:"), m_preset);
-    sf->addRow(tr("Seed:"), m_seed);
-    sf->addRow(tr("Demo time factor:"), m_timeFactor);
-    sf->addRow(m_demoLabel);
+    tf0->addRow(tr("Demo time factor:"), m_timeFactor);
+    tf0->addRow(m_demoLabel);
+    sv->addLayout(tf0);
     left->addWidget(srcBox);
+    m_probe = new DeviceProbe(this);
+    connect(m_probe, &DeviceProbe::updated, this, &SixPositionSetupPage::updateSource);
+    connect(m_useDevice, &QRadioButton::toggled, this, [this] {
+        updateSource();
+        applySensorDefaults();
+    });
+    connect(m_deviceConnect, &QPushButton::clicked, this, [this] {
+        if (m_devicePanel)
+            m_devicePanel->connectDevice();
+    });
     connect(m_preset, &QComboBox::currentIndexChanged, this, &SixPositionSetupPage::applySensorDefaults);
     connect(m_timeFactor, &QDoubleSpinBox::valueChanged, this, &SixPositionSetupPage::updateDemo);
 
@@ -196,6 +235,7 @@ SixPositionSetupPage::SixPositionSetupPage(SixPositionWizard *wizard) : QWizardP
     applySensorDefaults();
     updateGravity();
     updateDemo();
+    updateSource();
 }
 
 void SixPositionSetupPage::initializePage() { refreshSessions(); }
@@ -209,6 +249,22 @@ sim::ImuModel SixPositionSetupPage::model() const
 
 void SixPositionSetupPage::applySensorDefaults()
 {
+    if (usesDevice()) {
+        // The real unit's noise, measured while it stands still; nothing to go on before that.
+        const double sigma = m_probe->accelNoise();
+        if (sigma <= 0 || m_probe->rate() <= 0) {
+            m_error->setText(tr("Hold the unit still for 2 s with the device connected, then press \"Defaults from "
+                                "the sensor's noise\""));
+            return;
+        }
+        const auto c = calibration::ProcedureConfig::forSensor(sigma, 0, m_probe->rate(), gravity());
+        m_stillThreshold->setValue(c.stillThreshold * 1e3);
+        m_dwellTilt->setValue(c.dwellTiltDeg);
+        m_maxTilt->setValue(c.maxTiltDeg);
+        m_settle->setValue(c.settleSeconds);
+        m_error->clear();
+        return;
+    }
     const sim::ImuModel m = model();
     const double sigma = m.accel.noise.whiteNoise * std::sqrt(m.sampleRate);
     const auto c = calibration::ProcedureConfig::forSensor(sigma, m.accel.resolution, m.sampleRate, gravity());
@@ -299,9 +355,16 @@ SixPositionSettings SixPositionSetupPage::settings() const
     s.model = model();
     s.seed = std::uint64_t(m_seed->value());
     s.sourceSpeed = m_wizard->sourceSpeed();
-    const double sigma = s.model.accel.noise.whiteNoise * std::sqrt(s.model.sampleRate);
     auto &c = s.procedure;
-    c = calibration::ProcedureConfig::forSensor(sigma, s.model.accel.resolution, s.model.sampleRate, gravity());
+    if (usesDevice()) {
+        s.source = SixPositionSettings::Source::Device;
+        s.deviceDescription = m_devicePanel ? m_devicePanel->description() : QJsonObject();
+        s.deviceRate = m_probe->rate();
+        c = calibration::ProcedureConfig::forSensor(m_probe->accelNoise(), 0, s.deviceRate, gravity());
+    } else {
+        const double sigma = s.model.accel.noise.whiteNoise * std::sqrt(s.model.sampleRate);
+        c = calibration::ProcedureConfig::forSensor(sigma, s.model.accel.resolution, s.model.sampleRate, gravity());
+    }
     c.dwellSeconds = m_dwell->value() * 60;
     c.timeFactor = m_timeFactor->value();
     c.stillThreshold = m_stillThreshold->value() * 1e-3;
@@ -320,13 +383,83 @@ bool SixPositionSetupPage::validatePage()
         m_error->setText(tr("Enter the unit's serial number"));
         return false;
     }
+    if (usesDevice() && (!m_devicePanel || !m_devicePanel->isConnected())) {
+        m_error->setText(tr("Connect the bench device first (Live tab, or Connect above), or choose the virtual IMU"));
+        return false;
+    }
+    if (usesDevice() && m_probe->rate() <= 0) {
+        m_error->setText(tr("Waiting for the device's first second of samples, to measure its rate"));
+        return false;
+    }
     QString error;
     if (!m_wizard->run()->open(settings(), &error)) {
         m_error->setText(tr("Cannot open the step: %1").arg(error));
         return false;
     }
+    if (usesDevice())
+        m_wizard->run()->attachDevice(m_devicePanel->source(), m_devicePanel->description());
     m_error->clear();
     return true;
+}
+
+void SixPositionSetupPage::setDevicePanel(DevicePanel *panel)
+{
+    if (m_devicePanel)
+        disconnect(m_devicePanel, nullptr, this, nullptr);
+    m_devicePanel = panel;
+    if (panel) {
+        connect(panel, &DevicePanel::sourceStarted, this, [this](io::ImuSource *src, const QJsonObject &) {
+            m_probe->watch(src);
+        });
+        connect(panel, &DevicePanel::sourceStopped, this, [this] { m_probe->watch(nullptr); });
+        connect(panel, &DevicePanel::stateChanged, this, &SixPositionSetupPage::updateSource);
+        connect(panel, &QObject::destroyed, this, [this] {
+            m_devicePanel = nullptr;
+            m_probe->watch(nullptr);
+            updateSource();
+        });
+        m_probe->watch(panel->source());
+        // A technician with a unit connected means to calibrate that unit, not the virtual one.
+        const QString kind = panel->description().value(QStringLiteral("kind")).toString();
+        setUseDevice(panel->isConnected() && kind != QLatin1String("virtual"));
+    }
+    updateSource();
+}
+
+void SixPositionSetupPage::setUseDevice(bool on) { (on ? m_useDevice : m_useVirtual)->setChecked(true); }
+
+bool SixPositionSetupPage::usesDevice() const { return m_useDevice && m_useDevice->isChecked(); }
+
+void SixPositionSetupPage::updateSource()
+{
+    const bool device = usesDevice();
+    m_virtualBox->setEnabled(!device);
+    m_useDevice->setEnabled(m_devicePanel != nullptr);
+    m_deviceConnect->setVisible(m_devicePanel && !m_devicePanel->isConnected());
+    if (!m_devicePanel) {
+        m_deviceLabel->setText(tr("No bench device in this window"));
+        return;
+    }
+    if (!m_devicePanel->isConnected()) {
+        m_deviceLabel->setText(tr("Not connected: choose the port on the Live tab and connect"));
+        return;
+    }
+    const QJsonObject d = m_devicePanel->description();
+    QString what = d.value(QStringLiteral("kind")).toString();
+    if (d.contains(QStringLiteral("port")))
+        what = tr("%1 on %2 (%3)").arg(what, d.value(QStringLiteral("port")).toString(),
+                                       d.value(QStringLiteral("protocol")).toString());
+    else if (d.contains(QStringLiteral("file")))
+        what = tr("%1 of %2").arg(what, QFileInfo(d.value(QStringLiteral("file")).toString()).fileName());
+    else if (d.contains(QStringLiteral("recording")))
+        what = tr("%1 of recording %2").arg(what).arg(d.value(QStringLiteral("recording")).toInteger());
+    else if (d.contains(QStringLiteral("preset")))
+        what = tr("%1 preset %2").arg(what, d.value(QStringLiteral("preset")).toString());
+    const double sigma = m_probe->accelNoise();
+    m_deviceLabel->setText(tr("%1: %2, %3, accelerometer noise %4")
+                               .arg(what, m_devicePanel->stateText(),
+                                    m_probe->rate() > 0 ? tr("%1 Hz").arg(m_probe->rate(), 0, 'f', 0) : tr("rate not measured yet"),
+                                    sigma > 0 ? tr("σ = %1 mm/s²").arg(sigma * 1e3, 0, 'f', 2) : tr("not measured yet")));
 }
 
 void SixPositionSetupPage::setDatabasePath(const QString &path)

@@ -5,6 +5,7 @@
 #include <QWizardPage>
 
 class QCheckBox;
+class QRadioButton;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -15,6 +16,8 @@ class QTimer;
 
 namespace imulab::ui {
 
+class DeviceProbe;
+class DevicePanel;
 class SixPositionWizard;
 struct SixPositionSettings;
 
@@ -36,12 +39,18 @@ public:
     [[nodiscard]] sim::ImuModel model() const;
     /// The lab database the step lives in (the main window's open one).
     void setDatabasePath(const QString &path);
+    /// The bench device the run can use instead of the virtual IMU; chosen by default when connected.
+    void setDevicePanel(DevicePanel *panel);
+    void setUseDevice(bool on);
+    [[nodiscard]] bool usesDevice() const;
+    [[nodiscard]] DeviceProbe *probe() const { return m_probe; }
 
 private:
     void refreshSessions();
     void updateGravity();
     void updateDemo();
     void tickWarmup();
+    void updateSource();
 
     SixPositionWizard *m_wizard;
     QLineEdit *m_database, *m_serial;
@@ -53,6 +62,12 @@ private:
     QLabel *m_gravityLabel, *m_demoLabel, *m_warmupLabel, *m_error;
     QPushButton *m_warmupButton;
     QTimer *m_warmupTimer;
+    QRadioButton *m_useVirtual, *m_useDevice;
+    QLabel *m_deviceLabel;
+    QPushButton *m_deviceConnect;
+    QWidget *m_virtualBox;
+    DevicePanel *m_devicePanel = nullptr;
+    DeviceProbe *m_probe;
     qint64 m_warmupEnd = 0;
 };
 

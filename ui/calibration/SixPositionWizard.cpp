@@ -3,6 +3,7 @@
 #include "calibration/SixPositionPositionsPage.h"
 #include "calibration/SixPositionResultPage.h"
 #include "calibration/SixPositionSetupPage.h"
+#include "devices/DevicePanel.h"
 
 namespace imulab::ui {
 
@@ -30,6 +31,23 @@ void SixPositionWizard::setVirtualModel(const sim::ImuModel &model)
     m_model = model;
     m_setup->applySensorDefaults();
 }
+
+void SixPositionWizard::setDevicePanel(DevicePanel *panel)
+{
+    if (m_device)
+        disconnect(m_device, nullptr, this, nullptr);
+    m_device = panel;
+    m_setup->setDevicePanel(panel);
+    if (!panel)
+        return;
+    connect(panel, &DevicePanel::sourceStarted, this, [this](io::ImuSource *src, const QJsonObject &description) {
+        if (m_run->isOpen() && m_run->settings().source == SixPositionSettings::Source::Device)
+            m_run->attachDevice(src, description);
+    });
+    connect(panel, &DevicePanel::sourceStopped, this, [this] { m_run->attachDevice(nullptr, {}); });
+}
+
+DevicePanel *SixPositionWizard::devicePanel() const { return m_device; }
 
 void SixPositionWizard::done(int result)
 {

@@ -2,12 +2,14 @@
 
 #include "calibration/SixPositionRun.h"
 
+#include <QPointer>
 #include <QWizard>
 
 #include <optional>
 
 namespace imulab::ui {
 
+class DevicePanel;
 class SixPositionSetupPage;
 class SixPositionPositionsPage;
 class SixPositionResultPage;
@@ -36,6 +38,11 @@ public:
     void setSourceSpeed(double speed) { m_speed = speed; }
     [[nodiscard]] double sourceSpeed() const { return m_speed; }
 
+    /// The Live tab's device panel: its connected source (serial port, replay, capture) can drive the
+    /// wizard instead of the virtual IMU. A disconnect pauses the run; a reconnect goes on.
+    void setDevicePanel(DevicePanel *panel);
+    [[nodiscard]] DevicePanel *devicePanel() const;
+
     void done(int result) override;
 
 private:
@@ -43,6 +50,7 @@ private:
     SixPositionSetupPage *m_setup;
     SixPositionPositionsPage *m_positions;
     SixPositionResultPage *m_result;
+    QPointer<DevicePanel> m_device;
     std::optional<sim::ImuModel> m_model;
     double m_speed = 1.0;
 };

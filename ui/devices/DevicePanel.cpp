@@ -364,6 +364,7 @@ bool DevicePanel::connectDevice()
     m_counters = {};
     m_buffer->clear();
     m_source = src;
+    m_description = description;
     auto buffer = m_buffer;
     connect(src, &io::ImuSource::samplesReady, src, [buffer](const SampleBlock &b) { buffer->append(b); },
             Qt::DirectConnection);
@@ -412,6 +413,7 @@ void DevicePanel::disconnectDevice()
     }
     m_source = nullptr;
     m_thread = nullptr;
+    m_description = {};
     setStateInternal(State::Stopped);
     Q_EMIT sourceStopped();
 }

@@ -3,6 +3,7 @@
 #include "devices/DeviceSettings.h"
 #include "io/ImuSource.h"
 
+#include <QJsonObject>
 #include <QLoggingCategory>
 #include <QPointer>
 #include <QWidget>
@@ -46,6 +47,11 @@ public:
 
     [[nodiscard]] std::shared_ptr<live::LiveBuffer> buffer() const { return m_buffer; }
     [[nodiscard]] bool isConnected() const { return m_source != nullptr; }
+    /// The connected source (it lives on the acquisition thread: connect to its signals, queued or
+    /// direct, never call it), null when disconnected.
+    [[nodiscard]] io::ImuSource *source() const { return m_source; }
+    /// What the connected source is (kind, port, protocol, preset, rate…), as recordings store it.
+    [[nodiscard]] const QJsonObject &description() const { return m_description; }
     [[nodiscard]] io::ImuSource::State state() const { return m_state; }
     [[nodiscard]] const io::AcquisitionCounters &counters() const { return m_counters; }
     /// Nominal sample rate of the connected source, Hz (the preset's, the recording's), 0 when unknown.
@@ -79,6 +85,7 @@ private:
     io::ImuSource::State m_state = io::ImuSource::State::Stopped;
     io::AcquisitionCounters m_counters;
     double m_nominalRate = 0;
+    QJsonObject m_description;
 
     QComboBox *m_kind;
     QStackedWidget *m_pages;
