@@ -7,6 +7,7 @@
 #include "calibration/SixPositionPositionsPage.h"
 #include "calibration/SixPositionResultPage.h"
 #include "calibration/SixPositionWizard.h"
+#include "SixPositionTestSupport.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
@@ -32,37 +33,7 @@ namespace {
 
 constexpr int kWait = 120000; // ms: a bound for a hung run, not a timing requirement
 
-/// The paper's unit with white noise only and no temperature effects, and a known error model.
-sim::ImuModel knownUnit()
-{
-    auto m = *sim::preset(QStringLiteral("paper"));
-    for (auto *t : {&m.accel, &m.gyro}) {
-        t->noise.biasInstability = 0;
-        t->noise.rateRandomWalk = 0;
-        t->noise.quantization = 0;
-        t->noise.rateRamp = 0;
-        t->resolution = 0;
-        t->range = 0;
-        t->biasTempCoeff.setZero();
-        t->scaleTempCoeff.setZero();
-    }
-    m.temperature.enabled = false;
-    m.name = QStringLiteral("known");
-    m.accel.bias = {-0.048, -0.043, 0.046};
-    Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
-    cross(0, 1) = 1.0e-3;
-    cross(1, 2) = -2.0e-3;
-    cross(2, 0) = 1.5e-3;
-    m.accel.sensitivity = sim::TriadModel::sensitivityFrom({-2e-4, -7e-4, 5e-4}, cross);
-    m.gyro.bias = {1e-3, -2e-3, 5e-4};
-    return m;
-}
-
-Eigen::Vector3d vec(const QJsonValue &v)
-{
-    const QJsonArray a = v.toArray();
-    return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
-}
+using test::knownUnit;
 
 struct Harness
 {
@@ -137,24 +108,9 @@ private Q_SLOTS:
         QVERIFY2(r, qPrintable(error));
         QCOMPARE(r->kind, QStringLiteral("calibration"));
         QCOMPARE(r->stepId, std::optional<qint64>(h.wizard.run()->stepId()));
-        const sim::ImuModel truth = knownUnit();
-        const double sigma = truth.accel.noise.whiteNoise * std::sqrt(truth.sampleRate); // per sample
-        const double n = 1200; // 12 s at 100 Hz
-        const double sigmaMean = sigma / std::sqrt(n);
-        const double tiltBound = 9.81 * (1 - std::cos(0.03 * units::kDegree)); // placement tilt ≤ 0.02°·√2
-        const Eigen::Vector3d bias = vec(r->coefficients.value(QStringLiteral("bias")));
-        const Eigen::Vector3d S = vec(r->coefficients.value(QStringLiteral("scale_factor")));
-        for (int a = 0; a < 3; ++a) {
-            QVERIFY2(std::abs(bias[a] - truth.accel.bias[a]) < 5 * sigmaMean / std::sqrt(2.0) + tiltBound,
-                     qPrintable(QStringLiteral("bias %1: %2 vs %3").arg(a).arg(bias[a]).arg(truth.accel.bias[a])));
-            QVERIFY2(std::abs(S[a] - truth.accel.scaleFactors()[a]) < (5 * sigmaMean / std::sqrt(2.0) + tiltBound) / 9.8,
-                     qPrintable(QStringLiteral("S %1: %2 vs %3").arg(a).arg(S[a]).arg(truth.accel.scaleFactors()[a])));
-        }
-        // Cross-coupling: the placement tilt (≤ 0.03°) enters to first order.
-        const QJsonArray M = r->coefficients.value(QStringLiteral("M")).toArray();
-        QVERIFY(std::abs(vec(M[0])[1] - truth.accel.sensitivity(0, 1)) < 0.03 * units::kDegree + 5 * sigmaMean / 9.8);
-        QVERIFY(std::abs(vec(M[1])[2] - truth.accel.sensitivity(1, 2)) < 0.03 * units::kDegree + 5 * sigmaMean / 9.8);
-        QVERIFY(r->coefficients.value(QStringLiteral("read_back")).toObject().size() == 6);
+        // 12 s at 100 Hz per position; placement tilt ≤ 0.02°·√2.
+        const QString off = test::differenceFromTruth(*r, knownUnit(), 1200, 0.03);
+        QVERIFY2(off.isEmpty(), qPrintable(off));
         QCOMPARE(r->coefficients.value(QStringLiteral("input_units")).toObject().value(QStringLiteral("acc")).toString(),
                  QStringLiteral("m/s^2"));
         // The raw recording is linked, with a labelled segment per position.

@@ -1,0 +1,195 @@
+// The six-position wizard driven by real hardware's path (offscreen): a virtual unit behind a
+// pseudo-terminal speaking MAVLink HIGHRES_IMU at real time, connected on the device panel as a serial
+// port, turned by the test. Its rate and noise are measured from the samples; a disconnect during a
+// dwell restarts that dwell and loses nothing acquired; the saved result equals the truth within the
+// noise bound and links the serial recordings.
+#include "calibration/DeviceProbe.h"
+#include "calibration/PoseTile.h"
+#include "calibration/SixPositionPositionsPage.h"
+#include "calibration/SixPositionResultPage.h"
+#include "calibration/SixPositionSetupPage.h"
+#include "calibration/SixPositionWizard.h"
+#include "calibration/FixtureControl.h"
+#include "core/io/PtyDevice.h"
+#include "devices/DevicePanel.h"
+#include "io/protocol/Encoders.h"
+#include "lab/LabDatabase.h"
+#include "sim/VirtualImu.h"
+#include "store/Database.h"
+#include "store/RecordingRepository.h"
+#include "store/ResultRepository.h"
+#include "SixPositionTestSupport.h"
+
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+using namespace imulab;
+using namespace imulab::ui;
+
+namespace {
+
+constexpr int kWait = 120000; // ms: a bound for a hung run, not a timing requirement
+
+/// The unit on the bench: generates at real time what is due and writes it to the pty; while
+/// `muted` it keeps its clock running but sends nothing (the link is down).
+struct BenchUnit
+{
+    sim::VirtualImu imu{test::knownUnit(), sim::Environment::torino(), 11};
+    std::unique_ptr<io::protocol::FrameEncoder> encoder = io::protocol::makeEncoder(io::protocol::Protocol::MavLink);
+    PtyDevice pty;
+    QTimer timer;
+    QElapsedTimer clock;
+    qint64 sent = 0;
+    bool muted = false;
+
+    explicit BenchUnit(const QString &link) : pty(link)
+    {
+        imu.setPose(sim::Pose{sim::Face::ZUp});
+        timer.setInterval(10);
+        QObject::connect(&timer, &QTimer::timeout, [this] { pump(); });
+    }
+    bool start()
+    {
+        if (!pty.plugIn())
+            return false;
+        clock.start();
+        timer.start();
+        return true;
+    }
+    void pump()
+    {
+        const qint64 due = qint64(clock.elapsed() * imu.sampleRate() / 1000.0) - sent;
+        if (due <= 0)
+            return;
+        const SampleBlock b = imu.generate(std::size_t(due));
+        sent += due;
+        if (muted)
+            return;
+        std::string bytes;
+        for (std::size_t i = 0; i < b.size(); ++i)
+            encoder->encode(b, i, bytes);
+        pty.write(bytes);
+    }
+};
+
+} // namespace
+
+class TestSixPositionDevice : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { QApplication::setStyle(QStringLiteral("Fusion")); }
+
+    void aSerialDeviceDrivesTheWizardToTheTruth()
+    {
+        QTemporaryDir dir;
+        const QString dbPath = dir.filePath(QStringLiteral("lab.sqlite"));
+        LabDatabase lab;
+        QVERIFY(lab.open(dbPath));
+        BenchUnit unit(dir.filePath(QStringLiteral("ttyIMU")));
+        QVERIFY(unit.start());
+
+        DevicePanel panel(&lab);
+        DeviceSettings s;
+        s.kind = DeviceSettings::Kind::Serial;
+        s.port = dir.filePath(QStringLiteral("ttyIMU"));
+        s.protocol = QStringLiteral("mavlink");
+        s.baud = 921600;
+        panel.setSettings(s);
+        QVERIFY(panel.connectDevice());
+
+        SixPositionWizard wizard;
+        wizard.setDevicePanel(&panel);
+        auto *setup = wizard.setupPage();
+        // A connected serial unit is what the technician means to calibrate.
+        QVERIFY(setup->usesDevice());
+        QVERIFY(!wizard.findChild<QWidget *>(QStringLiteral("preset"))->isEnabled());
+        // Rate and noise come from the samples (σ of the paper's accelerometer at 100 Hz ≈ 2.4 mm/s²).
+        QTRY_VERIFY_WITH_TIMEOUT(setup->probe()->rate() > 0 && setup->probe()->accelNoise() > 0, kWait);
+        QCOMPARE(setup->probe()->rate(), 100.0);
+        const auto truth = test::knownUnit();
+        const double sigma = truth.accel.noise.whiteNoise * std::sqrt(truth.sampleRate);
+        QVERIFY2(std::abs(setup->probe()->accelNoise() - sigma) < 0.35 * sigma,
+                 qPrintable(QString::number(setup->probe()->accelNoise())));
+        QVERIFY(wizard.findChild<QLabel *>(QStringLiteral("deviceLabel"))->text().contains(QStringLiteral("100 Hz")));
+        wizard.findChild<QPushButton *>(QStringLiteral("sensorDefaults"))->click();
+        // The stillness threshold from the measured noise: 4σ.
+        const double still = wizard.findChild<QDoubleSpinBox *>(QStringLiteral("stillThreshold"))->value() * 1e-3;
+        QVERIFY2(std::abs(still - 4 * setup->probe()->accelNoise()) < 0.1e-3, qPrintable(QString::number(still)));
+
+        wizard.findChild<QLineEdit *>(QStringLiteral("databasePath"))->setText(dbPath);
+        wizard.findChild<QLineEdit *>(QStringLiteral("unitSerial"))->setText(QStringLiteral("HW-7"));
+        wizard.findChild<QDoubleSpinBox *>(QStringLiteral("dwellMinutes"))->setValue(2);
+        wizard.findChild<QDoubleSpinBox *>(QStringLiteral("timeFactor"))->setValue(40); // 3 s of data
+        wizard.findChild<QDoubleSpinBox *>(QStringLiteral("settle"))->setValue(0.5);
+        wizard.show();
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SixPositionWizard::PositionsPage));
+        auto *page = wizard.positionsPage();
+        QVERIFY(page->fixture()->isHidden()); // a real unit is turned by hand
+        auto *procedure = wizard.run()->procedure();
+        auto acquire = [&](int i) {
+            unit.imu.moveTo(sim::Pose{sim::kAllFaces[std::size_t(i)]}, 1.0);
+            return QTest::qWaitFor([&] { return procedure->acquired(i).has_value(); }, kWait);
+        };
+        for (int i : {4, 0, 2})
+            QVERIFY(acquire(i));
+
+        // The cable is pulled during the dwell of −x: that dwell restarts, the three acquired stay.
+        unit.imu.moveTo(sim::Pose{sim::Face::XDown}, 1.0);
+        QVERIFY(QTest::qWaitFor([&] { return procedure->phase() == calibration::SixPositionProcedure::Phase::Acquiring; }, kWait));
+        unit.muted = true;
+        panel.disconnectDevice();
+        auto *message = page->findChild<QLabel *>(QStringLiteral("message"));
+        QVERIFY(message);
+        QTRY_VERIFY_WITH_TIMEOUT(message->text().contains(QStringLiteral("disconnected")), kWait);
+        QVERIFY(procedure->phase() != calibration::SixPositionProcedure::Phase::Acquiring);
+        QVERIFY(!procedure->acquired(1).has_value());
+        QCOMPARE(procedure->doneCount(), 3);
+        unit.muted = false;
+        QVERIFY(panel.connectDevice());
+        QVERIFY(QTest::qWaitFor([&] { return procedure->acquired(1).has_value(); }, kWait));
+        for (int i : {3, 5})
+            QVERIFY(acquire(i));
+        QTRY_VERIFY_WITH_TIMEOUT(page->isComplete(), kWait);
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(SixPositionWizard::ResultPage));
+        const auto id = wizard.resultPage()->savedResultId();
+        QVERIFY(id.has_value());
+
+        QString error;
+        auto c = store::Connection::open(dbPath, store::OpenOptions{}, &error);
+        QVERIFY2(c, qPrintable(error));
+        const auto r = store::ResultRepository(c->db(), store::defaultActor()).byId(*id, &error);
+        QVERIFY2(r, qPrintable(error));
+        // 3 s at 100 Hz per position; the poses are exact (no placement tilt).
+        const QString off = test::differenceFromTruth(*r, truth, 300, 0.0);
+        QVERIFY2(off.isEmpty(), qPrintable(off));
+        QCOMPARE(r->parameters.value(QStringLiteral("source")).toString(), QStringLiteral("device"));
+        // One recording before the pull, one after, both serial, complete and durable.
+        QCOMPARE(r->inputs.size(), std::size_t(2));
+        store::RecordingRepository recordings(c->db(), store::defaultActor());
+        int positions = 0;
+        for (const auto &in : r->inputs) {
+            const auto rec = recordings.byId(in.recordingId);
+            QVERIFY(rec);
+            QCOMPARE(rec->sourceKind, QStringLiteral("serial"));
+            QCOMPARE(rec->source.value(QStringLiteral("protocol")).toString(), QStringLiteral("mavlink"));
+            QCOMPARE(rec->sampleRate, 100.0);
+            QCOMPARE(rec->status, QStringLiteral("complete"));
+            for (const auto &seg : recordings.segments(in.recordingId))
+                positions += seg.kind == QLatin1String("position");
+        }
+        QCOMPARE(positions, 6);
+    }
+};
+
+QTEST_MAIN(TestSixPositionDevice)
+#include "tst_sixpositiondevice.moc"
