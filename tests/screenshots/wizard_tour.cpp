@@ -1,15 +1,22 @@
 // Screenshot tour of the six-position wizard on the virtual IMU: every page and the main states of
-// the positions page (hold still, acquiring, disturbed, resumed, complete), saved as PNGs.
+// the positions page (hold still, acquiring, disturbed, resumed, complete), then the set-up with a
+// bench device (a raw capture), saved as PNGs.
 //   screenshot_wizard OUTPUT_DIR
 #include "AppLog.h"
 #include "calibration/FixtureControl.h"
 #include "calibration/SixPositionPositionsPage.h"
+#include "calibration/DeviceProbe.h"
+#include "calibration/SixPositionSetupPage.h"
 #include "calibration/SixPositionWizard.h"
+#include "devices/DevicePanel.h"
+#include "io/protocol/Encoders.h"
 #include "sim/Presets.h"
+#include "sim/VirtualImu.h"
 
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -101,6 +108,37 @@ int main(int argc, char **argv)
     shoot(wizard, out, QStringLiteral("wizard-08-positions-complete.png"));
     wizard->next();
     shoot(wizard, out, QStringLiteral("wizard-09-result.png"));
+    delete wizard;
+
+    // The set-up with a bench device instead: a raw MAVLink capture played through its decoder.
+    const QString capture = data.filePath(QStringLiteral("unit.bin"));
+    {
+        sim::VirtualImu imu(*sim::preset(sim::defaultPresetName()), sim::Environment::torino(), 3);
+        const SampleBlock b = imu.generate(std::size_t(120 * imu.sampleRate()));
+        auto enc = io::protocol::makeEncoder(io::protocol::Protocol::MavLink);
+        std::string bytes;
+        for (std::size_t i = 0; i < b.size(); ++i)
+            enc->encode(b, i, bytes);
+        QFile f(capture);
+        if (!f.open(QIODevice::WriteOnly) || f.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size()))
+            std::fprintf(stderr, "screenshot_wizard: cannot write %s\n", qPrintable(capture));
+    }
+    ui::DevicePanel panel(nullptr);
+    ui::DeviceSettings settings;
+    settings.kind = ui::DeviceSettings::Kind::Capture;
+    settings.capturePath = capture;
+    settings.captureProtocol = QStringLiteral("mavlink");
+    panel.setSettings(settings);
+    panel.connectDevice();
+    wizard = new ui::SixPositionWizard;
+    wizard->setDevicePanel(&panel);
+    wizard->findChild<QLineEdit *>(QStringLiteral("databasePath"))->setText(data.filePath(QStringLiteral("lab.sqlite")));
+    wizard->findChild<QLineEdit *>(QStringLiteral("unitSerial"))->setText(QStringLiteral("AIS402-0043"));
+    wizard->show();
+    wizard->restart();
+    waitFor([&] { return wizard->setupPage()->probe()->accelNoise() > 0; }, 60000);
+    wizard->findChild<QPushButton *>(QStringLiteral("sensorDefaults"))->click();
+    shoot(wizard, out, QStringLiteral("wizard-10-setup-bench-device.png"));
     delete wizard;
     return 0;
 }

@@ -111,7 +111,7 @@ private Q_SLOTS:
         // A connected serial unit is what the technician means to calibrate.
         QVERIFY(setup->usesDevice());
         QVERIFY(!wizard.findChild<QWidget *>(QStringLiteral("preset"))->isEnabled());
-        // Rate and noise come from the samples (σ of the paper's accelerometer at 100 Hz ≈ 2.4 mm/s²).
+        // Rate and noise come from the samples.
         QTRY_VERIFY_WITH_TIMEOUT(setup->probe()->rate() > 0 && setup->probe()->accelNoise() > 0, kWait);
         QCOMPARE(setup->probe()->rate(), 100.0);
         const auto truth = test::knownUnit();
