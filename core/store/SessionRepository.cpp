@@ -149,4 +149,36 @@ bool SessionRepository::setStepStatus(qint64 stepId, const QString &status, QStr
            tx.commit(error);
 }
 
+bool SessionRepository::setNotes(qint64 sessionId, const QString &notes, QString *error) const
+{
+    return setNotesOf(QStringLiteral("sessions"), QStringLiteral("session"), sessionId, notes, error);
+}
+
+bool SessionRepository::setStepNotes(qint64 stepId, const QString &notes, QString *error) const
+{
+    return setNotesOf(QStringLiteral("steps"), QStringLiteral("step"), stepId, notes, error);
+}
+
+bool SessionRepository::setNotesOf(const QString &table, const QString &entity, qint64 id, const QString &notes,
+                                   QString *error) const
+{
+    Transaction tx(m_db);
+    Statement before(m_db, QStringLiteral("SELECT notes FROM %1 WHERE id = ?").arg(table));
+    if (!before.exec({id}))
+        return fail(error, before.error());
+    if (!before.next())
+        return fail(error, entity == QLatin1String("step") ? tr("no step with id %1").arg(id)
+                                                           : tr("no session with id %1").arg(id));
+    const QString old = before.value(0).toString();
+    before.query().finish();
+    if (old == notes) // saving the same text again is not a change worth an audit entry
+        return tx.commit(error);
+    Statement q(m_db, QStringLiteral("UPDATE %1 SET notes = ? WHERE id = ?").arg(table));
+    if (!q.exec({notes, id}))
+        return fail(error, q.error());
+    const QJsonObject details{{QStringLiteral("before"), QJsonObject{{QStringLiteral("notes"), old}}},
+                              {QStringLiteral("after"), QJsonObject{{QStringLiteral("notes"), notes}}}};
+    return m_audit.append(QStringLiteral("update"), entity, id, details, error) && tx.commit(error);
+}
+
 } // namespace imulab::store

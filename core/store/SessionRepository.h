@@ -16,7 +16,8 @@ struct SessionFilter
     QString status; ///< empty: any
 };
 
-/// Test sessions and their ordered steps. Status changes stamp the start and end times and are audited.
+/// Test sessions and their ordered steps. Status changes stamp the start and end times and are audited;
+/// so are notes, with the text before and after.
 class SessionRepository
 {
 public:
@@ -29,9 +30,13 @@ public:
     bool setStatus(qint64 sessionId, const QString &status, QString *error) const;
     /// pending → running stamps started_at; done/failed/skipped stamp ended_at.
     bool setStepStatus(qint64 stepId, const QString &status, QString *error) const;
+    /// Replaces the notes; audited with the text before and after (an unchanged text writes nothing).
+    bool setNotes(qint64 sessionId, const QString &notes, QString *error) const;
+    bool setStepNotes(qint64 stepId, const QString &notes, QString *error) const;
 
 private:
     bool loadSteps(Session &s, QString *error) const;
+    bool setNotesOf(const QString &table, const QString &entity, qint64 id, const QString &notes, QString *error) const;
     QSqlDatabase m_db;
     AuditLog m_audit;
 };

@@ -164,6 +164,53 @@ private Q_SLOTS:
         QCOMPARE(repo.list({u.id, QStringLiteral("running")}).size(), std::size_t(0));
     }
 
+    void sessionAndStepNotesAreAuditedWithBeforeAndAfter()
+    {
+        const Unit u = addUnit(QStringLiteral("SN-009"));
+        Session s;
+        s.unitId = u.id;
+        s.notes = QStringLiteral("planned for the week of 14 December");
+        QString error;
+        QVERIFY(SessionRepository(m_c->db(), m_actor).add(s, &error));
+        SessionRepository repo(m_c->db(), QStringLiteral("technician-b"));
+        QVERIFY2(repo.setNotes(s.id, QStringLiteral("shaker at 5 g rms\nfixture re-torqued"), &error), qPrintable(error));
+        const qint64 step = s.steps[3].id;
+        QVERIFY2(repo.setStepNotes(step, QStringLiteral("vibration 2 h"), &error), qPrintable(error));
+        const auto back = repo.byId(s.id);
+        QCOMPARE(back->notes, QStringLiteral("shaker at 5 g rms\nfixture re-torqued"));
+        QCOMPARE(back->steps[3].notes, QStringLiteral("vibration 2 h"));
+        QCOMPARE(back->steps[2].notes, QString()); // only that step
+
+        const auto sessionLog = AuditLog(m_c->db(), {}).entries(QStringLiteral("session"), s.id);
+        QCOMPARE(sessionLog.size(), std::size_t(2)); // create, update
+        QCOMPARE(sessionLog[1].action, QStringLiteral("update"));
+        QCOMPARE(sessionLog[1].actor, QStringLiteral("technician-b"));
+        QCOMPARE(sessionLog[1].details.value(QStringLiteral("before")).toObject().value(QStringLiteral("notes")).toString(),
+                 QStringLiteral("planned for the week of 14 December"));
+        QCOMPARE(sessionLog[1].details.value(QStringLiteral("after")).toObject().value(QStringLiteral("notes")).toString(),
+                 QStringLiteral("shaker at 5 g rms\nfixture re-torqued"));
+        const auto stepLog = AuditLog(m_c->db(), {}).entries(QStringLiteral("step"), step);
+        QCOMPARE(stepLog.size(), std::size_t(1));
+        QCOMPARE(stepLog[0].details.value(QStringLiteral("before")).toObject().value(QStringLiteral("notes")).toString(), QString());
+        QCOMPARE(stepLog[0].details.value(QStringLiteral("after")).toObject().value(QStringLiteral("notes")).toString(),
+                 QStringLiteral("vibration 2 h"));
+
+        // the same text again is no change, and leaves no entry
+        QVERIFY(repo.setStepNotes(step, QStringLiteral("vibration 2 h"), &error));
+        QCOMPARE(AuditLog(m_c->db(), {}).entries(QStringLiteral("step"), step).size(), std::size_t(1));
+    }
+
+    void notesOfAnUnknownSessionOrStepAreRefused()
+    {
+        SessionRepository repo(m_c->db(), m_actor);
+        QString error;
+        QVERIFY(!repo.setNotes(9999, QStringLiteral("x"), &error));
+        QCOMPARE(error, QStringLiteral("no session with id 9999"));
+        QVERIFY(!repo.setStepNotes(9999, QStringLiteral("x"), &error));
+        QCOMPARE(error, QStringLiteral("no step with id 9999"));
+        QVERIFY(AuditLog(m_c->db(), {}).entries().empty());
+    }
+
     void aSessionForAMissingUnitIsRefused()
     {
         Session s;
