@@ -1,5 +1,6 @@
 #include "store/RecordingRepository.h"
 
+#include "store/Deletion.h"
 #include "store/Sql.h"
 
 #include <QCoreApplication>
@@ -12,7 +13,10 @@ namespace imulab::store {
 
 namespace {
 
-QString tr(const char *s) { return QCoreApplication::translate("imulab::store::RecordingRepository", s); }
+QString tr(const char *s, int n = -1)
+{
+    return QCoreApplication::translate("imulab::store::RecordingRepository", s, nullptr, n);
+}
 
 const QString kColumns = QStringLiteral(
     "id, unit_id, session_id, step_id, source_kind, source, sample_rate, has_temperature, started_at, ended_at, "
@@ -172,6 +176,25 @@ bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error)
                                                        "recording %1 already has samples; its rate cannot change").arg(id));
     return m_audit.append(QStringLiteral("update"), QStringLiteral("recording"), id, {{QStringLiteral("sample_rate"), rate}}, error) &&
            tx.commit(error);
+}
+
+bool RecordingRepository::remove(qint64 id, QString *error) const
+{
+    Transaction tx(m_db);
+    QString e;
+    if (!byId(id, &e))
+        return fail(error, e.isEmpty() ? tr("no recording with id %1").arg(id) : e);
+    const Deletion deletion(m_db, Deletion::Root::Recording, id);
+    if (!deletion.error().isEmpty())
+        return fail(error, deletion.error());
+    if (!deletion.writing().empty())
+        return fail(error, tr("recording %1 is still being written").arg(id));
+    if (!deletion.results().empty())
+        return fail(error, tr("recording %1 is an input of %n stored result(s) (%2); results and their inputs are kept",
+                              int(deletion.results().size()))
+                               .arg(id)
+                               .arg(Deletion::idList(deletion.results())));
+    return deletion.execute(m_audit, {}, error) && tx.commit(error);
 }
 
 std::optional<qint64> RecordingRepository::addSegment(Segment &s, QString *error) const

@@ -34,6 +34,11 @@ public:
     bool setNominalRate(qint64 id, double rate, QString *error) const;
     bool seal(qint64 id, const QString &status, const QString &message, const QString &action, QString *error) const;
 
+    /// Deletes the recording with its samples, overview, channels and segments in one transaction, audited
+    /// with what it held. Refused while it is being written and when a stored result was computed from it
+    /// (results are never deleted, so their inputs stay).
+    bool remove(qint64 id, QString *error) const;
+
     std::optional<qint64> addSegment(Segment &segment, QString *error) const;
     [[nodiscard]] std::vector<Segment> segments(qint64 recordingId, QString *error = nullptr) const;
 

@@ -1,5 +1,6 @@
 #include "store/SessionRepository.h"
 
+#include "store/Deletion.h"
 #include "store/Sql.h"
 
 #include <QCoreApplication>
@@ -8,7 +9,10 @@ namespace imulab::store {
 
 namespace {
 
-QString tr(const char *s) { return QCoreApplication::translate("imulab::store::SessionRepository", s); }
+QString tr(const char *s, int n = -1)
+{
+    return QCoreApplication::translate("imulab::store::SessionRepository", s, nullptr, n);
+}
 
 const QString kColumns =
     QStringLiteral("id, unit_id, operator, procedure, status, started_at, ended_at, notes, created_at");
@@ -179,6 +183,27 @@ bool SessionRepository::setNotesOf(const QString &table, const QString &entity, 
     const QJsonObject details{{QStringLiteral("before"), QJsonObject{{QStringLiteral("notes"), old}}},
                               {QStringLiteral("after"), QJsonObject{{QStringLiteral("notes"), notes}}}};
     return m_audit.append(QStringLiteral("update"), entity, id, details, error) && tx.commit(error);
+}
+
+bool SessionRepository::remove(qint64 sessionId, QString *error) const
+{
+    Transaction tx(m_db);
+    QString e;
+    if (!byId(sessionId, &e))
+        return fail(error, e.isEmpty() ? tr("no session with id %1").arg(sessionId) : e);
+    const Deletion deletion(m_db, Deletion::Root::Session, sessionId);
+    if (!deletion.error().isEmpty())
+        return fail(error, deletion.error());
+    if (!deletion.results().empty())
+        return fail(error, tr("session %1 holds %n stored result(s) (%2); results are never deleted, so the "
+                              "session stays: mark it aborted instead", int(deletion.results().size()))
+                               .arg(sessionId)
+                               .arg(Deletion::idList(deletion.results())));
+    if (!deletion.writing().empty())
+        return fail(error, tr("session %1 has a recording still being written (%2); stop it first")
+                               .arg(sessionId)
+                               .arg(Deletion::idList(deletion.writing())));
+    return deletion.execute(m_audit, {}, error) && tx.commit(error);
 }
 
 } // namespace imulab::store

@@ -17,7 +17,7 @@ struct SessionFilter
 };
 
 /// Test sessions and their ordered steps. Status changes stamp the start and end times and are audited;
-/// so are notes, with the text before and after.
+/// so are notes (with the text before and after) and deletions.
 class SessionRepository
 {
 public:
@@ -33,6 +33,10 @@ public:
     /// Replaces the notes; audited with the text before and after (an unchanged text writes nothing).
     bool setNotes(qint64 sessionId, const QString &notes, QString *error) const;
     bool setStepNotes(qint64 stepId, const QString &notes, QString *error) const;
+    /// Deletes the session, its steps and its recordings with their samples, in one transaction, audited
+    /// with what it held. Refused while a recording is being written, and when a stored result belongs
+    /// to the session or used one of its recordings: results are never deleted.
+    bool remove(qint64 sessionId, QString *error) const;
 
 private:
     bool loadSteps(Session &s, QString *error) const;

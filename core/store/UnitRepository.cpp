@@ -1,5 +1,6 @@
 #include "store/UnitRepository.h"
 
+#include "store/Deletion.h"
 #include "store/Sql.h"
 
 #include <QCoreApplication>
@@ -8,7 +9,10 @@ namespace imulab::store {
 
 namespace {
 
-QString tr(const char *s) { return QCoreApplication::translate("imulab::store::UnitRepository", s); }
+QString tr(const char *s, int n = -1)
+{
+    return QCoreApplication::translate("imulab::store::UnitRepository", s, nullptr, n);
+}
 
 const QString kColumns = QStringLiteral("id, serial, model, manufacturer, accel_range, gyro_range, notes, created_at, updated_at");
 
@@ -78,6 +82,29 @@ bool UnitRepository::update(const Unit &unit, QString *error) const
         return fail(error, q.error());
     const QJsonObject details{{QStringLiteral("before"), describe(*before)}, {QStringLiteral("after"), describe(unit)}};
     return m_audit.append(QStringLiteral("update"), QStringLiteral("unit"), unit.id, details, error) && tx.commit(error);
+}
+
+bool UnitRepository::remove(qint64 unitId, QString *error) const
+{
+    Transaction tx(m_db);
+    QString e;
+    const auto unit = byId(unitId, &e);
+    if (!unit)
+        return fail(error, e.isEmpty() ? tr("no unit with id %1").arg(unitId) : e);
+    const Deletion deletion(m_db, Deletion::Root::Unit, unitId);
+    if (!deletion.error().isEmpty())
+        return fail(error, deletion.error());
+    if (!deletion.results().empty())
+        return fail(error, tr("unit %1 has %n stored result(s) (%2); results are never deleted, so the unit and its "
+                              "sessions stay",
+                              int(deletion.results().size()))
+                               .arg(unit->serial)
+                               .arg(Deletion::idList(deletion.results())));
+    if (!deletion.writing().empty())
+        return fail(error, tr("unit %1 has a recording still being written (%2); stop it first")
+                               .arg(unit->serial)
+                               .arg(Deletion::idList(deletion.writing())));
+    return deletion.execute(m_audit, describe(*unit), error) && tx.commit(error);
 }
 
 std::optional<Unit> UnitRepository::one(const QString &where, const QVariant &key, QString *error) const

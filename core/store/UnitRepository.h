@@ -11,7 +11,7 @@
 namespace imulab::store {
 
 /// The units under test. Edits are allowed (a unit's notes grow) and each one is audited with the
-/// values before and after.
+/// values before and after; so is a deletion, with what the unit held.
 class UnitRepository
 {
 public:
@@ -19,6 +19,10 @@ public:
     /// Inserts `unit` (serial unique); fills id and times. Returns the id, or nullopt with a reason.
     std::optional<qint64> add(Unit &unit, QString *error) const;
     bool update(const Unit &unit, QString *error) const;
+    /// Deletes the unit with its sessions, steps and recordings (samples included), in one transaction.
+    /// Refused while one of its recordings is being written, and when any stored result refers to the
+    /// unit or to anything it holds: results are never deleted.
+    bool remove(qint64 unitId, QString *error) const;
     [[nodiscard]] std::optional<Unit> byId(qint64 id, QString *error = nullptr) const;
     [[nodiscard]] std::optional<Unit> bySerial(const QString &serial, QString *error = nullptr) const;
     /// The unit with this serial, created (with nothing but the serial) when the lab has none yet.

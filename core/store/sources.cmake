@@ -9,6 +9,8 @@ target_sources(imulab_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ChunkCodec.h
   ${CMAKE_CURRENT_LIST_DIR}/Database.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Database.h
+  ${CMAKE_CURRENT_LIST_DIR}/Deletion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Deletion.h
   ${CMAKE_CURRENT_LIST_DIR}/Entities.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Entities.h
   ${CMAKE_CURRENT_LIST_DIR}/RecordingCsv.cpp

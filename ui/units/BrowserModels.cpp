@@ -1,16 +1,11 @@
 #include "units/BrowserModels.h"
 
-#include "store/AuditLog.h"
 #include "store/RecordingRepository.h"
 #include "store/SessionRepository.h"
-#include "store/Sql.h"
 #include "store/UnitRepository.h"
 #include "units/Units.h"
 
-#include <QJsonObject>
 #include <QLocale>
-#include <QSqlError>
-#include <QSqlQuery>
 
 #include <map>
 
@@ -261,52 +256,6 @@ QVariant RecordingsModel::headerData(int section, Qt::Orientation o, int role) c
 }
 
 // ---- changes
-
-bool deleteRecording(const QSqlDatabase &db, qint64 recordingId, const QString &actor, QString *error)
-{
-    store::RecordingRepository repo(db, actor);
-    const auto r = repo.byId(recordingId, error);
-    if (!r)
-        return false;
-    if (r->status == QLatin1String("recording")) {
-        *error = QObject::tr("recording %1 is still being written").arg(recordingId);
-        return false;
-    }
-    QSqlQuery used(db);
-    used.prepare(QStringLiteral("SELECT result_id FROM result_inputs WHERE recording_id = ? LIMIT 1"));
-    used.addBindValue(recordingId);
-    if (used.exec() && used.next()) {
-        *error = QObject::tr("recording %1 is an input of stored result %2; results and their inputs are kept")
-                     .arg(recordingId)
-                     .arg(used.value(0).toLongLong());
-        return false;
-    }
-    store::Transaction tx(db);
-    for (const char *table : {"segments", "overview", "chunks", "recording_channels"}) {
-        QSqlQuery q(db);
-        q.prepare(QStringLiteral("DELETE FROM %1 WHERE recording_id = ?").arg(QLatin1String(table)));
-        q.addBindValue(recordingId);
-        if (!q.exec()) {
-            *error = q.lastError().text();
-            return false;
-        }
-    }
-    QSqlQuery q(db);
-    q.prepare(QStringLiteral("DELETE FROM recordings WHERE id = ?"));
-    q.addBindValue(recordingId);
-    if (!q.exec()) {
-        *error = q.lastError().text();
-        return false;
-    }
-    const QJsonObject details{{QStringLiteral("unit_id"), r->unitId},
-                              {QStringLiteral("samples"), r->sampleCount},
-                              {QStringLiteral("content_hash"), r->contentHash},
-                              {QStringLiteral("started_at"), r->startedAt},
-                              {QStringLiteral("notes"), r->notes}};
-    if (!store::AuditLog(db, actor).append(QStringLiteral("delete"), QStringLiteral("recording"), recordingId, details, error))
-        return false;
-    return tx.commit(error);
-}
 
 bool setUnitNotes(const QSqlDatabase &db, qint64 unitId, const QString &notes, const QString &actor, QString *error)
 {

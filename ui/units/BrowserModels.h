@@ -72,11 +72,6 @@ private:
     std::vector<Row> m_rows;
 };
 
-/// Deletes a recording with its samples, overview and segments, in one transaction with an audit
-/// entry ("delete", what it held). Refused when a stored result was computed from it (results are
-/// never deleted, so their inputs stay).
-bool deleteRecording(const QSqlDatabase &db, qint64 recordingId, const QString &actor, QString *error);
-
 /// Changes a unit's notes (audited by the repository with before and after).
 bool setUnitNotes(const QSqlDatabase &db, qint64 unitId, const QString &notes, const QString &actor, QString *error);
 

@@ -2,6 +2,7 @@
 
 #include "lab/LabDatabase.h"
 #include "store/Database.h"
+#include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
 #include "units/BrowserModels.h"
 
@@ -301,7 +302,7 @@ bool UnitsBrowser::deleteCurrentRecording(bool confirm)
                               QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Yes)
         return false;
     QString error;
-    if (!deleteRecording(m_database->db(), id, store::defaultActor(), &error)) {
+    if (!store::RecordingRepository(m_database->db(), store::defaultActor()).remove(id, &error)) {
         Q_EMIT problem(tr("Recording %1 was not deleted: %2").arg(id).arg(error));
         return false;
     }
