@@ -30,6 +30,8 @@ qt_add_library(imulab_ui STATIC
   devices/BenchPage.cpp
   units/BrowserModels.h
   units/BrowserModels.cpp
+  units/NotesEditor.h
+  units/NotesEditor.cpp
   units/UnitsBrowser.h
   units/UnitsBrowser.cpp
   review/ReviewView.h

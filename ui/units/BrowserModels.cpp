@@ -16,6 +16,9 @@ QString range(const std::optional<double> &v, double scale, int digits)
 {
     return v ? QStringLiteral("± %1").arg(QLocale().toString(*v * scale, 'f', digits)) : QString();
 }
+
+/// A stored UTC time to the minute, as the tables show it.
+QString when(QString t) { return t.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')); }
 } // namespace
 
 // ---- units
@@ -119,9 +122,10 @@ QVariant SessionsModel::data(const QModelIndex &index, int role) const
     const auto &s = session(index.row());
     if (role == Qt::UserRole)
         return s.id;
+    if (role == Qt::ToolTipRole && index.column() == Notes && !s.notes.isEmpty())
+        return s.notes;
     if (role != Qt::DisplayRole)
         return {};
-    auto when = [](QString t) { return t.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')); };
     switch (index.column()) {
     case Id: return s.id;
     case Status: return s.status;
@@ -154,6 +158,100 @@ QVariant SessionsModel::headerData(int section, Qt::Orientation o, int role) con
     case Started: return tr("Started (UTC)");
     case Ended: return tr("Ended (UTC)");
     case StepsDone: return tr("Steps done");
+    case Notes: return tr("Notes");
+    }
+    return {};
+}
+
+// ---- steps
+
+bool StepsModel::reload(const QSqlDatabase &db, qint64 sessionId, QString *error)
+{
+    beginResetModel();
+    QString e;
+    m_sessionId = 0;
+    m_steps.clear();
+    if (db.isValid() && sessionId > 0) {
+        if (auto s = store::SessionRepository(db, {}).byId(sessionId, &e)) {
+            m_sessionId = sessionId;
+            m_steps = std::move(s->steps);
+        }
+    }
+    endResetModel();
+    if (error)
+        *error = e;
+    return e.isEmpty();
+}
+
+int StepsModel::rowCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : static_cast<int>(m_steps.size()); }
+int StepsModel::columnCount(const QModelIndex &parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+Qt::ItemFlags StepsModel::flags(const QModelIndex &index) const
+{
+    const Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    return index.isValid() && index.column() == Notes ? f | Qt::ItemIsEditable : f;
+}
+
+QVariant StepsModel::data(const QModelIndex &index, int role) const
+{
+    if (!index.isValid())
+        return {};
+    const auto &s = step(index.row());
+    if (role == Qt::UserRole)
+        return s.id;
+    if (index.column() == Notes && (role == Qt::EditRole || (role == Qt::ToolTipRole && !s.notes.isEmpty())))
+        return s.notes;
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (index.column()) {
+    case Position: return s.position;
+    case Kind: return s.kind;
+    case Status: return s.status;
+    case Started: return when(s.startedAt);
+    case Ended: return when(s.endedAt);
+    case Notes: return s.notes.section(QLatin1Char('\n'), 0, 0);
+    }
+    return {};
+}
+
+bool StepsModel::setData(const QModelIndex &index, const QVariant &value, int role)
+{
+    if (!index.isValid() || index.column() != Notes || role != Qt::EditRole)
+        return false;
+    auto &s = m_steps[static_cast<std::size_t>(index.row())];
+    const QString notes = value.toString();
+    if (notes == s.notes)
+        return true;
+    QString error = tr("the lab database is not open");
+    if (!m_store || !m_store(s.id, notes, &error)) {
+        Q_EMIT saveFailed(index.row(), error);
+        return false;
+    }
+    s.notes = notes;
+    Q_EMIT dataChanged(index, index, {Qt::DisplayRole, Qt::EditRole, Qt::ToolTipRole});
+    Q_EMIT notesSaved(index.row());
+    return true;
+}
+
+QVariant StepsModel::headerData(int section, Qt::Orientation o, int role) const
+{
+    if (o != Qt::Horizontal)
+        return {};
+    if (role == Qt::ToolTipRole) {
+        switch (section) {
+        case Position: return tr("Order of the step in the procedure");
+        case Notes: return tr("Double-click or F2 to edit; Enter stores the notes, and the audit log keeps the text before and after");
+        }
+        return {};
+    }
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case Position: return tr("#");
+    case Kind: return tr("Step");
+    case Status: return tr("Status");
+    case Started: return tr("Started (UTC)");
+    case Ended: return tr("Ended (UTC)");
     case Notes: return tr("Notes");
     }
     return {};

@@ -5,6 +5,7 @@
 #include <QAbstractTableModel>
 #include <QSqlDatabase>
 
+#include <functional>
 #include <vector>
 
 namespace imulab::ui {
@@ -45,6 +46,40 @@ public:
 
 private:
     std::vector<store::Session> m_sessions;
+};
+
+/// A session's steps in order: position, kind, status, started and ended (UTC), notes. The notes are
+/// editable in place: setData hands them to the notes store (which audits them) and reports the outcome
+/// through notesSaved or saveFailed, since a view's editor has no other way to hear of it. The store is
+/// a function rather than a database handle kept here, so a reopened lab database is never written
+/// through a stale connection.
+class StepsModel : public QAbstractTableModel
+{
+    Q_OBJECT
+public:
+    enum Column { Position, Kind, Status, Started, Ended, Notes, ColumnCount };
+    using NotesStore = std::function<bool(qint64 stepId, const QString &notes, QString *error)>;
+    using QAbstractTableModel::QAbstractTableModel;
+    /// The steps of `sessionId` (none for 0).
+    bool reload(const QSqlDatabase &db, qint64 sessionId, QString *error = nullptr);
+    void setNotesStore(NotesStore store) { m_store = std::move(store); }
+    [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
+    [[nodiscard]] int columnCount(const QModelIndex &parent = {}) const override;
+    [[nodiscard]] QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
+    [[nodiscard]] QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
+    [[nodiscard]] Qt::ItemFlags flags(const QModelIndex &index) const override;
+    bool setData(const QModelIndex &index, const QVariant &value, int role = Qt::EditRole) override;
+    [[nodiscard]] const store::Step &step(int row) const { return m_steps[static_cast<std::size_t>(row)]; }
+    [[nodiscard]] qint64 sessionId() const { return m_sessionId; }
+
+Q_SIGNALS:
+    void notesSaved(int row);
+    void saveFailed(int row, const QString &message);
+
+private:
+    NotesStore m_store;
+    qint64 m_sessionId = 0;
+    std::vector<store::Step> m_steps;
 };
 
 /// A session's recordings (or a unit's, when no session is chosen) with the step each belongs to:

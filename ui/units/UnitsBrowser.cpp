@@ -4,9 +4,13 @@
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
+#include "store/SessionRepository.h"
+#include "store/UnitRepository.h"
 #include "units/BrowserModels.h"
+#include "units/NotesEditor.h"
 
 #include <QAction>
+#include <QDateTime>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -19,7 +23,10 @@
 #include <QSplitter>
 #include <QTableView>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
+
+Q_LOGGING_CATEGORY(lcUnits, "imulab.ui.units", QtInfoMsg)
 
 namespace imulab::ui {
 
@@ -37,11 +44,21 @@ QTableView *makeView(QAbstractItemModel *model, QWidget *parent, const QString &
     v->setEditTriggers(QAbstractItemView::NoEditTriggers);
     return v;
 }
+
+QPushButton *makeButton(const QString &text, const QString &name, const QString &tip, QWidget *parent)
+{
+    auto *b = new QPushButton(text, parent);
+    b->setObjectName(name);
+    b->setToolTip(tip);
+    return b;
+}
+
+QString nowUtcText() { return QDateTime::currentDateTimeUtc().toString(QStringLiteral("HH:mm:ss")); }
 } // namespace
 
 UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     : QWidget(parent), m_database(database), m_units(new UnitsModel(this)), m_proxy(new QSortFilterProxyModel(this)),
-      m_sessions(new SessionsModel(this)), m_recordings(new RecordingsModel(this))
+      m_sessions(new SessionsModel(this)), m_steps(new StepsModel(this)), m_recordings(new RecordingsModel(this))
 {
     setObjectName(QStringLiteral("unitsBrowser"));
     m_proxy->setSourceModel(m_units);
@@ -64,6 +81,8 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     m_unitView->setSortingEnabled(true);
     m_unitView->sortByColumn(UnitsModel::Serial, Qt::AscendingOrder);
     m_sessionView = makeView(m_sessions, this, QStringLiteral("sessionsView"));
+    m_stepView = makeView(m_steps, this, QStringLiteral("stepsView"));
+    m_stepView->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     m_recordingView = makeView(m_recordings, this, QStringLiteral("recordingsView"));
     m_results = new QTableWidget(0, 5, this);
     m_results->setObjectName(QStringLiteral("resultsTable"));
@@ -74,18 +93,66 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
 
     m_unitTitle = new QLabel(this);
     m_unitTitle->setObjectName(QStringLiteral("unitTitle"));
-    m_notes = new QPlainTextEdit(this);
-    m_notes->setObjectName(QStringLiteral("unitNotes"));
-    m_notes->setPlaceholderText(tr("Notes on this unit: mounting, history, anything a reviewer should know"));
-    m_notes->setMaximumHeight(70);
-    m_saveNotes = new QPushButton(tr("Save notes"), this);
-    m_saveNotes->setObjectName(QStringLiteral("saveNotes"));
-    m_saveNotes->setShortcut(QKeySequence::Save);
-    m_saveNotes->setToolTip(tr("Store the notes (Ctrl+S); the change is kept in the audit log"));
-    connect(m_saveNotes, &QPushButton::clicked, this, [this] { saveNotes(m_notes->toPlainText()); });
-    m_review = new QPushButton(tr("Review recording"), this);
-    m_review->setObjectName(QStringLiteral("reviewButton"));
-    m_review->setToolTip(tr("Open the selected recording in the Review tab (Enter)"));
+    m_outcome = new QLabel(this);
+    m_outcome->setObjectName(QStringLiteral("browserOutcome"));
+    m_outcome->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    m_outcome->setWordWrap(true); // a refusal can be long; it must not widen the window
+    m_unitNotes = new NotesEditor(QStringLiteral("unitNotes"), tr("Save unit notes"),
+                                  tr("Notes on this unit: mounting, history, anything a reviewer should know"), this);
+    m_sessionNotes = new NotesEditor(QStringLiteral("sessionNotes"), tr("Save session notes"),
+                                     tr("Notes on this session: set-up, conditions, what went wrong"), this);
+    connect(m_unitNotes, &NotesEditor::saveRequested, this, [this](qint64 id, const QString &t) { storeUnitNotes(id, t, true); });
+    connect(m_unitNotes, &NotesEditor::leftUnsaved, this, [this](qint64 id, const QString &t) { storeUnitNotes(id, t, false); });
+    connect(m_sessionNotes, &NotesEditor::saveRequested, this,
+            [this](qint64 id, const QString &t) { storeSessionNotes(id, t, true); });
+    connect(m_sessionNotes, &NotesEditor::leftUnsaved, this,
+            [this](qint64 id, const QString &t) { storeSessionNotes(id, t, false); });
+    // One shortcut for both editors, only while the Units tab has the focus.
+    auto *save = new QAction(this);
+    save->setShortcut(QKeySequence::Save);
+    save->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(save, &QAction::triggered, this, [this] {
+        for (NotesEditor *e : {m_unitNotes, m_sessionNotes})
+            if (e->isModified() && e->owner() > 0)
+                Q_EMIT e->saveRequested(e->owner(), e->text());
+    });
+    addAction(save);
+    m_steps->setNotesStore([this](qint64 stepId, const QString &notes, QString *error) {
+        return db().isValid() && store::SessionRepository(db(), store::defaultActor()).setStepNotes(stepId, notes, error);
+    });
+    // Step notes are shown here only, so a save updates the row in place and reloads nothing (a reload
+    // would also move the recording selection under the user).
+    connect(m_steps, &StepsModel::notesSaved, this, [this](int row) {
+        const auto &s = m_steps->step(row);
+        qCInfo(lcUnits) << "notes of step" << s.id << "saved";
+        say(tr("Notes of step %1 (%2) saved at %3 UTC.").arg(s.position).arg(s.kind, nowUtcText()));
+    });
+    connect(m_steps, &StepsModel::saveFailed, this, [this](int row, const QString &error) {
+        refuse(tr("The notes of step %1 were not saved: %2").arg(m_steps->step(row).position).arg(error));
+    });
+
+    m_deleteUnit = makeButton(tr("Delete unit…"), QStringLiteral("deleteUnit"),
+                              tr("Delete the selected unit with all its sessions, steps and recordings, after a "
+                                 "confirmation. Refused when any stored result refers to it; the audit log keeps a note."),
+                              this);
+    connect(m_deleteUnit, &QPushButton::clicked, this, [this] { deleteCurrentUnit(true); });
+    m_unitNotes->addButton(m_deleteUnit);
+    m_abortSession = makeButton(tr("Mark aborted…"), QStringLiteral("abortSession"),
+                                tr("Close the selected session as aborted, after a confirmation: its end time is stamped, "
+                                   "recordings and results stay. Audited."),
+                                this);
+    connect(m_abortSession, &QPushButton::clicked, this, [this] { abortCurrentSession(true); });
+    m_sessionNotes->addButton(m_abortSession);
+    m_deleteSession = makeButton(tr("Delete session…"), QStringLiteral("deleteSession"),
+                                 tr("Delete the selected session with its steps and recordings, after a confirmation. "
+                                    "Refused when a stored result belongs to it or used one of its recordings (mark it "
+                                    "aborted instead); the audit log keeps a note."),
+                                 this);
+    connect(m_deleteSession, &QPushButton::clicked, this, [this] { deleteCurrentSession(true); });
+    m_sessionNotes->addButton(m_deleteSession);
+
+    m_review = makeButton(tr("Review recording"), QStringLiteral("reviewButton"),
+                          tr("Open the selected recording in the Review tab (Enter)"), this);
     connect(m_review, &QPushButton::clicked, this, [this] {
         if (currentRecording() > 0)
             Q_EMIT reviewRequested(currentRecording());
@@ -94,27 +161,53 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
         if (currentRecording() > 0)
             Q_EMIT reviewRequested(currentRecording());
     });
-    m_delete = new QPushButton(tr("Delete recording…"), this);
-    m_delete->setObjectName(QStringLiteral("deleteRecording"));
-    m_delete->setToolTip(tr("Delete the selected recording and its samples, after a confirmation; the audit log keeps a note"));
+    m_delete = makeButton(tr("Delete recording…"), QStringLiteral("deleteRecording"),
+                          tr("Delete the selected recording and its samples, after a confirmation. Refused when a stored "
+                             "result was computed from it; the audit log keeps a note."),
+                          this);
     connect(m_delete, &QPushButton::clicked, this, [this] { deleteCurrentRecording(true); });
 
-    auto *left = new QWidget(this);
-    auto *lc = new QVBoxLayout(left);
-    lc->setContentsMargins(0, 0, 0, 0);
-    lc->addWidget(m_search);
-    lc->addWidget(m_unitView, 1);
+    buildLayout();
+
+    connect(m_unitView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &UnitsBrowser::unitChanged);
+    connect(m_sessionView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &UnitsBrowser::sessionChanged);
+    connect(m_recordingView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &UnitsBrowser::updateActions);
+    if (m_database)
+        connect(m_database, &LabDatabase::changed, this, &UnitsBrowser::reload);
+    reload();
+}
+
+// Left: what to look at (a unit, one of its sessions). Right: what is known about it, the unit's notes
+// above the session's notes, steps, recordings and results.
+void UnitsBrowser::buildLayout()
+{
+    auto *unitsPane = new QWidget(this);
+    auto *uc = new QVBoxLayout(unitsPane);
+    uc->setContentsMargins(0, 0, 0, 0);
+    uc->addWidget(m_search);
+    uc->addWidget(m_unitView, 1);
+    auto *sessionsBox = new QGroupBox(tr("Sessions of the unit"), this);
+    (new QVBoxLayout(sessionsBox))->addWidget(m_sessionView);
+    auto *left = new QSplitter(Qt::Vertical, this);
+    left->addWidget(unitsPane);
+    left->addWidget(sessionsBox);
+    left->setSizes({500, 300});
 
     auto *right = new QWidget(this);
     auto *rc = new QVBoxLayout(right);
     rc->setContentsMargins(0, 0, 0, 0);
-    rc->addWidget(m_unitTitle);
-    auto *notesRow = new QHBoxLayout;
-    notesRow->addWidget(m_notes, 1);
-    notesRow->addWidget(m_saveNotes, 0, Qt::AlignTop);
-    rc->addLayout(notesRow);
-    auto *sessionsBox = new QGroupBox(tr("Sessions"), right);
-    (new QVBoxLayout(sessionsBox))->addWidget(m_sessionView);
+    auto *titleRow = new QHBoxLayout;
+    titleRow->addWidget(m_unitTitle, 1);
+    titleRow->addWidget(m_outcome, 1);
+    rc->addLayout(titleRow);
+    m_unitNotes->editor()->setMaximumHeight(60);
+    rc->addWidget(m_unitNotes);
+
+    auto *sessionBox = new QGroupBox(tr("Session: notes and steps"), right);
+    auto *sc = new QVBoxLayout(sessionBox);
+    m_sessionNotes->editor()->setMaximumHeight(80);
+    sc->addWidget(m_sessionNotes);
+    sc->addWidget(m_stepView, 1);
     auto *recBox = new QGroupBox(tr("Recordings of the session"), right);
     auto *recColumn = new QVBoxLayout(recBox);
     recColumn->addWidget(m_recordingView, 1);
@@ -126,12 +219,10 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     auto *resBox = new QGroupBox(tr("Results of the session"), right);
     (new QVBoxLayout(resBox))->addWidget(m_results);
     auto *vsplit = new QSplitter(Qt::Vertical, right);
-    vsplit->addWidget(sessionsBox);
+    vsplit->addWidget(sessionBox);
     vsplit->addWidget(recBox);
     vsplit->addWidget(resBox);
-    vsplit->setStretchFactor(0, 1);
-    vsplit->setStretchFactor(1, 2);
-    vsplit->setStretchFactor(2, 1);
+    vsplit->setSizes({420, 210, 90}); // all eight steps of the paper's procedure in view
     rc->addWidget(vsplit, 1);
 
     auto *split = new QSplitter(Qt::Horizontal, this);
@@ -139,35 +230,29 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     split->addWidget(right);
     split->setStretchFactor(0, 2);
     split->setStretchFactor(1, 3);
-    split->setSizes({600, 900});
+    split->setSizes({560, 940});
     auto *top = new QVBoxLayout(this);
     top->addWidget(split);
+}
 
-    connect(m_unitView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &UnitsBrowser::unitChanged);
-    connect(m_sessionView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &UnitsBrowser::sessionChanged);
-    connect(m_recordingView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this] {
-        m_review->setEnabled(currentRecording() > 0);
-        m_delete->setEnabled(currentRecording() > 0);
-    });
-    if (m_database)
-        connect(m_database, &LabDatabase::changed, this, &UnitsBrowser::reload);
-    reload();
+QSqlDatabase UnitsBrowser::db() const
+{
+    return m_database && m_database->isOpen() ? m_database->db() : QSqlDatabase();
 }
 
 void UnitsBrowser::reload()
 {
     const qint64 unit = currentUnit();
     QString error;
-    if (!m_units->reload(m_database && m_database->isOpen() ? m_database->db() : QSqlDatabase(), &error))
+    if (!m_units->reload(db(), &error))
         Q_EMIT problem(error);
     for (int c = 0; c < UnitsModel::Notes; ++c)
         m_unitView->resizeColumnToContents(c);
-    if (unit > 0)
-        selectUnit(unit);
-    else if (m_proxy->rowCount() > 0)
+    if (unit > 0 && selectUnit(unit))
+        return;
+    if (m_proxy->rowCount() > 0) // the first start, or the unit shown was deleted
         m_unitView->setCurrentIndex(m_proxy->index(0, 0));
-    else
-        unitChanged();
+    unitChanged();
 }
 
 void UnitsBrowser::setFilter(const QString &text)
@@ -179,16 +264,17 @@ void UnitsBrowser::setFilter(const QString &text)
         m_unitView->setCurrentIndex(m_proxy->index(0, 0));
 }
 
-void UnitsBrowser::selectUnit(qint64 unitId)
+bool UnitsBrowser::selectUnit(qint64 unitId)
 {
     const int row = m_units->rowOf(unitId);
     if (row < 0)
-        return;
+        return false;
     const QModelIndex i = m_proxy->mapFromSource(m_units->index(row, 0));
-    if (i.isValid()) {
-        m_unitView->setCurrentIndex(i);
-        unitChanged();
-    }
+    if (!i.isValid())
+        return false;
+    m_unitView->setCurrentIndex(i);
+    unitChanged();
+    return true;
 }
 
 qint64 UnitsBrowser::currentUnit() const
@@ -209,7 +295,11 @@ qint64 UnitsBrowser::currentRecording() const
     return i.isValid() ? m_recordings->data(i, Qt::UserRole).toLongLong() : 0;
 }
 
+void UnitsBrowser::selectSessionRow(int row) { m_sessionView->setCurrentIndex(m_sessions->index(row, 0)); }
+
 void UnitsBrowser::selectRecordingRow(int row) { m_recordingView->setCurrentIndex(m_recordings->index(row, 0)); }
+
+QString UnitsBrowser::outcome() const { return m_outcome->text(); }
 
 void UnitsBrowser::unitChanged()
 {
@@ -218,16 +308,14 @@ void UnitsBrowser::unitChanged()
     if (row >= 0) {
         const auto &u = m_units->unit(row);
         m_unitTitle->setText(tr("<b>%1</b> %2 %3").arg(u.serial.toHtmlEscaped(), u.model.toHtmlEscaped(), u.manufacturer.toHtmlEscaped()));
-        m_notes->setPlainText(u.notes);
+        m_unitNotes->setOwner(id, u.notes);
     } else {
         m_unitTitle->setText(m_units->rowCount() ? tr("Choose a unit") : tr("No units yet: record one in the Live tab, or create the demo (File menu)"));
-        m_notes->clear();
+        m_unitNotes->setOwner(0, {});
     }
-    m_notes->setEnabled(row >= 0);
-    m_saveNotes->setEnabled(row >= 0);
     const qint64 session = currentSession();
     QString error;
-    if (!m_sessions->reload(m_database && m_database->isOpen() ? m_database->db() : QSqlDatabase(), id, &error))
+    if (!m_sessions->reload(db(), row >= 0 ? id : 0, &error))
         Q_EMIT problem(error);
     m_sessionView->resizeColumnsToContents();
     int pick = m_sessions->rowCount() - 1;
@@ -242,25 +330,40 @@ void UnitsBrowser::unitChanged()
 void UnitsBrowser::sessionChanged()
 {
     const qint64 sid = currentSession();
+    const QModelIndex current = m_sessionView->currentIndex();
+    m_sessionNotes->setOwner(sid, sid > 0 ? m_sessions->session(current.row()).notes : QString());
     QString error;
-    if (!m_recordings->reload(m_database && m_database->isOpen() ? m_database->db() : QSqlDatabase(), currentUnit(),
-                              sid > 0 ? std::optional<qint64>(sid) : std::nullopt, &error))
+    if (!m_steps->reload(db(), sid, &error))
+        Q_EMIT problem(error);
+    m_stepView->resizeColumnsToContents();
+    if (!m_recordings->reload(db(), currentUnit(), sid > 0 ? std::optional<qint64>(sid) : std::nullopt, &error))
         Q_EMIT problem(error);
     m_recordingView->resizeColumnsToContents();
     if (m_recordings->rowCount() > 0)
         m_recordingView->setCurrentIndex(m_recordings->index(0, 0));
+    updateActions();
+    fillResults();
+}
+
+void UnitsBrowser::updateActions()
+{
+    const qint64 sid = currentSession();
+    const QModelIndex s = m_sessionView->currentIndex();
+    const QString status = sid > 0 ? m_sessions->session(s.row()).status : QString();
+    m_deleteUnit->setEnabled(currentUnit() > 0);
+    m_deleteSession->setEnabled(sid > 0);
+    m_abortSession->setEnabled(sid > 0 && status != QLatin1String("complete") && status != QLatin1String("aborted"));
     m_review->setEnabled(currentRecording() > 0);
     m_delete->setEnabled(currentRecording() > 0);
-    fillResults();
 }
 
 void UnitsBrowser::fillResults()
 {
     m_results->setRowCount(0);
-    if (!m_database || !m_database->isOpen() || currentUnit() <= 0)
+    if (!db().isValid() || currentUnit() <= 0)
         return;
     const qint64 sid = currentSession();
-    for (const auto &r : store::ResultRepository(m_database->db(), {}).forUnit(currentUnit(), true)) {
+    for (const auto &r : store::ResultRepository(db(), {}).forUnit(currentUnit(), true)) {
         if (sid > 0 && r.sessionId != sid)
             continue;
         const int row = m_results->rowCount();
@@ -276,37 +379,157 @@ void UnitsBrowser::fillResults()
     m_results->resizeColumnsToContents();
 }
 
-bool UnitsBrowser::saveNotes(const QString &notes)
+void UnitsBrowser::say(const QString &message) { m_outcome->setText(message); }
+
+void UnitsBrowser::refuse(const QString &message)
 {
-    const qint64 id = currentUnit();
-    if (id <= 0 || !m_database || !m_database->isOpen())
+    qCWarning(lcUnits).noquote() << message;
+    say(message);
+    Q_EMIT problem(message);
+}
+
+void UnitsBrowser::changed(bool now)
+{
+    if (now)
+        m_database->notifyChanged();
+    else
+        QTimer::singleShot(0, m_database, &LabDatabase::notifyChanged);
+}
+
+bool UnitsBrowser::confirmed(bool confirm, const QString &title, const QString &question)
+{
+    return !confirm || QMessageBox::question(this, title, question, QMessageBox::Yes | QMessageBox::Cancel,
+                                             QMessageBox::Cancel) == QMessageBox::Yes;
+}
+
+bool UnitsBrowser::saveNotes(const QString &notes) { return storeUnitNotes(currentUnit(), notes, true); }
+
+bool UnitsBrowser::saveSessionNotes(const QString &notes) { return storeSessionNotes(currentSession(), notes, true); }
+
+bool UnitsBrowser::storeUnitNotes(qint64 unitId, const QString &notes, bool now)
+{
+    if (unitId <= 0 || !db().isValid())
         return false;
     QString error;
-    if (!setUnitNotes(m_database->db(), id, notes, store::defaultActor(), &error)) {
-        Q_EMIT problem(tr("The notes could not be saved: %1").arg(error));
+    if (!setUnitNotes(db(), unitId, notes, store::defaultActor(), &error)) {
+        refuse(tr("The notes of the unit were not saved: %1").arg(error));
         return false;
     }
-    m_database->notifyChanged();
+    qCInfo(lcUnits) << "notes of unit" << unitId << "saved";
+    if (m_unitNotes->owner() == unitId)
+        m_unitNotes->markSaved();
+    say(tr("Unit notes saved at %1 UTC.").arg(nowUtcText()));
+    changed(now);
+    return true;
+}
+
+bool UnitsBrowser::storeSessionNotes(qint64 sessionId, const QString &notes, bool now)
+{
+    if (sessionId <= 0 || !db().isValid())
+        return false;
+    QString error;
+    if (!store::SessionRepository(db(), store::defaultActor()).setNotes(sessionId, notes, &error)) {
+        refuse(tr("The notes of session %1 were not saved: %2").arg(sessionId).arg(error));
+        return false;
+    }
+    qCInfo(lcUnits) << "notes of session" << sessionId << "saved";
+    if (m_sessionNotes->owner() == sessionId)
+        m_sessionNotes->markSaved();
+    say(tr("Notes of session %1 saved at %2 UTC.").arg(sessionId).arg(nowUtcText()));
+    changed(now);
     return true;
 }
 
 bool UnitsBrowser::deleteCurrentRecording(bool confirm)
 {
     const qint64 id = currentRecording();
-    if (id <= 0 || !m_database || !m_database->isOpen())
+    if (id <= 0 || !db().isValid())
         return false;
-    if (confirm &&
-        QMessageBox::question(this, tr("Delete recording"),
-                              tr("Delete recording %1 and all its samples? This cannot be undone; the audit log keeps a note "
-                                 "of what was deleted.").arg(id),
-                              QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Yes)
+    if (!confirmed(confirm, tr("Delete recording"),
+                   tr("Delete recording %1 and all its samples? This cannot be undone; the audit log keeps a note "
+                      "of what was deleted.").arg(id)))
         return false;
     QString error;
-    if (!store::RecordingRepository(m_database->db(), store::defaultActor()).remove(id, &error)) {
-        Q_EMIT problem(tr("Recording %1 was not deleted: %2").arg(id).arg(error));
+    if (!store::RecordingRepository(db(), store::defaultActor()).remove(id, &error)) {
+        refuse(tr("Recording %1 was not deleted: %2").arg(id).arg(error));
         return false;
     }
-    m_database->notifyChanged();
+    qCInfo(lcUnits) << "recording" << id << "deleted";
+    say(tr("Recording %1 deleted.").arg(id));
+    changed(true);
+    return true;
+}
+
+bool UnitsBrowser::deleteCurrentSession(bool confirm)
+{
+    const qint64 id = currentSession();
+    if (id <= 0 || !db().isValid())
+        return false;
+    if (!confirmed(confirm, tr("Delete session"),
+                   tr("Delete session %1 with its %2 steps and %n recording(s), samples included? This cannot be "
+                      "undone; the audit log keeps a note of what was deleted.",
+                      nullptr, m_recordings->rowCount())
+                       .arg(id)
+                       .arg(m_steps->rowCount())))
+        return false;
+    QString error;
+    if (!store::SessionRepository(db(), store::defaultActor()).remove(id, &error)) {
+        refuse(tr("Session %1 was not deleted: %2").arg(id).arg(error));
+        return false;
+    }
+    qCInfo(lcUnits) << "session" << id << "deleted";
+    m_sessionNotes->forget(); // its notes went with it
+    say(tr("Session %1 deleted.").arg(id));
+    changed(true);
+    return true;
+}
+
+bool UnitsBrowser::deleteCurrentUnit(bool confirm)
+{
+    const qint64 id = currentUnit();
+    const int row = m_units->rowOf(id);
+    if (row < 0 || !db().isValid())
+        return false;
+    const QString serial = m_units->unit(row).serial;
+    store::RecordingFilter f;
+    f.unitId = id;
+    const auto recordings = store::RecordingRepository(db(), {}).list(f).size();
+    if (!confirmed(confirm, tr("Delete unit"),
+                   tr("Delete unit %1 with its %n session(s) and %2 recording(s), samples included? This cannot be "
+                      "undone; the audit log keeps a note of what was deleted.",
+                      nullptr, m_sessions->rowCount())
+                       .arg(serial)
+                       .arg(recordings)))
+        return false;
+    QString error;
+    if (!store::UnitRepository(db(), store::defaultActor()).remove(id, &error)) {
+        refuse(tr("Unit %1 was not deleted: %2").arg(serial, error));
+        return false;
+    }
+    qCInfo(lcUnits) << "unit" << id << serial << "deleted";
+    m_unitNotes->forget();
+    m_sessionNotes->forget();
+    say(tr("Unit %1 deleted.").arg(serial));
+    changed(true);
+    return true;
+}
+
+bool UnitsBrowser::abortCurrentSession(bool confirm)
+{
+    const qint64 id = currentSession();
+    if (id <= 0 || !db().isValid())
+        return false;
+    if (!confirmed(confirm, tr("Mark session aborted"),
+                   tr("Mark session %1 aborted? Its end time is stamped now; its recordings and results stay.").arg(id)))
+        return false;
+    QString error;
+    if (!store::SessionRepository(db(), store::defaultActor()).setStatus(id, QStringLiteral("aborted"), &error)) {
+        refuse(tr("Session %1 was not marked aborted: %2").arg(id).arg(error));
+        return false;
+    }
+    qCInfo(lcUnits) << "session" << id << "marked aborted";
+    say(tr("Session %1 marked aborted.").arg(id));
+    changed(true);
     return true;
 }
 
