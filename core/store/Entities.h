@@ -148,7 +148,7 @@ struct AuditEntry
     qint64 id = 0;
     QString at;
     QString actor;
-    QString action; ///< create, update, status, correct, recover, import, ...
+    QString action; ///< create, update, status, delete, correct, recover, import, ...
     QString entity; ///< unit, session, step, recording, segment, result, database
     std::optional<qint64> entityId;
     QJsonObject details;
