@@ -46,19 +46,40 @@ SixPositionStepStore::~SixPositionStepStore()
     }
 }
 
+int SixPositionStepStore::StoredPoses::count() const
+{
+    return int(std::count_if(poses.begin(), poses.end(), [](const auto &p) { return p.has_value(); }));
+}
+
 std::array<std::optional<calibration::AcquiredPose>, 6> SixPositionStepStore::load(QString *error)
 {
-    std::array<std::optional<calibration::AcquiredPose>, 6> out;
-    RecordingRepository recordings(m_db, defaultActor());
+    const StoredPoses stored = loadFrom(m_db, m_sessionId, m_stepId, error);
+    adopt(stored);
+    return stored.poses;
+}
+
+void SixPositionStepStore::adopt(const StoredPoses &stored)
+{
+    for (std::size_t i = 0; i < 6; ++i)
+        if (stored.poses[i])
+            m_poseRecording[i] = stored.recordings[i];
+}
+
+SixPositionStepStore::StoredPoses SixPositionStepStore::loadFrom(const QSqlDatabase &db, qint64 sessionId,
+                                                                 qint64 stepId, QString *error)
+{
+    StoredPoses stored;
+    auto &out = stored.poses;
+    RecordingRepository recordings(db, defaultActor());
     RecordingFilter filter;
-    filter.sessionId = m_sessionId;
+    filter.sessionId = sessionId;
     auto list = recordings.list(filter, error);
     // Newest recording first; inside one, the latest segment wins.
     std::sort(list.begin(), list.end(), [](const Recording &a, const Recording &b) { return a.id > b.id; });
     std::array<bool, 6> decided{};
-    RecordingReader reader(m_db);
+    RecordingReader reader(db);
     for (const Recording &r : list) {
-        if (r.stepId != m_stepId)
+        if (r.stepId != stepId)
             continue;
         auto segs = recordings.segments(r.id, error);
         std::sort(segs.begin(), segs.end(), [](const Segment &a, const Segment &b) {
@@ -103,10 +124,10 @@ std::array<std::optional<calibration::AcquiredPose>, 6> SixPositionStepStore::lo
             calibration::Section sec{o->name(), 0, acc[0].size(), o->up()};
             pose.stats = calibration::positionStats(sec, acc, gyro, temp);
             out[std::size_t(i)] = pose;
-            m_poseRecording[std::size_t(i)] = r.id;
+            stored.recordings[std::size_t(i)] = r.id;
         }
     }
-    return out;
+    return stored;
 }
 
 bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature, const QString &sourceKind,

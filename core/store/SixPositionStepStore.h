@@ -24,8 +24,20 @@ public:
     SixPositionStepStore(QSqlDatabase db, QString databasePath, qint64 unitId, qint64 sessionId, qint64 stepId);
     ~SixPositionStepStore();
 
-    /// The positions acquired in earlier runs of this step, newest first wins, withdrawn ones left out;
-    /// their statistics recomputed from the stored samples without the excluded spans.
+    /// What earlier runs of a step left: each position's statistics and the recording it lies in.
+    struct StoredPoses
+    {
+        std::array<std::optional<calibration::AcquiredPose>, 6> poses;
+        std::array<qint64, 6> recordings{};
+        [[nodiscard]] int count() const;
+    };
+    /// The positions acquired in earlier runs of the step, newest first wins, withdrawn ones left out;
+    /// their statistics recomputed from the stored samples without the excluded spans. Reads only, on
+    /// any connection: a worker thread with its own keeps a long step from pausing the GUI.
+    static StoredPoses loadFrom(const QSqlDatabase &db, qint64 sessionId, qint64 stepId, QString *error);
+    /// Takes over what loadFrom() found (the result links those recordings).
+    void adopt(const StoredPoses &stored);
+    /// loadFrom() on this store's connection, adopted.
     std::array<std::optional<calibration::AcquiredPose>, 6> load(QString *error);
 
     /// Opens the run's recording and its writer (`durable`: synchronous=FULL, for live hardware).

@@ -56,6 +56,9 @@ struct Harness
     calibration::SixPositionProcedure *procedure() const { return wizard.run()->procedure(); }
     bool acquire(int index)
     {
+        // The fixture turns the unit once the acquisition runs (after the store was read back).
+        if (!QTest::qWaitFor([&] { return !wizard.run()->isLoading() && wizard.run()->source(); }, kWait))
+            return false;
         page()->fixture()->turnTo(index);
         return QTest::qWaitFor([&] { return procedure()->acquired(index).has_value(); }, kWait);
     }
@@ -147,7 +150,10 @@ private Q_SLOTS:
         Harness second(db);
         second.wizard.next();
         QCOMPARE(second.wizard.currentId(), int(SixPositionWizard::PositionsPage));
+        // Read back on a worker: the acquisition waits for it, so no stored face is acquired again.
+        QTRY_VERIFY_WITH_TIMEOUT(!second.wizard.run()->isLoading(), kWait);
         QCOMPARE(second.wizard.run()->resumedPoses(), 3);
+        QVERIFY(second.page()->findChild<QLabel *>(QStringLiteral("message"))->text().contains(QStringLiteral("Resumed")));
         // Recomputed from the stored samples: the same statistics as acquired live.
         const auto resumed = second.procedure()->acquired(3)->stats;
         QCOMPARE(resumed.n, live.n);
@@ -173,6 +179,7 @@ private Q_SLOTS:
         Harness after(db, QStringLiteral("six_position_after"));
         after.wizard.next();
         QCOMPARE(after.wizard.run()->sessionId(), second.wizard.run()->sessionId());
+        QTRY_VERIFY_WITH_TIMEOUT(!after.wizard.run()->isLoading(), kWait);
         QCOMPARE(after.wizard.run()->resumedPoses(), 0);
         for (int i = 0; i < 6; ++i)
             QVERIFY(after.acquire(i));

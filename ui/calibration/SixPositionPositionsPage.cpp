@@ -144,19 +144,33 @@ void SixPositionPositionsPage::initializePage()
     QString error;
     if (!run->start(&error))
         m_message->setText(tr("Cannot start the acquisition: %1").arg(error));
-    m_fixture->setSource(run->source());
     // The fixture turns the virtual unit only; a real unit is turned by hand.
-    m_fixture->setVisible(run->source() != nullptr);
+    m_fixture->setSource(run->source());
+    m_fixture->setVisible(run->settings().source == SixPositionSettings::Source::Virtual);
     const auto &c = p->config();
     m_demo->setVisible(c.demo());
     m_demo->setText(tr("DEMO time factor ×%1: each position dwells %2 instead of %3 — not for qualification")
                         .arg(c.timeFactor, 0, 'f', 0)
                         .arg(formatRemaining(c.effectiveDwell()), formatRemaining(c.dwellSeconds)));
-    if (run->resumedPoses() > 0)
-        m_message->setText(tr("Resumed: %n position(s) acquired earlier are in the store.", nullptr, run->resumedPoses()));
+    connect(run, &SixPositionRun::storedPosesLoaded, this, &SixPositionPositionsPage::onStoredPosesLoaded,
+            Qt::UniqueConnection);
+    if (run->isLoading())
+        m_message->setText(tr("Reading the positions acquired earlier from the store…"));
+    else
+        onStoredPosesLoaded(run->resumedPoses());
     m_timer->start();
     onChanged();
     refresh();
+}
+
+void SixPositionPositionsPage::onStoredPosesLoaded(int count)
+{
+    m_fixture->setSource(m_wizard->run()->source()); // started once the stored positions were back
+    if (count > 0)
+        m_message->setText(tr("Resumed: %n position(s) acquired earlier are in the store.", nullptr, count));
+    else if (m_message->text() == tr("Reading the positions acquired earlier from the store…"))
+        m_message->clear();
+    onChanged();
 }
 
 void SixPositionPositionsPage::cleanupPage()

@@ -35,6 +35,7 @@ public:
     void refresh();
 
 private:
+    void onStoredPosesLoaded(int count);
     void onChanged();
     void onDisturbance(int index, double t);
 

@@ -10,6 +10,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonObject>
+#include <QThread>
 
 Q_LOGGING_CATEGORY(lcWizard, "imulab.ui.wizard", QtInfoMsg)
 
@@ -70,18 +71,8 @@ bool SixPositionRun::open(const SixPositionSettings &settings, QString *error)
     }
     m_store = std::make_unique<store::SixPositionStepStore>(db, m_db->path(), m_unitId, m_sessionId, m_stepId);
     m_procedure = std::make_unique<calibration::SixPositionProcedure>(settings.procedure);
-    QString why;
-    const auto stored = m_store->load(&why);
     m_resumed = 0;
-    for (int i = 0; i < 6; ++i)
-        if (stored[std::size_t(i)]) {
-            m_procedure->restore(i, *stored[std::size_t(i)]);
-            ++m_resumed;
-        }
-    if (!why.isEmpty())
-        qCWarning(lcWizard) << "loading the stored positions:" << why;
-    qCInfo(lcWizard) << "unit" << settings.unitSerial << "session" << m_sessionId << "step" << m_stepId << "resumed"
-                     << m_resumed << "positions";
+    loadStoredPoses();
     connect(m_procedure.get(), &calibration::SixPositionProcedure::poseCompleted, this, [this](int i) {
         QString e;
         if (!m_store->markPose(i, *m_procedure->acquired(i), &e))
@@ -95,10 +86,60 @@ bool SixPositionRun::open(const SixPositionSettings &settings, QString *error)
     return true;
 }
 
+void SixPositionRun::loadStoredPoses()
+{
+    // Recomputing the positions from their samples reads up to 2 h of data: on a thread with its
+    // own connection, so the GUI goes on; the acquisition starts once they are restored.
+    m_loading = true;
+    auto found = std::make_shared<store::SixPositionStepStore::StoredPoses>();
+    auto why = std::make_shared<QString>();
+    const QString path = m_db->path();
+    const qint64 session = m_sessionId, step = m_stepId;
+    QThread *worker = QThread::create([found, why, path, session, step] {
+        store::OpenOptions o;
+        o.create = false;
+        o.migrate = false;
+        o.recover = false;
+        auto c = store::Connection::open(path, o, why.get());
+        if (c)
+            *found = store::SixPositionStepStore::loadFrom(c->db(), session, step, why.get());
+    });
+    worker->setObjectName(QStringLiteral("imulab-resume"));
+    connect(worker, &QThread::finished, worker, &QObject::deleteLater);
+    const quint64 generation = ++m_generation;
+    connect(worker, &QThread::finished, this, [this, found, why, generation] {
+        if (generation != m_generation || !m_procedure)
+            return; // reopened meanwhile: a newer load is on its way
+        m_store->adopt(*found);
+        for (int i = 0; i < 6; ++i)
+            if (found->poses[std::size_t(i)])
+                m_procedure->restore(i, *found->poses[std::size_t(i)]);
+        m_resumed = found->count();
+        m_loading = false;
+        if (!why->isEmpty()) {
+            qCWarning(lcWizard) << "loading the stored positions:" << *why;
+            Q_EMIT message(tr("Some positions acquired earlier could not be read back: %1").arg(*why));
+        }
+        qCInfo(lcWizard) << "session" << m_sessionId << "step" << m_stepId << "resumed" << m_resumed << "positions";
+        if (m_startPending) {
+            m_startPending = false;
+            QString e;
+            if (!start(&e))
+                Q_EMIT message(tr("Cannot start the acquisition: %1").arg(e));
+        }
+        Q_EMIT storedPosesLoaded(m_resumed); // after the start: the source exists for the fixture
+    });
+    worker->start();
+}
+
 bool SixPositionRun::start(QString *error)
 {
     if (!m_procedure)
         return false;
+    if (m_loading) {
+        m_startPending = true; // the positions acquired earlier first: none is acquired twice
+        return true;
+    }
     if (m_settings.source == SixPositionSettings::Source::Device) {
         if (!m_device) {
             if (error)
@@ -208,6 +249,7 @@ void SixPositionRun::onSamples(const SampleBlock &block)
 void SixPositionRun::stop()
 {
     m_started = false;
+    m_startPending = false;
     if (m_source) {
         m_source->stop();
         m_source.reset();

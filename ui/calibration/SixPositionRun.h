@@ -78,6 +78,8 @@ public:
     [[nodiscard]] qint64 unitId() const { return m_unitId; }
     [[nodiscard]] qint64 sessionId() const { return m_sessionId; }
     [[nodiscard]] qint64 stepId() const { return m_stepId; }
+    /// Whether the positions acquired earlier are still being read back (start() waits for them).
+    [[nodiscard]] bool isLoading() const { return m_loading; }
     [[nodiscard]] int resumedPoses() const { return m_resumed; }
     [[nodiscard]] qint64 samplesRecorded() const { return m_samples; }
 
@@ -90,11 +92,14 @@ public:
 
 Q_SIGNALS:
     void message(const QString &text);
+    /// The positions acquired earlier are restored (`count` of them); the acquisition may start.
+    void storedPosesLoaded(int count);
 
 private:
     void onSamples(const SampleBlock &block);
     void onLinkLost(const QString &why, bool closeRecording);
     bool beginRecording(bool hasTemperature, QString *error);
+    void loadStoredPoses();
 
     SixPositionSettings m_settings;
     std::unique_ptr<store::Connection> m_db;
@@ -104,6 +109,9 @@ private:
     QPointer<io::ImuSource> m_device;
     QList<QMetaObject::Connection> m_deviceConnections;
     bool m_started = false;
+    bool m_loading = false;
+    bool m_startPending = false;
+    quint64 m_generation = 0;
     qint64 m_unitId = 0, m_sessionId = 0, m_stepId = 0;
     int m_resumed = 0;
     qint64 m_samples = 0;
