@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace imulab::ui {
 
@@ -20,6 +21,7 @@ void DeviceProbe::watch(io::ImuSource *source)
     m_source = source;
     m_recent.clear();
     m_rate = 0;
+    m_rateAt = -1e300;
     m_temperature = false;
     m_seen = 0;
     if (source)
@@ -32,8 +34,12 @@ void DeviceProbe::onSamples(const SampleBlock &block)
     for (std::size_t i = 0; i < block.size(); ++i) {
         if (!std::isfinite(block.t[i]))
             continue;
-        if (!m_recent.empty() && block.t[i] < m_recent.back().t)
-            m_recent.clear(); // the clock went back (a reconnected device): start again
+        // A clock gone back by seconds is a reconnected device: start again. A few milliseconds back
+        // is the host-clock offset settling after the burst buffered before the port opened.
+        if (!m_recent.empty() && block.t[i] < m_recent.back().t - 1.0) {
+            m_recent.clear();
+            m_rateAt = -1e300;
+        }
         m_recent.push_back({block.t[i], {block.acc[0][i], block.acc[1][i], block.acc[2][i]}});
     }
     m_seen += qint64(block.size());
@@ -41,9 +47,28 @@ void DeviceProbe::onSamples(const SampleBlock &block)
     while (m_recent.size() > 2 && m_recent.back().t - m_recent.front().t > kKeepSeconds)
         m_recent.pop_front();
     const double span = m_recent.size() > 1 ? m_recent.back().t - m_recent.front().t : 0;
-    if (span >= 1.0)
-        m_rate = io::nominalRate(double(m_recent.size() - 1) / span);
+    if (span >= 1.0 && m_recent.back().t - m_rateAt >= 0.5) {
+        m_rateAt = m_recent.back().t;
+        if (const double dt = medianInterval(); dt > 0)
+            m_rate = io::nominalRate(1.0 / dt);
+    }
     Q_EMIT updated();
+}
+
+double DeviceProbe::medianInterval() const
+{
+    // The median, not count / span: the first seconds after the port opens carry a burst buffered
+    // before, whose host times are pulled together as the clock offset settles.
+    std::vector<double> dt;
+    dt.reserve(m_recent.size());
+    for (std::size_t i = 1; i < m_recent.size(); ++i)
+        if (m_recent[i].t > m_recent[i - 1].t)
+            dt.push_back(m_recent[i].t - m_recent[i - 1].t);
+    if (dt.empty())
+        return 0;
+    const auto mid = dt.begin() + std::ptrdiff_t(dt.size() / 2);
+    std::nth_element(dt.begin(), mid, dt.end());
+    return *mid;
 }
 
 double DeviceProbe::accelNoise(double seconds) const

@@ -40,6 +40,7 @@ Q_SIGNALS:
 
 private:
     void onSamples(const SampleBlock &block);
+    [[nodiscard]] double medianInterval() const; ///< s, of the recent samples (0 = none)
 
     struct Point
     {
@@ -50,6 +51,7 @@ private:
     QMetaObject::Connection m_connection;
     std::deque<Point> m_recent; ///< the last few seconds
     double m_rate = 0;
+    double m_rateAt = -1e300; ///< sample time of the last rate estimate
     bool m_temperature = false;
     qint64 m_seen = 0;
 };
