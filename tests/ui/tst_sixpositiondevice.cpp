@@ -10,25 +10,22 @@
 #include "calibration/SixPositionSetupPage.h"
 #include "calibration/SixPositionWizard.h"
 #include "calibration/FixtureControl.h"
-#include "core/io/PtyDevice.h"
 #include "devices/DevicePanel.h"
-#include "io/protocol/Encoders.h"
 #include "lab/LabDatabase.h"
 #include "sim/VirtualImu.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
+#include "SerialBenchUnit.h"
 #include "SixPositionTestSupport.h"
 
 #include <QApplication>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QTimer>
 
 using namespace imulab;
 using namespace imulab::ui;
@@ -36,48 +33,6 @@ using namespace imulab::ui;
 namespace {
 
 constexpr int kWait = 120000; // ms: a bound for a hung run, not a timing requirement
-
-/// The unit on the bench: generates at real time what is due and writes it to the pty; while
-/// `muted` it keeps its clock running but sends nothing (the link is down).
-struct BenchUnit
-{
-    sim::VirtualImu imu{test::knownUnit(), sim::Environment::torino(), 11};
-    std::unique_ptr<io::protocol::FrameEncoder> encoder = io::protocol::makeEncoder(io::protocol::Protocol::MavLink);
-    PtyDevice pty;
-    QTimer timer;
-    QElapsedTimer clock;
-    qint64 sent = 0;
-    bool muted = false;
-
-    explicit BenchUnit(const QString &link) : pty(link)
-    {
-        imu.setPose(sim::Pose{sim::Face::ZUp});
-        timer.setInterval(10);
-        QObject::connect(&timer, &QTimer::timeout, [this] { pump(); });
-    }
-    bool start()
-    {
-        if (!pty.plugIn())
-            return false;
-        clock.start();
-        timer.start();
-        return true;
-    }
-    void pump()
-    {
-        const qint64 due = qint64(clock.elapsed() * imu.sampleRate() / 1000.0) - sent;
-        if (due <= 0)
-            return;
-        const SampleBlock b = imu.generate(std::size_t(due));
-        sent += due;
-        if (muted)
-            return;
-        std::string bytes;
-        for (std::size_t i = 0; i < b.size(); ++i)
-            encoder->encode(b, i, bytes);
-        pty.write(bytes);
-    }
-};
 
 } // namespace
 
@@ -93,7 +48,7 @@ private Q_SLOTS:
         const QString dbPath = dir.filePath(QStringLiteral("lab.sqlite"));
         LabDatabase lab;
         QVERIFY(lab.open(dbPath));
-        BenchUnit unit(dir.filePath(QStringLiteral("ttyIMU")));
+        test::SerialBenchUnit unit(dir.filePath(QStringLiteral("ttyIMU")), test::knownUnit(), 11);
         QVERIFY(unit.start());
 
         DevicePanel panel(&lab);

@@ -2,6 +2,7 @@
 
 #include "devices/DevicePanel.h"
 #include "devices/Recorder.h"
+#include "io/TimeMapper.h"
 #include "lab/LabDatabase.h"
 #include "store/Database.h"
 #include "store/SessionRepository.h"
@@ -71,10 +72,8 @@ RecordPanel::RecordPanel(LabDatabase *database, DevicePanel *device, QWidget *pa
     });
     connect(m_unit, &QComboBox::currentTextChanged, this, &RecordPanel::reloadSessions);
     connect(m_session, &QComboBox::currentIndexChanged, this, &RecordPanel::reloadSteps);
-    connect(m_device, &DevicePanel::sourceStarted, this, [this](io::ImuSource *src, const QJsonObject &description) {
+    connect(m_device, &DevicePanel::sourceStarted, this, [this](io::ImuSource *, const QJsonObject &description) {
         m_source = description;
-        auto feed = m_recorder->feeder();
-        connect(src, &io::ImuSource::samplesReady, src, [feed](const SampleBlock &b) { feed(b); }, Qt::DirectConnection);
         updateControls();
     });
     connect(m_device, &DevicePanel::sourceStopped, this, [this] {
@@ -83,7 +82,6 @@ RecordPanel::RecordPanel(LabDatabase *database, DevicePanel *device, QWidget *pa
         updateControls();
     });
     connect(m_device, &DevicePanel::stateChanged, this, &RecordPanel::updateControls);
-    connect(m_device, &DevicePanel::countersChanged, m_recorder, &Recorder::setCounters);
     connect(m_recorder, &Recorder::stopped, this, [this](bool ok, const QString &message, qint64 id) {
         m_timer->stop();
         tick();
@@ -205,12 +203,12 @@ bool RecordPanel::startRecording()
                                                      : QStringLiteral("virtual");
     r.source = m_source;
     r.sampleRate = m_source.value(QStringLiteral("rate")).toDouble();
-    if (r.sampleRate <= 0)
-        r.sampleRate = m_device->counters().rateHz;
+    if (r.sampleRate <= 0) // a serial device: the rate it was configured to, from the measured one
+        r.sampleRate = io::nominalRate(m_device->counters().rateHz);
     r.hasTemperature = m_source.contains(QStringLiteral("temperature")) ? m_source.value(QStringLiteral("temperature")).toBool()
                                                                          : m_device->buffer()->hasTemperature();
     r.notes = m_notes->text();
-    if (!m_recorder->start(r, &error)) {
+    if (!m_recorder->start(r, m_device->source(), &error)) {
         Q_EMIT problem(error);
         return false;
     }

@@ -1,33 +1,44 @@
 #include "devices/Recorder.h"
 
+#include "io/ImuSource.h"
+#include "io/RecordingSink.h"
 #include "lab/LabDatabase.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
-#include "store/RecordingWriter.h"
 
 #include <QThread>
 
 namespace imulab::ui {
 
 Recorder::Recorder(LabDatabase *database, QObject *parent)
-    : QObject(parent), m_database(database), m_tap(std::make_shared<Tap>())
+    : QObject(parent), m_database(database), m_thread(new QThread(this)), m_home(new QObject)
 {
+    m_thread->setObjectName(QStringLiteral("imulab-record"));
+    m_home->moveToThread(m_thread);
+    m_thread->start();
 }
 
 Recorder::~Recorder()
 {
-    std::shared_ptr<store::RecordingWriter> w;
-    {
-        std::lock_guard<std::mutex> lock(m_tap->mutex);
-        w = std::move(m_tap->writer);
-    }
-    if (w) {
-        QString error;
-        w->finish(&error); // closing the application: seal what was recorded
-    }
+    // Closing the application: seal what was recorded, on the thread the sink belongs to. A stop in
+    // progress has its close queued ahead of this call, so it has run when this returns.
+    auto sink = m_stopping ? nullptr : m_sink;
+    QObject *link = m_link;
+    QMetaObject::invokeMethod(
+        m_home,
+        [sink, link] {
+            if (sink) {
+                delete link;
+                sink->close(nullptr);
+            }
+        },
+        Qt::BlockingQueuedConnection);
+    m_thread->quit();
+    m_thread->wait();
+    delete m_home;
 }
 
-bool Recorder::start(store::Recording r, QString *error)
+bool Recorder::start(store::Recording r, io::ImuSource *source, QString *error)
 {
     if (isRecording() || m_stopping) {
         *error = tr("A recording is already running");
@@ -35,6 +46,10 @@ bool Recorder::start(store::Recording r, QString *error)
     }
     if (!m_database || !m_database->isOpen()) {
         *error = tr("No lab database is open");
+        return false;
+    }
+    if (!source) {
+        *error = tr("No device is connected");
         return false;
     }
     if (r.sampleRate <= 0) {
@@ -46,90 +61,73 @@ bool Recorder::start(store::Recording r, QString *error)
     store::RecordingRepository repo(m_database->db(), store::defaultActor());
     if (!repo.create(r, error))
         return false;
-    auto writer = std::make_shared<store::RecordingWriter>(m_database->path(), r.id);
-    if (!writer->start(error)) {
+
+    // Durable writes: a live acquisition cannot be re-created. The sink opens its connection on the
+    // recording thread (a connection serves one thread); that takes milliseconds, so start waits for it.
+    auto sink = std::make_shared<io::RecordingSink>(m_database->path(), r.id);
+    QString why;
+    QObject *link = nullptr;
+    QMetaObject::invokeMethod(
+        m_home,
+        [&] {
+            if (sink->start(&why))
+                link = io::connectSink(source, sink.get(), m_home);
+        },
+        Qt::BlockingQueuedConnection);
+    if (!link) {
+        *error = why;
         QString ignored;
-        repo.seal(r.id, QStringLiteral("interrupted"), *error, QStringLiteral("interrupt"), &ignored);
+        repo.seal(r.id, QStringLiteral("interrupted"), why, QStringLiteral("interrupt"), &ignored);
         return false;
     }
+    m_sink = sink;
+    m_link = link;
     m_id = r.id;
     m_channels = static_cast<int>(r.channels.size()) - 1;
-    m_writer = writer;
-    {
-        std::lock_guard<std::mutex> lock(m_tap->mutex);
-        m_tap->writer = writer;
-    }
+    m_committedAtStop = 0;
     m_clock.start();
     Q_EMIT started(m_id);
     m_database->notifyChanged();
     return true;
 }
 
-void Recorder::feed(const SampleBlock &block)
-{
-    std::shared_ptr<store::RecordingWriter> w;
-    {
-        std::lock_guard<std::mutex> lock(m_tap->mutex);
-        w = m_tap->writer;
-    }
-    if (w)
-        w->append(block);
-}
-
-std::function<void(const SampleBlock &)> Recorder::feeder() const
-{
-    auto tap = m_tap;
-    return [tap](const SampleBlock &block) {
-        std::shared_ptr<store::RecordingWriter> w;
-        {
-            std::lock_guard<std::mutex> lock(tap->mutex);
-            w = tap->writer;
-        }
-        if (w)
-            w->append(block);
-    };
-}
-
-void Recorder::setCounters(const io::AcquisitionCounters &c)
-{
-    if (m_writer)
-        m_writer->setSourceCounters(static_cast<qint64>(c.frames), static_cast<qint64>(c.checksumErrors),
-                                    static_cast<qint64>(c.reconnections));
-}
-
 void Recorder::stop()
 {
-    if (!m_writer || m_stopping)
+    if (!m_sink || m_stopping)
         return;
-    {
-        std::lock_guard<std::mutex> lock(m_tap->mutex);
-        m_tap->writer.reset();
-    }
-    m_elapsedAtStop = m_clock.elapsed() / 1000.0;
     m_stopping = true;
-    auto writer = m_writer;
-    auto message = std::make_shared<QString>();
-    auto ok = std::make_shared<bool>(false);
-    QThread *t = QThread::create([writer, message, ok] { *ok = writer->finish(message.get()); });
-    connect(t, &QThread::finished, this, [this, t, message, ok] {
-        t->deleteLater();
-        const qint64 id = m_id;
-        m_stopping = false;
-        m_writer.reset();
-        if (m_database)
-            m_database->notifyChanged();
-        Q_EMIT stopped(*ok, *message, id);
-    });
-    t->start();
+    m_elapsedAtStop = m_clock.elapsed() / 1000.0;
+    auto sink = m_sink;
+    QObject *link = m_link;
+    // Queued behind the batches already on their way, so they are written; later ones are dropped
+    // with the connections.
+    QMetaObject::invokeMethod(
+        m_home,
+        [this, sink, link] {
+            delete link;
+            QString message;
+            const bool ok = sink->close(&message);
+            QMetaObject::invokeMethod(this, [this, ok, message] { finishStop(ok, message); }, Qt::QueuedConnection);
+        },
+        Qt::QueuedConnection);
 }
 
-bool Recorder::isRecording() const { return m_writer && !m_stopping; }
+void Recorder::finishStop(bool ok, const QString &message)
+{
+    m_committedAtStop = m_sink ? m_sink->samplesCommitted() : 0;
+    m_sink.reset();
+    m_link = nullptr;
+    m_stopping = false;
+    if (m_database)
+        m_database->notifyChanged();
+    Q_EMIT stopped(ok, message, m_id);
+}
 
-qint64 Recorder::samplesCommitted() const { return m_writer ? m_writer->samplesCommitted() : 0; }
+qint64 Recorder::samplesCommitted() const { return m_sink ? m_sink->samplesCommitted() : m_committedAtStop; }
 
 double Recorder::elapsedSeconds() const
 {
-    if (m_stopping || !m_writer)
+    if (m_stopping || !m_sink)
         return m_elapsedAtStop;
     return m_clock.elapsed() / 1000.0;
 }
