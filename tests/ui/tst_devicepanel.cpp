@@ -18,6 +18,7 @@
 #include "store/UnitRepository.h"
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSettings>
 #include <QSignalSpy>
@@ -212,7 +213,12 @@ private Q_SLOTS:
         s.captureProtocol = QStringLiteral("mavlink");
         s.speed = 20;
         panel.setSettings(s);
+        // The capture is paced like a stored replay: its speed is on screen, fixed while connected.
+        auto *speed = panel.findChild<QDoubleSpinBox *>(QStringLiteral("replaySpeed"));
+        QVERIFY(speed && speed->isVisibleTo(&panel));
+        QCOMPARE(speed->value(), 20.0);
         QVERIFY(panel.connectDevice());
+        QVERIFY(!speed->isEnabled());
         QTRY_VERIFY_WITH_TIMEOUT(panel.buffer()->size() == 250 || !panel.isConnected(), 10000);
         QTRY_VERIFY_WITH_TIMEOUT(panel.buffer()->size() == 250, 10000);
         QCOMPARE(panel.counters().checksumErrors, std::uint64_t(0));
@@ -221,6 +227,9 @@ private Q_SLOTS:
         panel.disconnectDevice();
         panel.setSettings(s);
         QVERIFY(!panel.connectDevice()); // one clear problem, no dialog
+        s.kind = ui::DeviceSettings::Kind::Serial;
+        panel.setSettings(s);
+        QVERIFY(!speed->isVisibleTo(&panel)); // a live port runs at its own pace
     }
 };
 

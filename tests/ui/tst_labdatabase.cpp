@@ -74,6 +74,16 @@ private Q_SLOTS:
         }
         QCOMPARE(withFaces, 2);
         QCOMPARE(damaged, 2);
+        // The steps that hold recordings are done, with a start and an end, as a real run leaves them.
+        const auto session = store::SessionRepository(w.database()->db(), QStringLiteral("t")).byId(*list.front().sessionId);
+        QVERIFY(session);
+        int doneSteps = 0;
+        for (const auto &st : session->steps)
+            if (st.status == QLatin1String("done")) {
+                ++doneSteps;
+                QVERIFY2(!st.startedAt.isEmpty() && !st.endedAt.isEmpty() && st.startedAt <= st.endedAt, qPrintable(st.kind));
+            }
+        QVERIFY(doneSteps >= 2);
         QCOMPARE(w.notices()->key(), QStringLiteral("demo-done"));
     }
 

@@ -78,6 +78,22 @@ private Q_SLOTS:
         QCOMPARE(v.statsTable()->item(2, 4)->text(), QLocale().toString(101));
         QVERIFY(v.statsTable()->item(2, 0)->text().endsWith(QStringLiteral("m/s²")));
         QVERIFY(v.statsTable()->item(3, 1)->text().endsWith(QStringLiteral("°/s")));
+        // Mean, min and max with the same decimals, the last digit finer than the mean's standard
+        // error σ/√n but not a hundred times finer (no digits the span cannot resolve).
+        for (int c = 0; c < 6; ++c) {
+            const auto decimals = [&](int col) {
+                const QString t = v.statsTable()->item(c, col)->text().section(QLatin1Char(' '), 0, 0);
+                const int dot = t.indexOf(QLocale().decimalPoint());
+                return dot < 0 ? 0 : int(t.size() - dot - 1);
+            };
+            const int d = decimals(0);
+            QCOMPARE(decimals(2), d);
+            QCOMPARE(decimals(3), d);
+            const double sigma = QLocale().toDouble(v.statsTable()->item(c, 1)->text().section(QLatin1Char(' '), 0, 0));
+            const double se = sigma / std::sqrt(101.0);
+            QVERIFY2(std::pow(10.0, -d) <= se && std::pow(10.0, -d) > se / 100,
+                     qPrintable(QStringLiteral("channel %1: %2 decimals for a standard error of %3").arg(c).arg(d).arg(se)));
+        }
         // zooming stops at ten samples; panning stays inside the recording
         v.zoom(1e-6);
         QVERIFY(std::abs((v.spanEnd() - v.spanStart()) - 0.1) < 1e-9);

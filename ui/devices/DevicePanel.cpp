@@ -115,13 +115,7 @@ DevicePanel::DevicePanel(LabDatabase *database, QWidget *parent)
     m_recording = new QComboBox(replay);
     m_recording->setObjectName(QStringLiteral("replayRecording"));
     m_recording->setToolTip(tr("A complete recording of the lab database, played back as if it came from the device"));
-    m_speed = new QDoubleSpinBox(replay);
-    m_speed->setObjectName(QStringLiteral("replaySpeed"));
-    m_speed->setRange(0.1, 1000);
-    m_speed->setValue(1);
-    m_speed->setSuffix(tr(" × real time"));
     rf->addRow(tr("Recording:"), m_recording);
-    rf->addRow(tr("Speed:"), m_speed);
     m_pages->addWidget(replay);
     // raw capture: the bytes a serial session received (imulab-cli record --raw), decoded again
     auto *capture = new QWidget(m_pages);
@@ -152,7 +146,25 @@ DevicePanel::DevicePanel(LabDatabase *database, QWidget *parent)
     cf->addRow(tr("Protocol:"), m_captureProtocol);
     m_pages->addWidget(capture);
     column->addWidget(m_pages);
-    connect(m_kind, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+    // Both replays are paced: one speed, below the page of either.
+    auto *speedRow = new QWidget(box);
+    auto *spf = new QFormLayout(speedRow);
+    spf->setContentsMargins(0, 0, 0, 0);
+    m_speed = new QDoubleSpinBox(speedRow);
+    m_speed->setObjectName(QStringLiteral("replaySpeed"));
+    m_speed->setRange(0.1, 1000);
+    m_speed->setValue(1);
+    m_speed->setSuffix(tr(" × real time"));
+    m_speed->setToolTip(tr("How fast the replay runs: 1 = as recorded, 10 = ten times faster"));
+    spf->addRow(tr("Speed:"), m_speed);
+    column->addWidget(speedRow);
+    const auto showPage = [this, speedRow](int index) {
+        m_pages->setCurrentIndex(index);
+        const auto kind = static_cast<DeviceSettings::Kind>(index);
+        speedRow->setVisible(kind == DeviceSettings::Kind::Replay || kind == DeviceSettings::Kind::Capture);
+    };
+    connect(m_kind, &QComboBox::currentIndexChanged, this, showPage);
+    showPage(m_kind->currentIndex());
 
     auto *row = new QHBoxLayout;
     m_connect = new QPushButton(tr("Connect"), box);
@@ -442,6 +454,7 @@ void DevicePanel::updateControls()
     m_connect->setText(on ? tr("Disconnect") : tr("Connect"));
     m_kind->setEnabled(!on);
     m_pages->setEnabled(!on);
+    m_speed->setEnabled(!on); // the source is paced when it starts
     QString colour = QStringLiteral("gray");
     if (m_state == State::Running)
         colour = QStringLiteral("#2e9d45");

@@ -112,6 +112,9 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
                       {QStringLiteral("demo"), true}};
         if (!recordings.create(rec, error))
             return false;
+        // Running while its recording is written, so the step has a start time as a real one would.
+        if (rec.stepId && !sessions.setStepStatus(*rec.stepId, QStringLiteral("running"), error))
+            return false;
         store::WriterOptions wo;
         wo.durable = false; // re-creatable from the seed
         store::RecordingWriter writer(c->path(), rec.id, wo);
@@ -148,7 +151,8 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
                 t += len;
             }
         }
-        sessions.setStepStatus(rec.stepId.value_or(0), QStringLiteral("done"), error);
+        if (rec.stepId && !sessions.setStepStatus(*rec.stepId, QStringLiteral("done"), error))
+            return false;
     }
     if (progress)
         progress(1.0);

@@ -24,6 +24,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -185,9 +186,10 @@ ReviewView::ReviewView(LabDatabase *database, QWidget *parent)
     m_overview = makePlot(QStringLiteral("reviewOverview"));
     m_overview->setMinimumHeight(110);
     m_overview->setMaximumHeight(160);
-    m_overview->yAxis->setLabel(tr("m/s²"));
+    // Named, not only the unit: rotated, the right axis' "°/s" reads upwards as "s/°".
+    m_overview->yAxis->setLabel(tr("acc, m/s²"));
     m_overview->yAxis2->setVisible(true);
-    m_overview->yAxis2->setLabel(tr("°/s"));
+    m_overview->yAxis2->setLabel(tr("gyro, °/s"));
     m_overview->xAxis->setLabel(tr("whole recording, s"));
     m_acc = makePlot(QStringLiteral("reviewAccel"));
     m_acc->yAxis->setLabel(tr("specific force (m/s²)"));
@@ -595,9 +597,13 @@ void ReviewView::fillStats(const std::array<SpanStats, 6> &stats)
         const auto &s = stats[std::size_t(c)];
         const double k = displayScale(c);
         const QString u = displayUnit(c);
-        const QStringList cells{l.toString(s.mean * k, 'g', 6) + QLatin1Char(' ') + u, l.toString(s.stddev * k, 'g', 4) + QLatin1Char(' ') + u,
-                                l.toString(s.min * k, 'g', 6) + QLatin1Char(' ') + u, l.toString(s.max * k, 'g', 6) + QLatin1Char(' ') + u,
-                                l.toString(s.count)};
+        // Mean, min and max to the same decimals, the last one about a tenth of the mean's standard
+        // error σ/√n: the digits shown are the ones the span resolves, aligned in the column.
+        const double standardError = s.count > 1 ? s.stddev * k / std::sqrt(double(s.count)) : 0;
+        const int decimals = standardError > 0 ? std::clamp(int(std::ceil(-std::log10(standardError))) + 1, 0, 9) : 6;
+        const auto fixed = [&](double v) { return l.toString(v * k, 'f', decimals) + QLatin1Char(' ') + u; };
+        const QStringList cells{fixed(s.mean), l.toString(s.stddev * k, 'g', 4) + QLatin1Char(' ') + u, fixed(s.min),
+                                fixed(s.max), l.toString(s.count)};
         for (int col = 0; col < cells.size(); ++col) {
             auto *item = new QTableWidgetItem(cells[col]);
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
