@@ -1,7 +1,7 @@
 # The two composition roots: the bench GUI and the batch command-line tool.
 qt_add_executable(imulab imulab/main.cpp)
 target_link_libraries(imulab PRIVATE imulab_ui imulab_core)
-qt_add_translations(imulab TS_FILES ${PROJECT_SOURCE_DIR}/translations/imulab_en.ts)
+
 
 # One Command class per `imulab-cli` command, each in its own pair of files under cli/.
 file(GLOB imulab_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)

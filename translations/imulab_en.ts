@@ -1,4 +1,95 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
+<context>
+    <name>imulab::store::RecordingRepository</name>
+    <message numerus="yes">
+        <source>recording %1 is an input of %n stored result(s) (%2); results and their inputs are kept</source>
+        <translation>
+            <numerusform>recording %1 is an input of %n stored result (%2); results and their inputs are kept</numerusform>
+            <numerusform>recording %1 is an input of %n stored results (%2); results and their inputs are kept</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>imulab::store::SessionRepository</name>
+    <message numerus="yes">
+        <source>session %1 holds %n stored result(s) (%2); results are never deleted, so the session stays: mark it aborted instead</source>
+        <translation>
+            <numerusform>session %1 holds %n stored result (%2); results are never deleted, so the session stays: mark it aborted instead</numerusform>
+            <numerusform>session %1 holds %n stored results (%2); results are never deleted, so the session stays: mark it aborted instead</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>imulab::store::UnitRepository</name>
+    <message numerus="yes">
+        <source>unit %1 has %n stored result(s) (%2); results are never deleted, so the unit and its sessions stay</source>
+        <translation>
+            <numerusform>unit %1 has %n stored result (%2); results are never deleted, so the unit and its sessions stay</numerusform>
+            <numerusform>unit %1 has %n stored results (%2); results are never deleted, so the unit and its sessions stay</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>imulab::ui::AllanView</name>
+    <message numerus="yes">
+        <source>%n curve(s) computed</source>
+        <translation>
+            <numerusform>%n curve computed</numerusform>
+            <numerusform>%n curves computed</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n channel(s)</source>
+        <translation>
+            <numerusform>%n channel</numerusform>
+            <numerusform>%n channels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Result %1 reopened as it was computed (%n curve(s))</source>
+        <translation>
+            <numerusform>Result %1 reopened as it was computed (%n curve)</numerusform>
+            <numerusform>Result %1 reopened as it was computed (%n curves)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>imulab::ui::SerialPortsDialog</name>
+    <message numerus="yes">
+        <source>%n serial port(s) found.</source>
+        <translation>
+            <numerusform>%n serial port found.</numerusform>
+            <numerusform>%n serial ports found.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>imulab::ui::SixPositionPositionsPage</name>
+    <message numerus="yes">
+        <source>Resumed: %n position(s) acquired earlier are in the store.</source>
+        <translation>
+            <numerusform>Resumed: %n position acquired earlier is in the store.</numerusform>
+            <numerusform>Resumed: %n positions acquired earlier are in the store.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>imulab::ui::UnitsBrowser</name>
+    <message numerus="yes">
+        <source>Delete session %1 with its %2 steps and %n recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</source>
+        <translation>
+            <numerusform>Delete session %1 with its %2 steps and %n recording, samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
+            <numerusform>Delete session %1 with its %2 steps and %n recordings, samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete unit %1 with its %n session(s) and %2 recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</source>
+        <translation>
+            <numerusform>Delete unit %1 with its %n session and %2 recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
+            <numerusform>Delete unit %1 with its %n sessions and %2 recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

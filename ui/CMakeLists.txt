@@ -4,6 +4,8 @@ qt_add_library(imulab_ui STATIC
   AppLog.cpp
   Theme.h
   Theme.cpp
+  Translations.h
+  Translations.cpp
   MainWindow.h
   MainWindow.cpp
   WelcomePage.h
@@ -70,3 +72,13 @@ qt_add_library(imulab_ui STATIC
 )
 target_include_directories(imulab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imulab_ui PUBLIC imulab_core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
+
+# Every user-visible string of the GUI: its own, the widgets' and the core's messages it shows.
+# English is the source language: its file holds only the plural forms (%n), which English needs.
+# `cmake --build build --target update_translations` refreshes it after strings change.
+file(GLOB_RECURSE imulab_i18n_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/app/imulab/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
+     ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h)
+qt_add_translations(imulab_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/imulab_en.ts
+                    SOURCES ${imulab_i18n_sources}
+                    LUPDATE_OPTIONS -pluralonly -no-obsolete -locations none)

@@ -2,16 +2,15 @@
 #include "AppLog.h"
 #include "MainWindow.h"
 #include "Theme.h"
+#include "Translations.h"
 #include "lab/LabDatabase.h"
 
 #include "imulab/version.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QLibraryInfo>
 #include <QLocale>
 #include <QTimer>
-#include <QTranslator>
 
 int main(int argc, char **argv)
 {
@@ -24,12 +23,7 @@ int main(int argc, char **argv)
     QApplication::setApplicationVersion(QLatin1String(imulab::kVersion));
     QApplication::setStyle(QStringLiteral("Fusion"));
 
-    QTranslator qtTranslator, appTranslator;
-    if (qtTranslator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        QApplication::installTranslator(&qtTranslator);
-    if (appTranslator.load(QLocale(), QStringLiteral("imulab"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&appTranslator);
+    imulab::ui::installTranslations();
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "IMU Reliability Lab"));

@@ -13,10 +13,7 @@ namespace imulab::store {
 
 namespace {
 
-QString tr(const char *s, int n = -1)
-{
-    return QCoreApplication::translate("imulab::store::RecordingRepository", s, nullptr, n);
-}
+QString tr(const char *s) { return QCoreApplication::translate("imulab::store::RecordingRepository", s); }
 
 const QString kColumns = QStringLiteral(
     "id, unit_id, session_id, step_id, source_kind, source, sample_rate, has_temperature, started_at, ended_at, "
@@ -190,8 +187,10 @@ bool RecordingRepository::remove(qint64 id, QString *error) const
     if (!deletion.writing().empty())
         return fail(error, tr("recording %1 is still being written").arg(id));
     if (!deletion.results().empty())
-        return fail(error, tr("recording %1 is an input of %n stored result(s) (%2); results and their inputs are kept",
-                              int(deletion.results().size()))
+        return fail(error, QCoreApplication::translate("imulab::store::RecordingRepository",
+                                                       "recording %1 is an input of %n stored result(s) (%2); results "
+                                                       "and their inputs are kept",
+                                                       nullptr, int(deletion.results().size()))
                                .arg(id)
                                .arg(Deletion::idList(deletion.results())));
     return deletion.execute(m_audit, {}, error) && tx.commit(error);

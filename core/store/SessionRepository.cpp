@@ -9,10 +9,7 @@ namespace imulab::store {
 
 namespace {
 
-QString tr(const char *s, int n = -1)
-{
-    return QCoreApplication::translate("imulab::store::SessionRepository", s, nullptr, n);
-}
+QString tr(const char *s) { return QCoreApplication::translate("imulab::store::SessionRepository", s); }
 
 const QString kColumns =
     QStringLiteral("id, unit_id, operator, procedure, status, started_at, ended_at, notes, created_at");
@@ -195,8 +192,10 @@ bool SessionRepository::remove(qint64 sessionId, QString *error) const
     if (!deletion.error().isEmpty())
         return fail(error, deletion.error());
     if (!deletion.results().empty())
-        return fail(error, tr("session %1 holds %n stored result(s) (%2); results are never deleted, so the "
-                              "session stays: mark it aborted instead", int(deletion.results().size()))
+        return fail(error, QCoreApplication::translate("imulab::store::SessionRepository",
+                                                       "session %1 holds %n stored result(s) (%2); results are never "
+                                                       "deleted, so the session stays: mark it aborted instead",
+                                                       nullptr, int(deletion.results().size()))
                                .arg(sessionId)
                                .arg(Deletion::idList(deletion.results())));
     if (!deletion.writing().empty())

@@ -9,10 +9,7 @@ namespace imulab::store {
 
 namespace {
 
-QString tr(const char *s, int n = -1)
-{
-    return QCoreApplication::translate("imulab::store::UnitRepository", s, nullptr, n);
-}
+QString tr(const char *s) { return QCoreApplication::translate("imulab::store::UnitRepository", s); }
 
 const QString kColumns = QStringLiteral("id, serial, model, manufacturer, accel_range, gyro_range, notes, created_at, updated_at");
 
@@ -95,9 +92,10 @@ bool UnitRepository::remove(qint64 unitId, QString *error) const
     if (!deletion.error().isEmpty())
         return fail(error, deletion.error());
     if (!deletion.results().empty())
-        return fail(error, tr("unit %1 has %n stored result(s) (%2); results are never deleted, so the unit and its "
-                              "sessions stay",
-                              int(deletion.results().size()))
+        return fail(error, QCoreApplication::translate("imulab::store::UnitRepository",
+                                                       "unit %1 has %n stored result(s) (%2); results are never "
+                                                       "deleted, so the unit and its sessions stay",
+                                                       nullptr, int(deletion.results().size()))
                                .arg(unit->serial)
                                .arg(Deletion::idList(deletion.results())));
     if (!deletion.writing().empty())
