@@ -171,6 +171,7 @@ void MainWindow::createMenus()
             wizard = new SixPositionWizard(this);
             wizard->setAttribute(Qt::WA_DeleteOnClose);
             wizard->setupPage()->setDatabasePath(m_database->path());
+            wizard->setupPage()->setUnitSerial(m_bench->recordPanel()->unitSerial());
             wizard->setDevicePanel(m_bench->devicePanel());
         }
         wizard->show();

@@ -14,6 +14,10 @@ target_compile_definitions(bench_allan PRIVATE IMULAB_BENCH_DIR="${CMAKE_CURRENT
 qt_add_executable(bench_liveview bench_liveview.cpp)
 target_link_libraries(bench_liveview PRIVATE imulab_ui imulab_core)
 
+# The six-position wizard's live readout: refresh rate and the longest pause between refreshes.
+qt_add_executable(bench_readout bench_readout.cpp)
+target_link_libraries(bench_readout PRIVATE imulab_ui imulab_core)
+
 qt_add_executable(bench_review bench_review.cpp)
 target_link_libraries(bench_review PRIVATE imulab_ui imulab_core Qt6::Test)
 
@@ -30,13 +34,14 @@ add_custom_target(bench
   COMMAND bench_simulator
   COMMAND bench_allan
   COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:bench_liveview>
+  COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:bench_readout>
   COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:bench_review>
   COMMAND bench_store_append
   COMMAND bench_store_read
   COMMAND bench_decoders
   COMMAND bench_acquisition
   COMMAND bench_record
-  DEPENDS bench_simulator bench_allan bench_liveview bench_store_append bench_store_read bench_decoders bench_acquisition bench_record
+  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_decoders bench_acquisition bench_record
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   COMMENT "Running imulab benchmarks (bench_allan --scale runs the 24 h x 1 kHz case separately)"
   USES_TERMINAL)

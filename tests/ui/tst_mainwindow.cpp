@@ -2,6 +2,9 @@
 #include "Theme.h"
 #include "WelcomePage.h"
 #include "calibration/SixPositionWizard.h"
+#include <QLineEdit>
+#include "devices/RecordPanel.h"
+#include "devices/BenchPage.h"
 #include "devices/SerialPortsDialog.h"
 
 #include <QApplication>
@@ -105,6 +108,7 @@ private Q_SLOTS:
     {
         imulab::ui::MainWindow w;
         w.show();
+        w.benchPage()->recordPanel()->setUnitSerial(QStringLiteral("BENCH-42")); // the unit on the bench
         QAction *six = w.findChild<QAction *>(QStringLiteral("actionSixPosition"));
         QVERIFY(six);
         six->trigger();
@@ -114,6 +118,7 @@ private Q_SLOTS:
         QVERIFY(wizards.first()->isVisible());
         QVERIFY(!wizards.first()->isModal());
         QCOMPARE(wizards.first()->currentId(), int(imulab::ui::SixPositionWizard::SetupPage));
+        QCOMPARE(wizards.first()->findChild<QLineEdit *>(QStringLiteral("unitSerial"))->text(), QStringLiteral("BENCH-42"));
     }
 };
 

@@ -102,6 +102,12 @@ private Q_SLOTS:
         QCOMPARE(h.wizard.currentId(), int(SixPositionWizard::ResultPage));
         const auto id = h.wizard.resultPage()->savedResultId();
         QVERIFY(id.has_value());
+        // A demo result says so where it is read, and in what is copied.
+        auto *banner = h.wizard.resultPage()->findChild<QLabel *>(QStringLiteral("demoBanner"));
+        QVERIFY(banner && banner->isVisible() && banner->text().contains(QStringLiteral("×100")));
+        const QString table = h.wizard.resultPage()->tableText();
+        QVERIFY(table.contains(QStringLiteral("Demo time factor (1 = real dwell)\t100\t")));
+        QVERIFY(table.contains(QStringLiteral("Tilt from the vertical, −x −y −z up")));
 
         // The stored result against the truth.
         QString error;

@@ -85,8 +85,10 @@ SixPositionPositionsPage::SixPositionPositionsPage(SixPositionWizard *wizard) : 
     m_exclude->setObjectName(QStringLiteral("excludeButton"));
     m_restart = new QPushButton(tr("Restart the position"), this);
     m_restart->setObjectName(QStringLiteral("restartButton"));
-    m_pause = new QPushButton(tr("Pause"), this);
+    m_pause = new QPushButton(tr("Stop now"), this);
     m_pause->setObjectName(QStringLiteral("pauseButton"));
+    m_pause->setToolTip(tr("Stops acquiring at once: the position in progress is dropped, the positions done stay "
+                           "(they are in the store). Press again to go on."));
     for (auto *b : {m_start, m_continue, m_exclude, m_restart, m_pause})
         buttons->addWidget(b);
     buttons->addStretch(1);
@@ -214,7 +216,7 @@ void SixPositionPositionsPage::onChanged()
     m_start->setEnabled(phase == SixPositionProcedure::Phase::Waiting
                         && (p->status().reason == calibration::WaitReason::Ready
                             || p->status().reason == calibration::WaitReason::Settling));
-    m_pause->setText(phase == SixPositionProcedure::Phase::Paused ? tr("Resume") : tr("Pause"));
+    m_pause->setText(phase == SixPositionProcedure::Phase::Paused ? tr("Go on") : tr("Stop now"));
     m_pause->setEnabled(phase != SixPositionProcedure::Phase::Complete);
     refresh();
     Q_EMIT completeChanged();

@@ -1,6 +1,7 @@
 #include "calibration/SixPositionResultPage.h"
 
 #include "analysis/calibration/Calibration.h"
+#include "calibration/PoseTile.h"
 #include "calibration/SixPositionWizard.h"
 #include "units/Units.h"
 
@@ -29,6 +30,12 @@ SixPositionResultPage::SixPositionResultPage(SixPositionWizard *wizard) : QWizar
     setTitle(tr("Result"));
     setSubTitle(tr("Output = M·true + bias (paper eqs. 3–4); S = M_ii − 1. Saved as the step's calibration result."));
     auto *l = new QVBoxLayout(this);
+    m_demo = new QLabel(this);
+    m_demo->setObjectName(QStringLiteral("demoBanner"));
+    m_demo->setStyleSheet(QStringLiteral("color: white; background: #c04040; padding: 4px; font-weight: bold"));
+    m_demo->setAlignment(Qt::AlignCenter);
+    m_demo->setWordWrap(true);
+    l->addWidget(m_demo);
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("saveStatus"));
     m_status->setWordWrap(true);
@@ -50,6 +57,13 @@ SixPositionResultPage::SixPositionResultPage(SixPositionWizard *wizard) : QWizar
 void SixPositionResultPage::initializePage()
 {
     SixPositionRun *run = m_wizard->run();
+    const auto &c = run->settings().procedure;
+    // A demo result is never mistaken for a qualification: the banner here, the factor in the table
+    // and in the stored parameters.
+    m_demo->setVisible(c.demo());
+    m_demo->setText(tr("DEMO time factor ×%1: each position dwelt %2 instead of %3 — not for qualification")
+                        .arg(c.timeFactor, 0, 'f', 0)
+                        .arg(formatRemaining(c.effectiveDwell()), formatRemaining(c.dwellSeconds)));
     QString error;
     const auto previous = run->previousCalibration();
     const auto r = run->compute(&error);
@@ -108,7 +122,7 @@ void SixPositionResultPage::fill(const calibration::SixPositionResult &r, const 
         row(tr("Sensitivity matrix M, row %1").arg(QLatin1Char("xyz"[i])), v3(r.calibration.M.row(i).transpose(), 1, 6),
             tr("(m/s²)/(m/s²)"));
     row(tr("Misalignment of the axis"), v3(r.misalignment.axisDeg, 1, 4), tr("°"));
-    row(tr("Non-orthogonality xy, xz, yz"), v3(r.misalignment.nonOrthogonalityDeg, 1, 4), tr("°"));
+    row(tr("Non-orthogonality: xy, xz, yz"), v3(r.misalignment.nonOrthogonalityDeg, 1, 4), tr("°"));
     if (r.gyro) {
         row(tr("Gyro bias (vertical Earth rate removed)"), v3(r.gyro->bias, 1, 7), tr("rad/s"));
         row(tr("Gyro bias (vertical Earth rate removed)"), v3(r.gyro->bias, 1 / units::kDegreePerHour, 2), tr("°/h"));
@@ -125,11 +139,18 @@ void SixPositionResultPage::fill(const calibration::SixPositionResult &r, const 
             tr("mm/s²"));
     }
     row(tr("Fit residual (RMS of 18 equations)"), {QString::number(r.residual * 1e3, 'f', 4)}, tr("mm/s²"));
-    row(tr("Tilt of each position +x +y +z"),
+    row(tr("Tilt from the vertical, +x +y +z up"),
         {QString::number(r.positions[0].tiltDeg, 'f', 2), QString::number(r.positions[2].tiltDeg, 'f', 2),
          QString::number(r.positions[4].tiltDeg, 'f', 2)},
         tr("°"));
+    row(tr("Tilt from the vertical, −x −y −z up"),
+        {QString::number(r.positions[1].tiltDeg, 'f', 2), QString::number(r.positions[3].tiltDeg, 'f', 2),
+         QString::number(r.positions[5].tiltDeg, 'f', 2)},
+        tr("°"));
     row(tr("Local g"), {QString::number(r.g, 'f', 6)}, ms2);
+    const auto &c = m_wizard->run()->settings().procedure;
+    row(tr("Dwell per position (data)"), {QString::number(c.effectiveDwell(), 'f', 1)}, tr("s"));
+    row(tr("Demo time factor (1 = real dwell)"), {QString::number(c.timeFactor, 'g', 4)}, QString());
     if (previous) {
         const Eigen::Vector3d pb = vecOf(previous->coefficients.value(QStringLiteral("bias")));
         const Eigen::Vector3d ps = vecOf(previous->coefficients.value(QStringLiteral("scale_factor")));
@@ -140,11 +161,15 @@ void SixPositionResultPage::fill(const calibration::SixPositionResult &r, const 
             row(tr("Previous calibration: S"), v3(ps, 100, 4), tr("%"));
             row(tr("Change in S"), v3(*r.scaleFactor - ps, 100, 4), tr("%"));
             const auto cmp = calibration::compareCalibrations(pb, ps, r.calibration.bias, *r.scaleFactor);
-            row(tr("Spread of bias across axes, before / after"),
-                {QString::number(cmp.biasSpreadBefore / units::kMilliG, 'f', 3),
-                 QString::number(cmp.biasSpreadAfter / units::kMilliG, 'f', 3)},
+            row(tr("Spread of bias across axes, previous"), {QString::number(cmp.biasSpreadBefore / units::kMilliG, 'f', 3)},
+                tr("mg"));
+            row(tr("Spread of bias across axes, this"), {QString::number(cmp.biasSpreadAfter / units::kMilliG, 'f', 3)},
                 tr("mg"));
         }
+        const double previousFactor = previous->parameters.value(QStringLiteral("time_factor")).toDouble(1.0);
+        if (previousFactor != c.timeFactor)
+            row(tr("Note: the previous calibration had the time factor ×%1, this one ×%2").arg(previousFactor).arg(c.timeFactor),
+                {}, QString());
     } else {
         row(tr("Previous calibration of this unit"), {tr("none")}, QString());
     }

@@ -35,6 +35,7 @@ private:
     void fill(const calibration::SixPositionResult &r, const std::optional<store::Result> &previous);
 
     SixPositionWizard *m_wizard;
+    QLabel *m_demo;
     QLabel *m_status;
     QTableWidget *m_table;
     QPushButton *m_copy;

@@ -468,4 +468,12 @@ void SixPositionSetupPage::setDatabasePath(const QString &path)
     refreshSessions();
 }
 
+void SixPositionSetupPage::setUnitSerial(const QString &serial)
+{
+    if (serial.trimmed().isEmpty())
+        return;
+    m_serial->setText(serial.trimmed());
+    refreshSessions();
+}
+
 } // namespace imulab::ui

@@ -39,6 +39,8 @@ public:
     [[nodiscard]] sim::ImuModel model() const;
     /// The lab database the step lives in (the main window's open one).
     void setDatabasePath(const QString &path);
+    /// The unit the bench is on (the record panel's), so that no stray unit is created; empty: kept.
+    void setUnitSerial(const QString &serial);
     /// The bench device the run can use instead of the virtual IMU; chosen by default when connected.
     void setDevicePanel(DevicePanel *panel);
     void setUseDevice(bool on);

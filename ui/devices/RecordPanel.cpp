@@ -146,6 +146,8 @@ void RecordPanel::reloadSteps()
 
 void RecordPanel::setUnitSerial(const QString &serial) { m_unit->setCurrentText(serial); }
 
+QString RecordPanel::unitSerial() const { return m_unit->currentText().trimmed(); }
+
 void RecordPanel::setSession(qint64 sessionId, const QString &stepKind)
 {
     if (const int i = m_session->findData(sessionId); i >= 0)

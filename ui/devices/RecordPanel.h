@@ -26,6 +26,7 @@ public:
 
     [[nodiscard]] Recorder *recorder() const { return m_recorder; }
     void setUnitSerial(const QString &serial);
+    [[nodiscard]] QString unitSerial() const;
     /// Chooses a session by id (0: a new one) and a step by kind (empty: none).
     void setSession(qint64 sessionId, const QString &stepKind = {});
     [[nodiscard]] QString elapsedText() const;

@@ -50,7 +50,7 @@ QString waitReasonText(WaitReason r)
     case WaitReason::AlreadyDone: return QCoreApplication::translate(ctx, "This position is already done: turn the next face up, or redo it");
     case WaitReason::Tilted: return QCoreApplication::translate(ctx, "Tilted: level the unit");
     case WaitReason::Ready: return QCoreApplication::translate(ctx, "Still and level: press Start");
-    case WaitReason::Paused: return QCoreApplication::translate(ctx, "Paused");
+    case WaitReason::Paused: return QCoreApplication::translate(ctx, "Stopped: press Go on to continue");
     case WaitReason::AllDone: return QCoreApplication::translate(ctx, "All six positions acquired");
     }
     return {};
