@@ -32,6 +32,37 @@
     </message>
 </context>
 <context>
+    <name>imulab::ui::AcquisitionStatus</name>
+    <message numerus="yes">
+        <source>%Ln frame(s)</source>
+        <translation>
+            <numerusform>%Ln frame</numerusform>
+            <numerusform>%Ln frames</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln checksum error(s)</source>
+        <translation>
+            <numerusform>%Ln checksum error</numerusform>
+            <numerusform>%Ln checksum errors</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln missing</source>
+        <translation>
+            <numerusform>%Ln missing</numerusform>
+            <numerusform>%Ln missing</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln reconnect(s)</source>
+        <translation>
+            <numerusform>%Ln reconnect</numerusform>
+            <numerusform>%Ln reconnects</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>imulab::ui::AllanView</name>
     <message numerus="yes">
         <source>%n curve(s) computed</source>
@@ -78,17 +109,24 @@
 <context>
     <name>imulab::ui::UnitsBrowser</name>
     <message numerus="yes">
-        <source>Delete session %1 with its %2 steps and %n recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</source>
+        <source>%n step(s)</source>
         <translation>
-            <numerusform>Delete session %1 with its %2 steps and %n recording, samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
-            <numerusform>Delete session %1 with its %2 steps and %n recordings, samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
+            <numerusform>%n step</numerusform>
+            <numerusform>%n steps</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <source>Delete unit %1 with its %n session(s) and %2 recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</source>
+        <source>%n recording(s)</source>
         <translation>
-            <numerusform>Delete unit %1 with its %n session and %2 recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
-            <numerusform>Delete unit %1 with its %n sessions and %2 recording(s), samples included? This cannot be undone; the audit log keeps a note of what was deleted.</numerusform>
+            <numerusform>%n recording</numerusform>
+            <numerusform>%n recordings</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s)</source>
+        <translation>
+            <numerusform>%n session</numerusform>
+            <numerusform>%n sessions</numerusform>
         </translation>
     </message>
 </context>

@@ -4,7 +4,9 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace imulab::io {
 
@@ -113,9 +115,28 @@ void ReplaySource::emitDue()
         takeFront(m_pending, n, b);
         for (auto &t : b.t)
             t -= m_t0; // seconds since the start, like every source
+        noteIntervals(b);
         Q_EMIT samplesReady(b);
     }
     publishCounters();
+}
+
+void ReplaySource::noteIntervals(const SampleBlock &b)
+{
+    // The rate the capture was recorded at, from its own sample times (not the replay's pace): the
+    // median of the first intervals, which a gap in the capture does not move.
+    constexpr std::size_t kEnough = 1000;
+    for (std::size_t i = 0; i < b.size() && m_intervals.size() < kEnough; ++i) {
+        if (m_lastT && b.t[i] > *m_lastT)
+            m_intervals.push_back(b.t[i] - *m_lastT);
+        m_lastT = b.t[i];
+    }
+    if (m_intervals.size() >= 10 && (m_rateHz == 0 || m_intervals.size() < kEnough)) {
+        std::vector<double> sorted = m_intervals;
+        const auto mid = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
+        std::nth_element(sorted.begin(), mid, sorted.end());
+        m_rateHz = 1.0 / *mid;
+    }
 }
 
 void ReplaySource::publishCounters()
@@ -131,6 +152,7 @@ void ReplaySource::publishCounters()
     c.missingSamples = d.missingSamples;
     c.discardedBytes = d.discardedBytes;
     c.clippedSamples = d.clippedSamples;
+    c.rateHz = m_rateHz;
     Q_EMIT countersChanged(c);
 }
 

@@ -8,6 +8,8 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace imulab::io {
 
@@ -35,6 +37,7 @@ private:
     void tick();
     void emitDue();
     void publishCounters();
+    void noteIntervals(const SampleBlock &b);
 
     QString m_path;
     std::unique_ptr<protocol::FrameDecoder> m_decoder;
@@ -47,6 +50,9 @@ private:
     double m_t0 = 0;
     bool m_haveT0 = false;
     bool m_eof = false;
+    std::vector<double> m_intervals; ///< s, the first sample intervals emitted
+    std::optional<double> m_lastT;
+    double m_rateHz = 0;             ///< of the recording, from m_intervals (0 = not yet known)
 };
 
 } // namespace imulab::io

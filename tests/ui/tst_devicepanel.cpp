@@ -231,6 +231,50 @@ private Q_SLOTS:
         panel.setSettings(s);
         QVERIFY(!speed->isVisibleTo(&panel)); // a live port runs at its own pace
     }
+
+    void aRawCaptureCanBeRecordedAtItsOwnRate()
+    {
+        // 20 s of a 100 Hz MAVLink capture replayed at 10 × real time: the rate is the capture's (from
+        // its sample times), so it can be recorded, as an import, closed when the file ends.
+        QTemporaryDir dir;
+        const QString capture = dir.filePath(QStringLiteral("night.bin"));
+        sim::VirtualImu imu(*sim::preset(QStringLiteral("paper")), sim::Environment::torino(), 4);
+        const SampleBlock b = imu.generate(2000);
+        auto encoder = io::protocol::makeEncoder(io::protocol::Protocol::MavLink, false);
+        std::string bytes = encoder->preamble();
+        for (std::size_t i = 0; i < b.size(); ++i)
+            encoder->encode(b, i, bytes);
+        QFile f(capture);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes.data(), qint64(bytes.size()));
+        f.close();
+
+        ui::LabDatabase db;
+        QVERIFY(db.open(dir.filePath(QStringLiteral("lab.sqlite"))));
+        ui::DevicePanel panel(&db);
+        ui::RecordPanel record(&db, &panel);
+        ui::DeviceSettings s;
+        s.kind = ui::DeviceSettings::Kind::Capture;
+        s.capturePath = capture;
+        s.captureProtocol = QStringLiteral("mavlink");
+        s.speed = 10;
+        panel.setSettings(s);
+        QVERIFY(panel.connectDevice());
+        QTRY_VERIFY_WITH_TIMEOUT(panel.counters().rateHz > 0, 10000);
+        QVERIFY2(std::abs(panel.counters().rateHz - 100) < 0.5, qPrintable(QString::number(panel.counters().rateHz)));
+        record.setUnitSerial(QStringLiteral("CAP-1"));
+        QSignalSpy stopped(record.recorder(), &ui::Recorder::stopped);
+        QVERIFY(record.startRecording());
+        QVERIFY(stopped.wait(30000)); // by itself, at the end of the file
+        QVERIFY2(stopped.first().at(0).toBool(), qPrintable(stopped.first().at(1).toString()));
+        const auto r = store::RecordingRepository(db.db(), {}).byId(stopped.first().at(2).toLongLong());
+        QVERIFY(r);
+        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->sourceKind, QStringLiteral("import"));
+        QCOMPARE(r->sampleRate, 100.0);
+        QVERIFY2(r->sampleCount > 1000 && r->sampleCount <= 2000, qPrintable(QString::number(r->sampleCount)));
+        QCOMPARE(r->source.value(QStringLiteral("kind")).toString(), QStringLiteral("capture"));
+    }
 };
 
 QTEST_MAIN(TestDevicePanel)

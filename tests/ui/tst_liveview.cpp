@@ -3,6 +3,7 @@
 #include "sim/VirtualImu.h"
 #include "units/Units.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QSettings>
 #include <QTest>
@@ -83,6 +84,27 @@ private Q_SLOTS:
         ui::LiveView again;
         QCOMPARE(again.windowSeconds(), 300.0);
         QVERIFY(again.accelPlot()->yAxis->label().contains(QLatin1String("[mg]")));
+    }
+
+    void channelTogglesShowAndHideTheirCurves()
+    {
+        ui::LiveView view;
+        const auto graphOf = [&](const char *name) -> QCPGraph * {
+            for (int i = 0; i < view.accelPlot()->graphCount(); ++i)
+                if (view.accelPlot()->graph(i)->name() == QLatin1String(name))
+                    return view.accelPlot()->graph(i);
+            return nullptr;
+        };
+        QCPGraph *norm = graphOf("|a|");
+        QVERIFY(norm && view.accelPlot()->graph(live::AccX)->visible());
+        QCheckBox *box = nullptr;
+        for (auto *b : view.findChildren<QCheckBox *>())
+            if (b->text() == QLatin1String("|a|"))
+                box = b;
+        QVERIFY(box);
+        QCOMPARE(norm->visible(), box->isChecked()); // off at the start: the box and the curve agree
+        box->setChecked(!box->isChecked());
+        QCOMPARE(norm->visible(), box->isChecked());
     }
 
     void pauseFreezesThePictureWhileDataArrives()

@@ -21,6 +21,8 @@ private Q_SLOTS:
                  QStringLiteral("Resumed: 1 position acquired earlier is in the store."));
         QCOMPARE(tr("imulab::ui::SixPositionPositionsPage", "Resumed: %n position(s) acquired earlier are in the store.", 4),
                  QStringLiteral("Resumed: 4 positions acquired earlier are in the store."));
+        QCOMPARE(tr("imulab::ui::AcquisitionStatus", "%Ln frame(s)", 1), QStringLiteral("1 frame"));
+        QCOMPARE(tr("imulab::ui::AcquisitionStatus", "%Ln frame(s)", 12), QStringLiteral("12 frames"));
         QVERIFY(tr("imulab::store::UnitRepository",
                    "unit %1 has %n stored result(s) (%2); results are never deleted, so the unit and its sessions stay", 1)
                     .contains(QStringLiteral("has 1 stored result (")));

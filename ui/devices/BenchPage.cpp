@@ -11,6 +11,9 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <limits>
+
 namespace imulab::ui {
 
 BenchPage::BenchPage(LabDatabase *database, QWidget *parent) : QWidget(parent)
@@ -66,10 +69,12 @@ void AcquisitionStatus::update()
     // Disconnected, there is no rate; the counts stay, greyed, as those of the last connection.
     const bool live = m_device->isConnected();
     m_rate->setText(live ? tr("%1 Hz").arg(l.toString(c.rateHz, 'f', 1)) : tr("— Hz"));
-    m_frames->setText(tr("%1 frames").arg(l.toString(qulonglong(c.frames))));
-    m_checksum->setText(tr("%1 checksum errors").arg(l.toString(qulonglong(c.checksumErrors))));
-    m_missing->setText(tr("%1 missing").arg(l.toString(qulonglong(c.missingSamples))));
-    m_reconnects->setText(tr("%1 reconnects").arg(l.toString(qulonglong(c.reconnections))));
+    // %Ln: the count with the locale's digit grouping and the plural form it takes.
+    const auto n = [](std::uint64_t v) { return int(std::min<std::uint64_t>(v, std::numeric_limits<int>::max())); };
+    m_frames->setText(tr("%Ln frame(s)", nullptr, n(c.frames)));
+    m_checksum->setText(tr("%Ln checksum error(s)", nullptr, n(c.checksumErrors)));
+    m_missing->setText(tr("%Ln missing", nullptr, n(c.missingSamples)));
+    m_reconnects->setText(tr("%Ln reconnect(s)", nullptr, n(c.reconnections)));
     const auto *rec = m_record->recorder();
     m_recording->setText(rec->isRecording() ? tr("● REC #%1").arg(rec->recordingId()) : tr("not recording"));
     m_recording->setStyleSheet(rec->isRecording() ? QStringLiteral("color:#d9534f;font-weight:bold") : QString());

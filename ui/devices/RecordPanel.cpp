@@ -200,9 +200,10 @@ bool RecordPanel::startRecording()
             if (st.kind == stepKind)
                 r.stepId = st.id;
     const QString kind = m_source.value(QStringLiteral("kind")).toString();
-    r.sourceKind = kind == QLatin1String("serial") ? QStringLiteral("serial")
-                   : kind == QLatin1String("replay") ? QStringLiteral("import")
-                                                     : QStringLiteral("virtual");
+    // A replay, of a stored recording or of a raw capture, is data imported again, not a live unit.
+    r.sourceKind = kind == QLatin1String("serial")                                           ? QStringLiteral("serial")
+                   : kind == QLatin1String("replay") || kind == QLatin1String("capture") ? QStringLiteral("import")
+                                                                                         : QStringLiteral("virtual");
     r.source = m_source;
     r.sampleRate = m_source.value(QStringLiteral("rate")).toDouble();
     if (r.sampleRate <= 0) // a serial device: the rate it was configured to, from the measured one

@@ -103,6 +103,7 @@ LiveView::LiveView(QWidget *parent)
         m_show[c]->setStyleSheet(QStringLiteral("color: %1").arg(kColors[c].name()));
         connect(m_show[c], &QCheckBox::toggled, this, [this, c](bool on) { setChannelVisible(Channel(c), on); });
         controls->addWidget(m_show[c]);
+        setChannelVisible(Channel(c), m_show[c]->isChecked()); // the graphs were made visible
     }
     controls->addStretch(1);
 

@@ -466,11 +466,10 @@ bool UnitsBrowser::deleteCurrentSession(bool confirm)
     if (id <= 0 || !db().isValid())
         return false;
     if (!confirmed(confirm, tr("Delete session"),
-                   tr("Delete session %1 with its %2 steps and %n recording(s), samples included? This cannot be "
-                      "undone; the audit log keeps a note of what was deleted.",
-                      nullptr, m_recordings->rowCount())
+                   tr("Delete session %1 with its %2 and %3, samples included? This cannot be undone; the audit "
+                      "log keeps a note of what was deleted.")
                        .arg(id)
-                       .arg(m_steps->rowCount())))
+                       .arg(tr("%n step(s)", nullptr, m_steps->rowCount()), tr("%n recording(s)", nullptr, m_recordings->rowCount()))))
         return false;
     QString error;
     if (!store::SessionRepository(db(), store::defaultActor()).remove(id, &error)) {
@@ -495,11 +494,10 @@ bool UnitsBrowser::deleteCurrentUnit(bool confirm)
     f.unitId = id;
     const auto recordings = store::RecordingRepository(db(), {}).list(f).size();
     if (!confirmed(confirm, tr("Delete unit"),
-                   tr("Delete unit %1 with its %n session(s) and %2 recording(s), samples included? This cannot be "
-                      "undone; the audit log keeps a note of what was deleted.",
-                      nullptr, m_sessions->rowCount())
-                       .arg(serial)
-                       .arg(recordings)))
+                   tr("Delete unit %1 with its %2 and %3, samples included? This cannot be undone; the audit log "
+                      "keeps a note of what was deleted.")
+                       .arg(serial, tr("%n session(s)", nullptr, m_sessions->rowCount()),
+                            tr("%n recording(s)", nullptr, int(recordings)))))
         return false;
     QString error;
     if (!store::UnitRepository(db(), store::defaultActor()).remove(id, &error)) {
