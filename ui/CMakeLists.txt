@@ -16,6 +16,8 @@ qt_add_library(imulab_ui STATIC
   lab/LabDatabase.cpp
   lab/DemoBuilder.h
   lab/DemoBuilder.cpp
+  lab/DisplayNames.h
+  lab/DisplayNames.cpp
   devices/SerialPortsDialog.h
   devices/SerialPortsDialog.cpp
   devices/DeviceSettings.h

@@ -115,7 +115,7 @@ private Q_SLOTS:
         ui::RecordingsModel recs;
         QVERIFY(recs.reload(db.db(), demo, sessions.session(0).id));
         QCOMPARE(recs.rowCount(), 4);
-        QCOMPARE(recs.index(0, ui::RecordingsModel::Step).data().toString(), QStringLiteral("six_position"));
+        QCOMPARE(recs.index(0, ui::RecordingsModel::Step).data().toString(), QStringLiteral("Six-position test")); // not the keyword
         QCOMPARE(recs.index(0, ui::RecordingsModel::Segments).data().toString(), QStringLiteral("+x -x +y -y +z -z"));
         QCOMPARE(recs.index(1, ui::RecordingsModel::Samples).data().toString(), QLocale().toString(500));
         QVERIFY(recs.headerData(ui::RecordingsModel::Duration, Qt::Horizontal).toString().contains(QStringLiteral("(min)")));
@@ -196,14 +196,14 @@ private Q_SLOTS:
         QCOMPARE(b.stepsModel()->rowCount(), 8);
         QTableView *steps = b.stepsView();
         const QModelIndex cell = b.stepsModel()->index(3, ui::StepsModel::Notes);
-        QCOMPARE(b.stepsModel()->index(3, ui::StepsModel::Kind).data().toString(), QStringLiteral("vibration"));
+        QCOMPARE(b.stepsModel()->index(3, ui::StepsModel::Kind).data().toString(), QStringLiteral("Vibration"));
         steps->setCurrentIndex(cell);
         steps->edit(cell);
         auto *editor = steps->viewport()->findChild<QLineEdit *>();
         QVERIFY(editor);
         editor->setText(QStringLiteral("2 h random, 5 g rms"));
         QTest::keyClick(editor, Qt::Key_Return); // the delegate commits on the next event-loop turn
-        QTRY_VERIFY2(b.outcome().contains(QStringLiteral("step 4 (vibration) saved")), qPrintable(b.outcome()));
+        QTRY_VERIFY2(b.outcome().contains(QStringLiteral("step 4 (Vibration) saved")), qPrintable(b.outcome()));
         const qint64 stepId = b.stepsModel()->step(3).id;
         QCOMPARE(store::AuditLog(db.db(), {}).entries(QStringLiteral("step"), stepId).back().action, QStringLiteral("update"));
 

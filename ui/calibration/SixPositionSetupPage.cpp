@@ -1,4 +1,5 @@
 #include "calibration/SixPositionSetupPage.h"
+#include "lab/DisplayNames.h"
 
 #include "calibration/DeviceProbe.h"
 #include "calibration/PoseTile.h"
@@ -339,7 +340,7 @@ void SixPositionSetupPage::refreshSessions()
     store::SessionFilter f;
     f.unitId = unit->id;
     for (const auto &s : store::SessionRepository(c->db(), store::defaultActor()).list(f))
-        m_session->addItem(tr("Session %1 (%2, %3)").arg(s.id).arg(s.status, s.createdAt.left(10)), s.id);
+        m_session->addItem(tr("Session %1 (%2, %3)").arg(s.id).arg(statusName(s.status), s.createdAt.left(10)), s.id);
     const int i = m_session->findData(keep);
     // Resuming is the common case: the newest session of the unit is preselected.
     m_session->setCurrentIndex(i > 0 ? i : m_session->count() - 1);

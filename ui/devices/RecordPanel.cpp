@@ -1,4 +1,5 @@
 #include "devices/RecordPanel.h"
+#include "lab/DisplayNames.h"
 
 #include "devices/DevicePanel.h"
 #include "devices/Recorder.h"
@@ -120,7 +121,7 @@ void RecordPanel::reloadSessions()
             store::SessionFilter f;
             f.unitId = u->id;
             for (const auto &s : store::SessionRepository(m_database->db(), QString()).list(f))
-                m_session->addItem(tr("#%1 %2, %3").arg(s.id).arg(s.status, s.createdAt.left(10)), s.id);
+                m_session->addItem(tr("#%1 %2, %3").arg(s.id).arg(statusName(s.status), s.createdAt.left(10)), s.id);
         }
     }
     const int i = m_session->findData(current);
@@ -139,7 +140,7 @@ void RecordPanel::reloadSteps()
         if (const auto s = store::SessionRepository(m_database->db(), QString()).byId(sid))
             steps = s->steps;
     for (const auto &st : steps)
-        m_step->addItem(tr("%1. %2").arg(st.position).arg(st.kind), st.kind);
+        m_step->addItem(tr("%1. %2").arg(st.position).arg(stepKindName(st.kind)), st.kind);
     if (const int i = m_step->findData(current); i >= 0)
         m_step->setCurrentIndex(i);
 }

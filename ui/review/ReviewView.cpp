@@ -1,4 +1,5 @@
 #include "review/ReviewView.h"
+#include "lab/DisplayNames.h"
 
 #include "Theme.h"
 #include "io/CsvSampleWriter.h"
@@ -329,7 +330,7 @@ void ReviewView::reloadList()
         serials[u.id] = u.serial;
     for (const auto &r : store::RecordingRepository(m_database->db(), {}).list({})) {
         const double minutes = (r.tLast.value_or(0) - r.tFirst.value_or(0)) / 60.0;
-        m_list->addItem(tr("#%1 %2 — %3 min, %4 · %5").arg(r.id).arg(serials[r.unitId]).arg(minutes, 0, 'f', 1).arg(r.status, r.notes), r.id);
+        m_list->addItem(tr("#%1 %2 — %3 min, %4 · %5").arg(r.id).arg(serials[r.unitId]).arg(minutes, 0, 'f', 1).arg(statusName(r.status), r.notes), r.id);
     }
     const int i = m_list->findData(current);
     if (i >= 0)

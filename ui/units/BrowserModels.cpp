@@ -1,4 +1,5 @@
 #include "units/BrowserModels.h"
+#include "lab/DisplayNames.h"
 
 #include "store/RecordingRepository.h"
 #include "store/SessionRepository.h"
@@ -128,7 +129,7 @@ QVariant SessionsModel::data(const QModelIndex &index, int role) const
         return {};
     switch (index.column()) {
     case Id: return s.id;
-    case Status: return s.status;
+    case Status: return statusName(s.status);
     case Operator: return s.operatorName;
     case Started: return when(s.startedAt);
     case Ended: return when(s.endedAt);
@@ -205,8 +206,8 @@ QVariant StepsModel::data(const QModelIndex &index, int role) const
         return {};
     switch (index.column()) {
     case Position: return s.position;
-    case Kind: return s.kind;
-    case Status: return s.status;
+    case Kind: return stepKindName(s.kind);
+    case Status: return statusName(s.status);
     case Started: return when(s.startedAt);
     case Ended: return when(s.endedAt);
     case Notes: return s.notes.section(QLatin1Char('\n'), 0, 0);
@@ -311,8 +312,8 @@ QVariant RecordingsModel::data(const QModelIndex &index, int role) const
     const QLocale l;
     switch (index.column()) {
     case Id: return r.id;
-    case Step: return row.stepKind;
-    case Status: return r.status;
+    case Step: return stepKindName(row.stepKind);
+    case Status: return statusName(r.status);
     case Duration: return r.tFirst && r.tLast ? l.toString((*r.tLast - *r.tFirst) / 60.0, 'f', 1) : QString();
     case Samples: return l.toString(r.sampleCount);
     case Rate: return l.toString(r.sampleRate, 'f', 1);

@@ -1,4 +1,5 @@
 #include "units/UnitsBrowser.h"
+#include "lab/DisplayNames.h"
 
 #include "lab/LabDatabase.h"
 #include "store/Database.h"
@@ -125,7 +126,7 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     connect(m_steps, &StepsModel::notesSaved, this, [this](int row) {
         const auto &s = m_steps->step(row);
         qCInfo(lcUnits) << "notes of step" << s.id << "saved";
-        say(tr("Notes of step %1 (%2) saved at %3 UTC.").arg(s.position).arg(s.kind, nowUtcText()));
+        say(tr("Notes of step %1 (%2) saved at %3 UTC.").arg(s.position).arg(stepKindName(s.kind), nowUtcText()));
     });
     connect(m_steps, &StepsModel::saveFailed, this, [this](int row, const QString &error) {
         refuse(tr("The notes of step %1 were not saved: %2").arg(m_steps->step(row).position).arg(error));
