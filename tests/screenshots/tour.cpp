@@ -2,6 +2,7 @@
 // the same "Create the demo" path a newcomer uses) and saves a PNG of each. Run under Xvfb
 // (tests/screenshots/take.sh) or with QT_QPA_PLATFORM=offscreen.
 //   screenshot_tour OUTPUT_DIR
+#include "Translations.h"
 #include "AppLog.h"
 #include "MainWindow.h"
 #include "NoticeBar.h"
@@ -56,6 +57,7 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("imulab-screenshots"));
     QApplication::setApplicationName(QStringLiteral("imulab-screenshots"));
     QApplication::setStyle(QStringLiteral("Fusion"));
+    ui::installTranslations(); // as the application does: "1 curve", not "1 curve(s)"
     const QString out = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("screenshots");
     QDir().mkpath(out);
     QTemporaryDir data;

@@ -2,6 +2,7 @@
 // the positions page (hold still, acquiring, disturbed, resumed, complete), then the set-up with a
 // bench device (a raw capture), saved as PNGs.
 //   screenshot_wizard OUTPUT_DIR
+#include "Translations.h"
 #include "AppLog.h"
 #include "calibration/FixtureControl.h"
 #include "calibration/SixPositionPositionsPage.h"
@@ -46,6 +47,7 @@ int main(int argc, char **argv)
     ui::installMessageHandler();
     QApplication app(argc, argv);
     QApplication::setStyle(QStringLiteral("Fusion"));
+    ui::installTranslations(); // as the application does: "1 curve", not "1 curve(s)"
     const QString out = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("screenshots");
     QDir().mkpath(out);
     QTemporaryDir data;

@@ -54,7 +54,33 @@ private Q_SLOTS:
         QVERIFY(t->item(0, 1)->toolTip().contains(QLatin1String("velocity random walk")));
         // Curve + band + region level per curve, plus the five slope guides.
         QVERIFY(view.plot()->plot()->graphCount() >= 2 * 4 + 5);
-        QVERIFY(view.plot()->plot()->itemCount() >= 2 + 5); // region rectangles, guide labels
+        // One shaded region (the highlighted curve's); five guide labels, each inside the axes.
+        const auto items = [&] {
+            int rects = 0, labelsInside = 0;
+            QCustomPlot *p = view.plot()->plot();
+            for (int i = 0; i < p->itemCount(); ++i) {
+                if (auto *r = qobject_cast<QCPItemRect *>(p->item(i)))
+                    rects += r != nullptr;
+                if (auto *text = qobject_cast<QCPItemText *>(p->item(i))) {
+                    const QPointF c = text->position->coords();
+                    labelsInside += p->xAxis->range().contains(c.x()) && p->yAxis->range().contains(c.y());
+                }
+            }
+            return std::pair<int, int>(rects, labelsInside);
+        };
+        QCOMPARE(items(), std::make_pair(1, 5));
+        QVERIFY(view.plot()->curves()[0].region && view.plot()->curves()[1].region);
+        const auto regionStart = [&] {
+            for (int i = 0; i < view.plot()->plot()->itemCount(); ++i)
+                if (auto *r = qobject_cast<QCPItemRect *>(view.plot()->plot()->item(i)))
+                    return r->topLeft->coords().x();
+            return -1.0;
+        };
+        QCOMPARE(regionStart(), view.plot()->curves()[0].region->tauLo);
+        t->setCurrentCell(1, 0); // choosing a curve in the table highlights it
+        QCOMPARE(view.plot()->highlighted(), 1);
+        QCOMPARE(regionStart(), view.plot()->curves()[1].region->tauLo);
+        QCOMPARE(items(), std::make_pair(1, 5));
         QCOMPARE(view.plot()->plot()->yAxis->label(), QStringLiteral("Allan deviation σ(τ) [m/s²]"));
 
         // A second result is overlaid, not replacing the first.

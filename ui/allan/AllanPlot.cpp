@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace imulab::ui {
@@ -63,6 +64,16 @@ AllanPlot::AllanPlot(QWidget *parent) : QWidget(parent), m_plot(new QCustomPlot(
 void AllanPlot::setCurves(const QVector<AllanCurve> &curves)
 {
     m_curves = curves;
+    if (m_highlight >= int(m_curves.size()))
+        m_highlight = 0;
+    rebuild();
+}
+
+void AllanPlot::setHighlighted(int index)
+{
+    if (index == m_highlight)
+        return;
+    m_highlight = index;
     rebuild();
 }
 
@@ -113,43 +124,56 @@ void AllanPlot::rebuild()
         g->setName(c.label);
 
         if (c.region) {
-            auto *rect = new QCPItemRect(m_plot);
-            rect->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
-            rect->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
-            rect->topLeft->setCoords(c.region->tauLo, 0);
-            rect->bottomRight->setCoords(c.region->tauHi, 1);
-            QColor fill = color;
-            fill.setAlpha(22);
-            rect->setBrush(fill);
-            rect->setPen(QPen(color, 1, Qt::DotLine));
-            rect->setSelectable(false);
+            // Every curve's level over its region; the shaded band for the highlighted curve only, so
+            // that six overlaid curves do not blur into one wash.
+            if (i == m_highlight) {
+                auto *rect = new QCPItemRect(m_plot);
+                rect->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                rect->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                rect->topLeft->setCoords(c.region->tauLo, 0);
+                rect->bottomRight->setCoords(c.region->tauHi, 1);
+                QColor fill = color;
+                fill.setAlpha(28);
+                rect->setBrush(fill);
+                rect->setPen(QPen(color, 1, Qt::DotLine));
+                rect->setSelectable(false);
+            }
             QCPGraph *level = m_plot->addGraph();
             level->setData(QVector<double>{c.region->tauLo, c.region->tauHi}, QVector<double>{c.region->level, c.region->level});
-            level->setPen(QPen(color, 1, Qt::DashLine));
+            level->setPen(QPen(color, i == m_highlight ? 1.5 : 1, Qt::DashLine));
             level->removeFromLegend();
         }
     }
+    const double xlo = xmin / 1.5, xhi = xmax * 1.5, ylo = ymin / 2, yhi = ymax * 2;
 
-    // Slope guides through the first curve's minimum, one decade either side.
-    const AllanCurve &first = m_curves.front();
+    // Slope guides through the highlighted curve's minimum, one decade either side, labelled at the
+    // end with more room, inside the axes.
+    const AllanCurve &first = m_curves[std::clamp(m_highlight, 0, int(m_curves.size()) - 1)];
     if (first.fit && first.fit->sigmaMin > 0) {
         const double t0 = first.fit->tauMin, s0 = first.fit->sigmaMin;
+        const double ta = std::max(t0 / 10, xlo), tb = std::min(t0 * 10, xhi);
+        const bool labelLeft = t0 / ta > tb / t0;
         const struct { double slope; const char *label; } guides[] = {{-1, "−1"}, {-0.5, "−½"}, {0, "0"}, {0.5, "+½"}, {1, "+1"}};
         for (const auto &gd : guides) {
+            const auto at = [&](double t) { return s0 * std::pow(t / t0, gd.slope); };
             QCPGraph *g = m_plot->addGraph();
-            const double ta = t0 / 10, tb = t0 * 10;
-            g->setData(QVector<double>{ta, tb}, QVector<double>{s0 * std::pow(0.1, gd.slope), s0 * std::pow(10.0, gd.slope)});
+            g->setData(QVector<double>{ta, tb}, QVector<double>{at(ta), at(tb)});
             g->setPen(QPen(QColor(128, 128, 128), 1, Qt::DashDotLine));
             g->removeFromLegend();
+            // Walk in from the chosen end until the label's point is inside the y range.
+            double t = labelLeft ? ta * 1.15 : tb / 1.15;
+            for (int k = 0; k < 40 && (at(t) > yhi / 1.2 || at(t) < ylo * 1.2); ++k)
+                t = labelLeft ? t * 1.15 : t / 1.15;
             auto *text = new QCPItemText(m_plot);
-            text->position->setCoords(tb, s0 * std::pow(10.0, gd.slope));
+            text->position->setCoords(t, at(t));
             text->setText(QString::fromUtf8(gd.label));
-            text->setColor(QColor(128, 128, 128));
-            text->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+            text->setColor(QColor(110, 110, 110));
+            text->setPositionAlignment((labelLeft ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignBottom);
+            text->setClipToAxisRect(true);
         }
     }
-    m_plot->xAxis->setRange(xmin / 1.5, xmax * 1.5);
-    m_plot->yAxis->setRange(ymin / 2, ymax * 2);
+    m_plot->xAxis->setRange(xlo, xhi);
+    m_plot->yAxis->setRange(ylo, yhi);
     m_plot->replot();
 }
 

@@ -93,6 +93,12 @@ AllanView::AllanView(QWidget *parent)
 
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->hide();
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setToolTip(tr("Choose a curve to shade its bias-instability region and draw the slope guides through its minimum"));
+    connect(m_table, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row >= 0)
+            m_plot->setHighlighted(row);
+    });
     auto *split = new QSplitter(Qt::Vertical, this);
     split->addWidget(m_plot);
     split->addWidget(m_table);
