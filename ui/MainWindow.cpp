@@ -27,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
 
@@ -116,6 +117,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
         resize(1100, 720);
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // The layout inside the tabs too: every named splitter, and the tab last looked at.
+    for (auto *split : findChildren<QSplitter *>())
+        if (!split->objectName().isEmpty())
+            split->restoreState(settings.value(QStringLiteral("window/splitter/") + split->objectName()).toByteArray());
+    if (const int tab = settings.value(QStringLiteral("window/tab"), -1).toInt(); tab >= 0 && tab < m_tabs->count())
+        m_tabs->setCurrentIndex(tab);
 }
 
 void MainWindow::createMenus()
@@ -258,6 +265,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
+    for (auto *split : findChildren<QSplitter *>())
+        if (!split->objectName().isEmpty())
+            settings.setValue(QStringLiteral("window/splitter/") + split->objectName(), split->saveState());
+    settings.setValue(QStringLiteral("window/tab"), m_tabs->currentIndex());
     event->accept();
 }
 

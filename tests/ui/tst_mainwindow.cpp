@@ -2,15 +2,17 @@
 #include "Theme.h"
 #include "WelcomePage.h"
 #include "calibration/SixPositionWizard.h"
-#include <QLineEdit>
-#include "devices/RecordPanel.h"
 #include "devices/BenchPage.h"
+#include "devices/RecordPanel.h"
 #include "devices/SerialPortsDialog.h"
 
 #include <QApplication>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QProcess>
+#include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QSettings>
 #include <QTest>
@@ -102,6 +104,31 @@ private Q_SLOTS:
         QVERIFY(dialogs.first()->isVisible());
         QVERIFY(!dialogs.first()->isModal());
         QVERIFY(dialogs.first()->portCount() >= 0);
+    }
+
+    void windowLayoutSurvivesARestart()
+    {
+        int left = 0;
+        {
+            imulab::ui::MainWindow w;
+            w.resize(1300, 800);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto *tabs = w.findChild<QTabWidget *>();
+            QVERIFY(tabs);
+            tabs->setCurrentIndex(2);
+            auto *split = w.findChild<QSplitter *>(QStringLiteral("unitsMain"));
+            QVERIFY(split);
+            split->setSizes({300, 900});
+            left = split->sizes().first();
+            w.close(); // saves the layout
+        }
+        imulab::ui::MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QCOMPARE(again.size(), QSize(1300, 800));
+        QCOMPARE(again.findChild<QTabWidget *>()->currentIndex(), 2);
+        QCOMPARE(again.findChild<QSplitter *>(QStringLiteral("unitsMain"))->sizes().first(), left);
     }
 
     void calibrationMenuOpensOneNonModalWizard()

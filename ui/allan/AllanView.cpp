@@ -100,6 +100,7 @@ AllanView::AllanView(QWidget *parent)
             m_plot->setHighlighted(row);
     });
     auto *split = new QSplitter(Qt::Vertical, this);
+    split->setObjectName(QStringLiteral("allanSplit")); // its sizes are restored on restart
     split->addWidget(m_plot);
     split->addWidget(m_table);
     split->setStretchFactor(0, 3);

@@ -253,6 +253,7 @@ ReviewView::ReviewView(LabDatabase *database, QWidget *parent)
     m_stats->setMaximumHeight(250);
 
     auto *plots = new QSplitter(Qt::Vertical, this);
+    plots->setObjectName(QStringLiteral("reviewPlots")); // its sizes are restored on restart
     plots->addWidget(m_overview);
     plots->addWidget(m_acc);
     plots->addWidget(m_gyro);

@@ -190,6 +190,7 @@ void UnitsBrowser::buildLayout()
     auto *sessionsBox = new QGroupBox(tr("Sessions of the unit"), this);
     (new QVBoxLayout(sessionsBox))->addWidget(m_sessionView);
     auto *left = new QSplitter(Qt::Vertical, this);
+    left->setObjectName(QStringLiteral("unitsLeft")); // its sizes are restored on restart
     left->addWidget(unitsPane);
     left->addWidget(sessionsBox);
     left->setSizes({500, 300});
@@ -220,6 +221,7 @@ void UnitsBrowser::buildLayout()
     auto *resBox = new QGroupBox(tr("Results of the session"), right);
     (new QVBoxLayout(resBox))->addWidget(m_results);
     auto *vsplit = new QSplitter(Qt::Vertical, right);
+    vsplit->setObjectName(QStringLiteral("unitsRight")); // its sizes are restored on restart
     vsplit->addWidget(sessionBox);
     vsplit->addWidget(recBox);
     vsplit->addWidget(resBox);
@@ -227,6 +229,7 @@ void UnitsBrowser::buildLayout()
     rc->addWidget(vsplit, 1);
 
     auto *split = new QSplitter(Qt::Horizontal, this);
+    split->setObjectName(QStringLiteral("unitsMain")); // its sizes are restored on restart
     split->addWidget(left);
     split->addWidget(right);
     split->setStretchFactor(0, 2);
