@@ -19,6 +19,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonObject>
 #include <QLabel>
 #include <QSettings>
 #include <QSignalSpy>
@@ -46,6 +47,13 @@ private Q_SLOTS:
         s.speed = 4;
         s.capturePath = QStringLiteral("/data/session.bin");
         s.captureProtocol = QStringLiteral("vectornav");
+        s.textColumns = QStringLiteral("t,ax,ay,az,gx,gy,gz");
+        s.textAccUnit = QStringLiteral("m/s2");
+        s.textGyroUnit = QStringLiteral("rad/s");
+        s.textTimeUnit = QStringLiteral("ms");
+        s.textPrefix = QStringLiteral("Uni");
+        s.mavSystemId = 7;
+        s.mavComponentId = 200;
         {
             ui::DevicePanel panel(nullptr);
             panel.setSettings(s);
@@ -61,6 +69,7 @@ private Q_SLOTS:
         QCOMPARE(r.baud, 921600);
         QCOMPARE(r.speed, 4.0);
         QCOMPARE(r.capturePath, s.capturePath);
+        QVERIFY(r == s); // the protocol settings too
         QSettings q;
         QVERIFY(ui::DeviceSettings::load(q) == r);
     }
@@ -230,6 +239,51 @@ private Q_SLOTS:
         s.kind = ui::DeviceSettings::Kind::Serial;
         panel.setSettings(s);
         QVERIFY(!speed->isVisibleTo(&panel)); // a live port runs at its own pace
+    }
+
+    void aTextUnitInSiUnitsIsReadInSiUnits()
+    {
+        // A text device printing m/s² and rad/s: with its units set, 9.81 is 9.81 m/s², not 9.81 g.
+        QTemporaryDir dir;
+        const QString capture = dir.filePath(QStringLiteral("text.log"));
+        QFile f(capture);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        for (int i = 0; i < 200; ++i)
+            f.write(QStringLiteral("%1,0.01,0.02,9.81,0.001,0.002,0.003\n").arg(i * 10).toLatin1());
+        f.close();
+        ui::DevicePanel panel(nullptr);
+        ui::DeviceSettings s;
+        s.kind = ui::DeviceSettings::Kind::Capture;
+        s.capturePath = capture;
+        s.captureProtocol = QStringLiteral("text");
+        s.textColumns = QStringLiteral("t,ax,ay,az,gx,gy,gz");
+        s.textTimeUnit = QStringLiteral("ms");
+        s.textAccUnit = QStringLiteral("m/s2");
+        s.textGyroUnit = QStringLiteral("rad/s");
+        s.speed = 20;
+        panel.setSettings(s);
+        QVERIFY(panel.findChild<QWidget *>(QStringLiteral("protocolOptions"))->isVisibleTo(&panel));
+        QCOMPARE(panel.settings().textAccUnit, QStringLiteral("m/s2"));
+        std::vector<double> az, gz;
+        connect(&panel, &ui::DevicePanel::sourceStarted, this, [&](io::ImuSource *src, const QJsonObject &d) {
+            QCOMPARE(d.value(QStringLiteral("decoder")).toObject().value(QStringLiteral("acc_unit")).toString(), QStringLiteral("m/s2"));
+            connect(src, &io::ImuSource::samplesReady, this, [&](const SampleBlock &b) {
+                az.insert(az.end(), b.acc[2].begin(), b.acc[2].end());
+                gz.insert(gz.end(), b.gyro[2].begin(), b.gyro[2].end());
+            });
+        });
+        QVERIFY(panel.connectDevice());
+        QTRY_COMPARE_WITH_TIMEOUT(az.size(), std::size_t(200), 10000);
+        QVERIFY2(std::abs(az.front() - 9.81) < 1e-9, qPrintable(QString::number(az.front())));
+        QVERIFY2(std::abs(gz.front() - 0.003) < 1e-12, qPrintable(QString::number(gz.front())));
+        panel.disconnectDevice();
+        // A column it does not know is one clear problem, before anything is opened.
+        s.textColumns = QStringLiteral("t,ax,ay,az,wobble");
+        panel.setSettings(s);
+        QSignalSpy problems(&panel, &ui::DevicePanel::problem);
+        QVERIFY(!panel.connectDevice());
+        QCOMPARE(problems.count(), 1);
+        QVERIFY(problems.first().at(0).toString().contains(QStringLiteral("wobble")));
     }
 
     void aRawCaptureCanBeRecordedAtItsOwnRate()

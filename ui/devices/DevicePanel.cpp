@@ -2,8 +2,6 @@
 
 #include "devices/StoredReplaySource.h"
 #include "io/ReplaySource.h"
-#include <QFileInfo>
-#include <QFileDialog>
 #include "io/SerialSource.h"
 #include "io/SimulatedSource.h"
 #include "io/protocol/FrameDecoder.h"
@@ -16,6 +14,8 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QIntValidator>
@@ -24,6 +24,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStackedWidget>
 #include <QThread>
 #include <QToolButton>
@@ -158,12 +159,17 @@ DevicePanel::DevicePanel(LabDatabase *database, QWidget *parent)
     m_speed->setToolTip(tr("How fast the replay runs: 1 = as recorded, 10 = ten times faster"));
     spf->addRow(tr("Speed:"), m_speed);
     column->addWidget(speedRow);
+    buildProtocolOptions(box);
+    column->addWidget(m_protocolOptions);
     const auto showPage = [this, speedRow](int index) {
         m_pages->setCurrentIndex(index);
         const auto kind = static_cast<DeviceSettings::Kind>(index);
         speedRow->setVisible(kind == DeviceSettings::Kind::Replay || kind == DeviceSettings::Kind::Capture);
+        showProtocolOptions();
     };
     connect(m_kind, &QComboBox::currentIndexChanged, this, showPage);
+    connect(m_protocol, &QComboBox::currentIndexChanged, this, &DevicePanel::showProtocolOptions);
+    connect(m_captureProtocol, &QComboBox::currentIndexChanged, this, &DevicePanel::showProtocolOptions);
     showPage(m_kind->currentIndex());
 
     auto *row = new QHBoxLayout;
@@ -206,6 +212,82 @@ DevicePanel::~DevicePanel()
     }
 }
 
+void DevicePanel::buildProtocolOptions(QWidget *parent)
+{
+    // What a decoder cannot learn from the bytes: a text unit's columns and units, which MAVLink
+    // system to listen to. Without them a unit printing m/s² would be read as g.
+    m_protocolOptions = new QGroupBox(tr("Protocol settings"), parent);
+    m_protocolOptions->setObjectName(QStringLiteral("protocolOptions"));
+    auto *stack = new QStackedWidget(m_protocolOptions);
+    stack->setObjectName(QStringLiteral("protocolOptionPages"));
+    auto *outer = new QVBoxLayout(m_protocolOptions);
+    outer->addWidget(stack);
+
+    auto *text = new QWidget(stack);
+    auto *tf = new QFormLayout(text);
+    tf->setContentsMargins(0, 0, 0, 0);
+    m_textColumns = new QLineEdit(text);
+    m_textColumns->setObjectName(QStringLiteral("textColumns"));
+    m_textColumns->setPlaceholderText(tr("from a header line, else ax,ay,az,gx,gy,gz"));
+    m_textColumns->setToolTip(tr("Column roles in order: t (time), n (counter), ax ay az, gx gy gz, temp, - to skip"));
+    const auto unitBox = [text](const char *name, const QList<std::pair<QString, QString>> &items, const QString &tip) {
+        auto *b = new QComboBox(text);
+        b->setObjectName(QLatin1String(name));
+        for (const auto &[label, key] : items)
+            b->addItem(label, key);
+        b->setToolTip(tip);
+        return b;
+    };
+    m_textAccUnit = unitBox("textAccUnit", {{tr("g"), QStringLiteral("g")}, {tr("m/s²"), QStringLiteral("m/s2")}},
+                            tr("The unit the device prints its accelerations in"));
+    m_textGyroUnit = unitBox("textGyroUnit", {{tr("°/s"), QStringLiteral("dps")}, {tr("rad/s"), QStringLiteral("rad/s")}},
+                             tr("The unit the device prints its angular rates in"));
+    m_textTimeUnit = unitBox("textTimeUnit",
+                             {{tr("s"), QStringLiteral("s")}, {tr("ms"), QStringLiteral("ms")}, {tr("µs"), QStringLiteral("us")}},
+                             tr("The unit of the t column, when there is one"));
+    m_textPrefix = new QLineEdit(text);
+    m_textPrefix->setObjectName(QStringLiteral("textPrefix"));
+    m_textPrefix->setPlaceholderText(tr("any record"));
+    m_textPrefix->setToolTip(tr("Accept only records that start with this label and a colon, e.g. Uni"));
+    tf->addRow(tr("Columns:"), m_textColumns);
+    tf->addRow(tr("Acceleration in:"), m_textAccUnit);
+    tf->addRow(tr("Angular rate in:"), m_textGyroUnit);
+    tf->addRow(tr("Time in:"), m_textTimeUnit);
+    tf->addRow(tr("Record prefix:"), m_textPrefix);
+    stack->addWidget(text);
+
+    auto *mav = new QWidget(stack);
+    auto *mf = new QFormLayout(mav);
+    mf->setContentsMargins(0, 0, 0, 0);
+    const auto idBox = [mav](const char *name, const QString &tip) {
+        auto *b = new QSpinBox(mav);
+        b->setObjectName(QLatin1String(name));
+        b->setRange(-1, 255);
+        b->setSpecialValueText(tr("any"));
+        b->setToolTip(tip);
+        return b;
+    };
+    m_mavSystem = idBox("mavSystemId", tr("Listen only to this MAVLink system id (any: the first IMU message seen)"));
+    m_mavComponent = idBox("mavComponentId", tr("Listen only to this MAVLink component id"));
+    mf->addRow(tr("System id:"), m_mavSystem);
+    mf->addRow(tr("Component id:"), m_mavComponent);
+    stack->addWidget(mav);
+
+    auto *none = new QLabel(tr("Nothing to set: the messages carry their units."), stack);
+    none->setWordWrap(true);
+    stack->addWidget(none);
+}
+
+void DevicePanel::showProtocolOptions()
+{
+    const auto kind = static_cast<DeviceSettings::Kind>(m_kind->currentIndex());
+    const bool framed = kind == DeviceSettings::Kind::Serial || kind == DeviceSettings::Kind::Capture;
+    m_protocolOptions->setVisible(framed);
+    const QString protocol = (kind == DeviceSettings::Kind::Capture ? m_captureProtocol : m_protocol)->currentData().toString();
+    auto *stack = m_protocolOptions->findChild<QStackedWidget *>(QStringLiteral("protocolOptionPages"));
+    stack->setCurrentIndex(protocol == QLatin1String("text") ? 0 : protocol == QLatin1String("mavlink") ? 1 : 2);
+}
+
 DeviceSettings DevicePanel::settings() const
 {
     DeviceSettings s;
@@ -219,6 +301,13 @@ DeviceSettings DevicePanel::settings() const
     s.speed = m_speed->value();
     s.capturePath = m_capturePath->text().trimmed();
     s.captureProtocol = m_captureProtocol->currentData().toString();
+    s.textColumns = m_textColumns->text().trimmed();
+    s.textAccUnit = m_textAccUnit->currentData().toString();
+    s.textGyroUnit = m_textGyroUnit->currentData().toString();
+    s.textTimeUnit = m_textTimeUnit->currentData().toString();
+    s.textPrefix = m_textPrefix->text().trimmed();
+    s.mavSystemId = m_mavSystem->value();
+    s.mavComponentId = m_mavComponent->value();
     return s;
 }
 
@@ -238,6 +327,15 @@ void DevicePanel::setSettings(const DeviceSettings &s)
     m_capturePath->setText(s.capturePath);
     if (const int i = m_captureProtocol->findData(s.captureProtocol); i >= 0)
         m_captureProtocol->setCurrentIndex(i);
+    m_textColumns->setText(s.textColumns);
+    for (auto [box, key] : {std::pair{m_textAccUnit, s.textAccUnit}, std::pair{m_textGyroUnit, s.textGyroUnit},
+                            std::pair{m_textTimeUnit, s.textTimeUnit}})
+        if (const int i = box->findData(key); i >= 0)
+            box->setCurrentIndex(i);
+    m_textPrefix->setText(s.textPrefix);
+    m_mavSystem->setValue(s.mavSystemId);
+    m_mavComponent->setValue(s.mavComponentId);
+    showProtocolOptions();
 }
 
 void DevicePanel::saveSettings() const
@@ -301,11 +399,6 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
         return new io::SimulatedSource(*m, sim::Environment::torino(), s.seed);
     }
     case DeviceSettings::Kind::Serial: {
-        io::protocol::Protocol p;
-        if (!io::protocol::parseProtocol(s.protocol, &p)) {
-            *error = tr("Unknown protocol %1").arg(s.protocol);
-            return nullptr;
-        }
         if (s.port.isEmpty()) {
             *error = tr("Choose or type a serial port first");
             return nullptr;
@@ -318,7 +411,12 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
                         {QStringLiteral("port"), s.port},
                         {QStringLiteral("protocol"), s.protocol},
                         {QStringLiteral("baud"), s.baud}};
-        return new io::SerialSource(ss, io::protocol::makeDecoder(p));
+        auto decoder = s.decoder(s.protocol, error);
+        if (!decoder)
+            return nullptr;
+        if (const QJsonObject d = s.decoderDescription(s.protocol); !d.isEmpty())
+            description->insert(QStringLiteral("decoder"), d);
+        return new io::SerialSource(ss, std::move(decoder));
     }
     case DeviceSettings::Kind::Replay: {
         if (!m_database || !m_database->isOpen() || s.recordingId <= 0) {
@@ -337,11 +435,6 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
         return new StoredReplaySource(m_database->path(), s.recordingId, s.speed);
     }
     case DeviceSettings::Kind::Capture: {
-        io::protocol::Protocol p;
-        if (!io::protocol::parseProtocol(s.captureProtocol, &p)) {
-            *error = tr("Unknown protocol %1").arg(s.captureProtocol);
-            return nullptr;
-        }
         if (s.capturePath.isEmpty() || !QFileInfo::exists(s.capturePath)) {
             *error = s.capturePath.isEmpty() ? tr("Choose a raw capture file first")
                                              : tr("No capture file at %1").arg(s.capturePath);
@@ -352,7 +445,12 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
                         {QStringLiteral("file"), s.capturePath},
                         {QStringLiteral("protocol"), s.captureProtocol},
                         {QStringLiteral("speed"), s.speed}};
-        auto *replay = new io::ReplaySource(s.capturePath, io::protocol::makeDecoder(p));
+        auto decoder = s.decoder(s.captureProtocol, error);
+        if (!decoder)
+            return nullptr;
+        if (const QJsonObject d = s.decoderDescription(s.captureProtocol); !d.isEmpty())
+            description->insert(QStringLiteral("decoder"), d);
+        auto *replay = new io::ReplaySource(s.capturePath, std::move(decoder));
         replay->setSpeed(s.speed);
         return replay;
     }
@@ -455,6 +553,7 @@ void DevicePanel::updateControls()
     m_kind->setEnabled(!on);
     m_pages->setEnabled(!on);
     m_speed->setEnabled(!on); // the source is paced when it starts
+    m_protocolOptions->setEnabled(!on);
     QString colour = QStringLiteral("gray");
     if (m_state == State::Running)
         colour = QStringLiteral("#2e9d45");

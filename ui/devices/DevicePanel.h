@@ -16,6 +16,8 @@ class QCheckBox;
 class QComboBox;
 class QLineEdit;
 class QDoubleSpinBox;
+class QGroupBox;
+class QSpinBox;
 class QLabel;
 class QPushButton;
 class QStackedWidget;
@@ -75,6 +77,8 @@ Q_SIGNALS:
 
 private:
     io::ImuSource *createSource(const DeviceSettings &s, QString *error, QJsonObject *description);
+    void buildProtocolOptions(QWidget *parent);
+    void showProtocolOptions();
     void updateControls();
     void setStateInternal(io::ImuSource::State s);
 
@@ -93,6 +97,10 @@ private:
     QCheckBox *m_damaged;
     QComboBox *m_port, *m_protocol, *m_baud;
     QComboBox *m_recording;
+    QGroupBox *m_protocolOptions = nullptr;
+    QLineEdit *m_textColumns = nullptr, *m_textPrefix = nullptr;
+    QComboBox *m_textAccUnit = nullptr, *m_textGyroUnit = nullptr, *m_textTimeUnit = nullptr;
+    QSpinBox *m_mavSystem = nullptr, *m_mavComponent = nullptr;
     QDoubleSpinBox *m_speed;
     QLineEdit *m_capturePath = nullptr;
     QComboBox *m_captureProtocol = nullptr;

@@ -1,5 +1,9 @@
 #include "devices/DeviceSettings.h"
 
+#include "io/protocol/MavLinkDecoder.h"
+#include "io/protocol/TextLineDecoder.h"
+
+#include <QCoreApplication>
 #include <QSettings>
 
 namespace imulab::ui {
@@ -29,6 +33,13 @@ void DeviceSettings::save(QSettings &s) const
     s.setValue(QStringLiteral("replay/speed"), speed);
     s.setValue(QStringLiteral("capture/path"), capturePath);
     s.setValue(QStringLiteral("capture/protocol"), captureProtocol);
+    s.setValue(QStringLiteral("text/columns"), textColumns);
+    s.setValue(QStringLiteral("text/accUnit"), textAccUnit);
+    s.setValue(QStringLiteral("text/gyroUnit"), textGyroUnit);
+    s.setValue(QStringLiteral("text/timeUnit"), textTimeUnit);
+    s.setValue(QStringLiteral("text/prefix"), textPrefix);
+    s.setValue(QStringLiteral("mavlink/systemId"), mavSystemId);
+    s.setValue(QStringLiteral("mavlink/componentId"), mavComponentId);
     s.endGroup();
 }
 
@@ -50,6 +61,13 @@ DeviceSettings DeviceSettings::load(QSettings &s)
     d.speed = s.value(QStringLiteral("replay/speed"), d.speed).toDouble();
     d.capturePath = s.value(QStringLiteral("capture/path"), d.capturePath).toString();
     d.captureProtocol = s.value(QStringLiteral("capture/protocol"), d.captureProtocol).toString();
+    d.textColumns = s.value(QStringLiteral("text/columns"), d.textColumns).toString();
+    d.textAccUnit = s.value(QStringLiteral("text/accUnit"), d.textAccUnit).toString();
+    d.textGyroUnit = s.value(QStringLiteral("text/gyroUnit"), d.textGyroUnit).toString();
+    d.textTimeUnit = s.value(QStringLiteral("text/timeUnit"), d.textTimeUnit).toString();
+    d.textPrefix = s.value(QStringLiteral("text/prefix"), d.textPrefix).toString();
+    d.mavSystemId = s.value(QStringLiteral("mavlink/systemId"), d.mavSystemId).toInt();
+    d.mavComponentId = s.value(QStringLiteral("mavlink/componentId"), d.mavComponentId).toInt();
     s.endGroup();
     return d;
 }
@@ -58,7 +76,59 @@ bool DeviceSettings::operator==(const DeviceSettings &o) const
 {
     return kind == o.kind && preset == o.preset && damaged == o.damaged && seed == o.seed && port == o.port &&
            protocol == o.protocol && baud == o.baud && recordingId == o.recordingId && speed == o.speed &&
-           capturePath == o.capturePath && captureProtocol == o.captureProtocol;
+           capturePath == o.capturePath && captureProtocol == o.captureProtocol && textColumns == o.textColumns &&
+           textAccUnit == o.textAccUnit && textGyroUnit == o.textGyroUnit && textTimeUnit == o.textTimeUnit &&
+           textPrefix == o.textPrefix && mavSystemId == o.mavSystemId && mavComponentId == o.mavComponentId;
+}
+
+std::unique_ptr<io::protocol::FrameDecoder> DeviceSettings::decoder(const QString &name, QString *error) const
+{
+    using namespace io::protocol;
+    const auto tr = [](const char *t) { return QCoreApplication::translate("imulab::ui::DeviceSettings", t); };
+    Protocol p;
+    if (!parseProtocol(name, &p)) {
+        *error = tr("Unknown protocol %1").arg(name);
+        return nullptr;
+    }
+    if (p == Protocol::MavLink) {
+        MavLinkDecoder::Options o;
+        o.systemId = mavSystemId;
+        o.componentId = mavComponentId;
+        return std::make_unique<MavLinkDecoder>(o);
+    }
+    if (p == Protocol::Text) {
+        TextLineDecoder::Options o;
+        if (!textColumns.trimmed().isEmpty()) {
+            for (const QString &c : textColumns.split(QLatin1Char(','))) {
+                bool known = false;
+                TextLineDecoder::roleFromName(c.trimmed(), &known);
+                if (!known) {
+                    *error = tr("Unknown text column '%1' (use t n ax ay az gx gy gz temp -)").arg(c.trimmed());
+                    return nullptr;
+                }
+                o.columns << c.trimmed();
+            }
+        }
+        if (!TextLineDecoder::parseAccUnit(textAccUnit, &o.accUnit) || !TextLineDecoder::parseGyroUnit(textGyroUnit, &o.gyroUnit) ||
+            !TextLineDecoder::parseTimeUnit(textTimeUnit, &o.timeUnit)) {
+            *error = tr("Unknown unit among %1, %2, %3").arg(textAccUnit, textGyroUnit, textTimeUnit);
+            return nullptr;
+        }
+        o.prefix = textPrefix.trimmed();
+        return std::make_unique<TextLineDecoder>(o);
+    }
+    return makeDecoder(p);
+}
+
+QJsonObject DeviceSettings::decoderDescription(const QString &name) const
+{
+    if (name == QLatin1String("text"))
+        return {{QStringLiteral("columns"), textColumns}, {QStringLiteral("acc_unit"), textAccUnit},
+                {QStringLiteral("gyro_unit"), textGyroUnit}, {QStringLiteral("time_unit"), textTimeUnit},
+                {QStringLiteral("prefix"), textPrefix}};
+    if (name == QLatin1String("mavlink"))
+        return {{QStringLiteral("system_id"), mavSystemId}, {QStringLiteral("component_id"), mavComponentId}};
+    return {};
 }
 
 } // namespace imulab::ui
