@@ -40,6 +40,7 @@ imulab_add_test(tst_sixpositiondevice ui/tst_sixpositiondevice.cpp GUI LIBS imul
 imulab_add_test(tst_deviceprobe ui/tst_deviceprobe.cpp LIBS imulab_ui)
 imulab_add_test(tst_recorder ui/tst_recorder.cpp GUI LIBS imulab_ui)
 imulab_add_test(tst_translations ui/tst_translations.cpp LIBS imulab_ui)
+imulab_add_test(tst_settingsdialog ui/tst_settingsdialog.cpp GUI LIBS imulab_ui)
 imulab_add_test(tst_livebuffer core/live/tst_livebuffer.cpp)
 imulab_add_test(tst_labdatabase ui/tst_labdatabase.cpp GUI LIBS imulab_ui)
 add_dependencies(tst_labdatabase imulab)

@@ -6,6 +6,10 @@ qt_add_library(imulab_ui STATIC
   Theme.cpp
   Translations.h
   Translations.cpp
+  DisplayUnits.h
+  DisplayUnits.cpp
+  SettingsDialog.h
+  SettingsDialog.cpp
   MainWindow.h
   MainWindow.cpp
   WelcomePage.h

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "NoticeBar.h"
+#include "SettingsDialog.h"
 #include "Theme.h"
 #include "WelcomePage.h"
 #include "allan/AllanView.h"
@@ -132,6 +133,20 @@ void MainWindow::createMenus()
     openDb->setObjectName(QStringLiteral("actionOpenDatabase"));
     openDb->setShortcut(QKeySequence(tr("Ctrl+Shift+O")));
     openDb->setStatusTip(tr("Open or create the SQLite file that holds units, sessions, recordings and results"));
+    QAction *settings = file->addAction(tr("S&ettings…"), this, [this] {
+        // One dialog; its choices apply at once.
+        auto *dialog = findChild<SettingsDialog *>();
+        if (!dialog) {
+            dialog = new SettingsDialog(m_database, this);
+            dialog->setAttribute(Qt::WA_DeleteOnClose);
+            connect(dialog, &SettingsDialog::chooseDatabase, this, &MainWindow::browseDatabase);
+        }
+        dialog->show();
+        dialog->raise();
+    });
+    settings->setObjectName(QStringLiteral("actionSettings"));
+    settings->setShortcut(QKeySequence(tr("Ctrl+,")));
+    settings->setStatusTip(tr("Lab database, display units, theme and language"));
     QAction *demo = file->addAction(tr("Create &demo data"), this, &MainWindow::createDemo);
     demo->setObjectName(QStringLiteral("actionCreateDemo"));
     demo->setStatusTip(tr("Add a virtual unit with six-position and static recordings, before and after vibration"));

@@ -2,6 +2,7 @@
 #include "AppLog.h"
 #include "MainWindow.h"
 #include "Theme.h"
+#include "SettingsDialog.h"
 #include "Translations.h"
 #include "lab/LabDatabase.h"
 
@@ -23,7 +24,8 @@ int main(int argc, char **argv)
     QApplication::setApplicationVersion(QLatin1String(imulab::kVersion));
     QApplication::setStyle(QStringLiteral("Fusion"));
 
-    imulab::ui::installTranslations();
+    const QString language = imulab::ui::SettingsDialog::language();
+    imulab::ui::installTranslations(language.isEmpty() ? QLocale() : QLocale(language));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "IMU Reliability Lab"));

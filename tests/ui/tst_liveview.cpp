@@ -37,7 +37,11 @@ class TestLiveView : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
-    void init() { QSettings().remove(QStringLiteral("live")); } // each test starts from the defaults
+    void init() // each test starts from the defaults
+    {
+        QSettings().remove(QStringLiteral("live"));
+        ui::DisplayUnits::instance().set(ui::DisplayUnits::Accel::MetresPerSecond2, ui::DisplayUnits::Rate::DegreesPerSecond);
+    }
 
     void drawsAtMostTwoPointsPerPixelColumnAt2kHz()
     {
@@ -63,7 +67,7 @@ private Q_SLOTS:
         view.setBuffer(fed(5, 200));
         view.refresh();
         const double inSi = maxValue(view.accelPlot()->graph(live::AccZ));
-        view.setUnits(ui::LiveView::AccelUnit::G, ui::LiveView::RateUnit::RadiansPerSecond);
+        view.setUnits(ui::DisplayUnits::Accel::G, ui::DisplayUnits::Rate::RadiansPerSecond);
         view.refresh();
         const double inG = maxValue(view.accelPlot()->graph(live::AccZ));
         QVERIFY(std::abs(inSi / inG - units::kG) < 1e-9);
@@ -84,6 +88,9 @@ private Q_SLOTS:
         ui::LiveView again;
         QCOMPARE(again.windowSeconds(), 300.0);
         QVERIFY(again.accelPlot()->yAxis->label().contains(QLatin1String("[mg]")));
+        // The units are the application's, kept where the next start reads them.
+        QCOMPARE(QSettings().value(QStringLiteral("display/accelUnit")).toInt(), int(ui::DisplayUnits::Accel::MilliG));
+        QCOMPARE(ui::DisplayUnits::instance().accelName(), QStringLiteral("mg"));
     }
 
     void channelTogglesShowAndHideTheirCurves()

@@ -1,5 +1,6 @@
 // The Review tab: overview of the whole recording, zoom down to single samples, statistics of the span,
 // CSV export of the span, and an Allan deviation produced from the UI path (Units → Review → Allan).
+#include "DisplayUnits.h"
 #include "MainWindow.h"
 #include "allan/AllanPlot.h"
 #include "allan/AllanView.h"
@@ -101,6 +102,31 @@ private Q_SLOTS:
         QCOMPARE(v.spanStart(), 0.0);
         v.showWhole();
         QCOMPARE(v.spanEnd(), 599.99);
+    }
+
+    void theDisplayUnitsApplyToTheReview()
+    {
+        ui::LabDatabase db;
+        QVERIFY(db.open(m_path));
+        ui::ReviewView v(&db);
+        v.resize(1200, 800);
+        v.show();
+        QSignalSpy loaded(&v, &ui::ReviewView::spanLoaded);
+        QVERIFY(v.openRecording(m_static));
+        QVERIFY(loaded.wait(10000));
+        v.setSpan(100, 110);
+        QVERIFY(loaded.wait(10000));
+        const double siMean = QLocale().toDouble(v.statsTable()->item(2, 0)->text().section(QLatin1Char(' '), 0, 0));
+        loaded.clear();
+        ui::DisplayUnits::instance().set(ui::DisplayUnits::Accel::MilliG, ui::DisplayUnits::Rate::RadiansPerSecond);
+        QVERIFY(loaded.wait(10000));
+        QTRY_VERIFY(v.statsTable()->item(2, 0)->text().endsWith(QStringLiteral(" mg")));
+        QVERIFY(v.statsTable()->item(3, 1)->text().endsWith(QStringLiteral(" rad/s")));
+        QCOMPARE(v.spanStart(), 100.0); // the same span, in the new units
+        const double mg = QLocale().toDouble(v.statsTable()->item(2, 0)->text().section(QLatin1Char(' '), 0, 0));
+        QVERIFY2(std::abs(mg - siMean / 9.80665e-3) < 0.01 * std::abs(siMean / 9.80665e-3), qPrintable(QString::number(mg)));
+        QVERIFY(v.findChild<QCustomPlot *>(QStringLiteral("reviewAccel"))->yAxis->label().contains(QStringLiteral("mg")));
+        ui::DisplayUnits::instance().set(ui::DisplayUnits::Accel::MetresPerSecond2, ui::DisplayUnits::Rate::DegreesPerSecond);
     }
 
     void spanStatisticsMatchADirectComputation()

@@ -13,6 +13,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -124,28 +125,23 @@ LiveView::LiveView(QWidget *parent)
     layout->addWidget(m_temp, 1);
     layout->addWidget(readout);
 
-    // Display choices are the user's and survive a restart (QSettings "live/…").
+    // The window survives a restart (QSettings "live/window"); the units are the application's.
     {
         QSettings settings;
         const double window = settings.value(QStringLiteral("live/window"), 10.0).toDouble();
         if (m_windowBox->findData(window) >= 0)
             setWindowSeconds(window);
-        const int acc = settings.value(QStringLiteral("live/accelUnit"), 0).toInt();
-        const int rate = settings.value(QStringLiteral("live/rateUnit"), 0).toInt();
-        setUnits(AccelUnit(std::clamp(acc, 0, 2)), RateUnit(std::clamp(rate, 0, 1)));
     }
+    showUnits();
+    connect(&DisplayUnits::instance(), &DisplayUnits::changed, this, &LiveView::showUnits);
     connect(m_windowBox, &QComboBox::currentIndexChanged, this, [this](int i) {
         setWindowSeconds(m_windowBox->itemData(i).toDouble());
         QSettings().setValue(QStringLiteral("live/window"), m_window);
     });
-    connect(m_accUnitBox, &QComboBox::currentIndexChanged, this, [this](int i) {
-        setUnits(AccelUnit(i), m_rateUnit);
-        QSettings().setValue(QStringLiteral("live/accelUnit"), i);
-    });
-    connect(m_rateUnitBox, &QComboBox::currentIndexChanged, this, [this](int i) {
-        setUnits(m_accUnit, RateUnit(i));
-        QSettings().setValue(QStringLiteral("live/rateUnit"), i);
-    });
+    connect(m_accUnitBox, &QComboBox::currentIndexChanged, this,
+            [this](int i) { setUnits(DisplayUnits::Accel(i), DisplayUnits::instance().rate()); });
+    connect(m_rateUnitBox, &QComboBox::currentIndexChanged, this,
+            [this](int i) { setUnits(DisplayUnits::instance().accel(), DisplayUnits::Rate(i)); });
     connect(m_pause, &QToolButton::toggled, this, &LiveView::setPaused);
     connect(m_timer, &QTimer::timeout, this, [this] {
         if (isVisible()) // a hidden tab costs nothing
@@ -182,12 +178,14 @@ void LiveView::setChannelVisible(Channel c, bool visible)
         m_show[c]->setChecked(visible);
 }
 
-void LiveView::setUnits(AccelUnit a, RateUnit r)
+void LiveView::setUnits(DisplayUnits::Accel a, DisplayUnits::Rate r) { DisplayUnits::instance().set(a, r); }
+
+void LiveView::showUnits()
 {
-    m_accUnit = a;
-    m_rateUnit = r;
-    m_accUnitBox->setCurrentIndex(int(a));
-    m_rateUnitBox->setCurrentIndex(int(r));
+    const auto &d = DisplayUnits::instance();
+    const QSignalBlocker blockAcc(m_accUnitBox), blockRate(m_rateUnitBox);
+    m_accUnitBox->setCurrentIndex(int(d.accel()));
+    m_rateUnitBox->setCurrentIndex(int(d.rate()));
     m_acc->yAxis->setLabel(tr("specific force [%1]").arg(unit(Channel::AccX)));
     m_gyro->yAxis->setLabel(tr("angular rate [%1]").arg(unit(Channel::GyroX)));
 }
@@ -195,18 +193,18 @@ void LiveView::setUnits(AccelUnit a, RateUnit r)
 double LiveView::scale(Channel c) const
 {
     if (c <= Channel::AccZ || c == Channel::AccNorm)
-        return m_accUnit == AccelUnit::G ? 1 / units::kG : m_accUnit == AccelUnit::MilliG ? 1 / units::kMilliG : 1.0;
+        return DisplayUnits::instance().accelScale();
     if (c <= Channel::GyroZ)
-        return m_rateUnit == RateUnit::DegreesPerSecond ? 1 / units::kDegree : 1.0;
+        return DisplayUnits::instance().rateScale();
     return 1.0;
 }
 
 QString LiveView::unit(Channel c) const
 {
     if (c <= Channel::AccZ || c == Channel::AccNorm)
-        return m_accUnit == AccelUnit::G ? tr("g") : m_accUnit == AccelUnit::MilliG ? tr("mg") : tr("m/s²");
+        return DisplayUnits::instance().accelName();
     if (c <= Channel::GyroZ)
-        return m_rateUnit == RateUnit::DegreesPerSecond ? tr("°/s") : tr("rad/s");
+        return DisplayUnits::instance().rateName();
     return tr("°C");
 }
 

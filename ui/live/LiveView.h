@@ -1,5 +1,6 @@
 #pragma once
 
+#include "DisplayUnits.h"
 #include "live/LiveBuffer.h"
 
 #include <QWidget>
@@ -33,9 +34,8 @@ public:
     [[nodiscard]] bool isPaused() const { return m_paused; }
     void setChannelVisible(live::Channel c, bool visible);
 
-    enum class AccelUnit { MetresPerSecond2, G, MilliG };
-    enum class RateUnit { DegreesPerSecond, RadiansPerSecond };
-    void setUnits(AccelUnit a, RateUnit r);
+    /// The application's display units (DisplayUnits): the boxes here change them for every view.
+    void setUnits(DisplayUnits::Accel a, DisplayUnits::Rate r);
 
     /// Prepares one frame now (the timer calls it): decimation and plot data, replot queued.
     /// Returns the time it took, ms; lastFrameMs() keeps the timer's last one.
@@ -47,6 +47,7 @@ public:
 
 private:
     void updateReadout();
+    void showUnits();
     [[nodiscard]] double scale(live::Channel c) const;
     [[nodiscard]] QString unit(live::Channel c) const;
 
@@ -59,8 +60,6 @@ private:
     std::array<QLabel *, live::ChannelCount> m_readout{};
     double m_window = 10;
     bool m_paused = false;
-    AccelUnit m_accUnit = AccelUnit::MetresPerSecond2;
-    RateUnit m_rateUnit = RateUnit::DegreesPerSecond;
     int m_frame = 0;
     double m_lastFrameMs = 0;
 };

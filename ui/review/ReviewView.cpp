@@ -1,4 +1,5 @@
 #include "review/ReviewView.h"
+#include "DisplayUnits.h"
 #include "lab/DisplayNames.h"
 
 #include "Theme.h"
@@ -39,9 +40,9 @@ namespace {
 const QColor kColors[6] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0x1f, 0x77, 0xb4),
                            QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0x1f, 0x77, 0xb4)};
 const char *kNames[6] = {"acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z"};
-/// Display scale: acceleration in m/s², angular rate in °/s.
-double displayScale(int c) { return c < 3 ? 1.0 : 1.0 / units::kDegreePerSecond; }
-QString displayUnit(int c) { return c < 3 ? QStringLiteral("m/s²") : QStringLiteral("°/s"); }
+/// Display scale and unit of a channel: the application's display units.
+double displayScale(int c) { return c < 3 ? DisplayUnits::instance().accelScale() : DisplayUnits::instance().rateScale(); }
+QString displayUnit(int c) { return c < 3 ? DisplayUnits::instance().accelName() : DisplayUnits::instance().rateName(); }
 /// A never-shown plot has no paint buffer yet: replotting it only draws warnings. showEvent() catches up.
 void replotIfShown(QCustomPlot *p)
 {
@@ -187,16 +188,20 @@ ReviewView::ReviewView(LabDatabase *database, QWidget *parent)
     m_overview = makePlot(QStringLiteral("reviewOverview"));
     m_overview->setMinimumHeight(110);
     m_overview->setMaximumHeight(160);
-    // Named, not only the unit: rotated, the right axis' "°/s" reads upwards as "s/°".
-    m_overview->yAxis->setLabel(tr("acc, m/s²"));
     m_overview->yAxis2->setVisible(true);
-    m_overview->yAxis2->setLabel(tr("gyro, °/s"));
     m_overview->xAxis->setLabel(tr("whole recording, s"));
     m_acc = makePlot(QStringLiteral("reviewAccel"));
-    m_acc->yAxis->setLabel(tr("specific force (m/s²)"));
     m_gyro = makePlot(QStringLiteral("reviewRate"));
-    m_gyro->yAxis->setLabel(tr("angular rate (°/s)"));
     m_gyro->xAxis->setLabel(tr("time (s)"));
+    labelAxes();
+    connect(&DisplayUnits::instance(), &DisplayUnits::changed, this, [this] {
+        labelAxes();
+        if (m_recording.id > 0) { // drawn again in the new units, on the same span
+            const double t0 = m_t0, t1 = m_t1;
+            if (openRecording(m_recording.id))
+                setSpan(t0, t1);
+        }
+    });
     for (int c = 0; c < 6; ++c) {
         QCustomPlot *p = c < 3 ? m_acc : m_gyro;
         QCPGraph *hi = p->addGraph();
@@ -298,6 +303,16 @@ ReviewView::~ReviewView()
     delete m_context;
 }
 
+void ReviewView::labelAxes()
+{
+    // Named, not only the unit: rotated, the right axis' "°/s" reads upwards as "s/°".
+    m_overview->yAxis->setLabel(tr("acc, %1").arg(displayUnit(0)));
+    m_overview->yAxis2->setLabel(tr("gyro, %1").arg(displayUnit(3)));
+    m_acc->yAxis->setLabel(tr("specific force (%1)").arg(displayUnit(0)));
+    m_gyro->yAxis->setLabel(tr("angular rate (%1)").arg(displayUnit(3)));
+    replotIfShown(m_overview);
+}
+
 void ReviewView::showEvent(QShowEvent *event)
 {
     QWidget::showEvent(event);
@@ -359,7 +374,7 @@ bool ReviewView::openRecording(qint64 id)
     m_info->setText(tr("%1 samples at %2 Hz over %3 — %4").arg(QLocale().toString(r->sampleCount))
                         .arg(r->sampleRate)
                         .arg(seconds >= 3600 ? tr("%1 h").arg(seconds / 3600, 0, 'f', 2) : tr("%1 min").arg(seconds / 60, 0, 'f', 1))
-                        .arg(r->status));
+                        .arg(statusName(r->status)));
     for (QPushButton *b : {m_whole, m_export, m_allan})
         b->setEnabled(true);
     // The overview of the whole recording, once.

@@ -93,6 +93,7 @@ protected:
     void showEvent(QShowEvent *event) override;
 
 private:
+    void labelAxes();
     struct Worker;
     void post(std::function<void(Worker &)> job);
     void scheduleLoad();
