@@ -21,6 +21,10 @@ public:
     [[nodiscard]] std::vector<AuditEntry> entries(const QString &entity = {}, std::optional<qint64> entityId = {},
                                                   QString *error = nullptr) const;
     [[nodiscard]] const QString &actor() const { return m_actor; }
+    /// Replaces the notes of row `id` of `table` (sessions, steps, recordings), audited as an update
+    /// of `entity` with the text before and after; the same text again writes nothing. The caller
+    /// holds the transaction.
+    bool replaceNotes(const QString &table, const QString &entity, qint64 id, const QString &notes, QString *error) const;
 
 private:
     QSqlDatabase m_db;

@@ -175,6 +175,12 @@ bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error)
            tx.commit(error);
 }
 
+bool RecordingRepository::setNotes(qint64 id, const QString &notes, QString *error) const
+{
+    Transaction tx(m_db);
+    return m_audit.replaceNotes(QStringLiteral("recordings"), QStringLiteral("recording"), id, notes, error) && tx.commit(error);
+}
+
 bool RecordingRepository::remove(qint64 id, QString *error) const
 {
     Transaction tx(m_db);

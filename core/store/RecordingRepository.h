@@ -32,6 +32,8 @@ public:
     /// Sets the nominal rate of a recording that has no chunks yet: a serial device's rate is only
     /// known once it has been measured, and the writer sizes its chunks from it when it starts.
     bool setNominalRate(qint64 id, double rate, QString *error) const;
+    /// Replaces the notes; audited with the text before and after (an unchanged text writes nothing).
+    bool setNotes(qint64 id, const QString &notes, QString *error) const;
     bool seal(qint64 id, const QString &status, const QString &message, const QString &action, QString *error) const;
 
     /// Deletes the recording with its samples, overview, channels and segments in one transaction, audited

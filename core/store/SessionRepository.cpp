@@ -164,22 +164,7 @@ bool SessionRepository::setNotesOf(const QString &table, const QString &entity, 
                                    QString *error) const
 {
     Transaction tx(m_db);
-    Statement before(m_db, QStringLiteral("SELECT notes FROM %1 WHERE id = ?").arg(table));
-    if (!before.exec({id}))
-        return fail(error, before.error());
-    if (!before.next())
-        return fail(error, entity == QLatin1String("step") ? tr("no step with id %1").arg(id)
-                                                           : tr("no session with id %1").arg(id));
-    const QString old = before.value(0).toString();
-    before.query().finish();
-    if (old == notes) // saving the same text again is not a change worth an audit entry
-        return tx.commit(error);
-    Statement q(m_db, QStringLiteral("UPDATE %1 SET notes = ? WHERE id = ?").arg(table));
-    if (!q.exec({notes, id}))
-        return fail(error, q.error());
-    const QJsonObject details{{QStringLiteral("before"), QJsonObject{{QStringLiteral("notes"), old}}},
-                              {QStringLiteral("after"), QJsonObject{{QStringLiteral("notes"), notes}}}};
-    return m_audit.append(QStringLiteral("update"), entity, id, details, error) && tx.commit(error);
+    return m_audit.replaceNotes(table, entity, id, notes, error) && tx.commit(error);
 }
 
 bool SessionRepository::remove(qint64 sessionId, QString *error) const

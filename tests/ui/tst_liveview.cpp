@@ -60,6 +60,28 @@ private Q_SLOTS:
         QVERIFY(std::abs(maxValue(az) - 9.8) < 0.5);
     }
 
+    void autoscaleOffKeepsTheVerticalRange()
+    {
+        ui::LiveView view;
+        view.resize(900, 700);
+        view.setBuffer(fed(5, 200));
+        QVERIFY(view.autoscales()); // on by default: the data fill the axes
+        view.refresh();
+        const QCPRange fitted = view.accelPlot()->yAxis->range();
+        QVERIFY(fitted.upper > 9 && fitted.upper < 12);
+        view.setAutoscale(false);
+        view.accelPlot()->yAxis->setRange(9.7, 9.9); // a close look at a_z
+        view.setBuffer(fed(5, 200));
+        view.refresh();
+        QCOMPARE(view.accelPlot()->yAxis->range().lower, 9.7);
+        QCOMPARE(view.accelPlot()->yAxis->range().upper, 9.9);
+        ui::LiveView again; // remembered
+        QVERIFY(!again.autoscales());
+        view.setAutoscale(true);
+        view.refresh();
+        QVERIFY(view.accelPlot()->yAxis->range().upper > 9.9);
+    }
+
     void unitsChangeTheNumbersNotTheData()
     {
         ui::LiveView view;

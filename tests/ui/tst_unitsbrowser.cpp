@@ -216,6 +216,21 @@ private Q_SLOTS:
         QCOMPARE(store::SessionRepository(db.db(), {}).byId(sid)->steps[3].notes, QStringLiteral("2 h random, 5 g rms"));
         // only the Notes column is editable
         QVERIFY(!(b.stepsModel()->flags(b.stepsModel()->index(3, ui::StepsModel::Status)) & Qt::ItemIsEditable));
+
+        // a recording's notes: the same, audited, and only its Notes cell
+        auto *recs = b.recordingsModel();
+        QVERIFY(recs->rowCount() > 0);
+        const QModelIndex note = recs->index(0, ui::RecordingsModel::Notes);
+        QVERIFY(recs->flags(note) & Qt::ItemIsEditable);
+        QVERIFY(!(recs->flags(recs->index(0, ui::RecordingsModel::Samples)) & Qt::ItemIsEditable));
+        const qint64 recordingId = recs->recording(0).id;
+        const QString earlier = recs->recording(0).notes;
+        QVERIFY(recs->setData(note, QStringLiteral("cable re-seated at 02:10")));
+        QTRY_VERIFY2(b.outcome().contains(QStringLiteral("Notes of recording %1 saved").arg(recordingId)), qPrintable(b.outcome()));
+        QCOMPARE(store::RecordingRepository(db.db(), {}).byId(recordingId)->notes, QStringLiteral("cable re-seated at 02:10"));
+        const auto audit = store::AuditLog(db.db(), {}).entries(QStringLiteral("recording"), recordingId);
+        QVERIFY(!audit.empty());
+        QCOMPARE(audit.back().details.value(QStringLiteral("before")).toObject().value(QStringLiteral("notes")).toString(), earlier);
     }
 
     void anEditInProgressSurvivesAReloadAndIsSavedWhenLeft()

@@ -88,6 +88,25 @@ LiveView::LiveView(QWidget *parent)
     m_pause->setCheckable(true);
     m_pause->setShortcut(QKeySequence(Qt::Key_Space));
     m_pause->setToolTip(tr("Freeze the plots (Space); acquisition and recording go on"));
+    m_autoscale = new QToolButton(this);
+    m_autoscale->setObjectName(QStringLiteral("autoscaleButton"));
+    m_autoscale->setText(tr("Autoscale"));
+    m_autoscale->setCheckable(true);
+    m_autoscale->setChecked(QSettings().value(QStringLiteral("live/autoscale"), true).toBool());
+    m_autoscale->setShortcut(QKeySequence(Qt::Key_A));
+    m_autoscale->setToolTip(tr("Fit the vertical axes to the window's data (A). Off, they stay put: the wheel zooms "
+                               "and a drag moves them, to watch a small change on a fixed scale."));
+    connect(m_autoscale, &QToolButton::toggled, this, [](bool on) { QSettings().setValue(QStringLiteral("live/autoscale"), on); });
+    m_accUnitBox->setToolTip(tr("Unit of the specific force: in the plots, the readout and every other view"));
+    m_rateUnitBox->setToolTip(tr("Unit of the angular rate: in the plots, the readout and every other view"));
+    for (QCustomPlot *p : {m_acc, m_gyro, m_temp}) {
+        // The vertical axis by hand; touching it turns autoscale off, so the hand's choice stays.
+        p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+        p->axisRect()->setRangeDrag(Qt::Vertical);
+        p->axisRect()->setRangeZoom(Qt::Vertical);
+        connect(p, &QCustomPlot::mousePress, this, [this] { m_autoscale->setChecked(false); });
+        connect(p, &QCustomPlot::mouseWheel, this, [this] { m_autoscale->setChecked(false); });
+    }
 
     auto *controls = new QHBoxLayout;
     controls->addWidget(new QLabel(tr("Window:"), this));
@@ -97,6 +116,7 @@ LiveView::LiveView(QWidget *parent)
     controls->addWidget(new QLabel(tr("Rate in:"), this));
     controls->addWidget(m_rateUnitBox);
     controls->addWidget(m_pause);
+    controls->addWidget(m_autoscale);
     controls->addSpacing(12);
     for (int c = 0; c < live::ChannelCount; ++c) {
         m_show[c] = new QCheckBox(channelName(Channel(c)), this);
@@ -149,6 +169,10 @@ LiveView::LiveView(QWidget *parent)
     });
     m_timer->start(33);
 }
+
+bool LiveView::autoscales() const { return m_autoscale->isChecked(); }
+
+void LiveView::setAutoscale(bool on) { m_autoscale->setChecked(on); }
 
 void LiveView::setBuffer(std::shared_ptr<const live::LiveBuffer> buffer) { m_buffer = std::move(buffer); }
 
@@ -242,9 +266,11 @@ double LiveView::refresh()
             g->setData(keys, values, true);
         }
         p->xAxis->setRange(-m_window, 0);
-        p->rescaleAxes(true);
-        p->xAxis->setRange(-m_window, 0);
-        p->yAxis->scaleRange(1.1);
+        if (m_autoscale->isChecked()) {
+            p->rescaleAxes(true);
+            p->xAxis->setRange(-m_window, 0);
+            p->yAxis->scaleRange(1.1);
+        }
         p->replot(QCustomPlot::rpQueuedReplot);
     }
     if (++m_frame % 6 == 0)

@@ -32,6 +32,8 @@ public:
     [[nodiscard]] double windowSeconds() const { return m_window; }
     void setPaused(bool paused);
     [[nodiscard]] bool isPaused() const { return m_paused; }
+    [[nodiscard]] bool autoscales() const;
+    void setAutoscale(bool on);
     void setChannelVisible(live::Channel c, bool visible);
 
     /// The application's display units (DisplayUnits): the boxes here change them for every view.
@@ -56,6 +58,7 @@ private:
     QTimer *m_timer;
     QComboBox *m_windowBox, *m_accUnitBox, *m_rateUnitBox;
     QToolButton *m_pause;
+    QToolButton *m_autoscale;
     std::array<QCheckBox *, live::ChannelCount> m_show{};
     std::array<QLabel *, live::ChannelCount> m_readout{};
     double m_window = 10;

@@ -6,6 +6,7 @@
 #include "store/UnitRepository.h"
 #include "units/Units.h"
 
+#include <QCoreApplication>
 #include <QLocale>
 
 #include <map>
@@ -215,23 +216,49 @@ QVariant StepsModel::data(const QModelIndex &index, int role) const
     return {};
 }
 
-bool StepsModel::setData(const QModelIndex &index, const QVariant &value, int role)
+namespace {
+/// An edit of a Notes cell: stored through `store` first, then shown; the model's signals say which.
+template <typename Model>
+bool editNotes(Model *model, const QModelIndex &index, const QVariant &value, int role, qint64 id, QString &notes,
+               const StepsModel::NotesStore &store)
 {
-    if (!index.isValid() || index.column() != Notes || role != Qt::EditRole)
+    if (!index.isValid() || index.column() != Model::Notes || role != Qt::EditRole)
         return false;
-    auto &s = m_steps[static_cast<std::size_t>(index.row())];
-    const QString notes = value.toString();
-    if (notes == s.notes)
+    const QString text = value.toString();
+    if (text == notes)
         return true;
-    QString error = tr("the lab database is not open");
-    if (!m_store || !m_store(s.id, notes, &error)) {
-        Q_EMIT saveFailed(index.row(), error);
+    QString error = QCoreApplication::translate("imulab::ui::StepsModel", "the lab database is not open");
+    if (!store || !store(id, text, &error)) {
+        Q_EMIT model->saveFailed(index.row(), error);
         return false;
     }
-    s.notes = notes;
-    Q_EMIT dataChanged(index, index, {Qt::DisplayRole, Qt::EditRole, Qt::ToolTipRole});
-    Q_EMIT notesSaved(index.row());
+    notes = text;
+    Q_EMIT model->dataChanged(index, index, {Qt::DisplayRole, Qt::EditRole, Qt::ToolTipRole});
+    Q_EMIT model->notesSaved(index.row());
     return true;
+}
+} // namespace
+
+bool StepsModel::setData(const QModelIndex &index, const QVariant &value, int role)
+{
+    if (!index.isValid())
+        return false;
+    auto &s = m_steps[static_cast<std::size_t>(index.row())];
+    return editNotes(this, index, value, role, s.id, s.notes, m_store);
+}
+
+Qt::ItemFlags RecordingsModel::flags(const QModelIndex &index) const
+{
+    const Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    return index.isValid() && index.column() == Notes ? f | Qt::ItemIsEditable : f;
+}
+
+bool RecordingsModel::setData(const QModelIndex &index, const QVariant &value, int role)
+{
+    if (!index.isValid())
+        return false;
+    auto &r = m_rows[static_cast<std::size_t>(index.row())].recording;
+    return editNotes(this, index, value, role, r.id, r.notes, m_store);
 }
 
 QVariant StepsModel::headerData(int section, Qt::Orientation o, int role) const
@@ -307,6 +334,8 @@ QVariant RecordingsModel::data(const QModelIndex &index, int role) const
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && index.column() == Status && !r.error.isEmpty())
         return r.error;
+    if (index.column() == Notes && (role == Qt::EditRole || (role == Qt::ToolTipRole && !r.notes.isEmpty())))
+        return r.notes;
     if (role != Qt::DisplayRole)
         return {};
     const QLocale l;
@@ -319,7 +348,7 @@ QVariant RecordingsModel::data(const QModelIndex &index, int role) const
     case Rate: return l.toString(r.sampleRate, 'f', 1);
     case Missing: return l.toString(r.counters.missingSamples);
     case Segments: return row.faces.join(QLatin1Char(' '));
-    case Notes: return r.notes;
+    case Notes: return r.notes.section(QLatin1Char('\n'), 0, 0);
     }
     return {};
 }

@@ -89,15 +89,24 @@ class RecordingsModel : public QAbstractTableModel
     Q_OBJECT
 public:
     enum Column { Id, Step, Status, Duration, Samples, Rate, Missing, Segments, Notes, ColumnCount };
+    using NotesStore = StepsModel::NotesStore;
     using QAbstractTableModel::QAbstractTableModel;
     bool reload(const QSqlDatabase &db, qint64 unitId, std::optional<qint64> sessionId, QString *error = nullptr);
+    void setNotesStore(NotesStore store) { m_store = std::move(store); }
+    [[nodiscard]] Qt::ItemFlags flags(const QModelIndex &index) const override;
+    bool setData(const QModelIndex &index, const QVariant &value, int role = Qt::EditRole) override;
     [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] int columnCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
     [[nodiscard]] QVariant headerData(int section, Qt::Orientation o, int role = Qt::DisplayRole) const override;
     [[nodiscard]] const store::Recording &recording(int row) const { return m_rows[static_cast<std::size_t>(row)].recording; }
 
+Q_SIGNALS:
+    void notesSaved(int row);
+    void saveFailed(int row, const QString &message);
+
 private:
+    NotesStore m_store;
     struct Row
     {
         store::Recording recording;

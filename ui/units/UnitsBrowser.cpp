@@ -85,6 +85,7 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     m_stepView = makeView(m_steps, this, QStringLiteral("stepsView"));
     m_stepView->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     m_recordingView = makeView(m_recordings, this, QStringLiteral("recordingsView"));
+    m_recordingView->setEditTriggers(QAbstractItemView::EditKeyPressed); // F2; Enter and a double-click open it
     m_results = new QTableWidget(0, 5, this);
     m_results->setObjectName(QStringLiteral("resultsTable"));
     m_results->setHorizontalHeaderLabels({tr("#"), tr("Kind"), tr("Created (UTC)"), tr("Inputs"), tr("Software")});
@@ -131,6 +132,17 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     connect(m_steps, &StepsModel::saveFailed, this, [this](int row, const QString &error) {
         refuse(tr("The notes of step %1 were not saved: %2").arg(m_steps->step(row).position).arg(error));
     });
+    m_recordings->setNotesStore([this](qint64 recordingId, const QString &notes, QString *error) {
+        return db().isValid() && store::RecordingRepository(db(), store::defaultActor()).setNotes(recordingId, notes, error);
+    });
+    connect(m_recordings, &RecordingsModel::notesSaved, this, [this](int row) {
+        const qint64 id = m_recordings->recording(row).id;
+        qCInfo(lcUnits) << "notes of recording" << id << "saved";
+        say(tr("Notes of recording %1 saved at %2 UTC.").arg(id).arg(nowUtcText()));
+    });
+    connect(m_recordings, &RecordingsModel::saveFailed, this, [this](int row, const QString &error) {
+        refuse(tr("The notes of recording %1 were not saved: %2").arg(m_recordings->recording(row).id).arg(error));
+    });
 
     m_deleteUnit = makeButton(tr("Delete unit…"), QStringLiteral("deleteUnit"),
                               tr("Delete the selected unit with all its sessions, steps and recordings, after a "
@@ -158,8 +170,10 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
         if (currentRecording() > 0)
             Q_EMIT reviewRequested(currentRecording());
     });
-    connect(m_recordingView, &QTableView::activated, this, [this] {
-        if (currentRecording() > 0)
+    connect(m_recordingView, &QTableView::activated, this, [this](const QModelIndex &index) {
+        if (index.column() == RecordingsModel::Notes) // the notes cell edits the notes instead
+            m_recordingView->edit(index);
+        else if (currentRecording() > 0)
             Q_EMIT reviewRequested(currentRecording());
     });
     m_delete = makeButton(tr("Delete recording…"), QStringLiteral("deleteRecording"),
