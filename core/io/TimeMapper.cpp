@@ -23,6 +23,12 @@ double nominalRate(double measured)
 
 void TimeMapper::reset() { *this = TimeMapper(); }
 
+double TimeMapper::rateHz() const
+{
+    constexpr std::size_t kEnough = 50;
+    return m_deviceIntervals >= kEnough && m_period > 0 ? 1.0 / m_period : m_rate;
+}
+
 double TimeMapper::jitter() const { return std::sqrt(std::max(0.0, m_var)); }
 
 void TimeMapper::noteInterval(double dt)
@@ -61,8 +67,10 @@ void TimeMapper::map(SampleBlock &b, std::size_t from, double hostArrival)
             if (m_haveDevice) {
                 if (dev < m_lastDevice - 1.0) // a restarted device clock
                     m_haveOffset = false;
-                else
+                else {
                     noteInterval(dev - m_lastDevice);
+                    ++m_deviceIntervals;
+                }
             }
             const double candidate = hostArrival - dev;
             if (!m_haveOffset || candidate < m_offset) {

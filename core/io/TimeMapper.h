@@ -26,7 +26,10 @@ public:
     /// Rewrites b.t[from..] from device time (NaN = none) to host time, given the read's arrival (s).
     void map(SampleBlock &b, std::size_t from, double hostArrival);
 
-    [[nodiscard]] double rateHz() const { return m_rate; }
+    /// Measured rate, Hz: from the device clock's intervals once there are a few dozen (exact from
+    /// the start, whatever burst arrived when the port opened), else samples per host second over
+    /// the last window of a second.
+    [[nodiscard]] double rateHz() const;
     [[nodiscard]] double jitter() const;
     [[nodiscard]] double period() const { return m_period; } ///< s, smoothed sample interval (0 = unknown)
     [[nodiscard]] double lastHostTime() const { return m_lastHost; }
@@ -56,6 +59,7 @@ private:
     double m_rate = 0;
     double m_windowStart = -1;
     std::size_t m_windowCount = 0;
+    std::size_t m_deviceIntervals = 0; ///< intervals of the device clock seen
 };
 
 } // namespace imulab::io

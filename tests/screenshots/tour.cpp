@@ -2,11 +2,12 @@
 // the same "Create the demo" path a newcomer uses) and saves a PNG of each. Run under Xvfb
 // (tests/screenshots/take.sh) or with QT_QPA_PLATFORM=offscreen.
 //   screenshot_tour OUTPUT_DIR
-#include "Translations.h"
 #include "AppLog.h"
 #include "MainWindow.h"
 #include "NoticeBar.h"
+#include "SettingsDialog.h"
 #include "Theme.h"
+#include "Translations.h"
 #include "allan/AllanView.h"
 #include "devices/BenchPage.h"
 #include "devices/DevicePanel.h"
@@ -18,6 +19,7 @@
 #include "store/RecordingRepository.h"
 #include "units/UnitsBrowser.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -136,5 +138,27 @@ int main(int argc, char **argv)
     tabs->setCurrentWidget(review);
     shoot(&window, out, QStringLiteral("07-review-dark.png"));
     ui::Theme::instance().set(ui::Theme::Kind::Light);
+
+    // Settings, and a text device's protocol settings on the Live tab.
+    if (auto *settings = window.findChild<QAction *>(QStringLiteral("actionSettings"))) {
+        settings->trigger();
+        if (auto *dialog = window.findChild<ui::SettingsDialog *>()) {
+            dialog->adjustSize();
+            shoot(dialog, out, QStringLiteral("08-settings.png"));
+            dialog->close();
+        }
+    }
+    device->disconnectDevice();
+    ui::DeviceSettings text;
+    text.kind = ui::DeviceSettings::Kind::Serial;
+    text.port = QStringLiteral("/dev/ttyACM0");
+    text.protocol = QStringLiteral("text");
+    text.baud = 115200;
+    text.textColumns = QStringLiteral("t,ax,ay,az,gx,gy,gz");
+    text.textAccUnit = QStringLiteral("m/s2");
+    text.textTimeUnit = QStringLiteral("ms");
+    device->setSettings(text);
+    tabs->setCurrentWidget(window.benchPage());
+    shoot(&window, out, QStringLiteral("09-live-text-device-settings.png"));
     return 0;
 }

@@ -121,6 +121,8 @@ private Q_SLOTS:
             QVERIFY(split);
             split->setSizes({300, 900});
             left = split->sizes().first();
+            QVERIFY2(w.minimumSizeHint().width() <= 1280, qPrintable(QString::number(w.minimumSizeHint().width()))); // a laptop screen
+            QCOMPARE(w.size(), QSize(1300, 800));
             w.close(); // saves the layout
         }
         imulab::ui::MainWindow again;

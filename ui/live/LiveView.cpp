@@ -117,16 +117,19 @@ LiveView::LiveView(QWidget *parent)
     controls->addWidget(m_rateUnitBox);
     controls->addWidget(m_pause);
     controls->addWidget(m_autoscale);
-    controls->addSpacing(12);
+    controls->addStretch(1);
+    // The channel toggles on a row of their own: the bench page stays narrow enough for a 1280 px screen.
+    auto *toggles = new QHBoxLayout;
+    toggles->addWidget(new QLabel(tr("Show:"), this));
     for (int c = 0; c < live::ChannelCount; ++c) {
         m_show[c] = new QCheckBox(channelName(Channel(c)), this);
         m_show[c]->setChecked(c != Channel::AccNorm);
         m_show[c]->setStyleSheet(QStringLiteral("color: %1").arg(kColors[c].name()));
         connect(m_show[c], &QCheckBox::toggled, this, [this, c](bool on) { setChannelVisible(Channel(c), on); });
-        controls->addWidget(m_show[c]);
+        toggles->addWidget(m_show[c]);
         setChannelVisible(Channel(c), m_show[c]->isChecked()); // the graphs were made visible
     }
-    controls->addStretch(1);
+    toggles->addStretch(1);
 
     auto *readout = new QGroupBox(tr("Last 2 s: mean ± standard deviation"), this);
     auto *grid = new QGridLayout(readout);
@@ -140,6 +143,7 @@ LiveView::LiveView(QWidget *parent)
 
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(controls);
+    layout->addLayout(toggles);
     layout->addWidget(m_acc, 3);
     layout->addWidget(m_gyro, 3);
     layout->addWidget(m_temp, 1);

@@ -72,6 +72,23 @@ private Q_SLOTS:
         QVERIFY(std::abs(m.rateHz() - 100) < 5);
     }
 
+    void aBurstAtTheOpeningDoesNotInflateADeviceClockedRate()
+    {
+        // 0.5 s buffered before the port opened arrives at once, then 100 Hz as it comes: samples per
+        // host second would say 150 Hz for the first window; the device clock says 100 Hz.
+        TimeMapper m;
+        int k = 0;
+        for (; k < 50; ++k) {
+            SampleBlock b = deviceTimes({k * 0.01});
+            m.map(b, 0, 0.5);
+        }
+        for (int read = 1; read <= 110; ++read, ++k) {
+            SampleBlock b = deviceTimes({k * 0.01});
+            m.map(b, 0, 0.5 + read * 0.01);
+        }
+        QVERIFY2(std::abs(m.rateHz() - 100) < 0.01, qPrintable(QString::number(m.rateHz())));
+    }
+
     void jitterIsTheSpreadOfDeviceIntervals()
     {
         TimeMapper steady, jittery;
