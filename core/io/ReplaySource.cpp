@@ -1,10 +1,10 @@
 #include "io/ReplaySource.h"
 
+#include "io/TimeMapper.h"
 #include "io/protocol/TextLineDecoder.h"
 
 #include <QCoreApplication>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -131,12 +131,8 @@ void ReplaySource::noteIntervals(const SampleBlock &b)
             m_intervals.push_back(b.t[i] - *m_lastT);
         m_lastT = b.t[i];
     }
-    if (m_intervals.size() >= 10 && (m_rateHz == 0 || m_intervals.size() < kEnough)) {
-        std::vector<double> sorted = m_intervals;
-        const auto mid = sorted.begin() + std::ptrdiff_t(sorted.size() / 2);
-        std::nth_element(sorted.begin(), mid, sorted.end());
-        m_rateHz = 1.0 / *mid;
-    }
+    if (m_intervals.size() >= 10 && (m_rateHz == 0 || m_intervals.size() < kEnough))
+        m_rateHz = 1.0 / median(m_intervals);
 }
 
 void ReplaySource::publishCounters()

@@ -21,6 +21,15 @@ double nominalRate(double measured)
     return measured >= 1 ? std::round(measured) : measured;
 }
 
+double median(std::vector<double> values)
+{
+    if (values.empty())
+        return 0;
+    const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    return *mid;
+}
+
 void TimeMapper::reset() { *this = TimeMapper(); }
 
 double TimeMapper::rateHz() const

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace imulab::io {
 
@@ -11,6 +12,9 @@ namespace imulab::io {
 /// before the port opened, scheduling), so a rate within 3 % of an output rate IMUs are configured to
 /// is taken as that rate (405 → 400); otherwise whole hertz.
 double nominalRate(double measured);
+
+/// The median of `values` (0 when empty): a sample interval that a burst or a gap does not move.
+double median(std::vector<double> values);
 
 /// Puts device-stamped samples on the host clock and measures the rate and timing jitter.
 ///

@@ -2,6 +2,7 @@
 // Shared by the acquisition benchmarks: the device end of a pty, and CPU clocks.
 
 #include "../core/io/PtyDevice.h"
+#include "CpuClock.h"
 
 #include "io/protocol/Encoders.h"
 #include "sim/Presets.h"
@@ -12,13 +13,6 @@
 #include <thread>
 
 namespace imulab::bench {
-
-inline double cpuSeconds(clockid_t id)
-{
-    timespec ts{};
-    clock_gettime(id, &ts);
-    return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
-}
 
 /// Plays a virtual consumer IMU into `pty` in `protocol` at `rate` Hz, paced in real time, `total`
 /// samples, 20 per write (10 ms at 2 kHz, like a UART FIFO drain). Returns this thread's CPU seconds,

@@ -1,6 +1,7 @@
 // Live-view cost at 2 kHz: a producer thread feeds the LiveBuffer with the virtual IMU in real time
 // (50 ms batches of 100 samples) while the LiveView redraws on its 30 Hz timer. Reports the time per
 // frame (decimation + replot) and the process CPU share. Run: QT_QPA_PLATFORM=offscreen bench_liveview [seconds]
+#include "CpuClock.h"
 #include "live/LiveView.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
@@ -10,8 +11,6 @@
 #include <QTimer>
 #include <qcustomplot.h>
 
-#include <sys/resource.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -19,14 +18,7 @@
 
 using namespace imulab;
 
-namespace {
-double cpuSeconds()
-{
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
-}
-} // namespace
+using bench::cpuSeconds;
 
 int main(int argc, char **argv)
 {

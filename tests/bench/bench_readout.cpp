@@ -1,6 +1,7 @@
 // The six-position wizard's live readout on the virtual IMU at real time: how often it is refreshed
 // and the longest pause between two refreshes (a stutter), while the fixture turns the unit from face
 // to face. Run: QT_QPA_PLATFORM=offscreen bench_readout [seconds]
+#include "CpuClock.h"
 #include "calibration/FixtureControl.h"
 #include "calibration/LiveReadout.h"
 #include "calibration/SixPositionPositionsPage.h"
@@ -14,22 +15,13 @@
 #include <QTemporaryDir>
 #include <QTimer>
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
 using namespace imulab;
 
-namespace {
-double cpuSeconds()
-{
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
-}
-} // namespace
+using bench::cpuSeconds;
 
 int main(int argc, char **argv)
 {

@@ -29,6 +29,21 @@
 using namespace imulab;
 using State = io::ImuSource::State;
 
+namespace {
+/// `samples` of the paper's unit at 100 Hz as a MAVLink device sent them: what `record --raw` keeps.
+bool writeMavlinkCapture(const QString &path, std::size_t samples, std::uint64_t seed)
+{
+    sim::VirtualImu imu(*sim::preset(QStringLiteral("paper")), sim::Environment::torino(), seed);
+    const SampleBlock b = imu.generate(samples);
+    auto encoder = io::protocol::makeEncoder(io::protocol::Protocol::MavLink, false);
+    std::string bytes = encoder->preamble();
+    for (std::size_t i = 0; i < b.size(); ++i)
+        encoder->encode(b, i, bytes);
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes.data(), qint64(bytes.size())) == qint64(bytes.size());
+}
+} // namespace
+
 class TestDevicePanel : public QObject
 {
     Q_OBJECT
@@ -204,16 +219,7 @@ private Q_SLOTS:
         // 250 samples as a MAVLink device sent them: what `record --raw` keeps next to a recording.
         QTemporaryDir dir;
         const QString capture = dir.filePath(QStringLiteral("session.bin"));
-        sim::VirtualImu imu(*sim::preset(QStringLiteral("paper")), sim::Environment::torino(), 3);
-        const SampleBlock b = imu.generate(250);
-        auto encoder = io::protocol::makeEncoder(io::protocol::Protocol::MavLink, false);
-        std::string bytes = encoder->preamble();
-        for (std::size_t i = 0; i < b.size(); ++i)
-            encoder->encode(b, i, bytes);
-        QFile f(capture);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(bytes.data(), qint64(bytes.size()));
-        f.close();
+        QVERIFY(writeMavlinkCapture(capture, 250, 3));
 
         ui::DevicePanel panel(nullptr);
         ui::DeviceSettings s;
@@ -292,16 +298,7 @@ private Q_SLOTS:
         // its sample times), so it can be recorded, as an import, closed when the file ends.
         QTemporaryDir dir;
         const QString capture = dir.filePath(QStringLiteral("night.bin"));
-        sim::VirtualImu imu(*sim::preset(QStringLiteral("paper")), sim::Environment::torino(), 4);
-        const SampleBlock b = imu.generate(2000);
-        auto encoder = io::protocol::makeEncoder(io::protocol::Protocol::MavLink, false);
-        std::string bytes = encoder->preamble();
-        for (std::size_t i = 0; i < b.size(); ++i)
-            encoder->encode(b, i, bytes);
-        QFile f(capture);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(bytes.data(), qint64(bytes.size()));
-        f.close();
+        QVERIFY(writeMavlinkCapture(capture, 2000, 4));
 
         ui::LabDatabase db;
         QVERIFY(db.open(dir.filePath(QStringLiteral("lab.sqlite"))));

@@ -64,11 +64,7 @@ double DeviceProbe::medianInterval() const
     for (std::size_t i = 1; i < m_recent.size(); ++i)
         if (m_recent[i].t > m_recent[i - 1].t)
             dt.push_back(m_recent[i].t - m_recent[i - 1].t);
-    if (dt.empty())
-        return 0;
-    const auto mid = dt.begin() + std::ptrdiff_t(dt.size() / 2);
-    std::nth_element(dt.begin(), mid, dt.end());
-    return *mid;
+    return io::median(std::move(dt));
 }
 
 double DeviceProbe::accelNoise(double seconds) const
