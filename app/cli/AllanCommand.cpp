@@ -237,8 +237,11 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
 QJsonObject coefficientJson(const Coefficient &k)
 {
     QJsonObject o{{QStringLiteral("value"), jsonNumber(k.value)}, {QStringLiteral("sigma"), jsonNumber(k.sigma)}};
-    if (k.atZero)
-        o[QStringLiteral("at_zero")] = true;
+    o[QStringLiteral("resolved")] = k.resolved();
+    if (k.atZero) {
+        o[QStringLiteral("at_zero")] = true; // kept for scripts written before "resolved"
+        o[QStringLiteral("upper_bound")] = jsonNumber(k.upperBound);
+    }
     if (k.fewPoints)
         o[QStringLiteral("few_points")] = true;
     return o;

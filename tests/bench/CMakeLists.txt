@@ -45,3 +45,6 @@ add_custom_target(bench
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   COMMENT "Running imulab benchmarks (bench_allan --scale runs the 24 h x 1 kHz case separately)"
   USES_TERMINAL)
+# The noise fit's reported 1σ against the truth over many random records (coverage), by hand.
+qt_add_executable(bench_noisefit_coverage bench_noisefit_coverage.cpp)
+target_link_libraries(bench_noisefit_coverage PRIVATE imulab_core)

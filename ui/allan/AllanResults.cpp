@@ -29,8 +29,8 @@ double number(const QJsonValue &v) { return v.isDouble() ? v.toDouble() : std::n
 QJsonObject coefficientJson(const allan::Coefficient &c)
 {
     return {{QStringLiteral("value"), c.value}, {QStringLiteral("sigma"), number(c.sigma)},
-            {QStringLiteral("at_zero"), c.atZero}, {QStringLiteral("points"), c.dominantPoints},
-            {QStringLiteral("few_points"), c.fewPoints}};
+            {QStringLiteral("at_zero"), c.atZero}, {QStringLiteral("upper_bound"), number(c.upperBound)},
+            {QStringLiteral("points"), c.dominantPoints}, {QStringLiteral("few_points"), c.fewPoints}};
 }
 
 allan::Coefficient coefficientFrom(const QJsonObject &o)
@@ -39,6 +39,9 @@ allan::Coefficient coefficientFrom(const QJsonObject &o)
     c.value = o.value(QStringLiteral("value")).toDouble();
     c.sigma = number(o.value(QStringLiteral("sigma")));
     c.atZero = o.value(QStringLiteral("at_zero")).toBool();
+    // Results stored before the bound was kept: their sigma was the upper limit.
+    c.upperBound = o.contains(QStringLiteral("upper_bound")) ? number(o.value(QStringLiteral("upper_bound")))
+                                                             : (c.atZero ? c.sigma : 0.0);
     c.dominantPoints = o.value(QStringLiteral("points")).toInt();
     c.fewPoints = o.value(QStringLiteral("few_points")).toBool();
     return c;

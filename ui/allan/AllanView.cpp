@@ -305,7 +305,8 @@ void AllanView::fillTable()
             auto cell = [&](const allan::DatasheetValue &d) {
                 if (d.upperLimit) {
                     cells << tr("< %1 %2 (not resolved)").arg(d.sigma, 0, 'g', 2).arg(displayUnit(d.unit));
-                    tips << tr("%1: the fit put this term at zero; the value is its 1σ upper limit").arg(d.name);
+                    tips << tr("%1: the curve does not support this term (it did not lower χ² enough to be kept); the value "
+                               "is its 95 % upper bound").arg(d.name);
                 } else {
                     cells << formatWithUnit(d.value, d.sigma, d.unit);
                     tips << d.name;

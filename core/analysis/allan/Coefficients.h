@@ -28,7 +28,7 @@ struct DatasheetValue
     double value;
     double sigma;
     QString unit;  ///< ASCII, e.g. "m/s/sqrt(h)"
-    bool upperLimit = false; ///< the fit put the term at zero: `sigma` is its 1σ upper limit
+    bool upperLimit = false; ///< the term is not resolved: `sigma` is its 95 % upper bound
 };
 std::vector<DatasheetValue> datasheetValues(const NoiseFit &fit, Quantity q);
 

@@ -1,5 +1,7 @@
 #include "analysis/allan/NoiseFit.h"
 
+#include "analysis/allan/AllanCovariance.h"
+
 #include <Eigen/Dense>
 
 #include <QCoreApplication>
@@ -7,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace imulab::allan {
 
@@ -114,11 +117,150 @@ double NoiseFit::model(double tau) const
     return std::sqrt(v);
 }
 
+namespace {
+
+/// The curve as a linear problem in the squared coefficients: y = F·c.
+struct Problem
+{
+    Eigen::MatrixXd F;
+    Eigen::VectorXd y, edf;
+};
+
+/// Non-negative least squares of the whitened problem on the terms in `mask`, columns scaled to
+/// unit norm for the conditioning; returns c (zeros outside the mask).
+Eigen::VectorXd fitSubset(const Eigen::MatrixXd &A, const Eigen::VectorXd &b, unsigned mask)
+{
+    std::vector<int> cols;
+    for (int j = 0; j < kTerms; ++j)
+        if (mask & (1u << j))
+            cols.push_back(j);
+    Eigen::MatrixXd As(A.rows(), Eigen::Index(cols.size()));
+    Eigen::VectorXd scale(Eigen::Index(cols.size()));
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+        As.col(Eigen::Index(k)) = A.col(cols[k]);
+        scale[Eigen::Index(k)] = As.col(Eigen::Index(k)).norm();
+        if (scale[Eigen::Index(k)] > 0)
+            As.col(Eigen::Index(k)) /= scale[Eigen::Index(k)];
+    }
+    const Eigen::VectorXd cs = nnls(As, b);
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(kTerms);
+    for (std::size_t k = 0; k < cols.size(); ++k)
+        c[cols[k]] = scale[Eigen::Index(k)] > 0 ? cs[Eigen::Index(k)] / scale[Eigen::Index(k)] : 0.0;
+    return c;
+}
+
+/// The start: EDF-weighted NNLS of all five terms, re-weighted with the model (diagonal weights).
+Eigen::VectorXd diagonalFit(const Problem &p)
+{
+    Eigen::VectorXd variance = p.y;
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(kTerms);
+    for (int pass = 0; pass < 3; ++pass) {
+        const Eigen::VectorXd sw = (p.edf.array() / 2).sqrt() / variance.array();
+        c = fitSubset(sw.asDiagonal() * p.F, sw.cwiseProduct(p.y), (1u << kTerms) - 1);
+        const Eigen::VectorXd modelVar = p.F * c;
+        if ((modelVar.array() <= 0).any())
+            break;
+        variance = modelVar;
+    }
+    return c;
+}
+
+/// Whitening of the residuals: W with W·Σ·Wᵀ = I for the covariance Σ of the measured σ̂².
+struct Whitened
+{
+    Eigen::MatrixXd A; // W·F
+    Eigen::VectorXd b; // W·y
+};
+
+std::optional<Whitened> whiten(const Problem &p, const Eigen::MatrixXd &cov)
+{
+    // On the correlation matrix, whose eigenvalues are floored: the long-τ estimates are so strongly
+    // correlated that the lag integration's rounding can leave a tiny negative eigenvalue.
+    const Eigen::VectorXd sd = cov.diagonal().cwiseSqrt();
+    if (!(sd.array() > 0).all())
+        return std::nullopt;
+    const Eigen::MatrixXd corr = sd.cwiseInverse().asDiagonal() * cov * sd.cwiseInverse().asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(corr);
+    if (eig.info() != Eigen::Success)
+        return std::nullopt;
+    const Eigen::VectorXd lambda = eig.eigenvalues().cwiseMax(1e-6 * eig.eigenvalues().maxCoeff());
+    const Eigen::MatrixXd W = lambda.cwiseSqrt().cwiseInverse().asDiagonal() * eig.eigenvectors().transpose()
+                              * sd.cwiseInverse().asDiagonal();
+    return Whitened{W * p.F, W * p.y};
+}
+
+/// Diagonal of Σ from Greenhall's EDF for an estimator the covariance model does not describe
+/// exactly (ADEV), keeping the model's correlations.
+Eigen::MatrixXd withEdfVariances(const Eigen::MatrixXd &cov, const Eigen::VectorXd &model, const Eigen::VectorXd &edf)
+{
+    const Eigen::VectorXd sd = cov.diagonal().cwiseSqrt();
+    const Eigen::VectorXd target = (2.0 / edf.array()).sqrt() * model.array();
+    Eigen::MatrixXd out = cov;
+    for (Eigen::Index i = 0; i < out.rows(); ++i)
+        for (Eigen::Index j = 0; j < out.cols(); ++j)
+            out(i, j) *= target[i] * target[j] / (sd[i] * sd[j]);
+    return out;
+}
+
+struct Selection
+{
+    unsigned mask = 0;
+    Eigen::VectorXd c;
+    double chi2 = 0;
+};
+
+/// Of every subset of terms whose non-negative fit keeps all of them positive, the one with the
+/// least χ² + penalty × terms.
+Selection select(const Whitened &w)
+{
+    Selection best;
+    double bestScore = std::numeric_limits<double>::infinity();
+    for (unsigned mask = 1; mask < (1u << kTerms); ++mask) {
+        const Eigen::VectorXd c = fitSubset(w.A, w.b, mask);
+        bool allPositive = true;
+        int terms = 0;
+        for (int j = 0; j < kTerms; ++j)
+            if (mask & (1u << j)) {
+                allPositive = allPositive && c[j] > 0;
+                ++terms;
+            }
+        if (!allPositive)
+            continue; // the same fit as a smaller subset, which is scored on its own
+        const double chi2 = (w.A * c - w.b).squaredNorm();
+        const double score = chi2 + kTermPenalty * terms;
+        if (score < bestScore) {
+            bestScore = score;
+            best = Selection{mask, c, chi2};
+        }
+    }
+    return best;
+}
+
+/// Unconstrained GLS covariance of the squared coefficients of the terms in `mask`.
+Eigen::MatrixXd glsCovariance(const Whitened &w, unsigned mask, std::vector<int> &cols)
+{
+    cols.clear();
+    for (int j = 0; j < kTerms; ++j)
+        if (mask & (1u << j))
+            cols.push_back(j);
+    Eigen::MatrixXd As(w.A.rows(), Eigen::Index(cols.size()));
+    for (std::size_t k = 0; k < cols.size(); ++k)
+        As.col(Eigen::Index(k)) = w.A.col(cols[k]);
+    return (As.transpose() * As).ldlt().solve(Eigen::MatrixXd::Identity(As.cols(), As.cols()));
+}
+
+NoiseLevels levelsOf(const Eigen::VectorXd &c)
+{
+    return NoiseLevels{c[0], c[1], c[2], c[3], c[4]};
+}
+
+} // namespace
+
 std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QString *error)
 {
     std::vector<AllanRow> rows;
     for (const auto &r : input)
-        if (std::isfinite(r.dev) && r.dev > 0 && std::isfinite(r.edf) && r.edf > 0)
+        if (std::isfinite(r.dev) && r.dev > 0 && std::isfinite(r.edf) && r.edf > 0 && r.m > 0 && r.n > 0)
             rows.push_back(r);
     std::sort(rows.begin(), rows.end(), [](const AllanRow &a, const AllanRow &b) { return a.tau < b.tau; });
     if (rows.size() < 5) {
@@ -126,80 +268,115 @@ std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QStrin
             *error = tr("the noise fit needs at least 5 τ points with confidence intervals, got %1").arg(rows.size());
         return std::nullopt;
     }
+    const Estimator estimator = rows.front().estimator;
+    if ((estimator != Estimator::OADEV && estimator != Estimator::ADEV)
+        || std::any_of(rows.begin(), rows.end(), [&](const AllanRow &r) { return r.estimator != estimator; })) {
+        if (error)
+            *error = tr("the IEEE 952 noise model describes one ADEV or OADEV curve, not %1").arg(estimatorName(estimator));
+        return std::nullopt;
+    }
+    const double tau0 = rows.front().tau / double(rows.front().m);
+    if (std::any_of(rows.begin(), rows.end(), [&](const AllanRow &r) { return std::abs(r.tau / double(r.m) - tau0) > 1e-6 * tau0; })) {
+        if (error)
+            *error = tr("the curve's rows do not share one sampling interval τ0 = τ/m");
+        return std::nullopt;
+    }
     const auto n = Eigen::Index(rows.size());
 
-    Eigen::MatrixXd F(n, kTerms);
-    Eigen::VectorXd y(n), edf(n);
+    Problem p;
+    p.F.resize(n, kTerms);
+    p.y.resize(n);
+    p.edf.resize(n);
+    std::vector<AllanCovariance::Point> points;
     for (Eigen::Index i = 0; i < n; ++i) {
-        const auto f = basis(rows[std::size_t(i)].tau);
+        const auto &r = rows[std::size_t(i)];
+        const auto f = basis(r.tau);
         for (int j = 0; j < kTerms; ++j)
-            F(i, j) = f[j];
-        y[i] = rows[std::size_t(i)].dev * rows[std::size_t(i)].dev;
-        edf[i] = rows[std::size_t(i)].edf;
+            p.F(i, j) = f[j];
+        p.y[i] = r.dev * r.dev;
+        p.edf[i] = r.edf;
+        points.push_back({r.m, r.n, r.tau});
     }
+    const AllanCovariance covariance(std::move(points));
 
-    // Weighted, column-scaled problem: rows by √w = √(edf/2)/σ², columns to unit norm.
-    Eigen::VectorXd c = Eigen::VectorXd::Zero(kTerms);
-    Eigen::VectorXd variance = y; // the σ² the weights use: measured first, then the model's
-    Eigen::MatrixXd A;
-    Eigen::VectorXd scale(kTerms);
-    for (int pass = 0; pass < 3; ++pass) {
-        const Eigen::VectorXd sw = (edf.array() / 2).sqrt() / variance.array();
-        A = sw.asDiagonal() * F;
-        for (int j = 0; j < kTerms; ++j) {
-            scale[j] = A.col(j).norm();
-            A.col(j) /= scale[j];
-        }
-        const Eigen::VectorXd b = sw.cwiseProduct(y);
-        c = nnls(A, b).cwiseQuotient(scale);
-        const Eigen::VectorXd modelVar = F * c;
-        if ((modelVar.array() <= 0).any())
+    // Start from the diagonal fit, then alternate: Σ from the current model, the subset that model
+    // selection keeps, its GLS fit. Three rounds settle both the subset and Σ.
+    Eigen::VectorXd c = diagonalFit(p);
+    Selection sel;
+    std::optional<Whitened> w;
+    for (int round = 0; round < 3; ++round) {
+        const Eigen::VectorXd modelVar = p.F * c;
+        if (!(modelVar.array() > 0).all())
             break;
-        variance = modelVar;
+        Eigen::MatrixXd cov = covariance.matrix(levelsOf(c));
+        if (!(cov.diagonal().array() > 0).all()) // only a ramp left: no scatter model, use the EDF
+            cov = Eigen::MatrixXd::Identity(n, n);
+        if (estimator == Estimator::ADEV || cov.isIdentity())
+            cov = withEdfVariances(cov, modelVar, p.edf);
+        auto next = whiten(p, cov);
+        if (!next)
+            break;
+        w = std::move(next);
+        sel = select(*w);
+        if (sel.mask == 0)
+            break;
+        c = sel.c;
+    }
+    if (!w || sel.mask == 0) {
+        if (error)
+            *error = tr("the noise fit found no combination of terms that describes the curve");
+        return std::nullopt;
     }
 
-    // Covariance of the squared coefficients from the free terms' normal matrix.
-    std::vector<int> free;
-    for (int j = 0; j < kTerms; ++j)
-        if (c[j] > 0)
-            free.push_back(j);
-    Eigen::VectorXd varC = Eigen::VectorXd::Zero(kTerms);
-    if (!free.empty()) {
-        Eigen::MatrixXd Af(n, Eigen::Index(free.size()));
-        for (std::size_t k = 0; k < free.size(); ++k)
-            Af.col(Eigen::Index(k)) = A.col(free[k]);
-        const Eigen::MatrixXd cov = (Af.transpose() * Af).inverse();
-        for (std::size_t k = 0; k < free.size(); ++k)
-            varC[free[k]] = cov(Eigen::Index(k), Eigen::Index(k)) / (scale[free[k]] * scale[free[k]]);
-    }
-    for (int j = 0; j < kTerms; ++j)
-        if (c[j] <= 0)
-            varC[j] = 1.0 / std::pow(scale[j], 2); // that term alone: its Fisher information
-    // Neighbouring τ of a dense grid are not independent: an Allan estimate is correlated with its
-    // neighbours over about an octave. Treating them as independent would shrink the error bars by
-    // √(points per octave); scale the covariance back up by that count.
-    const double octaves = std::log2(rows.back().tau / rows.front().tau);
-    const double perOctave = octaves > 0 ? double(n - 1) / octaves : 1.0;
-    varC *= std::max(1.0, perOctave);
+    // 1σ of the kept terms; a model that leaves more scatter than Σ predicts widens them (Birge).
+    std::vector<int> cols;
+    Eigen::MatrixXd covC = glsCovariance(*w, sel.mask, cols);
+    const double dof = double(n) - double(cols.size());
+    const double birge = dof > 0 ? std::max(1.0, sel.chi2 / dof) : 1.0;
+    covC *= birge;
 
     NoiseFit fit;
     Coefficient *out[kTerms] = {&fit.Q, &fit.N, &fit.B, &fit.K, &fit.R};
-    for (int j = 0; j < kTerms; ++j) {
-        Coefficient &k = *out[j];
-        const double sd = std::sqrt(std::max(0.0, varC[j]));
-        if (c[j] > 0) {
-            k.value = std::sqrt(c[j]);
-            k.sigma = sd / (2 * k.value); // d√c = dc / (2√c)
-        } else {
-            k.atZero = true;
-            k.sigma = std::sqrt(sd); // √(1σ of c): the coefficient's upper limit
-        }
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+        Coefficient &coef = *out[cols[k]];
+        coef.value = std::sqrt(c[cols[k]]);
+        coef.sigma = std::sqrt(std::max(0.0, covC(Eigen::Index(k), Eigen::Index(k)))) / (2 * coef.value); // d√c = dc/(2√c)
     }
+    // A term left out: its 95 % upper bound from the unconstrained fit of the kept terms plus it,
+    // with Σ evaluated at the bound itself (a term that is there adds its own scatter), iterated.
+    for (int j = 0; j < kTerms; ++j) {
+        if (sel.mask & (1u << j))
+            continue;
+        const unsigned mask = sel.mask | (1u << j);
+        Eigen::VectorXd atBound = c;
+        double bound = 0;
+        std::optional<Whitened> wj = w;
+        for (int round = 0; round < 3 && wj; ++round) {
+            std::vector<int> withJ;
+            const Eigen::MatrixXd covJ = glsCovariance(*wj, mask, withJ) * birge;
+            Eigen::MatrixXd As(wj->A.rows(), Eigen::Index(withJ.size()));
+            for (std::size_t k = 0; k < withJ.size(); ++k)
+                As.col(Eigen::Index(k)) = wj->A.col(withJ[k]);
+            const Eigen::VectorXd cj = (As.transpose() * As).ldlt().solve(As.transpose() * wj->b);
+            const auto at = Eigen::Index(std::find(withJ.begin(), withJ.end(), j) - withJ.begin());
+            bound = std::max(0.0, cj[at]) + 1.645 * std::sqrt(std::max(0.0, covJ(at, at)));
+            atBound[j] = bound;
+            Eigen::MatrixXd cov = covariance.matrix(levelsOf(atBound));
+            if (estimator == Estimator::ADEV)
+                cov = withEdfVariances(cov, p.F * atBound, p.edf);
+            wj = whiten(p, cov);
+        }
+        Coefficient &coef = *out[j];
+        coef.atZero = true;
+        coef.upperBound = std::sqrt(bound);
+        coef.sigma = coef.upperBound;
+    }
+
     // Which term owns each τ point: the largest contribution to the fitted σ².
     for (Eigen::Index i = 0; i < n; ++i) {
         int owner = 0;
         for (int j = 1; j < kTerms; ++j)
-            if (F(i, j) * c[j] > F(i, owner) * c[owner])
+            if (p.F(i, j) * c[j] > p.F(i, owner) * c[owner])
                 owner = j;
         if (c[owner] > 0)
             ++out[owner]->dominantPoints;
@@ -212,6 +389,10 @@ std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QStrin
         if (k.fewPoints)
             fit.warnings << tr("%1 dominates only %2 τ point(s): poorly constrained").arg(QLatin1String(names[j])).arg(k.dominantPoints);
     }
+    if (birge > 1.5)
+        fit.warnings << tr("the five-term model leaves %1× the scatter the estimates have: another noise (a "
+                           "Markov bump, a sinusoid) may be present; the 1σ are widened by √%1")
+                            .arg(birge, 0, 'f', 1);
 
     const auto minIt = std::min_element(rows.begin(), rows.end(), [](const AllanRow &a, const AllanRow &b) { return a.dev < b.dev; });
     fit.sigmaMin = minIt->dev;

@@ -13,16 +13,21 @@ namespace imulab::allan {
 struct Coefficient
 {
     double value = 0;
-    double sigma = 0;       ///< 1σ; for a coefficient fitted as zero, its 1σ upper limit
-    bool atZero = false;    ///< the non-negative fit put this term at zero
+    double sigma = 0;       ///< 1σ; for a term not resolved, its 95 % upper bound (= upperBound)
+    bool atZero = false;    ///< not resolved: the curve does not support this term, value is 0
+    double upperBound = 0;  ///< 95 % one-sided upper bound when not resolved, else 0
     int dominantPoints = 0; ///< τ points where this term is the largest contribution
     bool fewPoints = false; ///< fewer than 3 such points: the value is poorly constrained
+    [[nodiscard]] bool resolved() const { return !atZero; }
 };
 
 /// The IEEE Std 952 / 1293 five-term model
 ///   σ²(τ) = 3Q²/τ² + N²/τ + (2 ln2/π)·B² + K²τ/3 + R²τ²/2,
-/// fitted by non-negative weighted least squares on σ², weights edf/(2σ⁴) (var σ̂² = 2σ⁴/edf),
-/// re-weighted twice with the model's own σ² so noisy low points do not pull the fit down.
+/// fitted by generalized least squares on σ² with the full covariance of the overlapping estimates
+/// (AllanCovariance, from the model itself, iterated), non-negative. Only the terms the curve
+/// supports are kept: of all term subsets, the one with the least χ² + kTermPenalty × terms; the
+/// others are "not resolved" and get a 95 % upper bound. The 1σ of each kept term is from the GLS
+/// covariance, scaled up by the reduced χ² when the model does not explain the curve.
 /// Also the classic single readings: the −½ line at τ = 1 s, σ_min/0.664 with its τ, the +½ line at τ = 3 s.
 struct NoiseFit
 {
@@ -42,6 +47,10 @@ struct NoiseFit
     /// The model's Allan deviation at τ.
     [[nodiscard]] double model(double tau) const;
 };
+
+/// χ² a term must save to be kept (an information criterion stricter than AIC's 2: a term that is
+/// not there enters in about 2 % of records instead of 16 %).
+inline constexpr double kTermPenalty = 5.4;
 
 /// Fits rows of one OADEV (or ADEV) curve that carry an EDF. Needs at least 5 rows.
 std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &rows, QString *error = nullptr);

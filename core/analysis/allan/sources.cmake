@@ -17,6 +17,8 @@ target_sources(imulab_core PRIVATE
 target_sources(imulab_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/NoiseFit.h
   ${CMAKE_CURRENT_LIST_DIR}/NoiseFit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/AllanCovariance.h
+  ${CMAKE_CURRENT_LIST_DIR}/AllanCovariance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Coefficients.h
   ${CMAKE_CURRENT_LIST_DIR}/Coefficients.cpp
 )

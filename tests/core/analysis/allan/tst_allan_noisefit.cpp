@@ -61,17 +61,22 @@ private Q_SLOTS:
         truth.N.value = 1e-4;
         truth.B.value = 3e-5;
         truth.K.value = 4e-7;
-        truth.R.value = 1e-9;
+        truth.R.value = 1e-8; // above K by τ ≈ 10 s: every term dominates somewhere
         std::vector<AllanRow> rows;
-        for (double tau = 0.01; tau < 2e4; tau *= 1.12)
-            rows.push_back(AllanRow{Estimator::OADEV, 1, tau, 100, truth.model(tau), 0, AlphaSource::Given, 1e4, 0, 0});
+        const std::size_t samples = 100'000'000; // 11.6 days at 100 Hz
+        for (double m = 1; m < 2e6; m = std::ceil(m * 1.12)) {
+            const double tau = 0.01 * m;
+            rows.push_back(AllanRow{Estimator::OADEV, std::size_t(m), tau, samples - 2 * std::size_t(m), truth.model(tau), 0,
+                                    AlphaSource::Given, 1e4, 0, 0});
+        }
         const auto fit = fitNoiseModel(rows);
         QVERIFY(fit);
-        QVERIFY2(rel(fit->Q.value, 2e-5) < 1e-6, qPrintable(QString::number(fit->Q.value)));
-        QVERIFY(rel(fit->N.value, 1e-4) < 1e-6);
-        QVERIFY(rel(fit->B.value, 3e-5) < 1e-6);
-        QVERIFY(rel(fit->K.value, 4e-7) < 1e-6);
-        QVERIFY(rel(fit->R.value, 1e-9) < 1e-6);
+        const Coefficient *got[] = {&fit->Q, &fit->N, &fit->B, &fit->K, &fit->R};
+        const double want[] = {2e-5, 1e-4, 3e-5, 4e-7, 1e-8};
+        for (int j = 0; j < 5; ++j) {
+            QVERIFY(got[j]->resolved());
+            QVERIFY2(rel(got[j]->value, want[j]) < 1e-6, qPrintable(QString::number(got[j]->value, 'g', 10)));
+        }
         QVERIFY(fit->N.sigma > 0 && fit->N.sigma < 1e-6);
     }
 
@@ -91,6 +96,36 @@ private Q_SLOTS:
             // The classic readings agree with the fit where their line exists.
             QVERIFY(f.readingN && rel(*f.readingN, 1e-4) < 0.05);
         }
+    }
+
+    void twoHoursOfWhiteNoiseAndRandomWalkNeedNoOtherTerm()
+    {
+        // The short record: a five-term fit kept a B flagged few_points and an R of ~2σ that
+        // took the long-τ part, and K came out −31 %. Only N and K are there; only they are kept.
+        sim::NoiseParams p;
+        p.whiteNoise = 1e-4;
+        p.rateRandomWalk = 1.9e-5;
+        const auto axes = record(p, 2026, 2);
+        for (const auto &y : axes) {
+            const NoiseFit f = fitChannel(y);
+            QVERIFY2(rel(f.N.value, 1e-4) < 0.01, qPrintable(QString::number(f.N.value)));
+            QVERIFY2(rel(f.K.value, 1.9e-5) < 0.25, qPrintable(QString::number(f.K.value)));
+            QVERIFY(f.K.sigma > 0 && f.K.sigma < 0.25 * f.K.value);
+            for (const Coefficient *c : {&f.B, &f.R}) {
+                QVERIFY(!c->resolved());
+                QVERIFY(c->upperBound > 0 && c->sigma == c->upperBound);
+            }
+        }
+    }
+
+    void refusesCurvesTheModelDoesNotDescribe()
+    {
+        std::vector<AllanRow> rows;
+        for (std::size_t m = 1; m < 1000; m *= 2)
+            rows.push_back(AllanRow{Estimator::MDEV, m, 0.01 * double(m), 10000, 1e-3, 0, AlphaSource::Given, 100, 0, 0});
+        QString error;
+        QVERIFY(!fitNoiseModel(rows, &error));
+        QVERIFY2(error.contains(QLatin1String("mdev")), qPrintable(error));
     }
 
     void biasInstabilityWithinTwentyPercent()
