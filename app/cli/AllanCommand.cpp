@@ -455,44 +455,39 @@ void AllanCommand::addOptions(QCommandLineParser &p) const
     addStoredRecordingOptions(p);
 }
 
-namespace {
-/// The channels of a stored recording, named as in the simulate CSV.
-std::vector<std::pair<QString, std::vector<double>>> storedChannels(StoredRecording &r)
-{
-    static const char *acc[] = {"acc_x", "acc_y", "acc_z"}, *gyro[] = {"gyro_x", "gyro_y", "gyro_z"};
-    std::vector<std::pair<QString, std::vector<double>>> out;
-    for (int k = 0; k < 3; ++k)
-        out.emplace_back(QLatin1String(acc[k]), std::move(r.samples.acc[k]));
-    for (int k = 0; k < 3; ++k)
-        out.emplace_back(QLatin1String(gyro[k]), std::move(r.samples.gyro[k]));
-    if (r.samples.hasTemperature())
-        out.emplace_back(QStringLiteral("temp"), std::move(r.samples.temp));
-    return out;
-}
-} // namespace
-
 int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
 {
     Settings s = parseSettings(p);
     try {
         if (wantsStoredRecording(p)) {
+            // Only the channels asked for are read (by default the motion channels the recording
+            // has), each straight into the array the analysis keeps.
+            std::vector<int> channels;
+            ChannelMask mask = s.columns.isEmpty() ? kMotionChannels : 0;
+            for (const auto &name : s.columns) {
+                const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
+                if (c < 0)
+                    throw InputError{tr("%1: no channel '%2' (acc_x … gyro_z, temp)")
+                                         .arg(tr("recording %1").arg(p.value(QStringLiteral("recording"))), name)};
+                channels.push_back(c);
+                mask |= valueChannelBit(c);
+            }
             QString error;
-            auto stored = loadStoredRecording(p, &error);
+            auto stored = loadStoredRecording(p, &error, mask);
             if (!stored)
                 throw InputError{error};
             s.input = stored->description;
             const double tau0 = s.tau0 ? *s.tau0 : 1.0 / stored->sampleRate;
-            auto channels = storedChannels(*stored);
+            if (s.columns.isEmpty())
+                for (int c = 0; c < 6; ++c)
+                    if (!stored->samples.values(c).empty())
+                        channels.push_back(c);
             std::vector<ColumnResult> results;
-            const QStringList wanted = s.columns.isEmpty()
-                                           ? QStringList{QStringLiteral("acc_x"), QStringLiteral("acc_y"), QStringLiteral("acc_z"),
-                                                         QStringLiteral("gyro_x"), QStringLiteral("gyro_y"), QStringLiteral("gyro_z")}
-                                           : s.columns;
-            for (const auto &name : wanted) {
-                auto it = std::find_if(channels.begin(), channels.end(), [&](const auto &c) { return c.first == name.trimmed(); });
-                if (it == channels.end())
-                    throw InputError{tr("%1: no channel '%2' (acc_x … gyro_z, temp)").arg(s.input, name)};
-                results.push_back(analyseColumn(s, it->first, std::move(it->second), tau0));
+            for (int c : channels) {
+                auto &values = stored->samples.values(c);
+                if (values.empty()) // a channel the recording does not have (or named twice)
+                    throw InputError{tr("%1: no samples of channel '%2'").arg(s.input, QLatin1String(valueChannelName(c)))};
+                results.push_back(analyseColumn(s, QLatin1String(valueChannelName(c)), std::move(values), tau0));
             }
             return writeOutput(s, results, tau0, err);
         }

@@ -20,7 +20,8 @@ QString RecordingsCommand::synopsis() const
 QString RecordingsCommand::details() const
 {
     return tr("Columns: id, unit, session, step, start, end, rate (Hz), samples, duration (s), status, source, "
-              "missing_samples, gaps, content_hash.\n"
+              "missing_samples, gaps, content_hash, channels (the ones stored, space-separated: acc_x acc_y acc_z "
+              "for an accelerometer-only unit).\n"
               "Statuses: recording (being written), complete, interrupted (cut short; the stored samples are usable).\n\n"
               "Example: imulab-cli recordings --unit AIS-0042 --format json");
 }
@@ -74,6 +75,7 @@ int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
                         {"start", r.startedAt},
                         {"end", r.endedAt},
                         {"rate", r.sampleRate},
+                        {"channels", r.channelList().remove(QLatin1Char(' ')).replace(QLatin1Char(','), QLatin1Char(' '))},
                         {"samples", r.sampleCount},
                         {"duration", r.sampleCount > 0 ? duration : 0.0},
                         {"status", r.status},
@@ -83,7 +85,7 @@ int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
                         {"content_hash", r.contentHash}});
     }
     storecli::printRows(format, {"id", "unit", "session", "step", "start", "end", "rate", "samples", "duration", "status",
-                                 "source", "missing_samples", "gaps", "content_hash"},
+                                 "source", "missing_samples", "gaps", "content_hash", "channels"},
                         rows);
     return Ok;
 }

@@ -23,7 +23,7 @@ void addStoredRecordingOptions(QCommandLineParser &p)
 
 bool wantsStoredRecording(const QCommandLineParser &p) { return p.isSet(QStringLiteral("recording")); }
 
-std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, QString *error)
+std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, QString *error, ChannelMask want)
 {
     const qint64 id = storecli::idOption(p, QStringLiteral("recording"));
     const QString db = storecli::databasePath(p);
@@ -35,7 +35,7 @@ std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, 
     StoredRecording r;
     r.description = tr("recording %1 in %2").arg(id).arg(db);
     QString why;
-    auto samples = store::readRecording(db, id, &why, &r.sampleRate);
+    auto samples = store::readRecording(db, id, &why, &r.sampleRate, want);
     if (!samples) {
         if (error)
             *error = QStringLiteral("%1: %2").arg(r.description, why);

@@ -7,6 +7,8 @@
 #include <QString>
 
 #include <optional>
+#include "store/RecordingReader.h"
+
 #include <vector>
 
 namespace imulab::cli {
@@ -25,7 +27,9 @@ struct StoredRecording
 void addStoredRecordingOptions(QCommandLineParser &parser);
 /// True when the command line names a stored recording (then no INPUT file may be given).
 bool wantsStoredRecording(const QCommandLineParser &parser);
-/// Reads it; on failure a one-line reason naming the database and the recording.
-std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &parser, QString *error);
+/// Reads it (only the channels `want` names); on failure a one-line reason naming the database and
+/// the recording.
+std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &parser, QString *error,
+                                                   ChannelMask want = store::RecordingReader::kEverything);
 
 } // namespace imulab::cli

@@ -13,19 +13,26 @@ constexpr std::size_t kFlushAt = 1 << 20;
 }
 
 CsvSampleWriter::CsvSampleWriter(std::FILE *stream, bool withTemperature)
-    : m_stream(stream), m_withTemp(withTemperature)
+    : CsvSampleWriter(stream, kMotionChannels | (withTemperature ? kTemperatureChannel : 0u))
+{
+}
+
+CsvSampleWriter::CsvSampleWriter(std::FILE *stream, ChannelMask channels) : m_stream(stream), m_channels(channels)
 {
     m_buffer.reserve(kFlushAt + 4096);
-    m_buffer += header(withTemperature);
+    m_buffer += header(channels);
     m_buffer += '\n';
 }
 
 CsvSampleWriter::~CsvSampleWriter() { flush(); }
 
-const char *CsvSampleWriter::header(bool withTemperature)
+std::string CsvSampleWriter::header(ChannelMask channels)
 {
-    return withTemperature ? "t,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z,temp"
-                           : "t,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z";
+    std::string h = "t";
+    for (int c = 0; c < kValueChannels; ++c)
+        if (channels & valueChannelBit(c))
+            h += std::string(",") + valueChannelName(c);
+    return h;
 }
 
 void CsvSampleWriter::appendNumber(double v)
@@ -39,22 +46,20 @@ bool CsvSampleWriter::write(const SampleBlock &b)
 {
     if (!ok())
         return false;
-    if (m_withTemp && !b.hasTemperature() && !b.empty()) {
-        m_error = QCoreApplication::translate("imulab::io::CsvSampleWriter",
-                                              "the recording has no temperature channel");
-        return false;
-    }
+    for (int c = 0; c < kValueChannels; ++c)
+        if ((m_channels & valueChannelBit(c)) && b.values(c).size() != b.size()) {
+            drain(); // the rows written so far stay written
+            m_error = QCoreApplication::translate("imulab::io::CsvSampleWriter", "the samples have no %1 channel")
+                          .arg(QLatin1String(valueChannelName(c)));
+            return false;
+        }
     for (std::size_t i = 0; i < b.size(); ++i) {
         appendNumber(b.t[i]);
-        for (const auto *ch : {&b.acc, &b.gyro})
-            for (const auto &axis : *ch) {
+        for (int c = 0; c < kValueChannels; ++c)
+            if (m_channels & valueChannelBit(c)) {
                 m_buffer += ',';
-                appendNumber(axis[i]);
+                appendNumber(b.values(c)[i]);
             }
-        if (m_withTemp) {
-            m_buffer += ',';
-            appendNumber(b.temp[i]);
-        }
         m_buffer += '\n';
         ++m_rows;
         if (m_buffer.size() >= kFlushAt && !drain())

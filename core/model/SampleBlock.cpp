@@ -1,8 +1,23 @@
 #include "model/SampleBlock.h"
 
+#include <cstring>
 #include <stdexcept>
 
 namespace imulab {
+
+namespace {
+constexpr const char *kNames[kValueChannels] = {"acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z", "temp"};
+}
+
+const char *valueChannelName(int channel) { return channel >= 0 && channel < kValueChannels ? kNames[channel] : ""; }
+
+int valueChannelIndex(const char *name)
+{
+    for (int c = 0; c < kValueChannels; ++c)
+        if (std::strcmp(name, kNames[c]) == 0)
+            return c;
+    return -1;
+}
 
 void SampleBlock::reserve(std::size_t n, bool withTemperature)
 {

@@ -32,52 +32,105 @@ void getDoubles(const char *&p, std::size_t from, std::size_t to, std::size_t n,
     p += 8 * n;
 }
 
-std::vector<const std::vector<double> *> valueChannels(const SampleBlock &b)
+std::vector<const std::vector<double> *> valueChannels(const SampleBlock &b, ChannelMask stored)
 {
-    std::vector<const std::vector<double> *> c = {&b.acc[0], &b.acc[1], &b.acc[2], &b.gyro[0], &b.gyro[1], &b.gyro[2]};
-    if (b.hasTemperature())
-        c.push_back(&b.temp);
+    std::vector<const std::vector<double> *> c;
+    for (int k = 0; k < kValueChannels; ++k)
+        if (stored & valueChannelBit(k))
+            c.push_back(&b.values(k));
     return c;
 }
 
 } // namespace
 
-QByteArray encode(const SampleBlock &b, std::size_t from, std::size_t n)
+QByteArray encode(const SampleBlock &b, std::size_t from, std::size_t n, ChannelMask stored)
 {
-    QByteArray data(static_cast<qsizetype>(byteSize(n, b.hasTemperature())), Qt::Uninitialized);
+    QByteArray data(static_cast<qsizetype>(byteSize(n, stored)), Qt::Uninitialized);
     char *p = data.data();
     putDoubles(p, b.t.data() + from, n);
-    for (const auto *c : valueChannels(b))
+    for (const auto *c : valueChannels(b, stored))
         putDoubles(p, c->data() + from, n);
     for (std::size_t i = 0; i < n; ++i, p += 8)
         qToLittleEndian<quint64>(b.counter[from + i], p);
     return data;
 }
 
-bool decodeAppend(const QByteArray &data, std::size_t n, bool withTemperature, double t0, double t1, SampleBlock &out)
+namespace {
+
+/// Appends k little-endian 8-byte values to `v`: one memcpy on a little-endian host.
+template<typename T>
+void appendRaw(std::vector<T> &v, const char *src, std::size_t k)
 {
-    if (static_cast<std::size_t>(data.size()) != byteSize(n, withTemperature))
+    const std::size_t at = v.size();
+    v.resize(at + k);
+    if constexpr (Q_BYTE_ORDER == Q_LITTLE_ENDIAN) {
+        std::memcpy(v.data() + at, src, 8 * k);
+    } else {
+        for (std::size_t i = 0; i < k; ++i, src += 8) {
+            const quint64 bits = qFromLittleEndian<quint64>(src);
+            std::memcpy(&v[at + i], &bits, 8);
+        }
+    }
+}
+
+double timeAt(const char *data, std::size_t i)
+{
+    const quint64 bits = qFromLittleEndian<quint64>(data + 8 * i);
+    double t;
+    std::memcpy(&t, &bits, 8);
+    return t;
+}
+
+} // namespace
+
+bool appendRange(const QByteArray &data, std::size_t n, ChannelMask stored, ChannelMask want, std::size_t from,
+                 std::size_t to, SampleBlock &out)
+{
+    if (static_cast<std::size_t>(data.size()) != byteSize(n, stored))
         return false;
-    // Times first: they decide which part of the chunk is in the range (t is non-decreasing).
-    std::vector<double> t;
-    t.reserve(n);
-    const char *p = data.constData();
-    getDoubles(p, 0, n, n, t);
-    const std::size_t from = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t0) - t.begin());
-    const std::size_t to = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), t1) - t.begin());
+    to = std::min(to, n);
     if (from >= to)
         return true;
-    out.t.insert(out.t.end(), t.begin() + static_cast<std::ptrdiff_t>(from), t.begin() + static_cast<std::ptrdiff_t>(to));
-    for (auto &c : out.acc)
-        getDoubles(p, from, to, n, c);
-    for (auto &c : out.gyro)
-        getDoubles(p, from, to, n, c);
-    if (withTemperature)
-        getDoubles(p, from, to, n, out.temp);
-    const char *counters = p + 8 * from;
-    for (std::size_t i = from; i < to; ++i, counters += 8)
-        out.counter.push_back(qFromLittleEndian<quint64>(counters));
+    const std::size_t k = to - from;
+    const char *base = data.constData();
+    // The layout: t, then each value channel present, then the counters; n values each.
+    if (want & kTimeChannel)
+        appendRaw(out.t, base + 8 * from, k);
+    int channels = 0; // stored channels so far: the position of the next one in the layout
+    for (int c = 0; c < kValueChannels; ++c) {
+        if (!(stored & valueChannelBit(c)))
+            continue;
+        ++channels;
+        if (want & valueChannelBit(c))
+            appendRaw(out.values(c), base + 8 * (n * std::size_t(channels) + from), k);
+    }
+    if (want & kCounterChannel)
+        appendRaw(out.counter, base + 8 * (n * std::size_t(1 + channels) + from), k);
     return true;
+}
+
+std::pair<std::size_t, std::size_t> timeRange(const QByteArray &data, std::size_t n, double t0, double t1)
+{
+    const char *base = data.constData();
+    if (static_cast<std::size_t>(data.size()) < 8 * n)
+        return {0, 0};
+    std::size_t lo = 0, hi = n; // first index with t ≥ t0
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (timeAt(base, mid) < t0)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    std::size_t end = lo, top = n; // first index with t > t1
+    while (end < top) {
+        const std::size_t mid = (end + top) / 2;
+        if (timeAt(base, mid) <= t1)
+            end = mid + 1;
+        else
+            top = mid;
+    }
+    return {lo, end};
 }
 
 void MinMax::reset(int channels)
@@ -98,9 +151,9 @@ void MinMax::merge(const MinMax &o)
     }
 }
 
-MinMax minMax(const SampleBlock &b, std::size_t from, std::size_t n)
+MinMax minMax(const SampleBlock &b, std::size_t from, std::size_t n, ChannelMask stored)
 {
-    const auto channels = valueChannels(b);
+    const auto channels = valueChannels(b, stored);
     MinMax m;
     m.reset(static_cast<int>(channels.size()));
     for (std::size_t c = 0; c < channels.size(); ++c) {

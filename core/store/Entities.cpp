@@ -1,5 +1,7 @@
 #include "store/Entities.h"
 
+#include <QStringList>
+
 namespace imulab::store {
 
 std::vector<Step> Session::paperSteps()
@@ -19,15 +21,40 @@ std::vector<Step> Session::paperSteps()
 
 std::vector<Channel> Recording::standardChannels(bool withTemperature)
 {
-    std::vector<Channel> c = {
-        {QStringLiteral("t"), QStringLiteral("s")},          {QStringLiteral("acc_x"), QStringLiteral("m/s^2")},
-        {QStringLiteral("acc_y"), QStringLiteral("m/s^2")},  {QStringLiteral("acc_z"), QStringLiteral("m/s^2")},
-        {QStringLiteral("gyro_x"), QStringLiteral("rad/s")}, {QStringLiteral("gyro_y"), QStringLiteral("rad/s")},
-        {QStringLiteral("gyro_z"), QStringLiteral("rad/s")},
-    };
-    if (withTemperature)
-        c.push_back({QStringLiteral("temp"), QStringLiteral("degC")});
+    return channelsFor(kMotionChannels | (withTemperature ? kTemperatureChannel : 0u));
+}
+
+std::vector<Channel> Recording::channelsFor(ChannelMask mask)
+{
+    std::vector<Channel> c = {{QStringLiteral("t"), QStringLiteral("s")}};
+    for (int k = 0; k < kValueChannels; ++k)
+        if (mask & valueChannelBit(k))
+            c.push_back({QLatin1String(valueChannelName(k)),
+                         k < 3 ? QStringLiteral("m/s^2") : k < 6 ? QStringLiteral("rad/s") : QStringLiteral("degC")});
     return c;
+}
+
+ChannelMask Recording::valueChannels() const
+{
+    if (channels.empty())
+        return kMotionChannels | (hasTemperature ? kTemperatureChannel : 0u);
+    ChannelMask m = 0;
+    for (const auto &c : channels) {
+        const int k = valueChannelIndex(c.name.toLatin1().constData());
+        if (k >= 0)
+            m |= valueChannelBit(k);
+    }
+    return m;
+}
+
+QString Recording::channelList() const
+{
+    QStringList names;
+    const ChannelMask m = valueChannels();
+    for (int k = 0; k < kValueChannels; ++k)
+        if (m & valueChannelBit(k))
+            names << QLatin1String(valueChannelName(k));
+    return names.join(QStringLiteral(", "));
 }
 
 } // namespace imulab::store

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "model/SampleBlock.h"
+
 #include <QJsonObject>
 #include <QString>
 
@@ -92,8 +94,14 @@ struct Recording
     QString notes;
     std::vector<Channel> channels; ///< in blob order; the device counter follows as uint64
 
+    /// The value channels it has, from `channels` (all six motion channels when none are listed).
+    [[nodiscard]] ChannelMask valueChannels() const;
+    /// "acc_x, acc_y, acc_z, temp": the channels it has, for people and listings.
+    [[nodiscard]] QString channelList() const;
     /// t, acc_x..z, gyro_x..z[, temp] with their SI units.
     static std::vector<Channel> standardChannels(bool withTemperature);
+    /// t and the value channels of `mask`, in blob order, with their SI units.
+    static std::vector<Channel> channelsFor(ChannelMask mask);
 };
 
 /// A labelled time span of a recording, e.g. one face of the six-position test.

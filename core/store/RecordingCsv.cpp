@@ -93,22 +93,21 @@ bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QStrin
     QSaveFile file(csvPath);
     if (!file.open(QIODevice::WriteOnly))
         return fail(error, tr("%1: cannot write: %2").arg(csvPath, file.errorString()));
-    std::string out = "t [s],acc_x [m/s^2],acc_y [m/s^2],acc_z [m/s^2],gyro_x [rad/s],gyro_y [rad/s],gyro_z [rad/s]";
-    if (rec->hasTemperature)
-        out += ",temp [degC]";
+    // The recording's own channels only: an accelerometer-only unit exports t, acc_x … acc_z.
+    const ChannelMask channels = rec->valueChannels();
+    std::string out = "t [s]";
+    for (const auto &c : Recording::channelsFor(channels))
+        if (c.name != QLatin1String("t"))
+            out += ',' + c.name.toStdString() + " [" + c.unit.toStdString() + ']';
     out += ",counter\r\n";
     auto sink = [&](const SampleBlock &b) {
         for (std::size_t i = 0; i < b.size(); ++i) {
             appendNumber(out, b.t[i]);
-            for (const auto *triad : {&b.acc, &b.gyro})
-                for (const auto &axis : *triad) {
+            for (int c = 0; c < kValueChannels; ++c)
+                if (channels & valueChannelBit(c)) {
                     out += ',';
-                    appendNumber(out, axis[i]);
+                    appendNumber(out, b.values(c)[i]);
                 }
-            if (rec->hasTemperature) {
-                out += ',';
-                appendNumber(out, b.temp[i]);
-            }
             out += ',';
             out += std::to_string(b.counter[i]);
             out += "\r\n";
@@ -140,7 +139,7 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
         return std::nullopt;
     }
     if (!table->hasHeader) {
-        fail(error, tr("%1:1: a header line is needed to know the columns (t, acc_x..acc_z, gyro_x..gyro_z[, temp][, counter])").arg(csvPath));
+        fail(error, tr("%1:1: a header line is needed to know the columns (t, any of acc_x..acc_z and gyro_x..gyro_z[, temp][, counter])").arg(csvPath));
         return std::nullopt;
     }
     // Recognise columns by name; the unit comes from the options, else the header, else SI.
@@ -179,17 +178,22 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
             columns[w] = {static_cast<int>(i), *f};
             break;
         }
-        if (w >= 1 && w <= 6 && columns[w].index < 0) {
-            fail(error, tr("%1:1: no column %2 (the header has: %3)")
-                            .arg(csvPath, wanted[w].names.first())
-                            .arg([&] {
-                                QStringList n;
-                                for (const auto &c : table->columns)
-                                    n << c.name;
-                                return n.join(QStringLiteral(", "));
-                            }()));
-            return std::nullopt;
-        }
+    }
+    // Any subset of the six motion channels: accelerometer-only and gyro-only units are normal.
+    ChannelMask channels = 0;
+    for (int w = 1; w <= 7; ++w)
+        if (columns[w].index >= 0)
+            channels |= valueChannelBit(w - 1);
+    if (!(channels & kMotionChannels)) {
+        fail(error, tr("%1:1: no acceleration or rate column (acc_x … acc_z, gyro_x … gyro_z; the header has: %2)")
+                        .arg(csvPath)
+                        .arg([&] {
+                            QStringList n;
+                            for (const auto &c : table->columns)
+                                n << c.name;
+                            return n.join(QStringLiteral(", "));
+                        }()));
+        return std::nullopt;
     }
     const std::size_t rows = table->rowCount();
     auto value = [&](int w, std::size_t row) {
@@ -244,7 +248,7 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
                 {QStringLiteral("sha256"), QString::fromLatin1(fileHash.result().toHex())},
                 {QStringLiteral("rows"), static_cast<qint64>(rows)}};
     r.sampleRate = rate;
-    r.hasTemperature = columns[7].index >= 0;
+    r.channels = Recording::channelsFor(channels);
     if (!RecordingRepository(db, defaultActor()).create(r, error))
         return std::nullopt;
 
@@ -260,12 +264,9 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
         b.reserve(to - from, r.hasTemperature);
         for (std::size_t i = from; i < to; ++i) {
             b.t.push_back(columns[0].index >= 0 ? value(0, i) : static_cast<double>(i) / rate);
-            for (int a = 0; a < 3; ++a) {
-                b.acc[a].push_back(value(1 + a, i));
-                b.gyro[a].push_back(value(4 + a, i));
-            }
-            if (r.hasTemperature)
-                b.temp.push_back(value(7, i));
+            for (int c = 0; c < kValueChannels; ++c)
+                if (channels & valueChannelBit(c))
+                    b.values(c).push_back(value(1 + c, i));
             b.counter.push_back(columns[8].index >= 0 ? static_cast<std::uint64_t>(value(8, i)) : i);
         }
         if (!writer.append(std::move(b)))

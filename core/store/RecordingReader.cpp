@@ -22,15 +22,17 @@ constexpr int kPyramidLevels = 3;
 
 struct Info
 {
+    ChannelMask stored = kMotionChannels; ///< the value channels in the chunks
     bool withTemp = false;
     qint64 chunks = 0;
+    qint64 samples = 0;
     double tFirst = 0, tLast = 0;
 };
 
 std::optional<Info> info(const QSqlDatabase &db, qint64 id, QString *error)
 {
     // Counts from the chunks themselves would cost a scan; the writer keeps these current per commit.
-    Statement q(db, QStringLiteral("SELECT has_temperature, chunk_count, t_first, t_last FROM recordings WHERE id = ?"));
+    Statement q(db, QStringLiteral("SELECT has_temperature, chunk_count, t_first, t_last, sample_count FROM recordings WHERE id = ?"));
     if (!q.exec({id})) {
         fail(error, q.error());
         return std::nullopt;
@@ -39,7 +41,20 @@ std::optional<Info> info(const QSqlDatabase &db, qint64 id, QString *error)
         fail(error, tr("no recording with id %1").arg(id));
         return std::nullopt;
     }
-    return Info{q.value(0).toBool(), q.value(1).toLongLong(), q.value(2).toDouble(), q.value(3).toDouble()};
+    Info i{0, q.value(0).toBool(), q.value(1).toLongLong(), q.value(4).toLongLong(), q.value(2).toDouble(), q.value(3).toDouble()};
+    Statement ch(db, QStringLiteral("SELECT name FROM recording_channels WHERE recording_id = ? ORDER BY position"));
+    if (!ch.exec({id})) {
+        fail(error, ch.error());
+        return std::nullopt;
+    }
+    while (ch.next()) {
+        const int k = valueChannelIndex(ch.value(0).toString().toLatin1().constData());
+        if (k >= 0)
+            i.stored |= valueChannelBit(k);
+    }
+    if (i.stored == 0) // a recording listed without channels: the layout of schema version 1's first files
+        i.stored = kMotionChannels | (i.withTemp ? kTemperatureChannel : 0u);
+    return i;
 }
 
 class Buckets
@@ -66,24 +81,59 @@ private:
 
 } // namespace
 
-std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, double t1, QString *error) const
+namespace {
+
+/// The channels of `want` that a recording storing `stored` has.
+ChannelMask present(ChannelMask want, ChannelMask stored)
+{
+    return want & (stored | kTimeChannel | kCounterChannel);
+}
+
+void reserveChannels(SampleBlock &b, ChannelMask want, std::size_t n)
+{
+    if (want & kTimeChannel)
+        b.t.reserve(n);
+    if (want & kCounterChannel)
+        b.counter.reserve(n);
+    for (int c = 0; c < kValueChannels; ++c)
+        if (want & valueChannelBit(c))
+            b.values(c).reserve(n);
+}
+
+} // namespace
+
+std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, double t1, QString *error, ChannelMask want) const
 {
     const auto rec = info(m_db, recordingId, error);
     if (!rec)
         return std::nullopt;
+    want = present(want, rec->stored);
     SampleBlock out;
+    // Sized once from the writer's sample count (current per commit), pro rata for a span, with a
+    // chunk's worth of slack for its ends; +1 for an in-place phase.
+    double expected = double(std::max<qint64>(0, rec->samples));
+    const double span = rec->tLast - rec->tFirst;
+    if (span > 0 && (t0 > rec->tFirst || t1 < rec->tLast) && rec->chunks > 0) {
+        const double covered = std::max(0.0, std::min(t1, rec->tLast) - std::max(t0, rec->tFirst));
+        expected = std::min(expected, std::ceil(expected * covered / span) + 2.0 * expected / double(rec->chunks));
+    }
+    reserveChannels(out, want, std::size_t(expected) + 1);
     // Chunks are ordered in time; the index on t1 starts at the first chunk that reaches t0 and the
-    // loop stops at the first one that starts after t1.
-    Statement q(m_db, QStringLiteral("SELECT seq, t0, n, data FROM chunks WHERE recording_id = ? AND t1 >= ? ORDER BY t1, seq"));
+    // loop stops at the first one that starts after t1. Only a chunk cut by the range has its
+    // times looked at.
+    Statement q(m_db, QStringLiteral("SELECT seq, t0, t1, n, data FROM chunks WHERE recording_id = ? AND t1 >= ? ORDER BY t1, seq"));
     if (!q.exec({recordingId, std::isfinite(t0) ? t0 : -1e300})) {
         fail(error, q.error());
         return std::nullopt;
     }
     while (q.next()) {
-        if (q.value(1).toDouble() > t1)
+        const double c0 = q.value(1).toDouble(), c1 = q.value(2).toDouble();
+        if (c0 > t1)
             break;
-        if (!chunk::decodeAppend(q.value(3).toByteArray(), static_cast<std::size_t>(q.value(2).toLongLong()), rec->withTemp,
-                                 t0, t1, out)) {
+        const auto n = static_cast<std::size_t>(q.value(3).toLongLong());
+        const QByteArray data = q.value(4).toByteArray();
+        auto [from, to] = c0 >= t0 && c1 <= t1 ? std::pair<std::size_t, std::size_t>{0, n} : chunk::timeRange(data, n, t0, t1);
+        if (!chunk::appendRange(data, n, rec->stored, want, from, to, out)) {
             fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
                             .arg(recordingId)
                             .arg(q.value(0).toLongLong()));
@@ -103,11 +153,11 @@ bool RecordingReader::forEachChunk(qint64 recordingId, const std::function<bool(
     if (!q.exec({recordingId}))
         return fail(error, q.error());
     SampleBlock block;
-    const double all = std::numeric_limits<double>::infinity();
+    const ChannelMask want = present(kEverything, rec->stored);
     while (q.next()) {
         block.clear();
-        if (!chunk::decodeAppend(q.value(2).toByteArray(), static_cast<std::size_t>(q.value(1).toLongLong()), rec->withTemp,
-                                 -all, all, block))
+        const auto n = static_cast<std::size_t>(q.value(1).toLongLong());
+        if (!chunk::appendRange(q.value(2).toByteArray(), n, rec->stored, want, 0, n, block))
             return fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
                                    .arg(recordingId)
                                    .arg(q.value(0).toLongLong()));
@@ -130,7 +180,13 @@ std::optional<Overview> RecordingReader::overview(qint64 recordingId, double t0,
     o.t0 = t0;
     o.t1 = t1;
     o.buckets = buckets;
-    o.channels = chunk::valueChannelCount(rec->withTemp);
+    // Value-channel slots acc x…z, gyro x…z (and temp): a channel the recording lacks stays NaN.
+    o.channels = rec->withTemp ? kValueChannels : 6;
+    o.present = rec->stored;
+    std::vector<int> slot; // overview slot of each stored channel, in the layout's order
+    for (int c = 0; c < kValueChannels; ++c)
+        if (rec->stored & valueChannelBit(c))
+            slot.push_back(c);
     o.min.assign(static_cast<std::size_t>(o.channels * buckets), std::nan(""));
     o.max = o.min;
     o.count.assign(static_cast<std::size_t>(buckets), 0);
@@ -151,15 +207,11 @@ std::optional<Overview> RecordingReader::overview(qint64 recordingId, double t0,
         const auto samples = read(recordingId, t0, t1, error);
         if (!samples)
             return std::nullopt;
-        std::vector<const std::vector<double> *> ch = {&samples->acc[0], &samples->acc[1], &samples->acc[2],
-                                                       &samples->gyro[0], &samples->gyro[1], &samples->gyro[2]};
-        if (rec->withTemp)
-            ch.push_back(&samples->temp);
         for (std::size_t i = 0; i < samples->size(); ++i) {
             const int b = into.at(samples->t[i]);
             ++o.count[static_cast<std::size_t>(b)];
-            for (int c = 0; c < o.channels; ++c)
-                into.add(b, c, (*ch[static_cast<std::size_t>(c)])[i], (*ch[static_cast<std::size_t>(c)])[i]);
+            for (int c : slot)
+                into.add(b, c, samples->values(c)[i], samples->values(c)[i]);
         }
         return o;
     }
@@ -171,7 +223,7 @@ std::optional<Overview> RecordingReader::overview(qint64 recordingId, double t0,
             const double s0 = q.value(2).toDouble(), s1 = q.value(3).toDouble();
             if (s1 < t0 || s0 > t1)
                 continue;
-            if (!chunk::decodeMinMax(q.value(5).toByteArray(), o.channels, mm))
+            if (!chunk::decodeMinMax(q.value(5).toByteArray(), int(slot.size()), mm))
                 return fail(error, tr("recording %1: a damaged overview row").arg(recordingId));
             if (track) {
                 if (coveredFirst < 0)
@@ -180,8 +232,8 @@ std::optional<Overview> RecordingReader::overview(qint64 recordingId, double t0,
             }
             const int b = into.at(0.5 * (s0 + s1));
             o.count[static_cast<std::size_t>(b)] += q.value(4).toLongLong();
-            for (int c = 0; c < o.channels; ++c)
-                into.add(b, c, mm.min[static_cast<std::size_t>(c)], mm.max[static_cast<std::size_t>(c)]);
+            for (std::size_t k = 0; k < slot.size(); ++k)
+                into.add(b, slot[k], mm.min[k], mm.max[k]);
         }
         return true;
     };
@@ -239,7 +291,8 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
     return true;
 }
 
-std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error, double *sampleRate)
+std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error, double *sampleRate,
+                                         ChannelMask want)
 {
     OpenOptions o;
     o.create = false;
@@ -259,7 +312,7 @@ std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 rec
     }
     if (sampleRate)
         *sampleRate = r->sampleRate;
-    return RecordingReader(c->db()).readAll(recordingId, error);
+    return RecordingReader(c->db()).readAll(recordingId, error, want);
 }
 
 } // namespace imulab::store

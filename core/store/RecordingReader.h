@@ -13,12 +13,14 @@
 namespace imulab::store {
 
 /// Min/max per bucket of equal width over [t0, t1], for plotting. Channels: acc x,y,z, gyro x,y,z,
-/// temp (when recorded). Empty buckets hold NaN and a zero count.
+/// temp (when recorded). Empty buckets, and every bucket of a channel the recording lacks, hold NaN;
+/// empty buckets a zero count.
 struct Overview
 {
     double t0 = 0, t1 = 0;
     int buckets = 0;
     int channels = 0;
+    ChannelMask present = kMotionChannels; ///< the value channels the recording has
     std::vector<double> min, max; ///< [channel * buckets + bucket]
     std::vector<qint64> count;    ///< samples per bucket
     /// Source of the figures: -1 the samples themselves (exact), else the pyramid level used; then a
@@ -34,11 +36,17 @@ class RecordingReader
 {
 public:
     explicit RecordingReader(QSqlDatabase db) : m_db(std::move(db)) {}
-    /// Samples with t in [t0, t1], each channel one contiguous array.
-    std::optional<SampleBlock> read(qint64 recordingId, double t0, double t1, QString *error) const;
-    std::optional<SampleBlock> readAll(qint64 recordingId, QString *error) const
+    /// Every channel = time, counter and every value channel the recording has.
+    static constexpr ChannelMask kEverything = ~0u;
+    /// Samples with t in [t0, t1] of the channels `want` names (value channels, kTimeChannel,
+    /// kCounterChannel; the others stay empty), each one contiguous array allocated once, from the
+    /// recording's sample count, with room for one more value (the phase an Allan analysis makes of
+    /// it), and copied straight from the chunks.
+    std::optional<SampleBlock> read(qint64 recordingId, double t0, double t1, QString *error,
+                                    ChannelMask want = kEverything) const;
+    std::optional<SampleBlock> readAll(qint64 recordingId, QString *error, ChannelMask want = kEverything) const
     {
-        return read(recordingId, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), error);
+        return read(recordingId, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), error, want);
     }
     /// Hands the recording to `sink` one chunk at a time, in order, so an export of a 12-hour 2 kHz
     /// recording never holds it whole. Stops early when `sink` returns false (its own error).
@@ -57,6 +65,6 @@ private:
 /// a command given `--db FILE --recording ID` instead of a CSV file needs. The recording must not be
 /// `recording` (still being written), so an analysis never sees half of one.
 std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error,
-                                         double *sampleRate = nullptr);
+                                         double *sampleRate = nullptr, ChannelMask want = RecordingReader::kEverything);
 
 } // namespace imulab::store

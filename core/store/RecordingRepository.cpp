@@ -54,8 +54,14 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
         fail(error, tr("a recording needs a positive sample rate"));
         return std::nullopt;
     }
-    if (r.channels.empty())
-        r.channels = Recording::standardChannels(r.hasTemperature);
+    // The blob layout follows these rows: always t, then the value channels in their fixed order.
+    const ChannelMask channels = r.valueChannels();
+    if (!(channels & kMotionChannels)) {
+        fail(error, tr("a recording needs at least one of the channels acc_x … gyro_z"));
+        return std::nullopt;
+    }
+    r.channels = Recording::channelsFor(channels);
+    r.hasTemperature = channels & kTemperatureChannel;
     Transaction tx(m_db);
     if (r.startedAt.isEmpty())
         r.startedAt = nowUtc();
@@ -95,13 +101,8 @@ std::optional<Recording> RecordingRepository::byId(qint64 id, QString *error) co
     if (!q.next())
         return std::nullopt;
     Recording r = fromRow(q);
-    Statement ch(m_db, QStringLiteral("SELECT name, unit FROM recording_channels WHERE recording_id = ? ORDER BY position"));
-    if (!ch.exec({id})) {
-        fail(error, ch.error());
+    if (!loadChannels(r, error))
         return std::nullopt;
-    }
-    while (ch.next())
-        r.channels.push_back({ch.value(0).toString(), ch.value(1).toString()});
     return r;
 }
 
@@ -118,7 +119,20 @@ std::vector<Recording> RecordingRepository::list(const RecordingFilter &f, QStri
     }
     while (q.next())
         out.push_back(fromRow(q));
+    for (auto &r : out) // so a listing can say which channels each one has
+        if (!loadChannels(r, error))
+            return {};
     return out;
+}
+
+bool RecordingRepository::loadChannels(Recording &r, QString *error) const
+{
+    Statement ch(m_db, QStringLiteral("SELECT name, unit FROM recording_channels WHERE recording_id = ? ORDER BY position"));
+    if (!ch.exec({r.id}))
+        return fail(error, ch.error());
+    while (ch.next())
+        r.channels.push_back({ch.value(0).toString(), ch.value(1).toString()});
+    return true;
 }
 
 bool RecordingRepository::seal(qint64 id, const QString &status, const QString &message, const QString &action,

@@ -45,6 +45,7 @@ public:
     [[nodiscard]] std::vector<Segment> segments(qint64 recordingId, QString *error = nullptr) const;
 
 private:
+    bool loadChannels(Recording &r, QString *error) const;
     QSqlDatabase m_db;
     AuditLog m_audit;
 };

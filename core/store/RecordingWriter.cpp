@@ -19,6 +19,18 @@ namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::store::RecordingWriter", s); }
 
+/// Why a block does not fit a recording of these channels: it lacks one the recording stores. The
+/// recording's channels are fixed when it is created, from what the device is set up to send, so a
+/// channel the block carries beyond them (a decoder fills every channel, NaN where a frame has none)
+/// is not stored.
+QString channelMismatch(const SampleBlock &b, ChannelMask stored)
+{
+    for (int c = 0; c < kValueChannels; ++c)
+        if (!b.empty() && (stored & valueChannelBit(c)) && b.values(c).size() != b.size())
+            return tr("a block without the %1 channel").arg(QLatin1String(valueChannelName(c)));
+    return {};
+}
+
 constexpr int kPyramidFactor = 16; ///< chunks per overview row, one level up
 constexpr int kPyramidLevels = 3;  ///< levels above the per-chunk one: 16, 256, 4096 chunks
 
@@ -38,12 +50,12 @@ struct Group
 class RecordingWriter::Worker
 {
 public:
-    Worker(Connection &c, qint64 id) : m_db(c.db()), m_id(id) {}
+    Worker(Connection &c, qint64 id, ChannelMask stored) : m_db(c.db()), m_id(id), m_stored(stored) {}
 
     bool writeChunk(const SampleBlock &b, std::size_t n, const AcquisitionCounters &counters, QString *error)
     {
         Transaction tx(m_db);
-        const QByteArray data = chunk::encode(b, 0, n);
+        const QByteArray data = chunk::encode(b, 0, n, m_stored);
         const QByteArray digest = QCryptographicHash::hash(data, QCryptographicHash::Sha256);
         const double t0 = b.t.front(), t1 = b.t[n - 1];
         if (!m_insertChunk.exec({m_id, m_seq, t0, t1, static_cast<qint64>(n), digest, data}))
@@ -53,7 +65,7 @@ public:
         leaf.t0 = t0;
         leaf.t1 = t1;
         leaf.n = static_cast<qint64>(n);
-        leaf.mm = chunk::minMax(b, 0, n);
+        leaf.mm = chunk::minMax(b, 0, n, m_stored);
         if (!insertOverview(0, leaf, error) || !climb(1, leaf, false, error))
             return false;
         if (!m_updateRecording.exec({static_cast<qint64>(n), m_seq + 1, t0, t1, counters.frames, counters.checksumErrors,
@@ -115,6 +127,7 @@ private:
 
     QSqlDatabase m_db;
     qint64 m_id;
+    ChannelMask m_stored;
     qint64 m_seq = 0;
     Group m_groups[kPyramidLevels];
     Statement m_insertChunk{m_db, QStringLiteral("INSERT INTO chunks(recording_id, seq, t0, t1, n, sha256, data) "
@@ -241,16 +254,16 @@ void RecordingWriter::run()
         return started(e.isEmpty() ? tr("no recording with id %1").arg(m_recordingId) : e);
     if (recording->status != QLatin1String("recording") || recording->chunkCount > 0)
         return started(tr("recording %1 is %2 and cannot take more samples").arg(m_recordingId).arg(recording->status));
-    const bool withTemp = recording->hasTemperature;
+    const ChannelMask stored = recording->valueChannels();
     const auto chunkSamples = static_cast<std::size_t>(std::max(1.0, std::round(recording->sampleRate * m_options.chunkSeconds)));
     {
         std::lock_guard lk(m_mutex);
         m_maxQueued = static_cast<qint64>(std::ceil(recording->sampleRate * m_options.maxQueuedSeconds));
     }
     started({});
-    Worker worker(*connection, m_recordingId);
+    Worker worker(*connection, m_recordingId, stored);
     SampleBlock pending;
-    pending.reserve(chunkSamples * 2, withTemp);
+    pending.reserve(chunkSamples * 2, stored & kTemperatureChannel);
     QElapsedTimer pendingAge; // wall-clock age of the oldest sample not yet committed
     AcquisitionCounters counters;
     std::uint64_t lastCounter = 0;
@@ -282,12 +295,9 @@ void RecordingWriter::run()
         auto dropHead = [n](auto &v) { v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)); };
         dropHead(pending.t);
         dropHead(pending.counter);
-        for (auto &c : pending.acc)
-            dropHead(c);
-        for (auto &c : pending.gyro)
-            dropHead(c);
-        if (withTemp)
-            dropHead(pending.temp);
+        for (int c = 0; c < kValueChannels; ++c)
+            if (stored & valueChannelBit(c))
+                dropHead(pending.values(c));
         pendingAge.restart();
         return true;
     };
@@ -306,8 +316,8 @@ void RecordingWriter::run()
         m_space.notify_all();
         // Block by block, so `pending` stays under a chunk plus a block however far behind we are.
         for (auto &b : batch) {
-            if (b.hasTemperature() != withTemp) {
-                failWith(withTemp ? tr("a block without the temperature channel") : tr("a block with an unexpected temperature channel"));
+            if (const QString why = channelMismatch(b, stored); !why.isEmpty()) {
+                failWith(why);
                 break;
             }
             for (std::uint64_t c : b.counter) {

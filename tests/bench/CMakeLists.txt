@@ -38,13 +38,20 @@ add_custom_target(bench
   COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen $<TARGET_FILE:bench_review>
   COMMAND bench_store_append
   COMMAND bench_store_read
+  COMMAND bench_stored_allan
   COMMAND bench_decoders
   COMMAND bench_acquisition
   COMMAND bench_record
-  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_decoders bench_acquisition bench_record
+  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_stored_allan bench_decoders bench_acquisition bench_record
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   COMMENT "Running imulab benchmarks (bench_allan --scale runs the 24 h x 1 kHz case separately)"
   USES_TERMINAL)
 # The noise fit's reported 1σ against the truth over many random records (coverage), by hand.
 qt_add_executable(bench_noisefit_coverage bench_noisefit_coverage.cpp)
 target_link_libraries(bench_noisefit_coverage PRIVATE imulab_core)
+# The Allan deviation of a stored 12 h recording: CLI and GUI end to end against the statistics alone and numpy.
+qt_add_executable(bench_stored_allan bench_stored_allan.cpp)
+target_link_libraries(bench_stored_allan PRIVATE imulab_ui imulab_core)
+target_compile_definitions(bench_stored_allan PRIVATE IMULAB_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                      IMULAB_CLI_PATH="$<TARGET_FILE:imulab-cli>")
+add_dependencies(bench_stored_allan imulab-cli)

@@ -34,20 +34,24 @@ QVector<AllanCurve> computeAllanCurves(const AllanJob::Request &request,
         auto connection = store::Connection::open(request.databasePath, oo, &openError);
         if (!connection)
             return fail(openError);
-        auto block = store::RecordingReader(connection->db()).read(request.recordingId, request.t0, request.t1, &openError);
+        ChannelMask want = kTimeChannel;
+        std::vector<int> wanted;
+        for (const QString &name : request.columns) {
+            const int c = valueChannelIndex(name.toLatin1().constData());
+            if (c < 0 || c > 5)
+                return fail(QObject::tr("%1: unknown channel %2").arg(source, name));
+            wanted.push_back(c);
+            want |= valueChannelBit(c);
+        }
+        // Only the channels asked for, each read straight into the array the analysis keeps.
+        auto block = store::RecordingReader(connection->db()).read(request.recordingId, request.t0, request.t1, &openError, want);
         if (!block)
             return fail(openError);
         if (block->size() < 16)
             return fail(QObject::tr("%1: too few samples for an Allan deviation").arg(source));
         tau0 = (block->t.back() - block->t.front()) / double(block->size() - 1);
-        for (const QString &name : request.columns) {
-            const char *names[] = {"acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z"};
-            for (int k = 0; k < 6; ++k)
-                if (name == QLatin1String(names[k]))
-                    columns.emplace_back(name, k < 3 ? std::move(block->acc[std::size_t(k)]) : std::move(block->gyro[std::size_t(k - 3)]));
-        }
-        if (columns.size() != std::size_t(request.columns.size()))
-            return fail(QObject::tr("%1: unknown channel among %2").arg(source, request.columns.join(QLatin1Char(','))));
+        for (std::size_t i = 0; i < wanted.size(); ++i)
+            columns.emplace_back(request.columns[int(i)], std::move(block->values(wanted[i])));
     } else {
         io::TextTableOptions options;
         options.keep = request.columns;

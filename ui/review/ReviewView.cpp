@@ -72,6 +72,8 @@ std::optional<std::array<SpanStats, 6>> spanStatistics(const QSqlDatabase &db, q
             if (block->t[i] >= b && b < t1)
                 continue; // the next piece takes it
             for (int c = 0; c < 6; ++c) {
+                if (channelOf(*block, c).size() != block->size())
+                    continue; // a channel the recording does not have: no statistics, shown as such
                 const double v = channelOf(*block, c)[i];
                 if (first)
                     ref[std::size_t(c)] = v, out[std::size_t(c)].min = v, out[std::size_t(c)].max = v;
@@ -566,7 +568,10 @@ void ReviewView::drawDetail(const store::Overview *o, const SampleBlock *samples
         QCustomPlot *p = c < 3 ? m_acc : m_gyro;
         QCPGraph *hi = p->graph((c % 3) * 2), *lo = p->graph((c % 3) * 2 + 1);
         QVector<double> t, vmin, vmax;
-        if (samples) {
+        if (samples && channelOf(*samples, c).size() != samples->size()) {
+            hi->data()->clear(); // a channel the recording does not have
+            lo->data()->clear();
+        } else if (samples) {
             const auto &v = channelOf(*samples, c);
             t.reserve(int(samples->size()));
             for (std::size_t i = 0; i < samples->size(); ++i) {
@@ -612,6 +617,14 @@ void ReviewView::fillStats(const std::array<SpanStats, 6> &stats)
     const QLocale l;
     for (int c = 0; c < 6; ++c) {
         const auto &s = stats[std::size_t(c)];
+        if (s.count == 0) { // not recorded (an accelerometer-only unit's rates, say)
+            for (int col = 0; col < 5; ++col) {
+                auto *item = new QTableWidgetItem(col == 0 ? tr("not recorded") : QStringLiteral("—"));
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                m_stats->setItem(c, col, item);
+            }
+            continue;
+        }
         const double k = displayScale(c);
         const QString u = displayUnit(c);
         // Mean, min and max to the same decimals, the last one about a tenth of the mean's standard
@@ -645,9 +658,9 @@ void ReviewView::exportSpan(const QString &path)
     const QString db = m_database->path();
     const qint64 id = m_recording.id;
     const double t0 = m_t0, t1 = m_t1;
-    const bool temp = m_recording.hasTemperature;
+    const ChannelMask channels = m_recording.valueChannels();
     m_export->setEnabled(false);
-    post([this, db, id, t0, t1, temp, path](Worker &w) {
+    post([this, db, id, t0, t1, channels, path](Worker &w) {
         QString e;
         qint64 rows = 0;
         bool ok = w.ensure(db, &e);
@@ -657,7 +670,7 @@ void ReviewView::exportSpan(const QString &path)
             e = tr("cannot write %1").arg(path);
         }
         if (ok) {
-            io::CsvSampleWriter writer(f, temp);
+            io::CsvSampleWriter writer(f, channels); // the recording's own channels, no empty columns
             store::RecordingReader reader(w.connection->db());
             for (double a = t0; ok && a <= t1; a += 600) {
                 const double b = std::min(t1, a + 600);
@@ -667,17 +680,14 @@ void ReviewView::exportSpan(const QString &path)
                     break;
                 }
                 SampleBlock part;
-                part.reserve(block->size(), temp);
+                part.reserve(block->size(), channels & kTemperatureChannel);
                 for (std::size_t i = 0; i < block->size(); ++i) {
                     if (block->t[i] >= b && b < t1)
                         continue;
                     part.t.push_back(block->t[i]);
-                    for (int k = 0; k < 3; ++k) {
-                        part.acc[std::size_t(k)].push_back(block->acc[std::size_t(k)][i]);
-                        part.gyro[std::size_t(k)].push_back(block->gyro[std::size_t(k)][i]);
-                    }
-                    if (temp)
-                        part.temp.push_back(block->temp[i]);
+                    for (int c = 0; c < kValueChannels; ++c)
+                        if (channels & valueChannelBit(c))
+                            part.values(c).push_back(block->values(c)[i]);
                     part.counter.push_back(block->counter[i]);
                 }
                 rows += qint64(part.size());

@@ -14,6 +14,26 @@
 namespace imulab::ui {
 
 namespace {
+/// "a xyz · g xyz · temp", "a xyz", "g z": short enough for a column, every channel named.
+QString channelsText(ChannelMask m)
+{
+    QStringList parts;
+    for (const auto &[first, letter] : {std::pair{0, QStringLiteral("a")}, std::pair{3, QStringLiteral("g")}}) {
+        QString axes;
+        for (int k = 0; k < 3; ++k)
+            if (m & valueChannelBit(first + k))
+                axes += QLatin1Char("xyz"[k]);
+        if (!axes.isEmpty())
+            parts << letter + QLatin1Char(' ') + axes;
+    }
+    if (m & kTemperatureChannel)
+        parts << QCoreApplication::translate("imulab::ui::RecordingsModel", "temp");
+    return parts.join(QStringLiteral(" · "));
+}
+} // namespace
+
+
+namespace {
 QString range(const std::optional<double> &v, double scale, int digits)
 {
     return v ? QStringLiteral("± %1").arg(QLocale().toString(*v * scale, 'f', digits)) : QString();
@@ -346,6 +366,7 @@ QVariant RecordingsModel::data(const QModelIndex &index, int role) const
     case Duration: return r.tFirst && r.tLast ? l.toString((*r.tLast - *r.tFirst) / 60.0, 'f', 1) : QString();
     case Samples: return l.toString(r.sampleCount);
     case Rate: return l.toString(r.sampleRate, 'f', 1);
+    case Channels: return channelsText(r.valueChannels());
     case Missing: return l.toString(r.counters.missingSamples);
     case Segments: return row.faces.join(QLatin1Char(' '));
     case Notes: return r.notes.section(QLatin1Char('\n'), 0, 0);
@@ -362,6 +383,7 @@ QVariant RecordingsModel::headerData(int section, Qt::Orientation o, int role) c
         case Duration: return tr("Time from the first to the last stored sample, minutes");
         case Samples: return tr("Samples stored");
         case Rate: return tr("Nominal sample rate, Hz");
+        case Channels: return tr("The channels the recording holds: accelerometer (a), gyro (g) axes and temperature");
         case Missing: return tr("Samples that never arrived (counter gaps, link losses)");
         case Segments: return tr("Labelled positions of a six-position recording");
         }
@@ -376,6 +398,7 @@ QVariant RecordingsModel::headerData(int section, Qt::Orientation o, int role) c
     case Duration: return tr("Duration (min)");
     case Samples: return tr("Samples");
     case Rate: return tr("Rate (Hz)");
+    case Channels: return tr("Channels");
     case Missing: return tr("Missing");
     case Segments: return tr("Positions");
     case Notes: return tr("Notes");

@@ -88,7 +88,7 @@ class RecordingsModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Id, Step, Status, Duration, Samples, Rate, Missing, Segments, Notes, ColumnCount };
+    enum Column { Id, Step, Status, Duration, Samples, Rate, Channels, Missing, Segments, Notes, ColumnCount };
     using NotesStore = StepsModel::NotesStore;
     using QAbstractTableModel::QAbstractTableModel;
     bool reload(const QSqlDatabase &db, qint64 unitId, std::optional<qint64> sessionId, QString *error = nullptr);

@@ -55,7 +55,28 @@ private Q_SLOTS:
         b.acc = {std::vector<double>{0}, {0}, {0}};
         b.gyro = {std::vector<double>{0}, {0}, {0}};
         QVERIFY(!w.write(b));
-        QVERIFY(w.errorString().contains(QLatin1String("temperature")));
+        QVERIFY(w.errorString().contains(QLatin1String("temp")));
+        std::fclose(f);
+    }
+
+    void writesOnlyTheChannelsItIsGiven()
+    {
+        // An accelerometer-only recording: no empty gyro columns, no invented zeros.
+        std::FILE *f = std::tmpfile();
+        {
+            io::CsvSampleWriter w(f, kAccChannels);
+            SampleBlock b;
+            b.t = {0, 0.01};
+            b.acc = {std::vector<double>{1, 2}, {3, 4}, {5, 6}};
+            QVERIFY(w.write(b));
+            b.acc[2].clear(); // a block that lacks one of them is refused
+            QVERIFY(!w.write(b));
+            QVERIFY(w.errorString().contains(QLatin1String("acc_z")));
+        }
+        std::rewind(f);
+        char text[256] = {};
+        const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
+        QCOMPARE(QByteArray(text, int(n)), QByteArray("t,acc_x,acc_y,acc_z\n0,1,3,5\n0.01,2,4,6\n"));
         std::fclose(f);
     }
 

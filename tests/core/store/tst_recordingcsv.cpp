@@ -149,13 +149,62 @@ private Q_SLOTS:
         QCOMPARE(s->counter[1], std::uint64_t(1));
     }
 
+    void anySubsetOfTheChannelsIsImportedAndExportedAsItIs_data()
+    {
+        QTest::addColumn<QByteArray>("header");
+        QTest::addColumn<QString>("channels");
+        QTest::newRow("accelerometer only") << QByteArray("t,acc_x,acc_y,acc_z") << QStringLiteral("acc_x, acc_y, acc_z");
+        QTest::newRow("gyro only, with temperature") << QByteArray("t,gyro_x,gyro_y,gyro_z,temp")
+                                                     << QStringLiteral("gyro_x, gyro_y, gyro_z, temp");
+        QTest::newRow("one axis") << QByteArray("t,acc_z") << QStringLiteral("acc_z");
+    }
+
+    void anySubsetOfTheChannelsIsImportedAndExportedAsItIs()
+    {
+        QFETCH(QByteArray, header);
+        QFETCH(QString, channels);
+        const int columns = header.count(',');
+        QByteArray text = header + '\n';
+        for (int i = 0; i < 300; ++i) {
+            text += QByteArray::number(i * 0.01, 'g', 17);
+            for (int c = 0; c < columns; ++c)
+                text += ',' + QByteArray::number(0.1 * c + 1e-3 * i, 'g', 17);
+            text += '\n';
+        }
+        const QString csv = m_dir.filePath(QStringLiteral("subset.csv"));
+        writeFile(csv, text);
+        QString error;
+        const auto id = importRecordingCsv(m_c->db(), m_path, m_unit, csv, {}, &error);
+        QVERIFY2(id, qPrintable(error));
+        const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(*id);
+        QCOMPARE(r->channelList(), channels);
+        QCOMPARE(r->sampleCount, qint64(300));
+        const auto s = RecordingReader(m_c->db()).readAll(*id, &error);
+        for (int c = 0; c < kValueChannels; ++c)
+            QCOMPARE(s->values(c).size(), (r->valueChannels() & valueChannelBit(c)) ? std::size_t(300) : std::size_t(0));
+        // Out again with exactly its own columns, and the same numbers.
+        const QString out = m_dir.filePath(QStringLiteral("subset-out.csv"));
+        QVERIFY2(exportRecordingCsv(m_c->db(), *id, out, &error), qPrintable(error));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray head = f.readLine().trimmed();
+        QCOMPARE(head.count(','), columns + 1); // t, the channels, counter
+        for (const QString &name : channels.split(QStringLiteral(", ")))
+            QVERIFY2(head.contains(name.toLatin1()), head.constData());
+        const auto back = importRecordingCsv(m_c->db(), m_path, m_unit, out, {}, &error);
+        QVERIFY2(back, qPrintable(error));
+        const auto s2 = RecordingReader(m_c->db()).readAll(*back, &error);
+        for (int c = 0; c < kValueChannels; ++c)
+            QVERIFY(sameBits(s->values(c), s2->values(c)));
+    }
+
     void badFilesAreRefusedWithWhereAndWhat_data()
     {
         QTest::addColumn<QByteArray>("text");
         QTest::addColumn<QString>("expected");
         QTest::newRow("no header") << QByteArray("0,1,2,3,4,5,6\n") << QStringLiteral(":1: a header line is needed");
-        QTest::newRow("missing column") << QByteArray("t,acc_x,acc_y,acc_z,gyro_x,gyro_y\n0,0,0,0,0,0\n")
-                                        << QStringLiteral("no column gyro_z");
+        QTest::newRow("no motion column") << QByteArray("t,temp\n0,20\n0.01,20\n")
+                                          << QStringLiteral("no acceleration or rate column");
         QTest::newRow("unknown unit") << QByteArray("t,acc_x [furlong],acc_y,acc_z,gyro_x,gyro_y,gyro_z\n0,0,0,0,0,0,0\n")
                                       << QStringLiteral("unknown unit 'furlong'");
         QTest::newRow("time backwards") << QByteArray("t,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z\n0,0,0,0,0,0,0\n1,0,0,0,0,0,0\n0.5,0,0,0,0,0,0\n")

@@ -352,18 +352,82 @@ private Q_SLOTS:
         QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id)->sampleCount, qint64(3000 * 40));
     }
 
-    void aBlockWithTheWrongChannelsStopsTheWriterWithAReason()
+    void aBlockWithoutAStoredChannelStopsTheWriterWithAReason()
     {
-        const qint64 id = newRecording(100, false);
-        auto model = *sim::preset(QStringLiteral("consumer")); // has temperature
+        const qint64 id = newRecording(100, true); // stores temperature
+        auto model = *sim::preset(QStringLiteral("paper")); // has none
+        model.temperature.enabled = false;
         sim::VirtualImu imu(model, sim::Environment::torino(), 1);
         RecordingWriter w(m_path, id, {});
         QString error;
         QVERIFY(w.start(&error));
         w.append(imu.generate(10));
         QVERIFY(!w.finish(&error));
-        QVERIFY2(error.contains(QLatin1String("temperature")), qPrintable(error));
+        QVERIFY2(error.contains(QLatin1String("temp")), qPrintable(error));
         QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id)->status, QStringLiteral("interrupted"));
+    }
+
+    void storesOnlyTheRecordingsChannels()
+    {
+        // An accelerometer-only unit: its recording keeps t, acc_x … acc_z and the counter, and a
+        // decoder's NaN-filled rate channels are not stored.
+        Recording r;
+        r.unitId = m_unit;
+        r.sampleRate = 100;
+        r.channels = Recording::channelsFor(kAccChannels);
+        QString error;
+        QVERIFY(RecordingRepository(m_c->db(), QStringLiteral("t")).create(r, &error));
+        auto model = *sim::preset(QStringLiteral("consumer")); // six channels and temperature
+        sim::VirtualImu imu(model, sim::Environment::torino(), 1);
+        const SampleBlock block = imu.generate(250);
+        RecordingWriter w(m_path, r.id, {});
+        QVERIFY(w.start(&error));
+        QVERIFY(w.append(block));
+        QVERIFY2(w.finish(&error), qPrintable(error));
+        const auto stored = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(r.id);
+        QCOMPARE(stored->channelList(), QStringLiteral("acc_x, acc_y, acc_z"));
+        QVERIFY(!stored->hasTemperature);
+        Statement sizes(m_c->db(), QStringLiteral("SELECT sum(length(data)), sum(n) FROM chunks WHERE recording_id = ?"));
+        QVERIFY(sizes.exec({r.id}) && sizes.next());
+        QCOMPARE(sizes.value(0).toLongLong(), sizes.value(1).toLongLong() * 8 * 5); // t, 3 values, counter
+        const auto back = RecordingReader(m_c->db()).readAll(r.id, &error);
+        QVERIFY(back);
+        QCOMPARE(back->size(), std::size_t(250));
+        QVERIFY(back->acc[0] == block.acc[0] && back->acc[2] == block.acc[2] && back->t == block.t);
+        QVERIFY(back->gyro[0].empty() && back->temp.empty());
+        const auto o = RecordingReader(m_c->db()).overview(r.id, block.t.front(), block.t.back(), 10, &error);
+        QVERIFY(o && o->present == kAccChannels);
+        QVERIFY(std::isfinite(o->minAt(2, 0)) && std::isnan(o->minAt(3, 0)));
+        // A recording needs a motion channel.
+        Recording none;
+        none.unitId = m_unit;
+        none.sampleRate = 100;
+        none.channels = Recording::channelsFor(kTemperatureChannel);
+        QVERIFY(!RecordingRepository(m_c->db(), QStringLiteral("t")).create(none, &error));
+    }
+
+    void readsOnlyTheChannelsAskedFor()
+    {
+        const qint64 id = newRecording(100, false);
+        auto model = *sim::preset(QStringLiteral("paper"));
+        sim::VirtualImu imu(model, sim::Environment::torino(), 3);
+        const SampleBlock block = imu.generate(1234);
+        RecordingWriter w(m_path, id, {});
+        QString error;
+        QVERIFY(w.start(&error));
+        QVERIFY(w.append(block));
+        QVERIFY(w.finish(&error));
+        const auto two = RecordingReader(m_c->db()).readAll(id, &error, valueChannelBit(1) | valueChannelBit(5));
+        QVERIFY(two);
+        QVERIFY(two->acc[1] == block.acc[1] && two->gyro[2] == block.gyro[2]);
+        QVERIFY(two->t.empty() && two->counter.empty() && two->acc[0].empty() && two->gyro[0].empty());
+        QVERIFY(two->acc[1].capacity() >= block.size() + 1); // room for the phase, no copy to make it
+        // A span: the same samples as the whole read, cut by time.
+        const auto all = RecordingReader(m_c->db()).readAll(id, &error);
+        const double t0 = block.t[100], t1 = block.t[1100];
+        const auto span = RecordingReader(m_c->db()).read(id, t0, t1, &error, kTimeChannel | valueChannelBit(0));
+        QVERIFY(span && span->size() == 1001 && span->t.front() == t0 && span->t.back() == t1);
+        QVERIFY(std::equal(span->acc[0].begin(), span->acc[0].end(), all->acc[0].begin() + 100));
     }
 };
 
