@@ -42,6 +42,17 @@ void FrameDecoder::feed(const char *data, std::size_t n, SampleBlock &out)
     decode(out);
 }
 
+void FrameDecoder::finish(SampleBlock &out)
+{
+    platform::clearUpperVectorState();
+    m_atEnd = true;
+    decode(out);
+    m_atEnd = false;
+    m_counters.discardedBytes += m_buf.size() - m_pos;
+    m_buf.clear();
+    m_pos = 0;
+}
+
 void FrameDecoder::resetStream()
 {
     m_buf.clear();

@@ -46,6 +46,10 @@ public:
     /// Decodes `n` bytes, appending complete samples to `out`.
     void feed(const char *data, std::size_t n, SampleBlock &out);
     void feed(const std::vector<char> &data, SampleBlock &out) { feed(data.data(), data.size(), out); }
+    /// The end of the stream (end of a file, a hang-up, a stop): decodes what is buffered as if no byte
+    /// followed, so a header whose claimed frame never completes cannot hold back the frames after it;
+    /// what is left is counted as skipped. The sequence history is kept; feed() may follow.
+    void finish(SampleBlock &out);
 
     [[nodiscard]] virtual QString protocolName() const = 0;
     [[nodiscard]] const DecoderCounters &counters() const { return m_counters; }
@@ -63,7 +67,8 @@ public:
     [[nodiscard]] std::uint64_t nextSampleCounter() const { return m_nextCounter; }
 
 protected:
-    /// Consumes what it can from m_buf starting at m_pos; must leave an incomplete frame in place.
+    /// Consumes what it can from m_buf starting at m_pos; must leave an incomplete frame in place,
+    /// unless m_atEnd: then an incomplete candidate is not a frame (resynchronise after its first byte).
     virtual void decode(SampleBlock &out) = 0;
     virtual void onResetStream() {}
 
@@ -74,6 +79,7 @@ protected:
 
     std::vector<unsigned char> m_buf; ///< unconsumed input
     std::size_t m_pos = 0;            ///< first unconsumed byte of m_buf
+    bool m_atEnd = false;             ///< within finish(): no more bytes will come
     DecoderCounters m_counters;
 
 private:

@@ -104,10 +104,10 @@ bool VectorNavDecoder::decodeAscii(std::size_t &i, SampleBlock &out)
     while (end < size && end - i <= kMaxSentence && b[end] != '\r' && b[end] != '\n' && b[end] != '$' &&
            b[end] != kSync)
         ++end;
-    if (end == size && end - i <= kMaxSentence)
-        return false; // wait for the terminator
+    if (end == size && end - i <= kMaxSentence && !m_atEnd)
+        return false; // wait for the terminator (at the end of the stream, the sentence ends there)
     const std::size_t n = end - i;
-    if (end - i > kMaxSentence || b[end] == '$' || b[end] == kSync) {
+    if (n > kMaxSentence || (end < size && (b[end] == '$' || b[end] == kSync))) {
         ++m_counters.malformed;
         m_counters.discardedBytes += n;
         i = end;
@@ -201,8 +201,16 @@ bool VectorNavDecoder::decodeBinary(std::size_t &i, SampleBlock &out)
 {
     const unsigned char *b = m_buf.data();
     const std::size_t size = m_buf.size();
+    // Too short for what it claims: wait, or at the end of the stream, not a packet.
+    const auto incomplete = [&] {
+        if (!m_atEnd)
+            return false;
+        ++m_counters.discardedBytes;
+        ++i;
+        return true;
+    };
     if (size - i < 2)
-        return false;
+        return incomplete();
     const unsigned groups = b[i + 1];
     const auto resync = [&](bool badCrc) {
         if (badCrc)
@@ -220,7 +228,7 @@ bool VectorNavDecoder::decodeBinary(std::size_t &i, SampleBlock &out)
         ngroups += (groups >> g) & 1;
     const std::size_t header = 2 + 2 * std::size_t(ngroups);
     if (size - i < header)
-        return false;
+        return incomplete();
     std::uint16_t masks[6] = {};
     std::size_t payload = 0;
     int gi = 0;
@@ -240,7 +248,7 @@ bool VectorNavDecoder::decodeBinary(std::size_t &i, SampleBlock &out)
     }
     const std::size_t total = header + payload + 2;
     if (size - i < total)
-        return false;
+        return incomplete();
     if (checksum::xmodem(b + i + 1, total - 1) != 0)
         return resync(true);
     ++m_counters.frames;

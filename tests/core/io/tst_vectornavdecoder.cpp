@@ -198,6 +198,39 @@ private Q_SLOTS:
         QCOMPARE(out.acc[2][0], out.acc[2][1]);
     }
 
+    void theLastFramesOfAStreamAreDecodedAtItsEnd()
+    {
+        SampleBlock in;
+        for (int i = 0; i < 2; ++i) {
+            in.t.push_back(0.005 * (i + 1));
+            for (int k = 0; k < 3; ++k)
+                in.acc[k].push_back(f32(0.5 * k + i)), in.gyro[k].push_back(f32(-0.01 * k));
+            in.temp.push_back(25.5);
+            in.counter.push_back(std::uint64_t(i));
+        }
+        VectorNavEncoder binary(VectorNavEncoder::Form::Binary), ascii(VectorNavEncoder::Form::AsciiXor);
+        std::string packets;
+        for (std::size_t i = 0; i < in.size(); ++i)
+            binary.encode(in, i, packets);
+        std::string sentence;
+        ascii.encode(in, 0, sentence);
+        // A false binary header claiming every Common field (198 bytes), before the last two packets.
+        const std::string falseHeader("\xFA\x01\xFF\x7F", 4);
+        // A sentence whose CR LF never came (the link went down after its checksum).
+        const std::string cut = sentence.substr(0, sentence.size() - 2);
+        for (const std::string &all : {falseHeader + packets, cut}) {
+            VectorNavDecoder d;
+            SampleBlock out;
+            d.feed(all.data(), all.size(), out);
+            QCOMPARE(out.size(), std::size_t(0));
+            d.finish(out);
+            const bool isCut = all == cut;
+            QCOMPARE(out.size(), std::size_t(isCut ? 1 : 2));
+            QCOMPARE(out.acc[1].back(), in.acc[1][out.size() - 1]);
+            QCOMPARE(d.counters().discardedBytes, std::uint64_t(isCut ? 0 : falseHeader.size()));
+        }
+    }
+
     void malformedSentencesAreCountedNotDecoded()
     {
         const std::string s = VectorNavEncoder::sentence("VNIMU,1,2,3", false) + VectorNavEncoder::sentence("VNIMU,a,b,c,d,e,f,g,h,i,j,k", false);
