@@ -2,6 +2,7 @@
 
 #include "io/protocol/Checksums.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -12,6 +13,82 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr unsigned char kMagicV1 = 0xFE, kMagicV2 = 0xFD;
 constexpr std::size_t kSignatureLen = 13;
+
+bool isMagic(unsigned char c) { return c == kMagicV1 || c == kMagicV2; }
+
+struct Header
+{
+    std::size_t size = 0; ///< 10 (v2) or 6 (v1) bytes
+    unsigned len = 0, seq = 0, sysid = 0, compid = 0, msgid = 0;
+    bool parsable = true; ///< false: v2 incompatibility flags we do not know
+    bool isSigned = false;
+    [[nodiscard]] std::size_t crcEnd() const { return size + len + 2; }
+    [[nodiscard]] std::size_t frameLen() const { return crcEnd() + (isSigned ? kSignatureLen : 0); }
+};
+
+/// The header of the candidate frame at b (a magic byte, n bytes there); false when it is incomplete.
+bool readHeader(const unsigned char *b, std::size_t n, Header *h)
+{
+    const bool v2 = b[0] == kMagicV2;
+    h->size = v2 ? 10 : 6;
+    if (n < h->size)
+        return false;
+    h->len = b[1];
+    if (v2) {
+        const unsigned incompat = b[2];
+        h->parsable = !(incompat & ~0x01u);
+        h->isSigned = incompat & 0x01u;
+        h->seq = b[4];
+        h->sysid = b[5];
+        h->compid = b[6];
+        h->msgid = unsigned(b[7]) | (unsigned(b[8]) << 8) | (unsigned(b[9]) << 16);
+    } else {
+        h->seq = b[2];
+        h->sysid = b[3];
+        h->compid = b[4];
+        h->msgid = b[5];
+    }
+    return true;
+}
+
+bool crcMatches(const unsigned char *b, const Header &h, unsigned char crcExtra)
+{
+    const std::uint16_t crc = checksum::mcrf4xxUpdate(checksum::mcrf4xx(b + 1, h.size - 1 + h.len), crcExtra);
+    return crc == bytes::le16(b + h.size + h.len);
+}
+
+enum class Verdict { Verifies, DoesNot, NeedMore };
+
+/// Whether a frame of a known message whose CRC matches starts at b (n bytes there).
+Verdict verifies(const unsigned char *b, std::size_t n)
+{
+    Header h;
+    if (!readHeader(b, n, &h))
+        return Verdict::NeedMore;
+    unsigned char extra = 0;
+    unsigned maxLen = 0;
+    if (!h.parsable || !MavLinkDecoder::messageInfo(h.msgid, &extra, &maxLen) || h.len > maxLen)
+        return Verdict::DoesNot;
+    if (n < h.crcEnd())
+        return Verdict::NeedMore;
+    return crcMatches(b, h, extra) ? Verdict::Verifies : Verdict::DoesNot;
+}
+
+/// Whether a frame that verifies starts inside the `len` bytes of the claimed frame at b (n bytes there).
+Verdict hidesFrame(const unsigned char *b, std::size_t len, std::size_t n)
+{
+    Verdict v = Verdict::DoesNot;
+    for (std::size_t j = 1; j < len; ++j) {
+        if (!isMagic(b[j]))
+            continue;
+        const Verdict here = verifies(b + j, n - j);
+        if (here == Verdict::Verifies)
+            return here;
+        if (here == Verdict::NeedMore)
+            v = here;
+    }
+    return v;
+}
 } // namespace
 
 bool MavLinkDecoder::messageInfo(unsigned msgid, unsigned char *crcExtra, unsigned *maxLen)
@@ -33,84 +110,80 @@ void MavLinkDecoder::decode(SampleBlock &out)
     const unsigned char *b = m_buf.data();
     const std::size_t size = m_buf.size();
     std::size_t i = m_pos;
+    // Not a frame here: resync at the byte after this magic, as a 0xFD/0xFE can sit inside a payload.
+    const auto resync = [&] {
+        ++m_counters.discardedBytes;
+        ++i;
+    };
     while (i < size) {
-        if (b[i] != kMagicV1 && b[i] != kMagicV2) {
+        if (!isMagic(b[i])) {
             // Skip to the next candidate magic in one go (memchr for each is slower than a scan of both).
             std::size_t j = i + 1;
-            while (j < size && b[j] != kMagicV1 && b[j] != kMagicV2)
+            while (j < size && !isMagic(b[j]))
                 ++j;
             m_counters.discardedBytes += j - i;
             i = j;
             continue;
         }
-        const bool v2 = b[i] == kMagicV2;
-        const std::size_t header = v2 ? 10 : 6;
-        if (size - i < header)
-            break; // incomplete header: wait for more
-        const unsigned len = b[i + 1];
-        bool isSigned = false;
-        unsigned seq, sysid, compid, msgid;
-        if (v2) {
-            const unsigned incompat = b[i + 2];
-            if (incompat & ~0x01u) { // unknown incompatibility flags: we cannot parse it, resync
-                ++m_counters.discardedBytes;
-                ++i;
-                continue;
-            }
-            isSigned = incompat & 0x01u;
-            seq = b[i + 4];
-            sysid = b[i + 5];
-            compid = b[i + 6];
-            msgid = unsigned(b[i + 7]) | (unsigned(b[i + 8]) << 8) | (unsigned(b[i + 9]) << 16);
-        } else {
-            seq = b[i + 2];
-            sysid = b[i + 3];
-            compid = b[i + 4];
-            msgid = b[i + 5];
-        }
-        const std::size_t frameLen = header + len + 2 + (isSigned ? kSignatureLen : 0);
-        unsigned char extra = 0;
-        unsigned maxLen = 0;
-        const bool known = messageInfo(msgid, &extra, &maxLen);
-        if (!known) {
-            // Without CRC_EXTRA the CRC cannot be checked. An autopilot sends many such messages, so
-            // skip the claimed frame when the next frame starts right after it (a magic byte there);
-            // otherwise it was a false magic in garbage: resync at the next byte.
-            if (size - i < frameLen + 1)
-                break;
-            const unsigned char next = b[i + frameLen];
-            if (next == kMagicV1 || next == kMagicV2) {
-                ++m_counters.unknownMessages;
-                i += frameLen;
-            } else {
-                ++m_counters.discardedBytes;
-                ++i;
-            }
+        const std::size_t avail = size - i;
+        Header h;
+        if (!readHeader(b + i, avail, &h)) {
+            if (!m_atEnd)
+                break; // incomplete header: wait for more
+            resync();
             continue;
         }
-        if (len > maxLen) {
+        if (!h.parsable) {
+            resync();
+            continue;
+        }
+        unsigned char extra = 0;
+        unsigned maxLen = 0;
+        if (!messageInfo(h.msgid, &extra, &maxLen)) {
+            // Without CRC_EXTRA the CRC cannot be checked. An autopilot sends many such messages, so the
+            // claimed frame is skipped when the next frame starts right after it (a magic byte there, or
+            // the end of the stream) and no frame whose CRC does verify starts inside it: a false magic
+            // with a large length in garbage must not swallow the frames behind it.
+            const std::size_t n = h.frameLen();
+            if (avail <= n && !m_atEnd)
+                break;
+            if (avail < n || (avail > n && !isMagic(b[i + n]))) {
+                resync();
+                continue;
+            }
+            const Verdict hidden = hidesFrame(b + i, n, avail);
+            if (hidden == Verdict::NeedMore && !m_atEnd)
+                break;
+            if (hidden == Verdict::Verifies) {
+                resync();
+                continue;
+            }
+            ++m_counters.unknownMessages;
+            i += n;
+            continue;
+        }
+        if (h.len > maxLen) {
             // Longer than the message can be: a corrupted length byte. Reject now rather than wait
             // for bytes that would swallow the frames behind it.
             ++m_counters.malformed;
-            ++m_counters.discardedBytes;
-            ++i;
+            resync();
             continue;
         }
-        if (size - i < frameLen)
-            break;
-        std::uint16_t crc = checksum::mcrf4xx(b + i + 1, header - 1 + len);
-        crc = checksum::mcrf4xxUpdate(crc, extra);
-        const std::uint16_t sent = bytes::le16(b + i + header + len);
-        if (crc != sent) {
-            // Resync at the byte after this magic: a 0xFD/0xFE can sit inside a payload.
+        // At the end of the stream a signature cut short does not stop the frame before it.
+        if (avail < (m_atEnd ? h.crcEnd() : h.frameLen())) {
+            if (!m_atEnd)
+                break;
+            resync();
+            continue;
+        }
+        if (!crcMatches(b + i, h, extra)) {
             ++m_counters.checksumErrors;
-            ++m_counters.discardedBytes;
-            ++i;
+            resync();
             continue;
         }
         ++m_counters.frames;
-        handlePayload(msgid, sysid, compid, seq, b + i + header, len, out);
-        i += frameLen; // a signed frame's signature is skipped, not verified (we hold no key)
+        handlePayload(h.msgid, h.sysid, h.compid, h.seq, b + i + h.size, h.len, out);
+        i += std::min(h.frameLen(), avail); // a signed frame's signature is skipped, not verified (we hold no key)
     }
     m_pos = i;
 }

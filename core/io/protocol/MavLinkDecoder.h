@@ -8,7 +8,9 @@ namespace imulab::io::protocol {
 /// or RAW_IMU (27). CRC-16/MCRF4XX with CRC_EXTRA; v2 payloads zero-filled after trailing-zero
 /// truncation; signed v2 frames (incompat bit 0) skipped over their 13-byte signature; HEARTBEAT
 /// accepted (it advances the sequence). Any length up to the message's maximum is accepted and
-/// zero-filled (node-mavlink's v1 frames carry the extension byte).
+/// zero-filled (node-mavlink's v1 frames carry the extension byte). A frame of another message id,
+/// whose CRC cannot be checked, is skipped only when a magic byte follows it and no frame that
+/// verifies starts inside it, so a false magic in garbage never hides a frame we can check.
 class MavLinkDecoder : public FrameDecoder
 {
 public:

@@ -10,6 +10,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <random>
 
 using namespace imulab;
 using namespace imulab::io::protocol;
@@ -18,6 +19,21 @@ using namespace testsupport;
 namespace {
 const Factory kMake = [] { return std::make_unique<MavLinkDecoder>(); };
 double f32(double v) { return double(float(v)); }
+
+SampleBlock imuSamples(std::size_t n)
+{
+    SampleBlock b;
+    for (std::size_t i = 0; i < n; ++i) {
+        b.t.push_back(1.0 + 1e-3 * double(i));
+        for (int k = 0; k < 3; ++k) {
+            b.acc[k].push_back(0.5 * k + 1e-4 * double(i));
+            b.gyro[k].push_back(-0.01 * k);
+        }
+        b.temp.push_back(25.0);
+        b.counter.push_back(i);
+    }
+    return b;
+}
 } // namespace
 
 class TestMavLinkDecoder : public QObject
@@ -261,6 +277,140 @@ private Q_SLOTS:
         QCOMPARE(d.counters().unknownMessages, std::uint64_t(2));
         QCOMPARE(d.counters().discardedBytes, std::uint64_t(0));
         QCOMPARE(d.counters().checksumErrors, std::uint64_t(0));
+    }
+
+    void aFalseHeaderOfAnUnknownIdHidesNoFrame()
+    {
+        // The issue's case: garbage holding a false magic, a large length and an id we cannot check,
+        // whose claimed frame ends exactly on a magic byte: the start of a frame, or a 0xFD inside one.
+        SampleBlock in = imuSamples(4);
+        in.t[1] = 253e-6; // time_usec 253: the second frame's first payload byte is 0xFD
+        MavLinkEncoder enc;
+        std::string frames;
+        std::vector<std::size_t> starts;
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            starts.push_back(frames.size());
+            enc.encode(in, i, frames);
+        }
+        QCOMPARE(static_cast<unsigned char>(frames[starts[1] + 10]), 0xFDu);
+        const SampleBlock want = decodeAll(kMake, QByteArray::fromStdString(frames)).block;
+        QCOMPARE(want.size(), in.size());
+        const std::string filler("\x13\x37\x00\x42\x99", 5);
+        for (const bool v2 : {true, false}) {
+            for (const std::size_t landOn : {starts[2], starts[1] + 10, starts[3]}) {
+                const std::size_t len = filler.size() + landOn - 2; // header + len + CRC = header + filler + landOn
+                QVERIFY(len <= 255);
+                std::string header = v2 ? std::string("\xFD\x00\x00\x00\x07\x01\x01\xDE\xBC\x0A", 10)
+                                        : std::string("\xFE\x00\x07\x01\x01\xC8", 6); // ids 0x0ABCDE, 200: unknown
+                header[1] = char(len);
+                const std::string all = header + filler + frames;
+                MavLinkDecoder d;
+                SampleBlock out;
+                d.feed(all.data(), all.size(), out);
+                const QByteArray why = QByteArray(v2 ? "v2" : "v1") + " landing at " + QByteArray::number(qulonglong(landOn));
+                QVERIFY2(sameSamples(out, want), why.constData()); // without waiting for the end of the stream
+                QCOMPARE(d.counters().unknownMessages, std::uint64_t(0));
+                QCOMPARE(d.counters().discardedBytes, std::uint64_t(all.size() - frames.size()));
+            }
+        }
+        // A real message of an unknown id, followed by a frame, is still skipped whole.
+        const std::string attitude = MavLinkEncoder::frame(true, 9, 1, 1, 30, 39, std::string(28, '\xFD'));
+        const Result r = decodeAll(kMake, QByteArray::fromStdString(attitude + frames));
+        QVERIFY(sameSamples(r.block, want));
+        QCOMPARE(r.counters.unknownMessages, std::uint64_t(1));
+        QCOMPARE(r.counters.discardedBytes, std::uint64_t(0));
+    }
+
+    void framesHeldBackByAFalseHeaderAreDecodedAtTheEndOfTheStream_data()
+    {
+        QTest::addColumn<QByteArray>("head");
+        QTest::addColumn<QByteArray>("tail");
+        QTest::addColumn<int>("samples");
+        const SampleBlock in = imuSamples(2);
+        MavLinkEncoder enc;
+        std::string highres;
+        for (std::size_t i = 0; i < in.size(); ++i)
+            enc.encode(in, i, highres);
+        std::string scaled;
+        for (unsigned seq = 0; seq < 2; ++seq) {
+            std::string payload(22, '\0');
+            payload[4] = char(0x10 + seq); // xacc
+            scaled += MavLinkEncoder::frame(false, seq, 1, 1, MavLinkDecoder::kScaledImu, 170, payload);
+        }
+        // An id we cannot check with the largest length, then two frames: 267 bytes claimed, 158 there.
+        QTest::newRow("unknown id") << QByteArray("\xFD\xFF\x00\x00\x07\x01\x01\xDE\xBC\x0A", 10)
+                                    << QByteArray::fromStdString(highres) << 2;
+        // The header of a cut HIGHRES_IMU frame (63 bytes claimed, 75 with header and CRC), then two
+        // 30-byte SCALED_IMU frames: 70 bytes there.
+        QTest::newRow("cut frame") << QByteArray("\xFD\x3F\x00\x00\x07\x01\x01\x69\x00\x00", 10)
+                                   << QByteArray::fromStdString(scaled) << 2;
+    }
+    void framesHeldBackByAFalseHeaderAreDecodedAtTheEndOfTheStream()
+    {
+        QFETCH(QByteArray, head);
+        QFETCH(QByteArray, tail);
+        QFETCH(int, samples);
+        const QByteArray all = head + tail;
+        MavLinkDecoder d;
+        SampleBlock out;
+        d.feed(all.constData(), std::size_t(all.size()), out);
+        QCOMPARE(out.size(), std::size_t(0)); // the header's claimed frame is not complete yet
+        d.finish(out);
+        QCOMPARE(out.size(), std::size_t(samples));
+        QVERIFY(sameSamples(out, decodeAll(kMake, tail).block));
+        QCOMPARE(d.counters().discardedBytes, std::uint64_t(head.size()));
+        // The stream may go on after finish(), as a new stretch: nothing was left behind.
+        d.feed(tail.constData(), std::size_t(tail.size()), out);
+        QCOMPARE(out.size(), std::size_t(2 * samples));
+    }
+
+    void aSignedFrameCutInItsSignatureAtTheEndStillDecodes()
+    {
+        std::string payload(24, '\0');
+        payload[4] = 0x10;
+        const std::string s = MavLinkEncoder::frame(true, 0, 1, 1, 26, 170, payload, true, true);
+        MavLinkDecoder d;
+        SampleBlock out;
+        d.feed(s.data(), s.size() - 5, out); // its CRC is there, 5 of the 13 signature bytes are not
+        QCOMPARE(out.size(), std::size_t(0));
+        d.finish(out);
+        QCOMPARE(out.size(), std::size_t(1));
+        QCOMPARE(out.acc[0][0], 16e-3 * 9.80665);
+    }
+
+    void theIssuesStreamLosesNoSample()
+    {
+        // 20 s of HIGHRES_IMU at 1 kHz with 1 % corrupted frames, 2 % random garbage bursts of 1-40
+        // bytes and a HEARTBEAT a second, fed in 4 KiB reads: every intact frame is decoded. Before the
+        // rule, the decoder lost 1 to 4 samples in four of these eight streams (seeds 2, 4, 5, 8).
+        const std::size_t n = 20000;
+        const SampleBlock in = imuSamples(n);
+        for (unsigned seed = 1; seed <= 8; ++seed) {
+            std::mt19937 rng(seed);
+            MavLinkEncoder enc;
+            std::string all;
+            std::vector<double> want; // acc x of every intact frame
+            for (std::size_t i = 0; i < n; ++i) {
+                if (rng() % 100 < 2)
+                    for (std::size_t k = 1 + rng() % 40; k > 0; --k)
+                        all.push_back(char(rng()));
+                std::string f;
+                enc.encode(in, i, f);
+                if (rng() % 100 < 1)
+                    f[rng() % f.size()] ^= char(1 + rng() % 255);
+                else
+                    want.push_back(f32(in.acc[0][i]));
+                all += f;
+                if (i % 1000 == 999)
+                    enc.keepAlive(all);
+            }
+            MavLinkDecoder d;
+            SampleBlock out;
+            for (std::size_t pos = 0; pos < all.size(); pos += 4096)
+                d.feed(all.data() + pos, std::min<std::size_t>(4096, all.size() - pos), out);
+            d.finish(out);
+            QVERIFY2(out.acc[0] == want, qPrintable(QStringLiteral("seed %1: %2 of %3 samples").arg(seed).arg(out.size()).arg(want.size())));
+        }
     }
 
     void ourEncoderMatchesTheTruncatedReferenceFrame()
