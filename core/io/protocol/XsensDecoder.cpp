@@ -8,6 +8,76 @@ namespace imulab::io::protocol {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr unsigned char kPreamble = 0xFA;
+
+struct Header
+{
+    std::size_t size = 0, len = 0;
+    [[nodiscard]] std::size_t total() const { return size + len + 1; }
+};
+
+/// The header of the candidate frame at b (n bytes there); false when it is incomplete.
+bool readHeader(const unsigned char *b, std::size_t n, Header *h)
+{
+    if (n < 4)
+        return false;
+    h->len = b[3];
+    h->size = 4;
+    if (h->len == 0xFF) { // extended length: two big-endian bytes follow
+        if (n < 6)
+            return false;
+        h->len = bytes::be16(b + 4);
+        h->size = 6;
+    }
+    return true;
+}
+
+bool sumIsZero(const unsigned char *b, std::size_t total)
+{
+    unsigned sum = 0;
+    for (std::size_t k = 1; k < total; ++k)
+        sum += b[k];
+    return (sum & 0xFF) == 0;
+}
+
+/// MTData2 items (id u16, size u8, data) fill the payload exactly.
+bool itemsFill(const unsigned char *p, std::size_t n)
+{
+    std::size_t pos = 0;
+    while (pos + 3 <= n)
+        pos += 3 + p[pos + 2];
+    return pos == n;
+}
+
+enum class Verdict { Verifies, DoesNot, NeedMore };
+
+/// Whether an MTData2 frame whose sum and items both check starts at b (n bytes there).
+Verdict verifies(const unsigned char *b, std::size_t n)
+{
+    Header h;
+    if (!readHeader(b, n, &h))
+        return Verdict::NeedMore;
+    if (b[2] != XsensDecoder::kMtData2 || h.len > XsensDecoder::kMaxPayload)
+        return Verdict::DoesNot;
+    if (n < h.total())
+        return Verdict::NeedMore;
+    return sumIsZero(b, h.total()) && itemsFill(b + h.size, h.len) ? Verdict::Verifies : Verdict::DoesNot;
+}
+
+/// Whether such a frame starts inside the `len` bytes of the claimed frame at b (n bytes there).
+Verdict hidesFrame(const unsigned char *b, std::size_t len, std::size_t n)
+{
+    Verdict v = Verdict::DoesNot;
+    for (std::size_t j = 1; j < len; ++j) {
+        if (b[j] != kPreamble)
+            continue;
+        const Verdict here = verifies(b + j, n - j);
+        if (here == Verdict::Verifies)
+            return here;
+        if (here == Verdict::NeedMore)
+            v = here;
+    }
+    return v;
+}
 } // namespace
 
 std::size_t xsensNumber(const unsigned char *p, unsigned precision, double *out)
@@ -27,6 +97,11 @@ void XsensDecoder::decode(SampleBlock &out)
     const unsigned char *b = m_buf.data();
     const std::size_t size = m_buf.size();
     std::size_t i = m_pos;
+    // Not a frame here: resync at the next byte, as 0xFA is common inside big-endian floats.
+    const auto resync = [&] {
+        ++m_counters.discardedBytes;
+        ++i;
+    };
     while (i < size) {
         if (b[i] != kPreamble) {
             std::size_t j = i + 1;
@@ -36,38 +111,51 @@ void XsensDecoder::decode(SampleBlock &out)
             i = j;
             continue;
         }
-        if (size - i < 4)
-            break;
-        std::size_t len = b[i + 3];
-        std::size_t header = 4;
-        if (len == 0xFF) { // extended length: two big-endian bytes follow
-            if (size - i < 6)
+        const std::size_t avail = size - i;
+        Header h;
+        if (!readHeader(b + i, avail, &h)) {
+            if (!m_atEnd)
                 break;
-            len = bytes::be16(b + i + 4);
-            header = 6;
-            if (len > kMaxPayload) {
-                ++m_counters.malformed;
-                ++m_counters.discardedBytes;
-                ++i;
-                continue;
-            }
+            resync();
+            continue;
         }
-        const std::size_t total = header + len + 1;
-        if (size - i < total)
-            break;
-        unsigned sum = 0;
-        for (std::size_t k = 1; k < total; ++k)
-            sum += b[i + k];
-        if ((sum & 0xFF) != 0) {
-            // Resync at the next byte: 0xFA is common inside big-endian floats.
+        if (h.len > kMaxPayload) {
+            ++m_counters.malformed;
+            resync();
+            continue;
+        }
+        const std::size_t total = h.total();
+        if (avail < total) {
+            if (!m_atEnd)
+                break;
+            resync();
+            continue;
+        }
+        if (!sumIsZero(b + i, total)) {
             ++m_counters.checksumErrors;
-            ++m_counters.discardedBytes;
-            ++i;
+            resync();
+            continue;
+        }
+        const unsigned mid = b[i + 2];
+        const unsigned char *payload = b + i + h.size;
+        if (mid == kMtData2 && itemsFill(payload, h.len)) {
+            ++m_counters.frames;
+            handleMtData2(payload, h.len, out);
+            i += total;
+            continue;
+        }
+        // Only the 8-bit sum vouches for this one, and one garbage header in 256 passes it: skip it
+        // only when no MTData2 frame that verifies starts inside it, or it would swallow those.
+        const Verdict hidden = hidesFrame(b + i, total, avail);
+        if (hidden == Verdict::NeedMore && !m_atEnd)
+            break;
+        if (hidden == Verdict::Verifies) {
+            resync();
             continue;
         }
         ++m_counters.frames;
-        if (b[i + 2] == kMtData2)
-            handleMtData2(b + i + header, len, out);
+        if (mid == kMtData2)
+            ++m_counters.malformed; // its items do not fill it
         else
             ++m_counters.unknownMessages;
         i += total;
@@ -82,18 +170,10 @@ void XsensDecoder::handleMtData2(const unsigned char *p, std::size_t n, SampleBl
     bool haveCounter = false;
     unsigned counter = 0;
     std::size_t pos = 0;
-    while (pos < n) {
-        if (n - pos < 3) {
-            ++m_counters.malformed;
-            return;
-        }
+    while (pos < n) { // the items fill the payload exactly (checked before)
         const unsigned id = bytes::be16(p + pos);
         const std::size_t sz = p[pos + 2];
         const unsigned char *d = p + pos + 3;
-        if (n - pos - 3 < sz) {
-            ++m_counters.malformed;
-            return;
-        }
         const unsigned quantity = id & 0xFFF0u, precision = id & 3u;
         const std::size_t width = precision == 0 || precision == 1 ? 4 : precision == 2 ? 6 : 8;
         switch (quantity) {

@@ -8,6 +8,9 @@ namespace imulab::io::protocol {
 /// Acceleration (0x4020), RateOfTurn (0x8020), Temperature (0x0810), PacketCounter (0x1020),
 /// SampleTimeFine (0x1060, 10 kHz ticks), StatusWord (0xE020, clipping flags), in Float32, Fp12.20,
 /// Fp16.32 or Float64. Other MIDs (acks, DeviceID, ...) are valid frames counted as unknownMessages.
+/// Samples come only from MTData2 frames whose items fill them exactly; a frame that only its 8-bit
+/// sum vouches for (another MID, or items that do not fit) is skipped only when no such MTData2 frame
+/// starts inside it, so a false header that passes the sum by chance never hides a frame.
 class XsensDecoder : public FrameDecoder
 {
 public:
@@ -24,6 +27,7 @@ protected:
     void onResetStream() override { m_haveTicks = false; }
 
 private:
+    /// `p` holds items that fill its `n` bytes exactly.
     void handleMtData2(const unsigned char *p, std::size_t n, SampleBlock &out);
 
     std::uint32_t m_lastTicks = 0;

@@ -255,6 +255,73 @@ private Q_SLOTS:
         }
     }
 
+    void aFalseHeaderThatPassesTheSumHidesNoFrame()
+    {
+        // One garbage header in 256 passes the 8-bit sum. This one claims to end exactly where the third
+        // frame starts, with a filler byte chosen so that it does: the two frames inside must survive.
+        SampleBlock in;
+        for (std::uint64_t c = 0; c < 3; ++c) {
+            in.t.push_back(1.0 + 0.01 * double(c));
+            for (int k = 0; k < 3; ++k)
+                in.acc[k].push_back(0.5 * k + double(c)), in.gyro[k].push_back(0.0);
+            in.counter.push_back(c);
+        }
+        XsensEncoder enc;
+        std::string frames;
+        std::size_t twoFrames = 0;
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            enc.encode(in, i, frames);
+            if (i == 1)
+                twoFrames = frames.size();
+        }
+        const Result want = decodeAll(kMake, QByteArray::fromStdString(frames));
+        QCOMPARE(want.block.size(), in.size());
+        for (const unsigned mid : {0x30u, XsensDecoder::kMtData2}) { // GoToConfig; MTData2 whose items do not fit
+            // FA FF MID LEN filler | frame | frame: LEN = filler + two frames - the checksum byte.
+            std::string header("\xFA\xFF", 2);
+            header.push_back(char(mid));
+            header.push_back(char(1 + twoFrames - 1));
+            // The sum runs over BID..CS: FF, MID, LEN, the filler and each inner frame's preamble (the
+            // rest of a frame sums to 0).
+            const unsigned sum = 0xFF + mid + static_cast<unsigned char>(header[3]) + 2 * 0xFA;
+            header.push_back(char((0x100 - (sum & 0xFF)) & 0xFF));
+            const std::string all = header + frames;
+            const Result r = decodeAll(kMake, QByteArray::fromStdString(all));
+            QVERIFY2(sameSamples(r.block, want.block), qPrintable(QString::number(mid, 16)));
+            QCOMPARE(r.counters.unknownMessages + r.counters.malformed, std::uint64_t(0));
+            QCOMPARE(r.counters.discardedBytes, std::uint64_t(header.size()));
+        }
+        // A real frame of another MID, followed by a frame, is still a frame.
+        const Result ack = decodeAll(kMake, QByteArray::fromStdString(XsensEncoder::frame(0x31, {}) + frames));
+        QVERIFY(sameSamples(ack.block, want.block));
+        QCOMPARE(ack.counters.unknownMessages, std::uint64_t(1));
+    }
+
+    void theLastFramesOfAStreamAreDecodedAtItsEnd()
+    {
+        SampleBlock in;
+        for (std::uint64_t c = 0; c < 2; ++c) {
+            in.t.push_back(0.01 * double(c + 1));
+            for (int k = 0; k < 3; ++k)
+                in.acc[k].push_back(1.0 + k), in.gyro[k].push_back(0.0);
+            in.counter.push_back(c);
+        }
+        XsensEncoder enc;
+        std::string frames;
+        for (std::size_t i = 0; i < in.size(); ++i)
+            enc.encode(in, i, frames);
+        // A false header with an extended length of 2000 bytes before the last two frames.
+        const std::string all = std::string("\xFA\xFF\x36\xFF\x07\xD0", 6) + frames;
+        XsensDecoder d;
+        SampleBlock out;
+        d.feed(all.data(), all.size(), out);
+        QCOMPARE(out.size(), std::size_t(0)); // still waiting for the claimed 2000 bytes
+        d.finish(out);
+        QCOMPARE(out.size(), std::size_t(2));
+        QVERIFY(sameSamples(out, decodeAll(kMake, QByteArray::fromStdString(frames)).block));
+        QCOMPARE(d.counters().discardedBytes, std::uint64_t(6));
+    }
+
     void packetCounterGapsCountMissingSamples()
     {
         XsensEncoder enc;
