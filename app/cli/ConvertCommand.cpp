@@ -66,6 +66,8 @@ int ConvertCommand::run(const QCommandLineParser &p, QTextStream &err) const
         const QByteArray head = in.peek(kChunk);
         SampleBlock b;
         probe->feed(head.constData(), std::size_t(head.size()), b);
+        if (head.size() == in.size())
+            probe->finish(b);
         for (double t : b.temp)
             withTemp = withTemp || std::isfinite(t);
     }
@@ -83,12 +85,14 @@ int ConvertCommand::run(const QCommandLineParser &p, QTextStream &err) const
     bool haveT0 = false;
     double t0 = 0;
     SampleBlock b;
-    while (writer.ok()) {
+    for (bool end = false; writer.ok() && !end;) {
         const QByteArray chunk = in.read(kChunk);
-        if (chunk.isEmpty())
-            break;
         b.clear();
-        decoder->feed(chunk.constData(), std::size_t(chunk.size()), b);
+        end = chunk.isEmpty();
+        if (end)
+            decoder->finish(b); // the frames a header cut off by the end of the file held back
+        else
+            decoder->feed(chunk.constData(), std::size_t(chunk.size()), b);
         for (std::size_t i = 0; i < b.size(); ++i) {
             if (!std::isfinite(b.t[i]))
                 b.t[i] = double(b.counter[i]) / rate;

@@ -76,12 +76,13 @@ void ReplaySource::tick()
     while (!m_eof && (m_speed <= 0 ? m_pending.size() < 4096
                                    : (m_pending.empty() || !m_haveT0 || m_pending.t.back() - m_t0 < due + 0.1))) {
         const QByteArray chunk = m_file.read(kChunk);
+        const std::size_t from = m_pending.size();
         if (chunk.isEmpty()) {
             m_eof = true;
-            break;
+            m_decoder->finish(m_pending); // the frames a header cut off by the end of the file held back
+        } else {
+            m_decoder->feed(chunk.constData(), std::size_t(chunk.size()), m_pending);
         }
-        const std::size_t from = m_pending.size();
-        m_decoder->feed(chunk.constData(), std::size_t(chunk.size()), m_pending);
         for (std::size_t i = from; i < m_pending.size(); ++i)
             if (!std::isfinite(m_pending.t[i]))
                 m_pending.t[i] = double(m_pending.counter[i]) / m_nominalRate;
@@ -89,7 +90,7 @@ void ReplaySource::tick()
             m_t0 = m_pending.t[0];
             m_haveT0 = true;
         }
-        if (m_speed <= 0)
+        if (m_eof || m_speed <= 0)
             break;
     }
     emitDue();

@@ -224,6 +224,20 @@ void SerialWorker::onReadyRead()
     const double arrival = now();
     const std::size_t from = m_pending.size();
     m_decoder->feed(data.constData(), std::size_t(data.size()), m_pending);
+    takeDecoded(from, arrival);
+}
+
+void SerialWorker::finishStream()
+{
+    if (m_port && m_port->isOpen())
+        onReadyRead(); // what the port already holds
+    const std::size_t from = m_pending.size();
+    m_decoder->finish(m_pending);
+    takeDecoded(from, now());
+}
+
+void SerialWorker::takeDecoded(std::size_t from, double arrival)
+{
     if (m_pending.size() == from)
         return;
     const bool resolving = m_gapOpen;
@@ -299,6 +313,8 @@ void SerialWorker::onError(QSerialPort::SerialPortError e)
 
 void SerialWorker::linkLost(const QString &why)
 {
+    // The frames a false header with a large length still held back are decoded before the gap opens.
+    finishStream();
     m_lost = true;
     flush();
     ++m_totals.linkLosses;
@@ -376,8 +392,8 @@ void SerialWorker::publishCounters()
 
 void SerialWorker::shutdown()
 {
-    if (m_port && m_port->isOpen())
-        onReadyRead(); // what is already buffered still counts
+    if (!m_lost)
+        finishStream(); // what is already buffered still counts
     if (m_port) {
         m_flushTimer->stop();
         m_reconnectTimer->stop();

@@ -38,6 +38,10 @@ private:
     /// Applies one setting and checks the port kept it; false (with m_lastError) when refused.
     bool configure();
     void onReadyRead();
+    /// The end of the byte stream (hang-up, stop): reads what the port holds, then the decoder's finish().
+    void finishStream();
+    /// Maps and hands on the samples the decoder appended to m_pending from `from` on.
+    void takeDecoded(std::size_t from, double arrival);
     void onError(QSerialPort::SerialPortError e);
     void linkLost(const QString &why);
     void tryReconnect();

@@ -127,6 +127,28 @@ private Q_SLOTS:
         QVERIFY(r.out.startsWith(QLatin1String("t,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z\n")));
     }
 
+    void convertDecodesTheFramesBehindAFalseHeaderAtTheEnd()
+    {
+        // The case at the end of a capture: a false v2 magic with a large length and an id we
+        // cannot check, then the last two frames, which the end of the file cuts the claim short of.
+        QTemporaryDir dir;
+        const SampleBlock in = samples(20, false);
+        MavLinkEncoder enc;
+        std::string bytes;
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            if (i == in.size() - 2)
+                bytes += std::string("\xFD\xFF\x00\x00\x07\x01\x01\xDE\xBC\x0A", 10);
+            enc.encode(in, i, bytes);
+        }
+        const Run r = cli({QStringLiteral("convert"), QStringLiteral("--protocol"), QStringLiteral("mavlink"), writeCapture(dir, bytes)});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.err.contains(QLatin1String("20 samples")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QLatin1String("10 bytes skipped")), qPrintable(r.err));
+        const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 21);
+        QCOMPARE(lines.last().split(QLatin1Char(',')).at(3).toDouble(), in.acc[2][19]);
+    }
+
     void convertTextUsesTheDeclaredUnitsAndRate()
     {
         QTemporaryDir dir;

@@ -131,6 +131,62 @@ private Q_SLOTS:
         QCOMPARE(sink.lastCounters().missingSamples, std::uint64_t(lost));
     }
 
+    void theEndOfTheLinkDecodesTheFramesAFalseHeaderHeldBack_data()
+    {
+        QTest::addColumn<Protocol>("protocol");
+        QTest::addColumn<QByteArray>("falseHeader");
+        QTest::addColumn<bool>("hangUp"); // else stop()
+        // Each claims more bytes than the two frames after it: an unknown MAVLink id of length 255, a
+        // VectorNav packet of every Common field, an Xsens frame of 2000 bytes.
+        const std::pair<const char *, std::pair<Protocol, QByteArray>> rows[] = {
+            {"mavlink", {Protocol::MavLink, QByteArray("\xFD\xFF\x00\x00\x07\x01\x01\xDE\xBC\x0A", 10)}},
+            {"vectornav", {Protocol::VectorNav, QByteArray("\xFA\x01\xFF\x7F", 4)}},
+            {"xsens", {Protocol::Xsens, QByteArray("\xFA\xFF\x36\xFF\x07\xD0", 6)}},
+        };
+        for (const auto &[name, row] : rows) {
+            QTest::addRow("%s hang-up", name) << row.first << row.second << true;
+            QTest::addRow("%s stop", name) << row.first << row.second << false;
+        }
+    }
+    void theEndOfTheLinkDecodesTheFramesAFalseHeaderHeldBack()
+    {
+        QFETCH(Protocol, protocol);
+        QFETCH(QByteArray, falseHeader);
+        QFETCH(bool, hangUp);
+        QTemporaryDir dir;
+        PtyDevice pty(dir.filePath(QStringLiteral("ttyIMU0")));
+        QVERIFY(pty.plugIn());
+        SerialSettings s;
+        s.portPath = pty.linkPath();
+        s.reconnectIntervalMs = 50;
+        SerialSource source(s, makeDecoder(protocol));
+        MemorySink sink;
+        connectSink(&source, &sink, this);
+        source.start();
+        QVERIFY(waitFor([&] { return source.state() == ImuSource::State::Running; }));
+
+        Device dev(protocol, 1000);
+        const std::size_t before = 50, after = 2;
+        std::string bytes = dev.next(before) + falseHeader.toStdString();
+        bytes += dev.next(after);
+        QVERIFY(pty.write(bytes));
+        // Every byte read (the counters come once a second), the last two frames still held back.
+        QVERIFY(waitFor([&] { return sink.lastCounters().bytes == bytes.size(); }));
+        QCOMPARE(sink.samples().size(), before);
+        if (hangUp) {
+            pty.hangUp();
+            QVERIFY(waitFor([&] { return source.state() == ImuSource::State::Reconnecting; }));
+            // Handed on before the link was reported lost.
+            QCOMPARE(sink.samples().size(), before + after);
+            source.stop();
+        } else {
+            source.stop();
+            QVERIFY(waitFor([&] { return sink.finished(); }));
+            QCOMPARE(sink.samples().size(), before + after);
+        }
+        QVERIFY(contiguous(sink.samples(), 0, before + after));
+    }
+
     void twoKilohertzForSixtySecondsLosesNoSample()
     {
         QTemporaryDir dir;

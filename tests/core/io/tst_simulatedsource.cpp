@@ -137,6 +137,35 @@ private Q_SLOTS:
         QCOMPARE(float(sink.samples().acc[2][999]), float(rec.acc[2][999]));
     }
 
+    void aCaptureEndingBehindAFalseHeaderReplaysEveryFrame()
+    {
+        // The capture's last two frames sit behind a false MAVLink header (an unknown id of length
+        // 255) that the end of the file cuts off: the end of the file must not lose them.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("cap.bin"));
+        sim::VirtualImu imu(model(200), sim::Environment::torino(), 5);
+        const SampleBlock rec = imu.generate(300);
+        protocol::MavLinkEncoder enc;
+        std::string bytes;
+        for (std::size_t i = 0; i < rec.size(); ++i) {
+            if (i == rec.size() - 2)
+                bytes += std::string("\xFD\xFF\x00\x00\x07\x01\x01\xDE\xBC\x0A", 10);
+            enc.encode(rec, i, bytes);
+        }
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes.data(), qint64(bytes.size()));
+        f.close();
+        ReplaySource src(path, protocol::makeDecoder(protocol::Protocol::MavLink));
+        MemorySink sink(false);
+        connectSink(&src, &sink, this);
+        src.start();
+        QVERIFY(waitFor([&] { return src.state() == ImuSource::State::Finished; }));
+        QCOMPARE(sink.samples().size(), rec.size());
+        QCOMPARE(float(sink.samples().acc[2].back()), float(rec.acc[2].back()));
+        QCOMPARE(sink.lastCounters().discardedBytes, std::uint64_t(10));
+    }
+
     void aMissingReplayFileFailsWithAMessage()
     {
         ReplaySource src(QStringLiteral("/nonexistent/x.bin"), protocol::makeDecoder(protocol::Protocol::MavLink));
