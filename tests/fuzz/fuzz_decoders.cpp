@@ -1,6 +1,6 @@
 // libFuzzer target for every protocol decoder (clang: configure with -DIMULAB_FUZZ=ON and a clang
 // compiler, then run build/tests/fuzz_decoders -max_total_time=60). The first input byte picks the
-// decoder and a read-size pattern; the rest is fed in those pieces. The suite's tst_decoder_fuzz is the
+// decoder and a read-size pattern; the rest is fed in those pieces, then finish(). The suite's tst_decoder_fuzz is the
 // always-on randomised equivalent.
 #include "io/protocol/FrameDecoder.h"
 
@@ -25,6 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         d->feed(reinterpret_cast<const char *>(data + pos), n, out);
         fed += n;
     }
+    d->finish(out);
     const auto &c = d->counters();
     if (c.bytes != fed || c.samples != out.size() || c.frames < c.samples || c.discardedBytes > c.bytes ||
         out.t.size() != out.counter.size() || out.temp.size() != out.t.size())

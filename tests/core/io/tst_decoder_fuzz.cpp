@@ -109,6 +109,7 @@ private Q_SLOTS:
                 d->feed(s.data() + pos, n, out);
                 pos += n;
             }
+            d->finish(out);
             QVERIFY(sane(d->counters(), s.size(), out.size()));
             QCOMPARE(out.t.size(), out.counter.size());
             QCOMPARE(out.acc[2].size(), out.temp.size());
