@@ -1,5 +1,6 @@
 // Decoder throughput per protocol: MB/s and frames/s over a stream of encoded virtual-IMU samples fed
 // in 4 KiB reads (what a serial read delivers), best of five runs. Target ≥ 50 MB/s (40× a 12 Mbaud link).
+// "mavlink v2 + unknown" interleaves messages we cannot check and line noise, as an autopilot link does.
 // Run: build/tests/bench/bench_decoders [megabytes-per-protocol]
 #include "io/protocol/Encoders.h"
 #include "io/protocol/FrameDecoder.h"
@@ -16,6 +17,28 @@
 using namespace imulab;
 using namespace imulab::io::protocol;
 
+namespace {
+/// What an autopilot sends: each HIGHRES_IMU followed by a message we do not decode (ATTITUDE, id 30,
+/// whose CRC we cannot check), and every 50 samples a 20-byte burst of line noise holding magic bytes.
+class AutopilotEncoder : public FrameEncoder
+{
+public:
+    void encode(const SampleBlock &b, std::size_t i, std::string &out) override
+    {
+        m_imu.encode(b, i, out);
+        std::string attitude(28, '\0');
+        for (std::size_t k = 0; k < attitude.size(); ++k)
+            attitude[k] = char((i * 31 + k * 7) & 0xFF);
+        out += MavLinkEncoder::frame(true, unsigned(i), 1, 1, 30, 39, attitude);
+        if (i % 50 == 0)
+            out += std::string("\x13\xFD\x40\x00\x00\x07\x01\x01\x21\x43\x65\xFE\x10\x20\x30\xFD\xFF\x00\x55\xAA", 20);
+    }
+
+private:
+    MavLinkEncoder m_imu{true};
+};
+} // namespace
+
 int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
@@ -29,6 +52,7 @@ int main(int argc, char **argv)
     Case cases[] = {
         {"mavlink v2 HIGHRES_IMU", Protocol::MavLink, std::make_unique<MavLinkEncoder>(true)},
         {"mavlink v1 HIGHRES_IMU", Protocol::MavLink, std::make_unique<MavLinkEncoder>(false)},
+        {"mavlink v2 + unknown", Protocol::MavLink, std::make_unique<AutopilotEncoder>()},
         {"vectornav binary", Protocol::VectorNav, std::make_unique<VectorNavEncoder>(VectorNavEncoder::Form::Binary)},
         {"vectornav ascii $VNIMU", Protocol::VectorNav, std::make_unique<VectorNavEncoder>(VectorNavEncoder::Form::AsciiXor)},
         {"xsens MTData2 float32", Protocol::Xsens, std::make_unique<XsensEncoder>(0)},
