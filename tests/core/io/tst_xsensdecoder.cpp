@@ -277,10 +277,11 @@ private Q_SLOTS:
         const Result want = decodeAll(kMake, QByteArray::fromStdString(frames));
         QCOMPARE(want.block.size(), in.size());
         for (const unsigned mid : {0x30u, XsensDecoder::kMtData2}) { // GoToConfig; MTData2 whose items do not fit
-            // FA FF MID LEN filler | frame | frame: LEN = filler + two frames - the checksum byte.
+            // FA FF MID LEN filler | frame | frame, the second frame's last byte as its checksum: LEN =
+            // 1 filler byte + the two frames - that byte.
             std::string header("\xFA\xFF", 2);
             header.push_back(char(mid));
-            header.push_back(char(1 + twoFrames - 1));
+            header.push_back(char(twoFrames));
             // The sum runs over BID..CS: FF, MID, LEN, the filler and each inner frame's preamble (the
             // rest of a frame sums to 0).
             const unsigned sum = 0xFF + mid + static_cast<unsigned char>(header[3]) + 2 * 0xFA;
