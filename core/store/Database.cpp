@@ -7,9 +7,15 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLockFile>
 #include <QStandardPaths>
+#include <QThread>
+
+#include <map>
+#include <mutex>
+#include <optional>
 
 Q_LOGGING_CATEGORY(lcStore, "imulab.store", QtInfoMsg)
 
@@ -18,6 +24,10 @@ namespace imulab::store {
 namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::store::Connection", s); }
+
+/// How long an opener waits for another one creating or migrating the schema (a migration backs up
+/// the whole file first).
+constexpr int kSchemaLockWaitMs = 120000;
 
 QString uniqueConnectionName()
 {
@@ -35,11 +45,27 @@ QVariant pragma(const QSqlDatabase &db, const QString &sql, QString *error)
     return q.value(0);
 }
 
-int tableCount(const QSqlDatabase &db)
+/// What a file holds before anything is changed.
+struct FileState
 {
-    Statement q(db, QStringLiteral("SELECT count(*) FROM sqlite_master WHERE type = 'table'"));
-    return q.exec() && q.next() ? q.value(0).toInt() : -1;
+    int version = 0;
+    int tables = 0;
+};
+
+/// user_version and the table count in one statement, so from one snapshot: a creator elsewhere
+/// commits its tables and its version together.
+std::optional<FileState> fileState(const QSqlDatabase &db, QString *error)
+{
+    Statement q(db, QStringLiteral("SELECT (SELECT user_version FROM pragma_user_version), "
+                                   "(SELECT count(*) FROM sqlite_master WHERE type = 'table')"));
+    if (!q.exec() || !q.next()) {
+        fail(error, q.error());
+        return std::nullopt;
+    }
+    return FileState{q.value(0).toInt(), q.value(1).toInt()};
 }
+
+QString schemaLockPath(const QString &path) { return QFileInfo(path).absoluteFilePath() + QStringLiteral(".schema.lock"); }
 
 QString backupName(const QString &path, int version)
 {
@@ -51,7 +77,9 @@ QString backupName(const QString &path, int version)
 }
 
 /// Applies every step newer than the file, each in its own transaction with its user_version,
-/// so a failure leaves the file at the last version that completed.
+/// so a failure leaves the file at the last version that completed. Runs under the schema lock, so
+/// the backup is made once; each step still re-reads the version under the write lock, in case an
+/// imulab that predates the schema lock migrated meanwhile.
 bool migrate(const QSqlDatabase &db, const QString &path, const std::vector<Migration> &steps, int from,
              OpenReport &report, QString *error)
 {
@@ -67,26 +95,69 @@ bool migrate(const QSqlDatabase &db, const QString &path, const std::vector<Migr
     for (const auto &step : steps) {
         if (step.version <= from)
             continue;
+        auto failed = [&](const QString &why) {
+            return fail(error, tr("%1: migration to schema version %2 failed, file left at version %3: %4")
+                                   .arg(path).arg(step.version).arg(from).arg(why));
+        };
         Transaction tx(db);
+        if (!tx.active())
+            return failed(tx.error());
+        QString e;
+        const auto now = fileState(db, &e);
+        if (!now)
+            return failed(e);
+        if (now->version >= step.version) {
+            from = now->version;
+            continue;
+        }
         for (const auto &sql : step.statements) {
             Statement s(db, sql);
             if (!s.exec())
-                return fail(error, tr("%1: migration to schema version %2 failed, file left at version %3: %4")
-                                       .arg(path).arg(step.version).arg(from).arg(s.error()));
+                return failed(s.error());
         }
         // PRAGMA takes no bound values; the version is our own integer, never outside input.
         Statement version(db, QStringLiteral("PRAGMA user_version = %1").arg(step.version));
         QString commitError;
         if (!version.exec() || !tx.commit(&commitError))
-            return fail(error, tr("%1: migration to schema version %2 failed, file left at version %3: %4")
-                                   .arg(path).arg(step.version).arg(from)
-                                   .arg(version.error().isEmpty() ? commitError : version.error()));
+            return failed(version.error().isEmpty() ? commitError : version.error());
         if (from > 0)
             qCInfo(lcStore) << path << "migrated to schema version" << step.version;
         from = step.version;
     }
     report.versionAfter = from;
     return true;
+}
+
+/// Waits for the schema lock, polling, until this opener holds it (`lock` set, `state` read again under
+/// it) or someone else has brought the file to `target` (`lock` empty, `state` the new one).
+bool awaitSchemaTurn(const QSqlDatabase &db, const QString &path, int target, std::unique_ptr<QLockFile> &lock,
+                     FileState &state, QString *error)
+{
+    const QString lockPath = schemaLockPath(path);
+    lock = std::make_unique<QLockFile>(lockPath);
+    lock->setStaleLockTime(0); // only a dead opener's lock is stale, however long a migration takes
+    QElapsedTimer waited;
+    waited.start();
+    for (;;) {
+        const bool mine = lock->tryLock(0);
+        if (!mine && lock->error() != QLockFile::LockFailedError)
+            return fail(error, tr("%1: cannot create the lock file %2").arg(path, lockPath));
+        QString e;
+        const auto now = fileState(db, &e);
+        if (!now)
+            return fail(error, tr("%1: not a readable SQLite database: %2").arg(path, e));
+        state = *now;
+        if (mine)
+            return true;
+        if (state.version >= target) {
+            lock.reset();
+            return true;
+        }
+        if (waited.elapsed() > kSchemaLockWaitMs)
+            return fail(error, tr("%1: another imulab has been creating or migrating its schema for over %2 s (it holds %3)")
+                                   .arg(path).arg(kSchemaLockWaitMs / 1000).arg(lockPath));
+        QThread::msleep(20);
+    }
 }
 
 /// A recording still `recording` whose writer no longer holds its lock was cut short by a crash.
@@ -99,14 +170,26 @@ bool recover(const QSqlDatabase &db, const QString &path, OpenReport &report, QS
     while (open.next())
         candidates.push_back(open.value(0).toLongLong());
     RecordingRepository recordings(db, defaultActor());
+    Statement status(db, QStringLiteral("SELECT status FROM recordings WHERE id = ?"));
     for (qint64 id : candidates) {
         QLockFile lock(recordingLockPath(path, id));
         lock.setStaleLockTime(0); // only a dead writer's lock is stale, however old a live one is
         if (!lock.tryLock(0))
             continue; // a live writer (this process or another) still owns it
+        Transaction tx(db);
+        if (!tx.active())
+            return fail(error, tr("%1: cannot recover recording %2: %3").arg(path).arg(id).arg(tx.error()));
+        // Its writer may have closed it, and let go of the lock, since the query above.
+        if (!status.exec({id}))
+            return fail(error, status.error());
+        const bool stillOpen = status.next() && status.value(0).toString() == QLatin1String("recording");
+        status.query().finish();
+        if (!stillOpen)
+            continue;
         QString e;
         if (!recordings.seal(id, QStringLiteral("interrupted"), tr("the writer stopped without closing the recording"),
-                             QStringLiteral("recover"), &e))
+                             QStringLiteral("recover"), &e) ||
+            !tx.commit(&e))
             return fail(error, tr("%1: cannot recover recording %2: %3").arg(path).arg(id).arg(e));
         lock.unlock();
         report.recovered.push_back(id);
@@ -145,30 +228,38 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
             return nullptr;
         }
         db.setDatabaseName(path);
-        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000"));
+        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs));
         if (!db.open()) {
             fail(error, tr("%1: cannot open: %2").arg(path, sqlMessage(db.lastError())));
             return nullptr;
         }
+        setLockPatience(db, static_cast<int>(options.lockPatienceSeconds * 1000));
     }
     const QSqlDatabase db = c->db();
     QString e;
-    const QVariant version = pragma(db, QStringLiteral("PRAGMA user_version"), &e);
-    if (!version.isValid()) {
+    auto state = fileState(db, &e);
+    if (!state) {
         fail(error, tr("%1: not a readable SQLite database: %2").arg(path, e));
         return nullptr;
     }
-    report.versionBefore = report.versionAfter = version.toInt();
-    if (report.versionBefore > target) {
-        fail(error, tr("%1 was written by a newer imulab (schema version %2; this version reads up to %3). "
-                       "Open it with that newer imulab; it is left untouched.")
-                        .arg(path).arg(report.versionBefore).arg(target));
+    auto refused = [&](const FileState &now) {
+        if (now.version > target)
+            return !fail(error, tr("%1 was written by a newer imulab (schema version %2; this version reads up to %3). "
+                                   "Open it with that newer imulab; it is left untouched.")
+                                    .arg(path).arg(now.version).arg(target));
+        if (now.version == 0 && now.tables > 0)
+            return !fail(error, tr("%1 is a SQLite file but not an imulab database (no schema version); it is left "
+                                   "untouched.").arg(path));
+        return false;
+    };
+    if (refused(*state))
         return nullptr;
-    }
-    if (report.versionBefore == 0 && tableCount(db) > 0) {
-        fail(error, tr("%1 is a SQLite file but not an imulab database (no schema version); it is left untouched.").arg(path));
+    // Someone else may be creating or migrating this file right now (several recorders started at once):
+    // one opener at a time does it, the others wait until it is done or their turn comes.
+    std::unique_ptr<QLockFile> schemaLock;
+    if (state->version < target && (!awaitSchemaTurn(db, path, target, schemaLock, *state, error) || refused(*state)))
         return nullptr;
-    }
+    report.versionBefore = report.versionAfter = state->version;
     const QVariant mode = pragma(db, QStringLiteral("PRAGMA journal_mode = WAL"), &e);
     if (mode.toString().compare(QLatin1String("wal"), Qt::CaseInsensitive) != 0) {
         fail(error, tr("%1: cannot switch to the WAL journal: %2").arg(path, e.isEmpty() ? mode.toString() : e));
@@ -192,6 +283,7 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
         if (!migrate(db, path, steps, report.versionBefore, report, error))
             return nullptr;
     }
+    schemaLock.reset();
     if (options.recover && !recover(db, path, report, error))
         return nullptr;
     return c;

@@ -22,6 +22,9 @@ struct OpenOptions
     /// power cut must cost at most the last chunk). Off: NORMAL, which survives a crashed process
     /// but not a power cut — for re-creatable data (simulation, import) and for readers.
     bool durable = false;
+    /// How long this connection's write transactions wait for another writer's lock before they fail
+    /// (Transaction). Commands and the GUI wait this long; a recording's writer waits much longer.
+    double lockPatienceSeconds = 30;
     /// The schema history to apply; tests pass their own, everyone else the real one.
     const std::vector<Migration> *migrations = nullptr;
 };
@@ -36,8 +39,9 @@ struct OpenReport
 };
 
 /// One named QSqlDatabase connection to a lab database, owned by the thread that opened it
-/// (Qt forbids using a connection from another thread). WAL journal, foreign keys on, a 5 s busy
-/// timeout, the schema checked (and migrated) on open. Removes its connection when destroyed.
+/// (Qt forbids using a connection from another thread). WAL journal, foreign keys on, the busy timeout
+/// and lock patience of Sql.h, the schema checked (and created or migrated, by one opener at a time:
+/// FILE.schema.lock) on open. Removes its connection when destroyed.
 class Connection
 {
 public:

@@ -57,6 +57,10 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
     if (r.channels.empty())
         r.channels = Recording::standardChannels(r.hasTemperature);
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     if (r.startedAt.isEmpty())
         r.startedAt = nowUtc();
     r.status = QStringLiteral("recording");
@@ -125,6 +129,8 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
                                QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     const auto r = byId(id, error);
     if (!r)
         return fail(error, tr("no recording with id %1").arg(id));
@@ -165,6 +171,8 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
 bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     Statement q(m_db, QStringLiteral("UPDATE recordings SET sample_rate = ? WHERE id = ? AND chunk_count = 0 AND status = 'recording'"));
     if (!q.exec({rate, id}))
         return fail(error, q.error());
@@ -178,12 +186,16 @@ bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error)
 bool RecordingRepository::setNotes(qint64 id, const QString &notes, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     return m_audit.replaceNotes(QStringLiteral("recordings"), QStringLiteral("recording"), id, notes, error) && tx.commit(error);
 }
 
 bool RecordingRepository::remove(qint64 id, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     QString e;
     if (!byId(id, &e))
         return fail(error, e.isEmpty() ? tr("no recording with id %1").arg(id) : e);
@@ -205,6 +217,10 @@ bool RecordingRepository::remove(qint64 id, QString *error) const
 std::optional<qint64> RecordingRepository::addSegment(Segment &s, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     Statement q(m_db, QStringLiteral("INSERT INTO segments(recording_id, t_start, t_end, label, kind) VALUES(?, ?, ?, ?, ?)"));
     if (!q.exec({s.recordingId, s.tStart, s.tEnd, s.label, s.kind})) {
         fail(error, q.error());

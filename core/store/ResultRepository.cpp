@@ -21,6 +21,10 @@ const QString kColumns = QStringLiteral("id, kind, unit_id, session_id, step_id,
 std::optional<qint64> ResultRepository::add(Result &r, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     QCryptographicHash inputsHash(QCryptographicHash::Sha256);
     Statement hashOf(m_db, QStringLiteral("SELECT content_hash, status FROM recordings WHERE id = ?"));
     for (auto &in : r.inputs) {

@@ -42,6 +42,10 @@ std::optional<qint64> SessionRepository::add(Session &session, QString *error) c
     if (session.steps.empty())
         session.steps = Session::paperSteps();
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     session.createdAt = nowUtc();
     Statement q(m_db, QStringLiteral("INSERT INTO sessions(unit_id, operator, procedure, status, started_at, ended_at, "
                                      "notes, created_at) VALUES(?, ?, ?, ?, ?, ?, ?, ?)"));
@@ -121,6 +125,8 @@ std::vector<Session> SessionRepository::list(const SessionFilter &f, QString *er
 bool SessionRepository::setStatus(qint64 sessionId, const QString &status, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     const QString now = nowUtc();
     Statement q(m_db, QStringLiteral("UPDATE sessions SET status = ?, "
                                      "started_at = CASE WHEN ? = 'running' AND started_at IS NULL THEN ? ELSE started_at END, "
@@ -137,6 +143,8 @@ bool SessionRepository::setStatus(qint64 sessionId, const QString &status, QStri
 bool SessionRepository::setStepStatus(qint64 stepId, const QString &status, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     const QString now = nowUtc();
     Statement q(m_db, QStringLiteral("UPDATE steps SET status = ?, "
                                      "started_at = CASE WHEN ? = 'running' AND started_at IS NULL THEN ? ELSE started_at END, "
@@ -164,12 +172,16 @@ bool SessionRepository::setNotesOf(const QString &table, const QString &entity, 
                                    QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     return m_audit.replaceNotes(table, entity, id, notes, error) && tx.commit(error);
 }
 
 bool SessionRepository::remove(qint64 sessionId, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     QString e;
     if (!byId(sessionId, &e))
         return fail(error, e.isEmpty() ? tr("no session with id %1").arg(sessionId) : e);

@@ -138,6 +138,10 @@ std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, co
         }
 
     Transaction tx(to);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     RowCopier copier(from, to);
     IdMap units;
     Statement known(to, QStringLiteral("SELECT id FROM units WHERE serial = ?"));
@@ -250,6 +254,10 @@ std::optional<std::vector<TransferReport>> SessionTransfer::importSessions(const
         return std::nullopt;
     }
     Transaction tx(destination);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     std::vector<TransferReport> out;
     for (qint64 s : sessions) {
         auto r = copy(source->db(), destination, s, QStringLiteral("import"), error);

@@ -1,7 +1,12 @@
 #include "store/Sql.h"
 
+#include "store/Database.h"
+
+#include <QCoreApplication>
 #include <QDateTime>
+#include <QElapsedTimer>
 #include <QJsonDocument>
+#include <QSqlDriver>
 
 namespace imulab::store {
 
@@ -33,12 +38,57 @@ bool Statement::exec(std::initializer_list<QVariant> values)
     return true;
 }
 
+namespace {
+
+// Per-connection state, on the connection's own driver object (one per connection, used by one thread).
+constexpr char kDepthProperty[] = "imulab.transactionDepth";
+constexpr char kPatienceProperty[] = "imulab.lockPatienceMs";
+
+int driverInt(const QSqlDatabase &db, const char *property)
+{
+    const QSqlDriver *driver = db.driver();
+    return driver ? driver->property(property).toInt() : 0;
+}
+
+void setDriverInt(const QSqlDatabase &db, const char *property, int value)
+{
+    if (QSqlDriver *driver = db.driver())
+        driver->setProperty(property, value);
+}
+
+} // namespace
+
 Transaction::Transaction(const QSqlDatabase &db) : m_db(db)
 {
+    const int depth = driverInt(m_db, kDepthProperty);
+    m_outermost = depth == 0;
     QSqlQuery q(m_db);
-    m_active = q.exec(QStringLiteral("SAVEPOINT imulab"));
-    if (!m_active)
-        m_error = sqlMessage(q.lastError());
+    QElapsedTimer waited;
+    waited.start();
+    if (!m_outermost) {
+        m_active = q.exec(QStringLiteral("SAVEPOINT imulab"));
+    } else {
+        const int patience = driverInt(m_db, kPatienceProperty);
+        bool waiting = false;
+        // Each failed BEGIN has already waited the busy timeout inside SQLite.
+        while (!(m_active = q.exec(QStringLiteral("BEGIN IMMEDIATE"))) && isLockError(q.lastError()) &&
+               waited.elapsed() < patience) {
+            if (!waiting)
+                qCWarning(lcStore).noquote() << m_db.databaseName() << "is locked by another writer; waiting for it";
+            waiting = true;
+        }
+        if (m_active && waiting)
+            qCInfo(lcStore).noquote() << m_db.databaseName() << "write lock taken after" << waited.elapsed() << "ms";
+    }
+    if (m_active) {
+        setDriverInt(m_db, kDepthProperty, depth + 1);
+        return;
+    }
+    m_locked = isLockError(q.lastError());
+    m_error = m_locked ? QCoreApplication::translate("imulab::store::Transaction", "%1 stayed locked by another writer for %2 s")
+                             .arg(m_db.databaseName())
+                             .arg(waited.elapsed() / 1000)
+                       : sqlMessage(q.lastError());
 }
 
 Transaction::~Transaction()
@@ -46,8 +96,13 @@ Transaction::~Transaction()
     if (!m_active)
         return;
     QSqlQuery q(m_db);
-    q.exec(QStringLiteral("ROLLBACK TO imulab"));
-    q.exec(QStringLiteral("RELEASE imulab"));
+    if (m_outermost) {
+        q.exec(QStringLiteral("ROLLBACK"));
+    } else {
+        q.exec(QStringLiteral("ROLLBACK TO imulab"));
+        q.exec(QStringLiteral("RELEASE imulab"));
+    }
+    end();
 }
 
 bool Transaction::commit(QString *error)
@@ -55,13 +110,28 @@ bool Transaction::commit(QString *error)
     if (!m_active)
         return fail(error, m_error);
     QSqlQuery q(m_db);
-    if (!q.exec(QStringLiteral("RELEASE imulab"))) {
+    if (!q.exec(m_outermost ? QStringLiteral("COMMIT") : QStringLiteral("RELEASE imulab"))) {
         // The destructor rolls back what a failed commit (a full disk, an I/O error) left open.
+        m_locked = isLockError(q.lastError());
         return fail(error, sqlMessage(q.lastError()));
     }
     m_active = false;
+    end();
     return true;
 }
+
+void Transaction::end() { setDriverInt(m_db, kDepthProperty, driverInt(m_db, kDepthProperty) - 1); }
+
+void setLockPatience(const QSqlDatabase &db, int milliseconds) { setDriverInt(db, kPatienceProperty, milliseconds); }
+
+bool isLockError(const QSqlError &e)
+{
+    // SQLITE_BUSY (5) and SQLITE_LOCKED (6); extended codes keep the primary one in the low byte.
+    bool ok = false;
+    const int code = e.nativeErrorCode().toInt(&ok) & 0xff;
+    return ok && (code == 5 || code == 6);
+}
+
 QString sqlMessage(const QSqlError &e)
 {
     const QString driver = e.driverText().trimmed(), db = e.databaseText().trimmed();

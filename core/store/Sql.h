@@ -35,8 +35,13 @@ private:
     QString m_error;
 };
 
-/// A transaction that rolls back unless commit() succeeds, so an early return never leaves one open.
-/// It is a SAVEPOINT, so repositories nest inside a caller's larger transaction (a session import).
+/// A write transaction that rolls back unless commit() succeeds, so an early return never leaves one open.
+/// The outermost one is BEGIN IMMEDIATE: it takes the database's write lock before reading anything, so
+/// another writer committing meanwhile cannot invalidate what it read (a deferred transaction would get
+/// SQLITE_BUSY on its first write, which no waiting resolves). While another connection holds the lock,
+/// BEGIN is retried past the busy timeout until the connection's lock patience (setLockPatience) is
+/// spent; then active() is false and locked() true. Inner ones are SAVEPOINTs, so repositories nest
+/// inside a caller's larger transaction (a session import).
 class Transaction
 {
 public:
@@ -45,13 +50,30 @@ public:
     Transaction(const Transaction &) = delete;
     Transaction &operator=(const Transaction &) = delete;
     [[nodiscard]] bool active() const { return m_active; }
+    /// The write lock could not be had within the connection's lock patience.
+    [[nodiscard]] bool locked() const { return m_locked; }
+    /// Why BEGIN failed (or the last commit).
+    [[nodiscard]] const QString &error() const { return m_error; }
     bool commit(QString *error);
 
 private:
+    void end();
+
     QSqlDatabase m_db;
+    bool m_outermost = false;
     bool m_active = false;
+    bool m_locked = false;
     QString m_error;
 };
+
+/// How long one SQLite call waits for another connection's lock (QSQLITE_BUSY_TIMEOUT). Writers hold
+/// the lock for one chunk commit at a time (milliseconds, an fsync), so this is rarely reached; a
+/// transaction's BEGIN is retried beyond it (see Transaction).
+constexpr int kBusyTimeoutMs = 2000;
+/// How long a connection's write transactions keep retrying for the write lock (0: only the busy timeout).
+void setLockPatience(const QSqlDatabase &db, int milliseconds);
+/// SQLITE_BUSY or SQLITE_LOCKED (with any extended code): another connection holds the lock.
+bool isLockError(const QSqlError &e);
 
 /// The driver's message for a failed SQL call, without Qt's "Unable to fetch row" noise.
 QString sqlMessage(const QSqlError &e);

@@ -50,6 +50,10 @@ std::optional<qint64> UnitRepository::add(Unit &unit, QString *error) const
         return std::nullopt;
     }
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     unit.createdAt = unit.updatedAt = nowUtc();
     Statement q(m_db, QStringLiteral("INSERT INTO units(serial, model, manufacturer, accel_range, gyro_range, notes, "
                                      "created_at, updated_at) VALUES(?, ?, ?, ?, ?, ?, ?, ?)"));
@@ -69,6 +73,8 @@ std::optional<qint64> UnitRepository::add(Unit &unit, QString *error) const
 bool UnitRepository::update(const Unit &unit, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     const auto before = byId(unit.id, error);
     if (!before)
         return fail(error, tr("no unit with id %1").arg(unit.id));
@@ -84,6 +90,8 @@ bool UnitRepository::update(const Unit &unit, QString *error) const
 bool UnitRepository::remove(qint64 unitId, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     QString e;
     const auto unit = byId(unitId, &e);
     if (!unit)
@@ -126,6 +134,12 @@ std::optional<Unit> UnitRepository::bySerial(const QString &serial, QString *err
 
 std::optional<Unit> UnitRepository::findOrAdd(const QString &serial, QString *error) const
 {
+    // Looked up under the write lock, so two recorders of a new unit do not both add it.
+    Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     QString e;
     if (auto u = bySerial(serial, &e))
         return u;
@@ -135,7 +149,7 @@ std::optional<Unit> UnitRepository::findOrAdd(const QString &serial, QString *er
     }
     Unit u;
     u.serial = serial;
-    if (!add(u, error))
+    if (!add(u, error) || !tx.commit(error))
         return std::nullopt;
     return u;
 }
