@@ -30,6 +30,7 @@ bool RecordingSink::start(QString *error)
     open.create = false;
     open.migrate = false;
     open.recover = false;
+    open.lockPatienceSeconds = m_options.lockPatienceSeconds; // its gap segments wait like the samples
     m_connection = store::Connection::open(m_path, open, error);
     if (!m_connection)
         return false;

@@ -344,4 +344,55 @@ QString recordingLockPath(const QString &databasePath, qint64 recordingId)
     return QFileInfo(databasePath).absoluteFilePath() + QStringLiteral(".recording-%1.lock").arg(recordingId);
 }
 
+namespace {
+
+/// Locks of new recordings whose writer has not started yet, by lock file.
+struct HeldLocks
+{
+    std::mutex mutex;
+    std::map<QString, std::unique_ptr<QLockFile>> locks;
+};
+
+HeldLocks &heldLocks()
+{
+    static HeldLocks held;
+    return held;
+}
+
+} // namespace
+
+bool holdRecordingLock(const QString &databasePath, qint64 recordingId, QString *error)
+{
+    const QString file = recordingLockPath(databasePath, recordingId);
+    HeldLocks &held = heldLocks();
+    std::lock_guard guard(held.mutex);
+    if (held.locks.count(file))
+        return true;
+    auto lock = std::make_unique<QLockFile>(file);
+    lock->setStaleLockTime(0);
+    if (!lock->tryLock(0))
+        return fail(error, tr("%1: cannot take the lock %2 of the new recording").arg(databasePath, file));
+    held.locks.emplace(file, std::move(lock));
+    return true;
+}
+
+std::unique_ptr<QLockFile> takeRecordingLock(const QString &databasePath, qint64 recordingId)
+{
+    HeldLocks &held = heldLocks();
+    std::lock_guard guard(held.mutex);
+    const auto it = held.locks.find(recordingLockPath(databasePath, recordingId));
+    if (it == held.locks.end())
+        return nullptr;
+    auto lock = std::move(it->second);
+    held.locks.erase(it);
+    return lock;
+}
+
+void releaseRecordingLock(const QString &databasePath, qint64 recordingId)
+{
+    HeldLocks &held = heldLocks();
+    std::lock_guard guard(held.mutex);
+    held.locks.erase(recordingLockPath(databasePath, recordingId));
+}
+
 } // namespace imulab::store

@@ -2,6 +2,7 @@
 
 #include "store/Schema.h"
 
+#include <QLockFile>
 #include <QLoggingCategory>
 #include <QSqlDatabase>
 #include <QString>
@@ -72,5 +73,12 @@ QString defaultDatabasePath();
 QString defaultActor();
 /// The lock file a live writer holds for a recording; recovery takes it to know the writer is gone.
 QString recordingLockPath(const QString &databasePath, qint64 recordingId);
+/// Takes a new recording's lock for this process before its row is committed (RecordingRepository::create),
+/// so that no one recovers it as a dead writer's while its writer is still starting (or measuring the rate).
+bool holdRecordingLock(const QString &databasePath, qint64 recordingId, QString *error);
+/// The lock holdRecordingLock() took, handed over to the recording's writer; null when this process holds none.
+std::unique_ptr<QLockFile> takeRecordingLock(const QString &databasePath, qint64 recordingId);
+/// Drops a lock this process still holds for a recording closed without a writer (RecordingRepository::seal).
+void releaseRecordingLock(const QString &databasePath, qint64 recordingId);
 
 } // namespace imulab::store

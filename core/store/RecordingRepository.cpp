@@ -1,5 +1,6 @@
 #include "store/RecordingRepository.h"
 
+#include "store/Database.h"
 #include "store/Deletion.h"
 #include "store/Sql.h"
 
@@ -84,8 +85,13 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
                               {QStringLiteral("source_kind"), r.sourceKind},
                               {QStringLiteral("source"), r.source},
                               {QStringLiteral("sample_rate"), r.sampleRate}};
-    if (!m_audit.append(QStringLiteral("create"), QStringLiteral("recording"), r.id, details, error) || !tx.commit(error))
+    if (!m_audit.append(QStringLiteral("create"), QStringLiteral("recording"), r.id, details, error) ||
+        !holdRecordingLock(m_db.databaseName(), r.id, error))
         return std::nullopt;
+    if (!tx.commit(error)) {
+        releaseRecordingLock(m_db.databaseName(), r.id);
+        return std::nullopt;
+    }
     return r.id;
 }
 
@@ -165,7 +171,10 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
                               {QStringLiteral("samples"), samples},
                               {QStringLiteral("content_hash"), hex},
                               {QStringLiteral("message"), message}};
-    return m_audit.append(action, QStringLiteral("recording"), id, details, error) && tx.commit(error);
+    if (!m_audit.append(action, QStringLiteral("recording"), id, details, error) || !tx.commit(error))
+        return false;
+    releaseRecordingLock(m_db.databaseName(), id);
+    return true;
 }
 
 bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error) const

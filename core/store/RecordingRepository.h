@@ -23,17 +23,18 @@ class RecordingRepository
 {
 public:
     RecordingRepository(QSqlDatabase db, QString actor) : m_db(db), m_audit(db, std::move(actor)) {}
-    /// Inserts a recording in status `recording` with its channels (standard ones when empty).
+    /// Inserts a recording in status `recording` with its channels (standard ones when empty), and takes
+    /// its lock for this process until its writer takes it over or it is sealed (holdRecordingLock).
     std::optional<qint64> create(Recording &recording, QString *error) const;
     [[nodiscard]] std::optional<Recording> byId(qint64 id, QString *error = nullptr) const;
     [[nodiscard]] std::vector<Recording> list(const RecordingFilter &filter, QString *error = nullptr) const;
-    /// Closes a recording: counts, times and the content hash from its chunks, then `status`
-    /// (complete or interrupted) and `message`. Audited as `action`.
     /// Sets the nominal rate of a recording that has no chunks yet: a serial device's rate is only
     /// known once it has been measured, and the writer sizes its chunks from it when it starts.
     bool setNominalRate(qint64 id, double rate, QString *error) const;
     /// Replaces the notes; audited with the text before and after (an unchanged text writes nothing).
     bool setNotes(qint64 id, const QString &notes, QString *error) const;
+    /// Closes a recording: counts, times and the content hash from its chunks, then `status`
+    /// (complete or interrupted) and `message`. Audited as `action`.
     bool seal(qint64 id, const QString &status, const QString &message, const QString &action, QString *error) const;
 
     /// Deletes the recording with its samples, overview, channels and segments in one transaction, audited

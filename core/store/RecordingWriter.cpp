@@ -43,6 +43,8 @@ public:
     bool writeChunk(const SampleBlock &b, std::size_t n, const AcquisitionCounters &counters, QString *error)
     {
         Transaction tx(m_db);
+        if (!begun(tx, error))
+            return false;
         const QByteArray data = chunk::encode(b, 0, n);
         const QByteArray digest = QCryptographicHash::hash(data, QCryptographicHash::Sha256);
         const double t0 = b.t.front(), t1 = b.t[n - 1];
@@ -69,6 +71,8 @@ public:
     bool flushPyramid(QString *error)
     {
         Transaction tx(m_db);
+        if (!begun(tx, error))
+            return false;
         for (int level = 1; level <= kPyramidLevels; ++level) {
             Group &g = m_groups[level - 1];
             if (g.children == 0)
@@ -82,7 +86,16 @@ public:
         return tx.commit(error);
     }
 
+    /// The last write failed because other writers kept the database locked past the patience.
+    [[nodiscard]] bool lockedOut() const { return m_lockedOut; }
+
 private:
+    bool begun(const Transaction &tx, QString *error)
+    {
+        m_lockedOut = tx.locked();
+        return tx.active() || fail(error, tx.error());
+    }
+
     bool insertOverview(int level, const Group &g, QString *error)
     {
         if (!m_insertOverview.exec({m_id, level, g.firstSeq, g.lastSeq, g.t0, g.t1, g.n, chunk::encodeMinMax(g.mm)}))
@@ -116,6 +129,7 @@ private:
     QSqlDatabase m_db;
     qint64 m_id;
     qint64 m_seq = 0;
+    bool m_lockedOut = false;
     Group m_groups[kPyramidLevels];
     Statement m_insertChunk{m_db, QStringLiteral("INSERT INTO chunks(recording_id, seq, t0, t1, n, sha256, data) "
                                                  "VALUES(?, ?, ?, ?, ?, ?, ?)")};
@@ -227,14 +241,19 @@ void RecordingWriter::run()
     open.recover = false; // and never judges other recordings
     open.create = false;
     open.durable = m_options.durable;
+    open.lockPatienceSeconds = m_options.lockPatienceSeconds;
     QString e;
     auto connection = Connection::open(m_path, open, &e);
     if (!connection)
         return started(e);
-    QLockFile lock(recordingLockPath(m_path, m_recordingId));
-    lock.setStaleLockTime(0);
-    if (!lock.tryLock(0))
-        return started(tr("recording %1 is already being written by another writer").arg(m_recordingId));
+    // The lock this process took when it created the recording, or else our own.
+    std::unique_ptr<QLockFile> lock = takeRecordingLock(m_path, m_recordingId);
+    if (!lock) {
+        lock = std::make_unique<QLockFile>(recordingLockPath(m_path, m_recordingId));
+        lock->setStaleLockTime(0);
+        if (!lock->tryLock(0))
+            return started(tr("recording %1 is already being written by another writer").arg(m_recordingId));
+    }
     RecordingRepository recordings(connection->db(), defaultActor());
     const auto recording = recordings.byId(m_recordingId, &e);
     if (!recording)
@@ -332,7 +351,8 @@ void RecordingWriter::run()
         if (ok && !pending.empty() && (stopping || pendingAge.elapsed() >= m_options.maxLatencySeconds * 1000.0))
             ok = commit(pending.size());
         if (!ok) {
-            failWith(tr("cannot write to %1 (is the disk full or failing?): %2").arg(m_path, writeError));
+            failWith(worker.lockedOut() ? writeError
+                                        : tr("cannot write to %1 (is the disk full or failing?): %2").arg(m_path, writeError));
             break;
         }
         if (stopping)
@@ -346,9 +366,11 @@ void RecordingWriter::run()
         if (!worker.flushPyramid(&sealError) ||
             !recordings.seal(m_recordingId, QStringLiteral("complete"), QString(), QStringLiteral("complete"), &sealError))
             failWith(sealError);
-    } else if (!recordings.seal(m_recordingId, QStringLiteral("interrupted"), errorString(), QStringLiteral("interrupt"),
-                                &sealError)) {
-        qCWarning(lcStore) << "recording" << m_recordingId << "could not be closed now:" << sealError;
+    } else {
+        if (worker.lockedOut())
+            setLockPatience(connection->db(), 0); // one more try, not another long wait
+        if (!recordings.seal(m_recordingId, QStringLiteral("interrupted"), errorString(), QStringLiteral("interrupt"), &sealError))
+            qCWarning(lcStore) << "recording" << m_recordingId << "could not be closed now:" << sealError;
     }
     if (m_failed.load())
         qCWarning(lcStore).noquote() << errorString();

@@ -27,13 +27,17 @@ struct WriterOptions
     /// append() waits while this much data (at the nominal rate) is queued: memory stays bounded
     /// when the producer outruns the disk.
     double maxQueuedSeconds = 30.0;
+    /// How long a commit waits for other writers' lock before the recording stops (Transaction). Other
+    /// recorders hold it for milliseconds; this outlasts a long import or deletion, while samples queue.
+    double lockPatienceSeconds = 600.0;
 };
 
 /// Appends one recording's samples to the lab database from its own thread and connection.
 /// Producers (an acquisition thread) hand over SampleBlock batches with append(), which only queues;
 /// the writer commits one chunk (≤ 1 s of data) per transaction, with its overview rows and the
 /// recording's counters, so a crash keeps every committed chunk and the file stays consistent.
-/// A write error (full disk, I/O) stops the writer with a message; what was committed stays.
+/// A write error (full disk, I/O) stops the writer with a message; what was committed stays. Other
+/// writers' locks are waited for, up to WriterOptions::lockPatienceSeconds.
 class RecordingWriter
 {
 public:
