@@ -1,5 +1,6 @@
 // Opening lab databases: a new file, migrations from every earlier schema version with a backup
-// first, a failed migration left at its last good version, refusal of newer and foreign files.
+// first, a failed migration left at its last good version, refusal of newer and foreign files; many
+// openers of one new or old file at once, and writers waiting for each other's lock.
 #include "store/Database.h"
 #include "store/RecordingReader.h"
 #include "store/RecordingRepository.h"
@@ -13,6 +14,11 @@
 #include <QSqlDatabase>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
+
+#include <atomic>
+#include <memory>
+#include <vector>
 
 using namespace imulab::store;
 
@@ -72,6 +78,38 @@ void buildAtVersion(const QString &path, int version)
     }
     if (version >= 1)
         QVERIFY(f.exec(QStringLiteral("INSERT INTO units(serial, created_at, updated_at) VALUES('OLD-1', 'x', 'x')")));
+}
+
+/// What one of several openers of the same file saw.
+struct Opened
+{
+    bool ok = false;
+    QString error;
+    OpenReport report;
+    int version = -1;
+};
+
+/// Opens `path` from `n` threads at once (each with its own connection, as Qt wants) and closes it again.
+std::vector<Opened> openAtOnce(const QString &path, int n, const OpenOptions &options)
+{
+    std::vector<Opened> out(static_cast<std::size_t>(n));
+    std::atomic<int> ready{0};
+    std::vector<std::unique_ptr<QThread>> threads;
+    for (int i = 0; i < n; ++i) {
+        threads.emplace_back(QThread::create([&, i] {
+            ++ready;
+            while (ready.load() < n)
+                QThread::yieldCurrentThread();
+            Opened &o = out[static_cast<std::size_t>(i)];
+            auto c = Connection::open(path, options, &o.error, &o.report);
+            o.ok = c != nullptr;
+            o.version = c ? c->schemaVersion() : -1;
+        }));
+        threads.back()->start();
+    }
+    for (auto &t : threads)
+        t->wait();
+    return out;
 }
 
 } // namespace
@@ -270,6 +308,92 @@ private Q_SLOTS:
         noCreate.create = false;
         QVERIFY(!Connection::open(dir.filePath(QStringLiteral("missing.sqlite")), noCreate, &error));
         QVERIFY(error.contains(QLatin1String("no such database")));
+    }
+
+    void aNewFileOpenedByManyAtOnceGetsItsSchemaOnce()
+    {
+        // Several recorders started together on a new lab file: a few rounds, the race is in the first moments.
+        for (int round = 0; round < 5; ++round) {
+            QTemporaryDir dir;
+            const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
+            const auto opened = openAtOnce(path, 6, {});
+            int creators = 0;
+            for (const Opened &o : opened) {
+                QVERIFY2(o.ok, qPrintable(o.error));
+                QCOMPARE(o.version, currentSchemaVersion());
+                creators += o.report.versionBefore == 0 ? 1 : 0;
+            }
+            QCOMPARE(creators, 1);
+            QCOMPARE(RawFile(path).value(QStringLiteral("PRAGMA integrity_check")).toString(), QStringLiteral("ok"));
+            QVERIFY(!QFile::exists(path + QStringLiteral(".schema.lock")));
+        }
+    }
+
+    void anOlderFileOpenedByManyAtOnceIsMigratedOnceWithOneBackup()
+    {
+        std::vector<Migration> steps = migrations();
+        steps.push_back({currentSchemaVersion() + 1, QStringLiteral("firmware"),
+                         {QStringLiteral("ALTER TABLE units ADD COLUMN firmware TEXT NOT NULL DEFAULT ''")}});
+        OpenOptions o;
+        o.migrations = &steps;
+        for (int round = 0; round < 3; ++round) {
+            QTemporaryDir dir;
+            const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
+            buildAtVersion(path, currentSchemaVersion());
+            const auto opened = openAtOnce(path, 6, o);
+            QStringList backups;
+            for (const Opened &each : opened) {
+                QVERIFY2(each.ok, qPrintable(each.error)); // a second ALTER would fail: duplicate column
+                QCOMPARE(each.version, currentSchemaVersion() + 1);
+                if (!each.report.backupPath.isEmpty())
+                    backups << each.report.backupPath;
+            }
+            QCOMPARE(backups.size(), 1);
+            QCOMPARE(QDir(dir.path()).entryList({QStringLiteral("*.bak")}).size(), 1);
+            QCOMPARE(RawFile(backups.first()).value(QStringLiteral("PRAGMA user_version")).toInt(), currentSchemaVersion());
+            QCOMPARE(RawFile(path).value(QStringLiteral("SELECT serial || firmware FROM units")).toString(), QStringLiteral("OLD-1"));
+        }
+    }
+
+    void aWriterThatLooksBeforeItWritesWaitsForAnotherOne()
+    {
+        // Two recorders of a new unit: the second looks the serial up while the first is adding it, and
+        // must find it once the first commits (not add it again, nor give up after the busy timeout).
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
+        QString error;
+        auto c = Connection::open(path, {}, &error);
+        QVERIFY2(c, qPrintable(error));
+        std::atomic<bool> holding{false};
+        qint64 addedId = 0;
+        QString addError;
+        std::unique_ptr<QThread> first(QThread::create([&] {
+            auto own = Connection::open(path, {}, &addError);
+            if (!own)
+                return;
+            {
+                Transaction tx(own->db());
+                Unit u;
+                u.serial = QStringLiteral("BENCH-1");
+                if (!tx.active() || !UnitRepository(own->db(), QStringLiteral("first")).add(u, &addError))
+                    return;
+                holding = true;
+                QThread::msleep(kBusyTimeoutMs + 1000);
+                if (tx.commit(&addError))
+                    addedId = u.id;
+            }
+        }));
+        first->start();
+        QTRY_VERIFY(holding || first->isFinished());
+        QVERIFY2(holding, qPrintable(addError));
+        const auto found = UnitRepository(c->db(), QStringLiteral("second")).findOrAdd(QStringLiteral("BENCH-1"), &error);
+        first->wait();
+        QVERIFY2(addedId > 0, qPrintable(addError));
+        QVERIFY2(found, qPrintable(error));
+        QCOMPARE(found->id, addedId);
+        Statement count(c->db(), QStringLiteral("SELECT count(*) FROM units"));
+        QVERIFY(count.exec() && count.next());
+        QCOMPARE(count.value(0).toInt(), 1);
     }
 
     void theDefaultDatabaseIsTheGuisAppDataFile()

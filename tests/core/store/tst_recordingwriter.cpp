@@ -1,5 +1,6 @@
 // The recording writer and reader on real files: bit-exact round trips, range reads, the min/max
-// overview against brute force, reading while writing, counters, locking, and crash recovery.
+// overview against brute force, reading while writing, counters, locking, crash recovery, and waiting
+// for other writers' locks.
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
 #include "store/Database.h"
@@ -9,6 +10,7 @@
 #include "store/Sql.h"
 #include "store/UnitRepository.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -304,6 +306,100 @@ private Q_SLOTS:
         QVERIFY(!r->error.isEmpty());
         QVERIFY(RecordingReader(m_c->db()).verify(id, &error));
         QVERIFY(sameBits(*RecordingReader(m_c->db()).readAll(id, &error), written));
+    }
+
+    void aNewRecordingIsNotTakenForACrashedOneBeforeItsWriterStarts()
+    {
+        // Between creating the row and starting its writer (a serial device first measures its rate),
+        // another recorder opening the lab must not recover the recording as a dead writer's.
+        const qint64 id = newRecording(100, false);
+        QString error;
+        OpenReport report;
+        auto other = Connection::open(m_path, {}, &error, &report);
+        QVERIFY2(other, qPrintable(error));
+        QVERIFY(report.recovered.empty());
+        QCOMPARE(RecordingRepository(other->db(), QStringLiteral("t")).byId(id)->status, QStringLiteral("recording"));
+        const SampleBlock written = record(id, QStringLiteral("paper"), 100, 2);
+        const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
+        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->sampleCount, qint64(written.size()));
+
+        // One closed without ever getting a writer lets go of its lock.
+        const qint64 abandoned = newRecording(100, false);
+        QVERIFY(QFile::exists(recordingLockPath(m_path, abandoned)));
+        QVERIFY(RecordingRepository(m_c->db(), QStringLiteral("t"))
+                    .seal(abandoned, QStringLiteral("interrupted"), QStringLiteral("no device"), QStringLiteral("interrupt"), &error));
+        QVERIFY(!QFile::exists(recordingLockPath(m_path, abandoned)));
+    }
+
+    void anotherWritersLockHeldPastTheBusyTimeoutIsWaitedFor()
+    {
+        const qint64 id = newRecording(100, false);
+        auto model = *sim::preset(QStringLiteral("paper"));
+        model.sampleRate = 100;
+        sim::VirtualImu imu(model, sim::Environment::torino(), 6);
+        WriterOptions o;
+        o.durable = false;
+        RecordingWriter w(m_path, id, o);
+        QString error;
+        QVERIFY2(w.start(&error), qPrintable(error));
+        SampleBlock all = imu.generate(100);
+        QVERIFY(w.append(all));
+        QTRY_COMPARE(w.samplesCommitted(), qint64(100));
+        {
+            // Another writer (a long import, say) holds the write lock for several busy timeouts.
+            Transaction other(m_c->db());
+            QVERIFY(other.active());
+            Unit importing;
+            importing.serial = QStringLiteral("IMPORTED-1");
+            QVERIFY(UnitRepository(m_c->db(), QStringLiteral("t")).add(importing, &error));
+            const SampleBlock more = imu.generate(300);
+            all.append(more);
+            QVERIFY(w.append(more));
+            QTest::qWait(3 * kBusyTimeoutMs); // past SQLite's own wait, which the writer repeats
+            QCOMPARE(w.samplesCommitted(), qint64(100)); // nothing gets past the lock ...
+            QVERIFY2(!w.failed(), qPrintable(w.errorString())); // ... and the writer keeps waiting
+        }
+        QVERIFY2(w.finish(&error), qPrintable(error));
+        const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
+        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->sampleCount, qint64(400));
+        QVERIFY(sameBits(*RecordingReader(m_c->db()).readAll(id, &error), all));
+    }
+
+    void aLockHeldPastThePatienceStopsTheRecordingAndKeepsWhatWasCommitted()
+    {
+        const qint64 id = newRecording(100, false);
+        auto model = *sim::preset(QStringLiteral("paper"));
+        model.sampleRate = 100;
+        sim::VirtualImu imu(model, sim::Environment::torino(), 7);
+        WriterOptions o;
+        o.durable = false;
+        o.lockPatienceSeconds = 0; // give up after one busy timeout
+        RecordingWriter w(m_path, id, o);
+        QString error;
+        QVERIFY2(w.start(&error), qPrintable(error));
+        const SampleBlock committed = imu.generate(200);
+        QVERIFY(w.append(committed));
+        QTRY_COMPARE(w.samplesCommitted(), qint64(200));
+        {
+            Transaction other(m_c->db());
+            QVERIFY(other.active());
+            Unit importing;
+            importing.serial = QStringLiteral("IMPORTED-1");
+            QVERIFY(UnitRepository(m_c->db(), QStringLiteral("t")).add(importing, &error));
+            QVERIFY(w.append(imu.generate(100)));
+            QTRY_VERIFY_WITH_TIMEOUT(w.failed(), 5 * kBusyTimeoutMs);
+        }
+        QVERIFY(!w.finish(&error));
+        QVERIFY2(error.contains(QLatin1String("stayed locked by another writer")), qPrintable(error));
+        QVERIFY2(error.contains(QLatin1String("200 samples already stored are kept")), qPrintable(error));
+        // Closed once the lock was free, with what it had.
+        const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
+        QCOMPARE(r->status, QStringLiteral("interrupted"));
+        QCOMPARE(r->sampleCount, qint64(200));
+        QVERIFY(RecordingReader(m_c->db()).verify(id, &error));
+        QVERIFY(sameBits(*RecordingReader(m_c->db()).readAll(id, &error), committed));
     }
 
     void aCommandReadsAClosedRecordingByDatabaseAndId()
