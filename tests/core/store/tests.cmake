@@ -20,3 +20,6 @@ endforeach()
 # The store's imulab-cli commands, run as the real binary.
 imulab_add_test(tst_cli_store app/tst_cli_store.cpp)
 add_dependencies(tst_cli_store imulab-cli)
+# Four imulab-cli record on one new file with a reader alongside, as the real binary (a few rounds).
+imulab_add_test(tst_cli_record_concurrent app/tst_cli_record_concurrent.cpp)
+add_dependencies(tst_cli_record_concurrent imulab-cli)
