@@ -2,6 +2,7 @@
 
 #include "store/Schema.h"
 
+#include <QLockFile>
 #include <QLoggingCategory>
 #include <QSqlDatabase>
 #include <QString>
@@ -22,6 +23,9 @@ struct OpenOptions
     /// power cut must cost at most the last chunk). Off: NORMAL, which survives a crashed process
     /// but not a power cut — for re-creatable data (simulation, import) and for readers.
     bool durable = false;
+    /// How long this connection's write transactions wait for another writer's lock before they fail
+    /// (Transaction). Commands and the GUI wait this long; a recording's writer waits much longer.
+    double lockPatienceSeconds = 30;
     /// The schema history to apply; tests pass their own, everyone else the real one.
     const std::vector<Migration> *migrations = nullptr;
 };
@@ -36,8 +40,9 @@ struct OpenReport
 };
 
 /// One named QSqlDatabase connection to a lab database, owned by the thread that opened it
-/// (Qt forbids using a connection from another thread). WAL journal, foreign keys on, a 5 s busy
-/// timeout, the schema checked (and migrated) on open. Removes its connection when destroyed.
+/// (Qt forbids using a connection from another thread). WAL journal, foreign keys on, the busy timeout
+/// and lock patience of Sql.h, the schema checked (and created or migrated, by one opener at a time:
+/// FILE.schema.lock) on open. Removes its connection when destroyed.
 class Connection
 {
 public:
@@ -68,5 +73,12 @@ QString defaultDatabasePath();
 QString defaultActor();
 /// The lock file a live writer holds for a recording; recovery takes it to know the writer is gone.
 QString recordingLockPath(const QString &databasePath, qint64 recordingId);
+/// Takes a new recording's lock for this process before its row is committed (RecordingRepository::create),
+/// so that no one recovers it as a dead writer's while its writer is still starting (or measuring the rate).
+bool holdRecordingLock(const QString &databasePath, qint64 recordingId, QString *error);
+/// The lock holdRecordingLock() took, handed over to the recording's writer; null when this process holds none.
+std::unique_ptr<QLockFile> takeRecordingLock(const QString &databasePath, qint64 recordingId);
+/// Drops a lock this process still holds for a recording closed without a writer (RecordingRepository::seal).
+void releaseRecordingLock(const QString &databasePath, qint64 recordingId);
 
 } // namespace imulab::store

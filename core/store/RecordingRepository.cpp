@@ -1,5 +1,6 @@
 #include "store/RecordingRepository.h"
 
+#include "store/Database.h"
 #include "store/Deletion.h"
 #include "store/Sql.h"
 
@@ -63,6 +64,10 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
     r.channels = Recording::channelsFor(channels);
     r.hasTemperature = channels & kTemperatureChannel;
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     if (r.startedAt.isEmpty())
         r.startedAt = nowUtc();
     r.status = QStringLiteral("recording");
@@ -86,8 +91,13 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
                               {QStringLiteral("source_kind"), r.sourceKind},
                               {QStringLiteral("source"), r.source},
                               {QStringLiteral("sample_rate"), r.sampleRate}};
-    if (!m_audit.append(QStringLiteral("create"), QStringLiteral("recording"), r.id, details, error) || !tx.commit(error))
+    if (!m_audit.append(QStringLiteral("create"), QStringLiteral("recording"), r.id, details, error) ||
+        !holdRecordingLock(m_db.databaseName(), r.id, error))
         return std::nullopt;
+    if (!tx.commit(error)) {
+        releaseRecordingLock(m_db.databaseName(), r.id);
+        return std::nullopt;
+    }
     return r.id;
 }
 
@@ -139,6 +149,8 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
                                QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     const auto r = byId(id, error);
     if (!r)
         return fail(error, tr("no recording with id %1").arg(id));
@@ -173,12 +185,17 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
                               {QStringLiteral("samples"), samples},
                               {QStringLiteral("content_hash"), hex},
                               {QStringLiteral("message"), message}};
-    return m_audit.append(action, QStringLiteral("recording"), id, details, error) && tx.commit(error);
+    if (!m_audit.append(action, QStringLiteral("recording"), id, details, error) || !tx.commit(error))
+        return false;
+    releaseRecordingLock(m_db.databaseName(), id);
+    return true;
 }
 
 bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     Statement q(m_db, QStringLiteral("UPDATE recordings SET sample_rate = ? WHERE id = ? AND chunk_count = 0 AND status = 'recording'"));
     if (!q.exec({rate, id}))
         return fail(error, q.error());
@@ -192,12 +209,16 @@ bool RecordingRepository::setNominalRate(qint64 id, double rate, QString *error)
 bool RecordingRepository::setNotes(qint64 id, const QString &notes, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     return m_audit.replaceNotes(QStringLiteral("recordings"), QStringLiteral("recording"), id, notes, error) && tx.commit(error);
 }
 
 bool RecordingRepository::remove(qint64 id, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active())
+        return fail(error, tx.error());
     QString e;
     if (!byId(id, &e))
         return fail(error, e.isEmpty() ? tr("no recording with id %1").arg(id) : e);
@@ -219,6 +240,10 @@ bool RecordingRepository::remove(qint64 id, QString *error) const
 std::optional<qint64> RecordingRepository::addSegment(Segment &s, QString *error) const
 {
     Transaction tx(m_db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     Statement q(m_db, QStringLiteral("INSERT INTO segments(recording_id, t_start, t_end, label, kind) VALUES(?, ?, ?, ?, ?)"));
     if (!q.exec({s.recordingId, s.tStart, s.tEnd, s.label, s.kind})) {
         fail(error, q.error());
