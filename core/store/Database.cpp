@@ -23,6 +23,8 @@ namespace imulab::store {
 
 namespace {
 
+constexpr int kPageSize = 65536; // SQLite's largest
+
 QString tr(const char *s) { return QCoreApplication::translate("imulab::store::Connection", s); }
 
 /// How long an opener waits for another one creating or migrating the schema (a migration backs up
@@ -260,6 +262,16 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     if (state->version < target && (!awaitSchemaTurn(db, path, target, schemaLock, *state, error) || refused(*state)))
         return nullptr;
     report.versionBefore = report.versionAfter = state->version;
+    if (state->version == 0 && state->tables == 0 && options.create) {
+        // A new file: 64 KiB pages, so a chunk of samples sits in one page instead of a chain of
+        // 4 KiB overflow pages; reading a 12 h recording back then touches a sixteenth of the pages
+        // (bench_stored_allan). It only takes before the first table; older files keep theirs.
+        Statement pageSize(db, QStringLiteral("PRAGMA page_size = %1").arg(kPageSize));
+        if (!pageSize.exec()) {
+            fail(error, tr("%1: %2").arg(path, pageSize.error()));
+            return nullptr;
+        }
+    }
     const QVariant mode = pragma(db, QStringLiteral("PRAGMA journal_mode = WAL"), &e);
     if (mode.toString().compare(QLatin1String("wal"), Qt::CaseInsensitive) != 0) {
         fail(error, tr("%1: cannot switch to the WAL journal: %2").arg(path, e.isEmpty() ? mode.toString() : e));

@@ -8,7 +8,12 @@
 #include <QCoreApplication>
 #include <QCryptographicHash>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 namespace imulab::store {
@@ -89,15 +94,35 @@ ChannelMask present(ChannelMask want, ChannelMask stored)
     return want & (stored | kTimeChannel | kCounterChannel);
 }
 
+/// Asks for huge pages under a large array: filling 35 MB of 4 KiB pages is 9,000 page faults,
+/// a fifth of the time a 12 h read takes otherwise (bench_stored_allan).
+template<typename T>
+void preferHugePages(std::vector<T> &v)
+{
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t lo = (begin + huge - 1) & ~(huge - 1), hi = (begin + v.capacity() * sizeof(T)) & ~(huge - 1);
+    if (hi > lo)
+        madvise(reinterpret_cast<void *>(lo), hi - lo, MADV_HUGEPAGE); // advice: nothing to do if refused
+#else
+    Q_UNUSED(v);
+#endif
+}
+
 void reserveChannels(SampleBlock &b, ChannelMask want, std::size_t n)
 {
+    auto reserve = [n](auto &v) {
+        v.reserve(n);
+        preferHugePages(v);
+    };
     if (want & kTimeChannel)
-        b.t.reserve(n);
+        reserve(b.t);
     if (want & kCounterChannel)
-        b.counter.reserve(n);
+        reserve(b.counter);
     for (int c = 0; c < kValueChannels; ++c)
         if (want & valueChannelBit(c))
-            b.values(c).reserve(n);
+            reserve(b.values(c));
 }
 
 } // namespace

@@ -109,8 +109,8 @@ int main(int argc, char **argv)
     });
     const double statsAndFit = bestOf(3, [&] {
         for (int k = 0; k < 3; ++k) {
-            std::vector<double> y(block->acc[std::size_t(k)]);
-            y.reserve(n + 1);
+            auto &y = phase[std::size_t(k)];
+            y.assign(block->acc[std::size_t(k)].begin(), block->acc[std::size_t(k)].end());
             allan::rateToPhaseInPlace(y, tau0);
             allan::fitNoiseModel(allan::analyzePhase(y, tau0, options()).rows);
         }

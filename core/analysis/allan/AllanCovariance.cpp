@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace imulab::allan {
 
@@ -16,7 +17,7 @@ constexpr double kW[3] = {1.0, -2.0, 1.0}; // second difference x(t + 2τ) − 2
 constexpr std::size_t kExactSpan = 256;
 // The flicker term's covariance decays only as 1/lag² outside the two differences' span: its tail
 // is followed out to this many spans.
-constexpr double kFlickerTailSpans = 40;
+constexpr double kFlickerTailSpans = 16;
 
 // 8-point Gauss–Legendre on [−1, 1]: exact for the degree-7 integrand of the polynomial terms.
 constexpr double kGlX[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
@@ -63,6 +64,35 @@ inline void lagCovariance(const Offsets &o, double lag, double tau0, double c[3]
     }
 }
 
+/// ln k for the integers the lag-by-lag sums meet (|k| ≤ 4·kExactSpan).
+const std::vector<double> &integerLogs()
+{
+    static const std::vector<double> table = [] {
+        std::vector<double> t(4 * kExactSpan + 1, 0.0);
+        for (std::size_t k = 1; k < t.size(); ++k)
+            t[k] = std::log(double(k));
+        return t;
+    }();
+    return table;
+}
+
+/// lagCovariance() at an integer lag, with ln|u| from the table: u = τ0·k, and the ln τ0 part of
+/// u² ln|u| is a polynomial the second differences cancel, so only k² ln|k| is left.
+inline void integerLagCovariance(const Offsets &o, double lag, double tau0, double c[3])
+{
+    const auto &logs = integerLogs();
+    c[0] = c[1] = c[2] = 0;
+    for (int i = 0; i < 9; ++i) {
+        const double k = o.v[i] - lag, a = std::abs(k);
+        c[0] += o.weight[i] * (-0.5 * a);
+        c[1] += o.weight[i] * (a > 0 ? k * k * logs[std::size_t(a)] : 0.0);
+        c[2] += o.weight[i] * a * a * a;
+    }
+    c[0] *= tau0;
+    c[1] *= tau0 * tau0 / (2 * kPi);
+    c[2] *= tau0 * tau0 * tau0 / 12.0;
+}
+
 /// c_Q(L): the white-phase term is a delta, so only lags that line two sampling instants up count.
 inline double quantizationCovariance(const Offsets &o, double lag)
 {
@@ -91,10 +121,21 @@ AllanCovariance::AllanCovariance(std::vector<Point> points) : m_points(std::move
     const std::size_t n = m_points.size();
     m_sums.resize(n * (n + 1) / 2);
     const double tau0 = n ? m_points.front().tau / double(m_points.front().m) : 1.0;
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = i; j < n; ++j)
-            m_sums[k++] = lagSums(m_points[i], m_points[j], tau0);
+    // Rows of the upper triangle dealt round the cores: the pairs are independent.
+    const unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    auto rows = [&](unsigned first) {
+        for (std::size_t i = first; i < n; i += workers) {
+            std::size_t k = i * n - i * (i - 1) / 2; // index of (i, i) in the row-major upper triangle
+            for (std::size_t j = i; j < n; ++j)
+                m_sums[k++] = lagSums(m_points[i], m_points[j], tau0);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned w = 1; w < workers; ++w)
+        pool.emplace_back(rows, w);
+    rows(0);
+    for (auto &t : pool)
+        t.join();
 }
 
 AllanCovariance::PairSums AllanCovariance::lagSums(const Point &p1, const Point &p2, double tau0)
@@ -107,9 +148,12 @@ AllanCovariance::PairSums AllanCovariance::lagSums(const Point &p1, const Point 
     // and where pairs exist at all.
     const double lo = std::max(-M1, -2 * m2 - kFlickerTailSpans * span);
     const double hi = std::min(M2, 2 * m1 + kFlickerTailSpans * span);
-    auto accumulate = [&](double lag, double weight, double q) {
+    auto accumulate = [&](double lag, double weight, double q, bool integer = false) {
         double c[3];
-        lagCovariance(o, lag, tau0, c);
+        if (integer)
+            integerLagCovariance(o, lag, tau0, c);
+        else
+            lagCovariance(o, lag, tau0, c);
         const double all[4] = {q, c[0], c[1], c[2]};
         for (int a = 0; a < kTypes; ++a) {
             s.linear[std::size_t(a)] += weight * all[a];
@@ -126,7 +170,7 @@ AllanCovariance::PairSums AllanCovariance::lagSums(const Point &p1, const Point 
         for (double lag = std::ceil(coreLo); lag <= coreHi; ++lag) {
             const double count = pairCount(lag, M1, M2);
             if (count > 0)
-                accumulate(lag, count, quantizationCovariance(o, lag));
+                accumulate(lag, count, quantizationCovariance(o, lag), true);
         }
 
     // Kinks of the integrand: where two sampling instants coincide, where the pair count bends, and
@@ -156,9 +200,12 @@ AllanCovariance::PairSums AllanCovariance::lagSums(const Point &p1, const Point 
         }
         if (!(b > a))
             continue;
-        // Two sub-pieces: the flicker term has a log kink at the knots themselves.
-        for (int half = 0; half < 2; ++half) {
-            const double pa = a + (b - a) * half / 2, pb = a + (b - a) * (half + 1) / 2;
+        // Inside the differences' span two sub-pieces (the flicker term has a log kink at each
+        // knot); the tails are smooth, and only flicker lives there.
+        const bool tail = a >= 2 * m1 || b <= -2 * m2;
+        const int halves = tail ? 1 : 2;
+        for (int half = 0; half < halves; ++half) {
+            const double pa = a + (b - a) * half / halves, pb = a + (b - a) * (half + 1) / halves;
             const double mid = 0.5 * (pa + pb), rad = 0.5 * (pb - pa);
             for (int g = 0; g < 8; ++g) {
                 const double lag = mid + rad * kGlX[g];

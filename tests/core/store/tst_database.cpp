@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QFile>
 #include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
@@ -399,6 +400,37 @@ private Q_SLOTS:
     void theDefaultDatabaseIsTheGuisAppDataFile()
     {
         QVERIFY(defaultDatabasePath().endsWith(QLatin1String("/imulab/imulab/imulab.sqlite")));
+    }
+
+    void aNewFileHasLargePagesAnOlderOneKeepsItsOwn()
+    {
+        // 64 KiB pages keep a chunk of samples in one page (the 12 h read touches a sixteenth of
+        // the pages); a file made before keeps its page size.
+        QTemporaryDir dir;
+        QString error;
+        {
+            auto c = Connection::open(dir.filePath(QStringLiteral("new.sqlite")), {}, &error);
+            QVERIFY2(c, qPrintable(error));
+            Statement q(c->db(), QStringLiteral("PRAGMA page_size"));
+            QVERIFY(q.exec() && q.next());
+            QCOMPARE(q.value(0).toInt(), 65536);
+        }
+        const QString old = dir.filePath(QStringLiteral("old.sqlite"));
+        {
+            QSqlDatabase raw = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("raw-old"));
+            raw.setDatabaseName(old);
+            QVERIFY(raw.open());
+            QSqlQuery(raw).exec(QStringLiteral("PRAGMA page_size = 4096"));
+            QSqlQuery(raw).exec(QStringLiteral("CREATE TABLE t(x)"));
+            QSqlQuery(raw).exec(QStringLiteral("DROP TABLE t"));
+            raw.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("raw-old"));
+        auto c = Connection::open(old, {}, &error);
+        QVERIFY2(c, qPrintable(error));
+        Statement q(c->db(), QStringLiteral("PRAGMA page_size"));
+        QVERIFY(q.exec() && q.next());
+        QCOMPARE(q.value(0).toInt(), 4096);
     }
 };
 
