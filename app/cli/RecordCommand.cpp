@@ -89,8 +89,9 @@ Acquisition serialAcquisition(const QCommandLineParser &p)
     // replaces this provisional 1 Hz before the first sample is stored.
     a.measureRate = !p.isSet(QStringLiteral("rate"));
     a.recording.sampleRate = a.measureRate ? 1 : numberOption(p, QStringLiteral("rate"), 0.1, 100000);
-    // Decoders always fill the temperature channel (NaN when the frames carry none), so it is stored.
-    a.recording.hasTemperature = true;
+    // The channels the device is set up to send (a text unit printing only ax,ay,az: those three);
+    // decoders fill the temperature channel (NaN when the frames carry none), so it is stored.
+    a.recording.channels = store::Recording::channelsFor(decoder->valueChannels());
     a.source = std::make_unique<io::SerialSource>(s, std::move(decoder));
     a.what = s.portPath;
     return a;

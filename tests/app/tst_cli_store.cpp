@@ -167,6 +167,71 @@ private Q_SLOTS:
         QCOMPARE(b[1].toObject().value(QStringLiteral("content_hash")), a[0].toObject().value(QStringLiteral("content_hash")));
     }
 
+    void recordingsWithSomeOfTheChannelsWorkOnEveryPath()
+    {
+        // The paper analyses accelerometer outputs only: an accelerometer-only six-position file goes
+        // in, is listed with its channels, analysed, calibrated, exported and carried to another lab
+        // as it is, with no invented gyro columns.
+        const QString lab = db("partial.sqlite"), six = m_dir.filePath(QStringLiteral("six.csv"));
+        QCOMPARE(cli({"simulate", "--sequence", "+x:20s,-x:20s,+y:20s,-y:20s,+z:20s,-z:20s", "--transition", "5s", "-o", six}).code, 0);
+        const QList<QByteArray> lines = contents(six).split('\n');
+        const QList<QByteArray> head = lines[0].split(',');
+        const int cols[] = {int(head.indexOf("t")), int(head.indexOf("acc_x")), int(head.indexOf("acc_y")), int(head.indexOf("acc_z"))};
+        QByteArray accOnly;
+        for (const QByteArray &line : lines) {
+            if (line.isEmpty())
+                continue;
+            const QList<QByteArray> f = line.split(',');
+            accOnly += f[cols[0]] + ',' + f[cols[1]] + ',' + f[cols[2]] + ',' + f[cols[3]] + '\n';
+        }
+        const QString accCsv = m_dir.filePath(QStringLiteral("six-acc.csv"));
+        QFile out(accCsv);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(accOnly);
+        out.close();
+
+        const Run imported = cli({"import", "--db", lab, "--unit", "ACC-1", accCsv});
+        QVERIFY2(imported.code == 0, qPrintable(imported.err));
+        const QString id = imported.lastLine();
+        const QJsonObject rec = QJsonDocument::fromJson(cli({"recordings", "--db", lab, "--format", "json"}).out.toUtf8())
+                                    .array()[0].toObject();
+        QCOMPARE(rec.value(QStringLiteral("channels")).toString(), QStringLiteral("acc_x acc_y acc_z"));
+
+        const Run allan = cli({"allan", "--db", lab, "--recording", id, "--taus", "octave"});
+        QVERIFY2(allan.code == 0, qPrintable(allan.err));
+        QVERIFY(allan.out.contains(QLatin1String("\nacc_z,")) && !allan.out.contains(QLatin1String("gyro")));
+        const Run gyro = cli({"allan", "--db", lab, "--recording", id, "--columns", "gyro_x"});
+        QCOMPARE(gyro.code, 1);
+        QVERIFY2(gyro.err.contains(QLatin1String("gyro_x")) && gyro.errLines() == 1, qPrintable(gyro.err));
+
+        const Run cal = cli({"calibrate", "--db", lab, "--recording", id, "--format", "json"});
+        QVERIFY2(cal.code == 0, qPrintable(cal.err));
+        QVERIFY(QJsonDocument::fromJson(cal.out.toUtf8()).object().contains(QStringLiteral("bias")));
+
+        const QString csv = m_dir.filePath(QStringLiteral("partial-out.csv"));
+        QCOMPARE(cli({"export", "--db", lab, "--recording", id, "-o", csv}).code, 0);
+        QCOMPARE(contents(csv).split('\n')[0].trimmed(), QByteArray("t [s],acc_x [m/s^2],acc_y [m/s^2],acc_z [m/s^2],counter"));
+
+        // Carried to another lab in a session file: the same channels and content.
+        {
+            QString error;
+            auto c = imulab::store::Connection::open(lab, {}, &error);
+            QVERIFY2(c, qPrintable(error));
+            imulab::store::Session s;
+            s.unitId = imulab::store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("ACC-1"))->id;
+            QVERIFY(imulab::store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
+            imulab::store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
+            QVERIFY(attach.exec({s.id}));
+        }
+        const QString carrier = m_dir.filePath(QStringLiteral("partial.imulab")), other = db("partial-b.sqlite");
+        QCOMPARE(cli({"export", "--db", lab, "--session", "1", "-o", carrier}).code, 0);
+        QCOMPARE(cli({"import", "--db", other, carrier}).code, 0);
+        const QJsonObject moved = QJsonDocument::fromJson(cli({"recordings", "--db", other, "--format", "json"}).out.toUtf8())
+                                      .array()[0].toObject();
+        QCOMPARE(moved.value(QStringLiteral("channels")).toString(), QStringLiteral("acc_x acc_y acc_z"));
+        QCOMPARE(moved.value(QStringLiteral("content_hash")), rec.value(QStringLiteral("content_hash")));
+    }
+
     void dbInfoCheckAndMigrateReportOnTheFile()
     {
         const QString lab = db("info.sqlite");

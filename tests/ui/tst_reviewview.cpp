@@ -7,8 +7,13 @@
 #include "lab/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "review/ReviewView.h"
+#include "sim/Presets.h"
+#include "sim/VirtualImu.h"
+#include "store/Database.h"
 #include "store/RecordingReader.h"
 #include "store/RecordingRepository.h"
+#include "store/RecordingWriter.h"
+#include "store/UnitRepository.h"
 #include "units/BrowserModels.h"
 #include "units/UnitsBrowser.h"
 
@@ -168,6 +173,56 @@ private Q_SLOTS:
         const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
         QCOMPARE(lines.size(), 1 + 1001); // header + 10 s at 100 Hz, both ends included
         QVERIFY(lines.first().startsWith("t,acc_x"));
+    }
+
+    void anAccelerometerOnlyRecordingIsShownAsItIs()
+    {
+        // Rates the unit does not have: no curve, "not recorded" in the statistics, no gyro columns
+        // in the export, and no crash anywhere on the way.
+        qint64 id = 0;
+        const QString path = m_dir.filePath(QStringLiteral("acc-only.sqlite"));
+        {
+            QString error;
+            auto c = store::Connection::open(path, {}, &error);
+            QVERIFY2(c, qPrintable(error));
+            store::Recording r;
+            r.unitId = store::UnitRepository(c->db(), QStringLiteral("t")).findOrAdd(QStringLiteral("ACC-ONLY"), &error)->id;
+            r.sampleRate = 100;
+            r.channels = store::Recording::channelsFor(kAccChannels);
+            QVERIFY(store::RecordingRepository(c->db(), QStringLiteral("t")).create(r, &error));
+            id = r.id;
+            store::RecordingWriter w(path, id, {});
+            QVERIFY(w.start(&error));
+            auto model = *sim::preset(QStringLiteral("paper"));
+            sim::VirtualImu imu(model, sim::Environment::torino(), 4);
+            QVERIFY(w.append(imu.generate(3000)));
+            QVERIFY2(w.finish(&error), qPrintable(error));
+        }
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        ui::ReviewView v(&db);
+        v.resize(1200, 800);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        QSignalSpy loaded(&v, &ui::ReviewView::spanLoaded);
+        QVERIFY(v.openRecording(id));
+        QVERIFY(loaded.wait(10000));
+        QCOMPARE(v.statsTable()->item(0, 4)->text(), QLocale().toString(3000));
+        QVERIFY(v.statsTable()->item(2, 0)->text().endsWith(QStringLiteral("m/s²")));
+        for (int row = 3; row < 6; ++row)
+            QCOMPARE(v.statsTable()->item(row, 0)->text(), QStringLiteral("not recorded"));
+        loaded.clear();
+        v.setSpan(10, 11); // single samples
+        QVERIFY(loaded.wait(10000));
+        QVERIFY(v.showsSamples());
+        QSignalSpy done(&v, &ui::ReviewView::exported);
+        const QString csv = m_dir.filePath(QStringLiteral("acc-only.csv"));
+        v.exportSpan(csv);
+        QVERIFY(done.wait(10000));
+        QVERIFY2(done.first().at(0).toBool(), qPrintable(done.first().at(1).toString()));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readLine().trimmed(), QByteArray("t,acc_x,acc_y,acc_z"));
     }
 
     void anAllanResultComesFromTheUiPath()

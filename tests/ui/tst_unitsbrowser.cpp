@@ -120,6 +120,9 @@ private Q_SLOTS:
         QCOMPARE(recs.index(1, ui::RecordingsModel::Samples).data().toString(), QLocale().toString(500));
         QVERIFY(recs.headerData(ui::RecordingsModel::Duration, Qt::Horizontal).toString().contains(QStringLiteral("(min)")));
         QVERIFY(!recs.headerData(ui::RecordingsModel::Rate, Qt::Horizontal, Qt::ToolTipRole).toString().isEmpty());
+        // Which channels each recording holds (the demo unit has all six).
+        QVERIFY(recs.index(0, ui::RecordingsModel::Channels).data().toString().startsWith(QStringLiteral("a xyz · g xyz")));
+        QVERIFY(!recs.headerData(ui::RecordingsModel::Channels, Qt::Horizontal, Qt::ToolTipRole).toString().isEmpty());
     }
 
     void searchFiltersTheUnitsAndNotesAreSavedWithAnAuditEntry()

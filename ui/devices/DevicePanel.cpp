@@ -19,6 +19,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QIntValidator>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
@@ -35,6 +36,19 @@
 Q_LOGGING_CATEGORY(lcDevice, "imulab.ui.device", QtInfoMsg)
 
 namespace imulab::ui {
+
+namespace {
+/// The value channels a source delivers, by name, for the recording it may feed (RecordPanel).
+QJsonArray channelNames(ChannelMask m)
+{
+    QJsonArray names;
+    for (int c = 0; c < kValueChannels; ++c)
+        if (m & valueChannelBit(c))
+            names.append(QLatin1String(valueChannelName(c)));
+    return names;
+}
+} // namespace
+
 
 using State = io::ImuSource::State;
 
@@ -416,6 +430,7 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
             return nullptr;
         if (const QJsonObject d = s.decoderDescription(s.protocol); !d.isEmpty())
             description->insert(QStringLiteral("decoder"), d);
+        description->insert(QStringLiteral("channels"), channelNames(decoder->valueChannels()));
         return new io::SerialSource(ss, std::move(decoder));
     }
     case DeviceSettings::Kind::Replay: {
@@ -431,7 +446,8 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
                         {QStringLiteral("recording"), s.recordingId},
                         {QStringLiteral("speed"), s.speed},
                         {QStringLiteral("rate"), r->sampleRate},
-                        {QStringLiteral("temperature"), r->hasTemperature}};
+                        {QStringLiteral("temperature"), r->hasTemperature},
+                        {QStringLiteral("channels"), channelNames(r->valueChannels())}};
         return new StoredReplaySource(m_database->path(), s.recordingId, s.speed);
     }
     case DeviceSettings::Kind::Capture: {
@@ -450,6 +466,7 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
             return nullptr;
         if (const QJsonObject d = s.decoderDescription(s.captureProtocol); !d.isEmpty())
             description->insert(QStringLiteral("decoder"), d);
+        description->insert(QStringLiteral("channels"), channelNames(decoder->valueChannels()));
         auto *replay = new io::ReplaySource(s.capturePath, std::move(decoder));
         replay->setSpeed(s.speed);
         return replay;

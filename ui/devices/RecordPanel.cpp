@@ -1,4 +1,6 @@
 #include "devices/RecordPanel.h"
+
+#include <QJsonArray>
 #include "lab/DisplayNames.h"
 
 #include "devices/DevicePanel.h"
@@ -211,6 +213,17 @@ bool RecordPanel::startRecording()
         r.sampleRate = io::nominalRate(m_device->counters().rateHz);
     r.hasTemperature = m_source.contains(QStringLiteral("temperature")) ? m_source.value(QStringLiteral("temperature")).toBool()
                                                                          : m_device->buffer()->hasTemperature();
+    // The channels the source delivers (an accelerometer-only text unit, a replayed gyro-only
+    // recording): those are stored, no others.
+    if (const QJsonArray names = m_source.value(QStringLiteral("channels")).toArray(); !names.isEmpty()) {
+        ChannelMask channels = 0;
+        for (const auto &n : names)
+            if (const int c = valueChannelIndex(n.toString().toLatin1().constData()); c >= 0)
+                channels |= valueChannelBit(c);
+        if (!r.hasTemperature)
+            channels &= ~kTemperatureChannel;
+        r.channels = store::Recording::channelsFor(channels);
+    }
     r.notes = m_notes->text();
     if (!m_recorder->start(r, m_device->source(), &error)) {
         Q_EMIT problem(error);

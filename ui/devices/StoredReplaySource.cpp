@@ -6,6 +6,8 @@
 
 #include <QCoreApplication>
 
+#include <limits>
+
 namespace imulab::ui {
 
 StoredReplaySource::StoredReplaySource(QString databasePath, qint64 recordingId, double speed, QObject *parent)
@@ -78,10 +80,11 @@ void StoredReplaySource::tick()
         if (block->t[i] <= m_next && m_counters.samples > 0)
             continue;
         out.t.push_back(block->t[i] - m_t0);
-        for (int a = 0; a < 3; ++a) {
-            out.acc[a].push_back(block->acc[a][i]);
-            out.gyro[a].push_back(block->gyro[a][i]);
-        }
+        // As a decoder delivers them: every motion channel, NaN where the recording has none (an
+        // accelerometer-only unit's rates); the recorder stores only the recording's own.
+        for (int c = 0; c < 6; ++c)
+            out.values(c).push_back(block->values(c).size() == block->size() ? block->values(c)[i]
+                                                                             : std::numeric_limits<double>::quiet_NaN());
         if (block->hasTemperature())
             out.temp.push_back(block->temp[i]);
         out.counter.push_back(block->counter[i]);

@@ -62,6 +62,9 @@ public:
     /// The raw device counter of the last sample and its modulus (0 = the protocol has none).
     [[nodiscard]] std::uint64_t lastDeviceCounter() const { return m_lastRawCounter; }
     [[nodiscard]] virtual std::uint64_t deviceCounterModulus() const { return 0; }
+    /// The value channels this decoder's frames can carry, so a recording stores those and no others
+    /// (every block still has all seven arrays, NaN where a frame has no value).
+    [[nodiscard]] virtual ChannelMask valueChannels() const { return kMotionChannels | kTemperatureChannel; }
     /// Adds to every later sample counter (the source's correction after a measured gap).
     void advanceSampleCounter(std::uint64_t by) { m_nextCounter += by; }
     [[nodiscard]] std::uint64_t nextSampleCounter() const { return m_nextCounter; }

@@ -138,6 +138,17 @@ bool TextLineDecoder::parseTimeUnit(const QString &s, TimeUnit *u)
     return true;
 }
 
+ChannelMask TextLineDecoder::valueChannels() const
+{
+    if (m_opt.columns.isEmpty())
+        return FrameDecoder::valueChannels();
+    ChannelMask m = 0;
+    for (Role r : m_roles)
+        if (r >= AccX && r <= Temp)
+            m |= valueChannelBit(int(r) - int(AccX)); // AccX … GyroZ, Temp are value channels 0 … 6
+    return m;
+}
+
 void TextLineDecoder::setRoles(const std::vector<Role> &roles)
 {
     m_roles = roles;

@@ -43,6 +43,9 @@ public:
     explicit TextLineDecoder(Options o);
     QString protocolName() const override { return QStringLiteral("text"); }
     std::uint64_t deviceCounterModulus() const override { return m_hasCounter ? (std::uint64_t(1) << 32) : 0; }
+    /// With columns given, the channels among them (an accelerometer-only unit: acc x, y, z);
+    /// with columns from a header still to come, all of them.
+    ChannelMask valueChannels() const override;
 
     /// Parses "ax" / "acc_x" / "aX" / "gyro_z" / "t" / "n" / "temp" / "-" to a role; Skip if unknown.
     static Role roleFromName(const QString &name, bool *known = nullptr);

@@ -185,6 +185,18 @@ private Q_SLOTS:
         QCOMPARE(r.block.size(), std::size_t(1));
         QVERIFY(r.counters.discardedBytes >= 4000);
     }
+
+    void saysWhichChannelsItsFramesCarry()
+    {
+        // An accelerometer-only unit: its recording stores acc x, y, z and nothing else.
+        TextLineDecoder::Options o;
+        o.columns = {QStringLiteral("t"), QStringLiteral("ax"), QStringLiteral("ay"), QStringLiteral("az")};
+        QCOMPARE(TextLineDecoder(o).valueChannels(), kAccChannels);
+        o.columns = {QStringLiteral("n"), QStringLiteral("gz"), QStringLiteral("temp"), QStringLiteral("-")};
+        QCOMPARE(TextLineDecoder(o).valueChannels(), valueChannelBit(5) | kTemperatureChannel);
+        // Columns from a header still to come: any of them may be there.
+        QCOMPARE(TextLineDecoder().valueChannels(), kMotionChannels | kTemperatureChannel);
+    }
 };
 
 IMULAB_REFDATA_TEST_MAIN(TestTextLineDecoder)
