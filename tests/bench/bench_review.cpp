@@ -2,14 +2,9 @@
 // database, then the Review tab opens it. Reports the time from openRecording() to the drawn overview and
 // statistics, and to a zoom down to one second of samples.
 // Run: QT_QPA_PLATFORM=offscreen bench_review [hours]
+#include "BenchRecording.h"
 #include "lab/LabDatabase.h"
 #include "review/ReviewView.h"
-#include "sim/Presets.h"
-#include "sim/VirtualImu.h"
-#include "store/Database.h"
-#include "store/RecordingRepository.h"
-#include "store/RecordingWriter.h"
-#include "store/UnitRepository.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -27,28 +22,12 @@ int main(int argc, char **argv)
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("review.sqlite"));
     QString error;
-    qint64 id = 0;
-    {
-        auto c = store::Connection::open(path, {}, &error);
-        const auto unit = store::UnitRepository(c->db(), QStringLiteral("bench")).findOrAdd(QStringLiteral("BENCH"), &error);
-        const auto model = *sim::preset(QStringLiteral("paper"));
-        store::Recording r;
-        r.unitId = unit->id;
-        r.sampleRate = model.sampleRate;
-        store::RecordingRepository(c->db(), QStringLiteral("bench")).create(r, &error);
-        id = r.id;
-        store::WriterOptions o;
-        o.durable = false;
-        store::RecordingWriter w(path, id, o);
-        w.start(&error);
-        sim::VirtualImu imu(model, sim::Environment::torino(), 3);
-        for (int s = 0; s < int(hours * 3600); ++s)
-            w.append(imu.generate(100));
-        if (!w.finish(&error)) {
-            std::fprintf(stderr, "%s\n", qPrintable(error));
-            return 1;
-        }
+    const auto written = bench::writeStaticRecording(path, hours, 3, &error);
+    if (!written) {
+        std::fprintf(stderr, "%s\n", qPrintable(error));
+        return 1;
     }
+    const qint64 id = *written;
     ui::LabDatabase db;
     db.open(path);
     ui::ReviewView view(&db);

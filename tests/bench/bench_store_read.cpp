@@ -1,6 +1,7 @@
 // Reading a 12-hour 100 Hz recording back from the store: every channel as contiguous arrays, and
 // a 2000-bucket min/max overview for a plot; plus the database bytes per hour at 100 Hz.
 // Run: build/tests/bench/bench_store_read [hours (default 12)] [DIR (default: a temporary one)]
+#include "BenchRecording.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
 #include "store/Database.h"
@@ -32,32 +33,12 @@ int main(int argc, char **argv)
     for (const char *suffix : {"", "-wal", "-shm"})
         QFile::remove(path + QLatin1String(suffix));
     QString error;
-    qint64 id = 0;
-    {
-        auto c = store::Connection::open(path, {}, &error);
-        if (!c)
-            return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
-        const auto unit = store::UnitRepository(c->db(), QStringLiteral("bench")).findOrAdd(QStringLiteral("BENCH"), &error);
-        auto model = *sim::preset(QStringLiteral("paper"));
-        store::Recording r;
-        r.unitId = unit->id;
-        r.sampleRate = model.sampleRate;
-        store::RecordingRepository(c->db(), QStringLiteral("bench")).create(r, &error);
-        id = r.id;
-        store::WriterOptions o;
-        o.durable = false;
-        store::RecordingWriter w(path, id, o);
-        if (!w.start(&error))
-            return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
-        sim::VirtualImu imu(model, sim::Environment::torino(), 7);
-        const double t0 = now();
-        const auto total = static_cast<std::size_t>(hours * 3600 * model.sampleRate);
-        for (std::size_t done = 0; done < total; done += 100)
-            w.append(imu.generate(100));
-        if (!w.finish(&error))
-            return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
-        std::printf("wrote %.1f h at 100 Hz (%zu samples, simulation included) in %.1f s\n", hours, total, now() - t0);
-    }
+    const double t0w = now();
+    const auto written = bench::writeStaticRecording(path, hours, 7, &error);
+    if (!written)
+        return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
+    const qint64 id = *written;
+    std::printf("wrote %.1f h at 100 Hz (%.0f samples, simulation included) in %.1f s\n", hours, hours * 360000, now() - t0w);
     const qint64 size = QFileInfo(path).size() + QFileInfo(path + QStringLiteral("-wal")).size();
     std::printf("database: %.1f MB, %.1f MB per hour of 100 Hz recording\n", size / 1e6, size / 1e6 / hours);
 

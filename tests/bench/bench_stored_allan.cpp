@@ -9,17 +9,14 @@
 //      the statistics and the fit alone;
 //   5. numpy: cumsum-form OADEV of the same 3 channels in memory, no intervals.
 // Run: build/tests/bench/bench_stored_allan [hours (default 12)]   (numpy needs python3-numpy)
+#include "BenchRecording.h"
 #include "allan/AllanJob.h"
 #include "analysis/allan/AllanAnalysis.h"
 #include "analysis/allan/NoiseFit.h"
 #include "analysis/allan/PhaseData.h"
 #include "sim/Presets.h"
-#include "sim/VirtualImu.h"
 #include "store/Database.h"
 #include "store/RecordingReader.h"
-#include "store/RecordingRepository.h"
-#include "store/RecordingWriter.h"
-#include "store/UnitRepository.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -63,31 +60,12 @@ int main(int argc, char **argv)
     QTemporaryDir tmp;
     const QString path = tmp.path() + QStringLiteral("/bench_stored_allan.sqlite");
     QString error;
-    qint64 id = 0;
     const auto model = *sim::preset(QStringLiteral("paper"));
     const double tau0 = 1 / model.sampleRate;
-    {
-        auto c = store::Connection::open(path, {}, &error);
-        if (!c)
-            return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
-        const auto unit = store::UnitRepository(c->db(), QStringLiteral("bench")).findOrAdd(QStringLiteral("BENCH"), &error);
-        store::Recording r;
-        r.unitId = unit->id;
-        r.sampleRate = model.sampleRate;
-        store::RecordingRepository(c->db(), QStringLiteral("bench")).create(r, &error);
-        id = r.id;
-        store::WriterOptions o;
-        o.durable = false;
-        store::RecordingWriter w(path, id, o);
-        if (!w.start(&error))
-            return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
-        sim::VirtualImu imu(model, sim::Environment::torino(), 7);
-        const auto total = static_cast<std::size_t>(hours * 3600 * model.sampleRate);
-        for (std::size_t done = 0; done < total; done += 1000)
-            w.append(imu.generate(1000));
-        if (!w.finish(&error))
-            return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
-    }
+    const auto written = bench::writeStaticRecording(path, hours, 7, &error);
+    if (!written)
+        return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
+    const qint64 id = *written;
     const ChannelMask acc = kAccChannels;
     auto c = store::Connection::open(path, {}, &error);
     store::RecordingReader reader(c->db());
