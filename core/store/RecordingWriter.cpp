@@ -12,6 +12,7 @@
 #include <QThread>
 
 #include <cmath>
+#include <optional>
 
 namespace imulab::store {
 
@@ -300,6 +301,11 @@ void RecordingWriter::run()
         m_queue.clear();
         m_space.notify_all();
     };
+    // Behind (a replay faster than real time, a slow disk), the chunks of one wake-up share one
+    // transaction: each page is then written and synced once, not once per chunk. Their samples
+    // count as stored when it commits.
+    std::optional<Transaction> group;
+    qint64 grouped = 0;
     auto commit = [&](std::size_t n) {
         {
             std::lock_guard lk(m_mutex);
@@ -309,7 +315,10 @@ void RecordingWriter::run()
         }
         if (!worker.writeChunk(pending, n, counters, &writeError))
             return false;
-        m_committed += static_cast<qint64>(n);
+        if (group)
+            grouped += static_cast<qint64>(n);
+        else
+            m_committed += static_cast<qint64>(n);
         // Drop the committed head; the rest (less than a chunk) stays pending.
         auto dropHead = [n](auto &v) { v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)); };
         dropHead(pending.t);
@@ -333,6 +342,14 @@ void RecordingWriter::run()
             stopping = m_stop;
         }
         m_space.notify_all();
+        std::size_t arrived = pending.size();
+        for (const auto &b : batch)
+            arrived += b.size();
+        if (arrived >= 2 * chunkSamples) {
+            group.emplace(connection->db());
+            if (!group->active()) // the lock is not to be had now: chunk by chunk, each waiting its turn
+                group.reset();
+        }
         // Block by block, so `pending` stays under a chunk plus a block however far behind we are.
         for (auto &b : batch) {
             if (const QString why = channelMismatch(b, stored); !why.isEmpty()) {
@@ -355,6 +372,15 @@ void RecordingWriter::run()
                 ok = commit(chunkSamples);
             if (!ok)
                 break;
+        }
+        if (group) {
+            if (ok && !m_failed.load()) {
+                ok = group->commit(&writeError);
+                if (ok)
+                    m_committed += grouped;
+            }
+            group.reset(); // a failed group rolls back; the recording stops below
+            grouped = 0;
         }
         if (m_failed.load())
             break;
