@@ -1,6 +1,7 @@
 #include "io/protocol/MavLinkDecoder.h"
 
 #include "io/protocol/Checksums.h"
+#include "io/protocol/FrameScan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,8 +58,6 @@ bool crcMatches(const unsigned char *b, const Header &h, unsigned char crcExtra)
     return crc == bytes::le16(b + h.size + h.len);
 }
 
-enum class Verdict { Verifies, DoesNot, NeedMore };
-
 /// Whether a frame of a known message whose CRC matches starts at b (n bytes there).
 Verdict verifies(const unsigned char *b, std::size_t n)
 {
@@ -74,21 +73,6 @@ Verdict verifies(const unsigned char *b, std::size_t n)
     return crcMatches(b, h, extra) ? Verdict::Verifies : Verdict::DoesNot;
 }
 
-/// Whether a frame that verifies starts inside the `len` bytes of the claimed frame at b (n bytes there).
-Verdict hidesFrame(const unsigned char *b, std::size_t len, std::size_t n)
-{
-    Verdict v = Verdict::DoesNot;
-    for (std::size_t j = 1; j < len; ++j) {
-        if (!isMagic(b[j]))
-            continue;
-        const Verdict here = verifies(b + j, n - j);
-        if (here == Verdict::Verifies)
-            return here;
-        if (here == Verdict::NeedMore)
-            v = here;
-    }
-    return v;
-}
 } // namespace
 
 bool MavLinkDecoder::messageInfo(unsigned msgid, unsigned char *crcExtra, unsigned *maxLen)
@@ -151,7 +135,7 @@ void MavLinkDecoder::decode(SampleBlock &out)
                 resync();
                 continue;
             }
-            const Verdict hidden = hidesFrame(b + i, n, avail);
+            const Verdict hidden = hidesFrame(b + i, n, avail, [](unsigned char c) { return isMagic(c); }, verifies);
             if (hidden == Verdict::NeedMore && !m_atEnd)
                 break;
             if (hidden == Verdict::Verifies) {

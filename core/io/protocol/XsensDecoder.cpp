@@ -1,5 +1,7 @@
 #include "io/protocol/XsensDecoder.h"
 
+#include "io/protocol/FrameScan.h"
+
 #include <cmath>
 #include <limits>
 
@@ -48,8 +50,6 @@ bool itemsFill(const unsigned char *p, std::size_t n)
     return pos == n;
 }
 
-enum class Verdict { Verifies, DoesNot, NeedMore };
-
 /// Whether an MTData2 frame whose sum and items both check starts at b (n bytes there).
 Verdict verifies(const unsigned char *b, std::size_t n)
 {
@@ -63,21 +63,6 @@ Verdict verifies(const unsigned char *b, std::size_t n)
     return sumIsZero(b, h.total()) && itemsFill(b + h.size, h.len) ? Verdict::Verifies : Verdict::DoesNot;
 }
 
-/// Whether such a frame starts inside the `len` bytes of the claimed frame at b (n bytes there).
-Verdict hidesFrame(const unsigned char *b, std::size_t len, std::size_t n)
-{
-    Verdict v = Verdict::DoesNot;
-    for (std::size_t j = 1; j < len; ++j) {
-        if (b[j] != kPreamble)
-            continue;
-        const Verdict here = verifies(b + j, n - j);
-        if (here == Verdict::Verifies)
-            return here;
-        if (here == Verdict::NeedMore)
-            v = here;
-    }
-    return v;
-}
 } // namespace
 
 std::size_t xsensNumber(const unsigned char *p, unsigned precision, double *out)
@@ -146,7 +131,7 @@ void XsensDecoder::decode(SampleBlock &out)
         }
         // Only the 8-bit sum vouches for this one, and one garbage header in 256 passes it: skip it
         // only when no MTData2 frame that verifies starts inside it, or it would swallow those.
-        const Verdict hidden = hidesFrame(b + i, total, avail);
+        const Verdict hidden = hidesFrame(b + i, total, avail, [](unsigned char c) { return c == kPreamble; }, verifies);
         if (hidden == Verdict::NeedMore && !m_atEnd)
             break;
         if (hidden == Verdict::Verifies) {

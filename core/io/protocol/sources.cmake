@@ -4,6 +4,7 @@ target_sources(imulab_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Checksums.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Numbers.h
   ${CMAKE_CURRENT_LIST_DIR}/FrameDecoder.h
+  ${CMAKE_CURRENT_LIST_DIR}/FrameScan.h
   ${CMAKE_CURRENT_LIST_DIR}/FrameDecoder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/MavLinkDecoder.h
   ${CMAKE_CURRENT_LIST_DIR}/MavLinkDecoder.cpp
