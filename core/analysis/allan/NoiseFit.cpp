@@ -126,26 +126,40 @@ struct Problem
     Eigen::VectorXd y, edf;
 };
 
+/// The terms in `mask`, in order.
+std::vector<int> termsIn(unsigned mask)
+{
+    std::vector<int> terms;
+    for (int j = 0; j < kTerms; ++j)
+        if (mask & (1u << j))
+            terms.push_back(j);
+    return terms;
+}
+
+Eigen::MatrixXd columnsOf(const Eigen::MatrixXd &A, const std::vector<int> &terms)
+{
+    Eigen::MatrixXd out(A.rows(), Eigen::Index(terms.size()));
+    for (std::size_t k = 0; k < terms.size(); ++k)
+        out.col(Eigen::Index(k)) = A.col(terms[k]);
+    return out;
+}
+
 /// Non-negative least squares of the whitened problem on the terms in `mask`, columns scaled to
 /// unit norm for the conditioning; returns c (zeros outside the mask).
 Eigen::VectorXd fitSubset(const Eigen::MatrixXd &A, const Eigen::VectorXd &b, unsigned mask)
 {
-    std::vector<int> cols;
-    for (int j = 0; j < kTerms; ++j)
-        if (mask & (1u << j))
-            cols.push_back(j);
-    Eigen::MatrixXd As(A.rows(), Eigen::Index(cols.size()));
-    Eigen::VectorXd scale(Eigen::Index(cols.size()));
-    for (std::size_t k = 0; k < cols.size(); ++k) {
-        As.col(Eigen::Index(k)) = A.col(cols[k]);
-        scale[Eigen::Index(k)] = As.col(Eigen::Index(k)).norm();
-        if (scale[Eigen::Index(k)] > 0)
-            As.col(Eigen::Index(k)) /= scale[Eigen::Index(k)];
+    const std::vector<int> terms = termsIn(mask);
+    Eigen::MatrixXd As = columnsOf(A, terms);
+    Eigen::VectorXd scale(As.cols());
+    for (Eigen::Index k = 0; k < As.cols(); ++k) {
+        scale[k] = As.col(k).norm();
+        if (scale[k] > 0)
+            As.col(k) /= scale[k];
     }
     const Eigen::VectorXd cs = nnls(As, b);
     Eigen::VectorXd c = Eigen::VectorXd::Zero(kTerms);
-    for (std::size_t k = 0; k < cols.size(); ++k)
-        c[cols[k]] = scale[Eigen::Index(k)] > 0 ? cs[Eigen::Index(k)] / scale[Eigen::Index(k)] : 0.0;
+    for (std::size_t k = 0; k < terms.size(); ++k)
+        c[terms[k]] = scale[Eigen::Index(k)] > 0 ? cs[Eigen::Index(k)] / scale[Eigen::Index(k)] : 0.0;
     return c;
 }
 
@@ -236,17 +250,27 @@ Selection select(const Whitened &w)
     return best;
 }
 
-/// Unconstrained GLS covariance of the squared coefficients of the terms in `mask`.
-Eigen::MatrixXd glsCovariance(const Whitened &w, unsigned mask, std::vector<int> &cols)
+/// The unconstrained GLS fit of the terms in `mask`: their squared coefficients and covariance.
+struct GlsFit
 {
-    cols.clear();
-    for (int j = 0; j < kTerms; ++j)
-        if (mask & (1u << j))
-            cols.push_back(j);
-    Eigen::MatrixXd As(w.A.rows(), Eigen::Index(cols.size()));
-    for (std::size_t k = 0; k < cols.size(); ++k)
-        As.col(Eigen::Index(k)) = w.A.col(cols[k]);
-    return (As.transpose() * As).ldlt().solve(Eigen::MatrixXd::Identity(As.cols(), As.cols()));
+    std::vector<int> terms;
+    Eigen::VectorXd c;
+    Eigen::MatrixXd cov;
+    [[nodiscard]] Eigen::Index at(int term) const
+    {
+        return Eigen::Index(std::find(terms.begin(), terms.end(), term) - terms.begin());
+    }
+};
+
+GlsFit unconstrainedFit(const Whitened &w, unsigned mask)
+{
+    GlsFit f;
+    f.terms = termsIn(mask);
+    const Eigen::MatrixXd As = columnsOf(w.A, f.terms);
+    const auto normal = (As.transpose() * As).ldlt();
+    f.c = normal.solve(As.transpose() * w.b);
+    f.cov = normal.solve(Eigen::MatrixXd::Identity(As.cols(), As.cols()));
+    return f;
 }
 
 NoiseLevels levelsOf(const Eigen::VectorXd &c)
@@ -298,6 +322,16 @@ std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QStrin
         points.push_back({r.m, r.n, r.tau});
     }
     const AllanCovariance covariance(std::move(points));
+    // Σ of the measured σ̂² for a model: from its random terms; for ADEV, whose estimates the model
+    // describes only approximately, and for a ramp alone, which scatters nothing by itself, with
+    // Greenhall's EDF on the diagonal.
+    auto sigmaFor = [&](const Eigen::VectorXd &model) {
+        Eigen::MatrixXd cov = covariance.matrix(levelsOf(model));
+        const bool scatters = (cov.diagonal().array() > 0).all();
+        if (!scatters)
+            cov = Eigen::MatrixXd::Identity(n, n);
+        return estimator == Estimator::ADEV || !scatters ? withEdfVariances(cov, p.F * model, p.edf) : cov;
+    };
 
     // Start from the diagonal fit, then alternate: Σ from the current model, the subset that model
     // selection keeps, its GLS fit. Three rounds settle both the subset and Σ.
@@ -308,11 +342,7 @@ std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QStrin
         const Eigen::VectorXd modelVar = p.F * c;
         if (!(modelVar.array() > 0).all())
             break;
-        Eigen::MatrixXd cov = covariance.matrix(levelsOf(c));
-        if (!(cov.diagonal().array() > 0).all()) // only a ramp left: no scatter model, use the EDF
-            cov = Eigen::MatrixXd::Identity(n, n);
-        if (estimator == Estimator::ADEV || cov.isIdentity())
-            cov = withEdfVariances(cov, modelVar, p.edf);
+        const Eigen::MatrixXd cov = sigmaFor(c);
         auto next = whiten(p, cov);
         if (!next)
             break;
@@ -329,18 +359,16 @@ std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QStrin
     }
 
     // 1σ of the kept terms; a model that leaves more scatter than Σ predicts widens them (Birge).
-    std::vector<int> cols;
-    Eigen::MatrixXd covC = glsCovariance(*w, sel.mask, cols);
-    const double dof = double(n) - double(cols.size());
+    const GlsFit kept = unconstrainedFit(*w, sel.mask);
+    const double dof = double(n) - double(kept.terms.size());
     const double birge = dof > 0 ? std::max(1.0, sel.chi2 / dof) : 1.0;
-    covC *= birge;
 
     NoiseFit fit;
     Coefficient *out[kTerms] = {&fit.Q, &fit.N, &fit.B, &fit.K, &fit.R};
-    for (std::size_t k = 0; k < cols.size(); ++k) {
-        Coefficient &coef = *out[cols[k]];
-        coef.value = std::sqrt(c[cols[k]]);
-        coef.sigma = std::sqrt(std::max(0.0, covC(Eigen::Index(k), Eigen::Index(k)))) / (2 * coef.value); // d√c = dc/(2√c)
+    for (int j : kept.terms) {
+        Coefficient &coef = *out[j];
+        coef.value = std::sqrt(c[j]);
+        coef.sigma = std::sqrt(std::max(0.0, birge * kept.cov(kept.at(j), kept.at(j)))) / (2 * coef.value); // d√c = dc/(2√c)
     }
     // A term left out: its 95 % upper bound from the unconstrained fit of the kept terms plus it,
     // with Σ evaluated at the bound itself (a term that is there adds its own scatter), iterated.
@@ -352,18 +380,11 @@ std::optional<NoiseFit> fitNoiseModel(const std::vector<AllanRow> &input, QStrin
         double bound = 0;
         std::optional<Whitened> wj = w;
         for (int round = 0; round < 3 && wj; ++round) {
-            std::vector<int> withJ;
-            const Eigen::MatrixXd covJ = glsCovariance(*wj, mask, withJ) * birge;
-            Eigen::MatrixXd As(wj->A.rows(), Eigen::Index(withJ.size()));
-            for (std::size_t k = 0; k < withJ.size(); ++k)
-                As.col(Eigen::Index(k)) = wj->A.col(withJ[k]);
-            const Eigen::VectorXd cj = (As.transpose() * As).ldlt().solve(As.transpose() * wj->b);
-            const auto at = Eigen::Index(std::find(withJ.begin(), withJ.end(), j) - withJ.begin());
-            bound = std::max(0.0, cj[at]) + 1.645 * std::sqrt(std::max(0.0, covJ(at, at)));
+            const GlsFit withJ = unconstrainedFit(*wj, mask);
+            const Eigen::Index at = withJ.at(j);
+            bound = std::max(0.0, withJ.c[at]) + 1.645 * std::sqrt(std::max(0.0, birge * withJ.cov(at, at)));
             atBound[j] = bound;
-            Eigen::MatrixXd cov = covariance.matrix(levelsOf(atBound));
-            if (estimator == Estimator::ADEV)
-                cov = withEdfVariances(cov, p.F * atBound, p.edf);
+            const Eigen::MatrixXd cov = sigmaFor(atBound);
             wj = whiten(p, cov);
         }
         Coefficient &coef = *out[j];
