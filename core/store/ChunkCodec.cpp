@@ -20,18 +20,6 @@ void putDoubles(char *&p, const double *v, std::size_t n)
     }
 }
 
-void getDoubles(const char *&p, std::size_t from, std::size_t to, std::size_t n, std::vector<double> &out)
-{
-    const char *base = p + 8 * from;
-    for (std::size_t i = from; i < to; ++i, base += 8) {
-        const quint64 bits = qFromLittleEndian<quint64>(base);
-        double v;
-        std::memcpy(&v, &bits, 8);
-        out.push_back(v);
-    }
-    p += 8 * n;
-}
-
 std::vector<const std::vector<double> *> valueChannels(const SampleBlock &b, ChannelMask stored)
 {
     std::vector<const std::vector<double> *> c;
@@ -184,8 +172,9 @@ bool decodeMinMax(const QByteArray &data, int channels, MinMax &out)
     out.max.clear();
     const char *p = data.constData();
     for (int c = 0; c < channels; ++c) {
-        getDoubles(p, 0, 1, 1, out.min);
-        getDoubles(p, 0, 1, 1, out.max);
+        appendRaw(out.min, p, 1);
+        appendRaw(out.max, p + 8, 1);
+        p += 16;
     }
     return true;
 }
