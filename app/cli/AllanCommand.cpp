@@ -1,5 +1,7 @@
 #include "cli/AllanCommand.h"
 
+#include "cli/StoreCli.h"
+
 #include "analysis/allan/AllanAnalysis.h"
 #include "analysis/allan/Coefficients.h"
 #include "analysis/allan/NoiseFit.h"
@@ -356,17 +358,7 @@ QByteArray renderCsv(const Settings &s, const std::vector<ColumnResult> &columns
 int writeOutput(const Settings &s, const std::vector<ColumnResult> &results, double tau0, QTextStream &err)
 {
     const QByteArray text = s.json ? renderJson(s, results, tau0) : renderCsv(s, results);
-    if (s.output.isEmpty()) {
-        std::fwrite(text.constData(), 1, std::size_t(text.size()), stdout);
-        std::fflush(stdout);
-        return Ok;
-    }
-    QFile f(s.output);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(text) != text.size() || !f.flush()) {
-        err << tr("imulab-cli allan: cannot write '%1': %2").arg(s.output, f.errorString()) << '\n';
-        return Failed;
-    }
-    return Ok;
+    return storecli::writeOutput(s.output, text, QStringLiteral("allan"), err) ? Ok : Failed;
 }
 
 } // namespace

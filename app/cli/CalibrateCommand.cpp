@@ -1,5 +1,7 @@
 #include "cli/CalibrateCommand.h"
 
+#include "cli/StoreCli.h"
+
 #include "cli/StoredRecording.h"
 
 #include "analysis/calibration/AutoPositions.h"
@@ -17,7 +19,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -566,20 +567,8 @@ int CalibrateCommand::run(const QCommandLineParser &p, QTextStream &err) const
 
     const QByteArray bytes = format == QLatin1String("json") ? QJsonDocument(o).toJson(QJsonDocument::Indented)
                                                                : textReport(o).toUtf8();
-    const QString path = p.value(QStringLiteral("output"));
-    if (path.isEmpty()) {
-        QFile out;
-        if (!out.open(stdout, QIODevice::WriteOnly) || out.write(bytes) != bytes.size()) {
-            err << prefix << tr("cannot write to standard output") << '\n';
-            return Failed;
-        }
-        return Ok;
-    }
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit()) {
-        err << prefix << tr("cannot write '%1': %2").arg(path, out.errorString()) << '\n';
+    if (!storecli::writeOutput(p.value(QStringLiteral("output")), bytes, QStringLiteral("calibrate"), err))
         return Failed;
-    }
     return Ok;
 }
 

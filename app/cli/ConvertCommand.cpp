@@ -1,5 +1,7 @@
 #include "cli/ConvertCommand.h"
 
+#include "platform/OutputFile.h"
+
 #include "cli/DecoderOptions.h"
 #include "cli/SimOptions.h"
 #include "io/CsvSampleWriter.h"
@@ -72,16 +74,13 @@ int ConvertCommand::run(const QCommandLineParser &p, QTextStream &err) const
             withTemp = withTemp || std::isfinite(t);
     }
 
-    std::FILE *stream = stdout;
-    const QString path = p.value(QStringLiteral("output"));
-    if (!path.isEmpty()) {
-        stream = std::fopen(QFile::encodeName(path).constData(), "wb");
-        if (!stream) {
-            err << tr("imulab-cli convert: cannot write '%1': %2").arg(path, QString::fromLocal8Bit(std::strerror(errno))) << '\n';
-            return Failed;
-        }
+    QString error;
+    const auto output = platform::OutputFile::open(p.value(QStringLiteral("output")), &error);
+    if (!output) {
+        err << tr("imulab-cli convert: %1").arg(error) << '\n';
+        return Failed;
     }
-    io::CsvSampleWriter writer(stream, withTemp);
+    io::CsvSampleWriter writer(output->stream(), withTemp);
     bool haveT0 = false;
     double t0 = 0;
     SampleBlock b;
@@ -105,9 +104,14 @@ int ConvertCommand::run(const QCommandLineParser &p, QTextStream &err) const
         writer.write(b);
     }
     writer.flush();
-    const bool closed = stream == stdout || std::fclose(stream) == 0;
-    if (in.error() != QFileDevice::NoError || !writer.ok() || !closed) {
-        err << tr("imulab-cli convert: %1").arg(!writer.ok() ? writer.errorString() : in.error() != QFileDevice::NoError ? in.errorString() : tr("close failed"))
+    if (in.error() != QFileDevice::NoError) {
+        err << tr("imulab-cli convert: cannot read %1: %2%3").arg(args.first(), in.errorString(), output->failureNote()) << '\n';
+        return Failed;
+    }
+    if (!writer.ok() || !output->commit(&error)) {
+        err << tr("imulab-cli convert: %1%2")
+                   .arg(writer.ok() ? error : tr("cannot write %1: %2").arg(output->displayName(), writer.errorString()),
+                        output->failureNote())
             << '\n';
         return Failed;
     }

@@ -30,7 +30,7 @@ void ExportCommand::addOptions(QCommandLineParser &p) const
     storecli::addDatabaseOption(p);
     p.addOptions({{QStringLiteral("recording"), tr("The recording to write as CSV."), tr("ID")},
                   {QStringLiteral("session"), tr("The session to write as a standalone lab file."), tr("ID")},
-                  {{QStringLiteral("o"), QStringLiteral("output")}, tr("The file to write."), tr("FILE")}});
+                  {{QStringLiteral("o"), QStringLiteral("output")}, tr("The file to write ('-': standard output, for --recording)."), tr("FILE")}});
 }
 
 int ExportCommand::run(const QCommandLineParser &p, QTextStream &err) const
@@ -43,10 +43,10 @@ int ExportCommand::run(const QCommandLineParser &p, QTextStream &err) const
     if (out.isEmpty())
         throw UsageError{tr("-o FILE is required")};
     const bool recording = p.isSet(QStringLiteral("recording"));
+    if (!recording && out == QLatin1String("-"))
+        throw UsageError{tr("a session export is a lab database file: -o FILE, not standard output")};
     const qint64 id = storecli::idOption(p, recording ? QStringLiteral("recording") : QStringLiteral("session"));
-    store::OpenOptions o;
-    o.create = false;
-    auto c = storecli::open(p, name(), err, o);
+    auto c = storecli::open(p, name(), err);
     if (!c)
         return Failed;
     QString error;
@@ -55,7 +55,10 @@ int ExportCommand::run(const QCommandLineParser &p, QTextStream &err) const
             err << QStringLiteral("imulab-cli export: %1").arg(error) << '\n';
             return Failed;
         }
-        err << tr("imulab-cli export: recording %1 written to %2").arg(id).arg(out) << '\n';
+        err << tr("imulab-cli export: recording %1 written to %2")
+                   .arg(id)
+                   .arg(out == QLatin1String("-") ? tr("standard output") : out)
+            << '\n';
         return Ok;
     }
     const auto report = store::SessionTransfer::exportSession(c->db(), id, out, &error);

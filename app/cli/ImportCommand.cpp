@@ -3,6 +3,7 @@
 #include "cli/StoreCli.h"
 #include "store/RecordingCsv.h"
 #include "store/SessionTransfer.h"
+#include "store/Sql.h"
 #include "store/UnitRepository.h"
 
 #include <QCoreApplication>
@@ -78,16 +79,29 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
     options.accelUnit = p.value(QStringLiteral("acc-unit"));
     options.gyroUnit = p.value(QStringLiteral("gyro-unit"));
 
-    auto c = storecli::open(p, name(), err);
+    store::OpenOptions creating;
+    creating.create = true;
+    store::OpenReport opened;
+    auto c = storecli::open(p, name(), err, creating, &opened);
     if (!c)
         return Failed;
+    // A failed import leaves nothing: its one transaction rolls back, and a file it created goes.
+    auto failed = [&](const QString &error) {
+        err << QStringLiteral("imulab-cli import: %1").arg(error) << '\n';
+        if (opened.created) {
+            const QString path = c->path();
+            c.reset();
+            for (const char *suffix : {"", "-wal", "-shm"})
+                QFile::remove(path + QLatin1String(suffix));
+            err << tr("imulab-cli import: nothing was imported; the new lab database %1 is removed again").arg(path) << '\n';
+        }
+        return Failed;
+    };
     QString error;
     if (session) {
         const auto reports = store::SessionTransfer::importSessions(c->db(), file, &error);
-        if (!reports) {
-            err << QStringLiteral("imulab-cli import: %1").arg(error) << '\n';
-            return Failed;
-        }
+        if (!reports)
+            return failed(error);
         for (const auto &r : *reports) {
             err << tr("imulab-cli import: session %1 with %2 recordings and %3 results")
                        .arg(r.sessionId).arg(r.recordingIds.size()).arg(r.results)
@@ -97,15 +111,17 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         }
         return Ok;
     }
-    const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
-    if (!unit) {
-        err << QStringLiteral("imulab-cli import: %1").arg(error) << '\n';
-        return Failed;
-    }
-    const auto id = store::importRecordingCsv(c->db(), c->path(), unit->id, file, options, &error);
-    if (!id) {
-        err << QStringLiteral("imulab-cli import: %1").arg(error) << '\n';
-        return Failed;
+    std::optional<qint64> id;
+    {
+        store::Transaction tx(c->db());
+        if (!tx.active())
+            return failed(tx.error());
+        const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
+        if (!unit)
+            return failed(error);
+        id = store::importRecordingCsv(c->db(), c->path(), unit->id, file, options, &error);
+        if (!id || !tx.commit(&error))
+            return failed(error);
     }
     std::printf("%lld\n", static_cast<long long>(*id));
     return Ok;

@@ -214,8 +214,14 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
         err << tr("imulab-cli record: no serial device at '%1'").arg(a.what) << '\n';
         return Failed;
     }
+    if (const QString why = sim ? QString() : io::SerialSource::whyNotASerialPort(a.what); !why.isEmpty()) {
+        err << tr("imulab-cli record: %1").arg(why) << '\n';
+        return Failed;
+    }
 
-    auto c = storecli::open(p, QStringLiteral("record"), err);
+    store::OpenOptions creating;
+    creating.create = true;
+    auto c = storecli::open(p, QStringLiteral("record"), err, creating);
     if (!c)
         return Failed;
     QString error;

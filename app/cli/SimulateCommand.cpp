@@ -4,6 +4,7 @@
 #include "cli/StoreCli.h"
 
 #include "io/CsvSampleWriter.h"
+#include "platform/OutputFile.h"
 #include "store/RecordingRepository.h"
 #include "store/RecordingWriter.h"
 #include "store/UnitRepository.h"
@@ -27,11 +28,21 @@ namespace imulab::cli {
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::SimulateCommand", s); }
 
+/// Bytes of CSV a simulation writes, a little under what it takes (rows of shortest round-trip
+/// doubles: about 19 characters a value), so that only an output that surely cannot fit is refused.
+qint64 csvBytesEstimate(const sim::ImuModel &model, double seconds)
+{
+    const double columns = 1 + 6 + (model.temperature.enabled ? 1 : 0);
+    return qint64(std::floor(seconds * model.sampleRate) * (columns * 17 + 4));
+}
+
 /// The same recording into the lab database instead of CSV; prints the new recording's id.
 int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, sim::VirtualImu &imu,
                       const sim::PoseSequence &seq, std::uint64_t seed, QTextStream &err)
 {
-    auto c = storecli::open(p, QStringLiteral("simulate"), err);
+    store::OpenOptions creating;
+    creating.create = true;
+    auto c = storecli::open(p, QStringLiteral("simulate"), err, creating);
     if (!c)
         return Failed;
     QString error;
@@ -137,31 +148,28 @@ int SimulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
         return simulateIntoStore(p, *model, imu, seq, seed, err);
     }
 
-    std::FILE *stream = stdout;
     const QString path = p.value(QStringLiteral("output"));
-    if (!path.isEmpty()) {
-        stream = std::fopen(QFile::encodeName(path).constData(), "wb");
-        if (!stream) {
-            err << tr("imulab-cli simulate: cannot write '%1': %2").arg(path, QString::fromLocal8Bit(std::strerror(errno)))
-                << '\n';
-            return Failed;
-        }
+    platform::OutputFile::Options target;
+    target.expectedBytes = csvBytesEstimate(*model, seq.totalDuration());
+    QString error;
+    const auto output = platform::OutputFile::open(path, target, &error);
+    if (!output) {
+        err << tr("imulab-cli simulate: %1").arg(error) << '\n';
+        return Failed;
     }
 
     QElapsedTimer timer;
     timer.start();
     sim::VirtualImu imu(*model, env, seed);
-    io::CsvSampleWriter writer(stream, model->temperature.enabled);
+    io::CsvSampleWriter writer(output->stream(), model->temperature.enabled);
     const auto blockPeriods = static_cast<std::size_t>(std::ceil(model->sampleRate)); // one second
     sim::runSequence(imu, seq, blockPeriods, [&](const SampleBlock &b) { return writer.write(b); });
     writer.flush();
-    const bool closed = stream == stdout || std::fclose(stream) == 0;
-
-    if (!writer.ok() || !closed) {
-        err << tr("imulab-cli simulate: %1: %2 after %3 rows")
-                   .arg(path.isEmpty() ? tr("standard output") : path,
-                        writer.ok() ? tr("close failed") : writer.errorString())
+    if (!writer.ok() || !output->commit(&error)) {
+        err << tr("imulab-cli simulate: %1 after %2 rows%3")
+                   .arg(writer.ok() ? error : tr("cannot write %1: %2").arg(output->displayName(), writer.errorString()))
                    .arg(writer.rowsWritten())
+                   .arg(output->failureNote())
             << '\n';
         return Failed;
     }

@@ -1,5 +1,7 @@
 #include "cli/StoreCli.h"
 
+#include "platform/OutputFile.h"
+
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -49,17 +51,46 @@ void addFormatOption(QCommandLineParser &parser)
 
 QString databasePath(const QCommandLineParser &parser)
 {
-    return parser.isSet(QStringLiteral("db")) ? parser.value(QStringLiteral("db")) : store::defaultDatabasePath();
+    const QString path = parser.isSet(QStringLiteral("db")) ? parser.value(QStringLiteral("db")) : store::defaultDatabasePath();
+    // Protected for the whole run: an analysis closes the database before it writes its -o file.
+    platform::OutputFile::protect(path);
+    return path;
+}
+
+store::OpenOptions existingDatabase()
+{
+    store::OpenOptions o;
+    o.create = false;
+    return o;
 }
 
 std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const QString &command, QTextStream &err,
-                                        const store::OpenOptions &options)
+                                        const store::OpenOptions &options, store::OpenReport *reportOut)
 {
     QString error;
-    auto c = store::Connection::open(databasePath(parser), options, &error);
+    store::OpenReport local;
+    store::OpenReport &report = reportOut ? *reportOut : local;
+    auto c = store::Connection::open(databasePath(parser), options, &error, &report);
     if (!c)
         err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
+    else if (report.created)
+        err << tr("imulab-cli %1: created new lab database %2").arg(command, c->path()) << '\n';
     return c;
+}
+
+bool writeOutput(const QString &path, const QByteArray &bytes, const QString &command, QTextStream &err)
+{
+    QString error;
+    platform::OutputFile::Options o;
+    o.expectedBytes = bytes.size();
+    auto out = platform::OutputFile::open(path, o, &error);
+    if (out)
+        out->write(bytes); // a failure is kept for commit()
+    if (!out || !out->commit(&error)) {
+        err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
+        return false;
+    }
+    return true;
 }
 
 QString format(const QCommandLineParser &parser)
@@ -70,7 +101,7 @@ QString format(const QCommandLineParser &parser)
     return f;
 }
 
-void printRows(const QString &format, const QStringList &columns, const std::vector<QJsonObject> &rows)
+bool printRows(const QString &format, const QStringList &columns, const std::vector<QJsonObject> &rows)
 {
     QByteArray out;
     if (format == QLatin1String("json")) {
@@ -88,8 +119,11 @@ void printRows(const QString &format, const QStringList &columns, const std::vec
         }
         out = (lines.join(QStringLiteral("\r\n")) + QStringLiteral("\r\n")).toUtf8();
     }
-    std::fwrite(out.constData(), 1, static_cast<std::size_t>(out.size()), stdout);
-    std::fflush(stdout);
+    QString error;
+    const auto stream = platform::OutputFile::open(QString(), &error);
+    if (stream)
+        stream->write(out);
+    return stream && stream->commit(&error);
 }
 
 qint64 idOption(const QCommandLineParser &parser, const QString &option)

@@ -3,9 +3,11 @@
 #include "cli/Command.h"
 
 #include "imulab/version.h"
+#include "platform/OutputFile.h"
 
 #include <QCoreApplication>
 
+#include <cerrno>
 #include <cstdio>
 
 using namespace imulab::cli;
@@ -36,16 +38,54 @@ const Command *find(const std::vector<std::unique_ptr<Command>> &commands, const
     return nullptr;
 }
 
+/// Standard output took everything (a full disk or a closed pipe fails the command, exit 1).
+int checkedStandardOutput(int status, QTextStream &err)
+{
+    errno = 0;
+    if ((std::fflush(stdout) != 0 || std::ferror(stdout)) && status == Ok) { // a failed command has said why
+        // A failed flush empties the buffer: the reason is the one the first failure gave.
+        const int saved = imulab::platform::OutputFile::standardOutputError();
+        const int e = errno ? errno : saved ? saved : EIO;
+        err << tr("imulab-cli: cannot write to standard output: %1").arg(imulab::platform::systemError(e)) << '\n';
+        return Failed;
+    }
+    return status;
+}
+
+int run(QCoreApplication &app, QTextStream &out, QTextStream &err);
+
 } // namespace
 
 int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
-    QCoreApplication::setOrganizationName(QStringLiteral("imulab"));
-    QCoreApplication::setApplicationName(QStringLiteral("imulab-cli"));
-    QCoreApplication::setApplicationVersion(QLatin1String(imulab::kVersion));
+    imulab::platform::OutputFile::installSignalHandlers();
+    // Help and version text is gathered and written once, so a write error has its reason.
+    QString text;
+    QTextStream out(&text), err(stderr);
+    const int status = run(app, out, err);
+    out.flush();
+    if (!text.isEmpty() && status == Ok) {
+        QString error;
+        const auto stream = imulab::platform::OutputFile::open(QString(), &error);
+        if (stream)
+            stream->write(text.toUtf8());
+        if (!stream || !stream->commit(&error)) {
+            err << QStringLiteral("imulab-cli: %1").arg(error) << '\n';
+            return Failed;
+        }
+    }
+    return checkedStandardOutput(status, err);
+}
 
-    QTextStream out(stdout), err(stderr);
+namespace {
+
+int run(QCoreApplication &app, QTextStream &out, QTextStream &err)
+{
+    app.setOrganizationName(QStringLiteral("imulab"));
+    app.setApplicationName(QStringLiteral("imulab-cli"));
+    app.setApplicationVersion(QLatin1String(imulab::kVersion));
+
     const auto commands = allCommands();
     QStringList args = app.arguments().mid(1);
 
@@ -82,3 +122,5 @@ int main(int argc, char **argv)
         return Usage;
     }
 }
+
+} // namespace

@@ -77,6 +77,8 @@ void RecordingSink::consume(const SampleBlock &block)
 void RecordingSink::gap(const GapEvent &g)
 {
     m_gaps.push_back(g);
+    if (g.untilStop)
+        m_endsInGap = true;
     if (!m_connection)
         return;
     // Written at once, not at the end, so a crash later keeps where the link was lost.
@@ -119,6 +121,12 @@ void RecordingSink::finish()
         if (startWriter(rate))
             m_writer->setSourceCounters(static_cast<qint64>(m_counters.frames), static_cast<qint64>(m_counters.checksumErrors),
                                         static_cast<qint64>(m_counters.reconnections));
+    }
+    if (m_writer && m_endsInGap) {
+        const GapEvent &g = m_gaps.back();
+        m_writer->endInGap(static_cast<qint64>(g.missingSamples),
+                           tr("the device was lost at %1 s (%2) and had not come back when the recording stopped, %3 s later")
+                               .arg(g.start, 0, 'f', 1).arg(g.reason).arg(g.duration(), 0, 'f', 1));
     }
     QString e;
     if (m_writer && !m_writer->finish(&e))

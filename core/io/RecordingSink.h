@@ -68,6 +68,7 @@ private:
     std::unique_ptr<store::RecordingWriter> m_writer;
     std::vector<SampleBlock> m_held; ///< before the rate is known (about a second)
     std::vector<GapEvent> m_gaps;
+    bool m_endsInGap = false; ///< the link was lost when the source stopped
     AcquisitionCounters m_counters;
     qint64 m_received = 0;
     bool m_finished = false;

@@ -18,6 +18,9 @@ struct GapEvent
     double end = 0;
     std::uint64_t missingSamples = 0;
     bool fromCounter = false;
+    /// The link was still lost when the source stopped: the gap runs to the stop, its count estimated
+    /// from the rate, and nothing follows it.
+    bool untilStop = false;
     QString reason; ///< the error that ended the link, for the log
     [[nodiscard]] double duration() const { return end - start; }
 };

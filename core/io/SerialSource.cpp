@@ -3,6 +3,7 @@
 #include "io/SerialWorker.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QFileInfo>
 #include <QLoggingCategory>
 #include <QSerialPortInfo>
@@ -10,6 +11,12 @@
 #include <cmath>
 
 Q_LOGGING_CATEGORY(lcSerial, "imulab.io.serial", QtInfoMsg)
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
+#include <cerrno>
+#include <cstring>
 
 namespace imulab::io {
 
@@ -69,6 +76,32 @@ QString parseSerialOption(const QString &key, const QString &value, SerialSettin
 }
 
 // ---- SerialSource (caller's thread) -----------------------------------------------------------------
+
+QString SerialSource::whyNotASerialPort(const QString &path)
+{
+    struct stat st{};
+    if (::stat(QFile::encodeName(path).constData(), &st) != 0)
+        return tr("%1: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno)));
+    if (S_ISDIR(st.st_mode))
+        return tr("%1 is a folder, not a serial port").arg(path);
+    if (!S_ISCHR(st.st_mode))
+        return tr("%1 is a file, not a serial port (a character device such as /dev/ttyUSB0)").arg(path);
+    QFile drivers(QStringLiteral("/proc/tty/drivers"));
+    if (!drivers.open(QIODevice::ReadOnly))
+        return {}; // no way to tell here: the open will say
+    // "name  /dev/prefix  major  minor-range  type", one line per tty driver.
+    const unsigned devMajor = major(st.st_rdev), devMinor = minor(st.st_rdev);
+    for (const QByteArray &line : drivers.readAll().split('\n')) {
+        const QList<QByteArray> f = line.simplified().split(' ');
+        if (f.size() < 4 || f[2].toUInt() != devMajor)
+            continue;
+        const QList<QByteArray> range = f[3].split('-');
+        const unsigned lo = range[0].toUInt(), hi = range.size() > 1 ? range[1].toUInt() : lo;
+        if (devMinor >= lo && devMinor <= hi)
+            return {};
+    }
+    return tr("%1 is a character device but not a terminal or serial port (device %2:%3)").arg(path).arg(devMajor).arg(devMinor);
+}
 
 QStringList SerialSource::enumeratedPorts()
 {
@@ -255,6 +288,21 @@ void SerialWorker::takeDecoded(std::size_t from, double arrival)
     m_lastRawCounter = m_decoder->lastDeviceCounter();
 }
 
+void SerialWorker::closeGapAtStop()
+{
+    // The device never came back: the recording ends in a gap, not in a silent "complete".
+    m_gapOpen = false;
+    const double period = m_periodAtLoss > 0 ? m_periodAtLoss : m_time.period();
+    m_gap.end = std::max(m_gap.start, now());
+    m_gap.missingSamples = period > 0 ? std::uint64_t(std::max(0.0, std::floor((m_gap.end - m_gap.start) / period))) : 0;
+    m_gap.fromCounter = false;
+    m_gap.untilStop = true;
+    m_gapMissing += m_gap.missingSamples;
+    qCWarning(lcSerial) << m_settings.portPath << "stopped while lost: a gap of" << m_gap.duration() << "s to the end,"
+                        << m_gap.missingSamples << "samples missing (estimated from the rate)";
+    Q_EMIT gapDetected(m_gap);
+}
+
 void SerialWorker::resolveGap(std::size_t from)
 {
     m_gapOpen = false;
@@ -394,6 +442,8 @@ void SerialWorker::shutdown()
 {
     if (!m_lost)
         finishStream(); // what is already buffered still counts
+    else if (m_gapOpen && m_haveLastSample)
+        closeGapAtStop();
     if (m_port) {
         m_flushTimer->stop();
         m_reconnectTimer->stop();

@@ -47,6 +47,10 @@ public:
     /// The system paths of the ports QSerialPortInfo enumerates (USB adapters, UARTs). Ptys and
     /// socat links are not among them, so a UI offers these and also accepts a typed path.
     static QStringList enumeratedPorts();
+    /// Empty when `path` is a terminal-class character device (a UART, a USB adapter, a pty: the
+    /// kernel's tty drivers in /proc/tty/drivers), else why it cannot be a serial port: a regular
+    /// file, a folder, /dev/null. Checked without opening it, so no device resets on the check.
+    static QString whyNotASerialPort(const QString &path);
 
 public Q_SLOTS:
     void start() override;

@@ -45,6 +45,7 @@ private:
     void onError(QSerialPort::SerialPortError e);
     void linkLost(const QString &why);
     void tryReconnect();
+    void closeGapAtStop();
     void resolveGap(std::size_t from);
     void flush();
     void publishCounters();

@@ -2,6 +2,7 @@
 
 #include "store/RecordingRepository.h"
 #include "store/Sql.h"
+#include "platform/OutputFile.h"
 
 #include <QAtomicInteger>
 #include <QCoreApplication>
@@ -256,6 +257,14 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     };
     if (refused(*state))
         return nullptr;
+    if (state->version == 0 && state->tables == 0) {
+        if (!options.create) {
+            fail(error, tr("%1 is an empty file, not a lab database; only a command that records or imports creates one")
+                            .arg(path));
+            return nullptr;
+        }
+        report.created = true;
+    }
     // Someone else may be creating or migrating this file right now (several recorders started at once):
     // one opener at a time does it, the others wait until it is done or their turn comes.
     std::unique_ptr<QLockFile> schemaLock;
@@ -298,11 +307,15 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     schemaLock.reset();
     if (options.recover && !recover(db, path, report, error))
         return nullptr;
+    if (report.created)
+        qCDebug(lcStore) << "created a new lab database" << path;
+    platform::OutputFile::protect(path);
     return c;
 }
 
 Connection::~Connection()
 {
+    platform::OutputFile::unprotect(m_path);
     {
         QSqlDatabase db = QSqlDatabase::database(m_name, false);
         if (db.isOpen()) {

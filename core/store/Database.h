@@ -35,6 +35,7 @@ struct OpenReport
 {
     int versionBefore = 0;
     int versionAfter = 0;
+    bool created = false;               ///< the file was missing or empty and is now a new lab database
     QString backupPath;                 ///< the copy made before migrating, or empty
     std::vector<qint64> recovered;      ///< recordings marked interrupted
 };

@@ -1,5 +1,7 @@
 #include "store/RecordingCsv.h"
 
+#include "platform/OutputFile.h"
+
 #include "io/TextTable.h"
 #include "store/Database.h"
 #include "store/RecordingReader.h"
@@ -13,7 +15,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <charconv>
@@ -90,9 +91,12 @@ bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QStrin
     const auto rec = RecordingRepository(db, defaultActor()).byId(recordingId, error);
     if (!rec)
         return fail(error, error && !error->isEmpty() ? *error : tr("no recording with id %1").arg(recordingId));
-    QSaveFile file(csvPath);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(error, tr("%1: cannot write: %2").arg(csvPath, file.errorString()));
+    platform::OutputFile::Options target;
+    target.expectedBytes = rec->sampleCount * qint64(20 * (1 + rec->channels.size()) + 4); // about 20 characters a value
+    QString why;
+    const auto file = platform::OutputFile::open(csvPath, target, &why);
+    if (!file)
+        return fail(error, why);
     // The recording's own channels only: an accelerometer-only unit exports t, acc_x … acc_z.
     const ChannelMask channels = rec->valueChannels();
     std::string out = "t [s]";
@@ -113,7 +117,7 @@ bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QStrin
             out += "\r\n";
         }
         if (out.size() > (1u << 20)) {
-            if (file.write(out.data(), static_cast<qint64>(out.size())) != static_cast<qint64>(out.size()))
+            if (!file->write(out.data(), out.size()))
                 return false;
             out.clear();
         }
@@ -121,11 +125,13 @@ bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QStrin
     };
     QString readError;
     if (!RecordingReader(db).forEachChunk(recordingId, sink, &readError)) {
-        file.cancelWriting();
-        return fail(error, readError.isEmpty() ? tr("%1: cannot write: %2").arg(csvPath, file.errorString()) : readError);
+        if (readError.isEmpty())
+            file->commit(&readError); // the write error that stopped the sink
+        return fail(error, readError + file->failureNote());
     }
-    if (file.write(out.data(), static_cast<qint64>(out.size())) != static_cast<qint64>(out.size()) || !file.commit())
-        return fail(error, tr("%1: cannot write: %2").arg(csvPath, file.errorString()));
+    file->write(out.data(), out.size()); // a failure is kept for commit()
+    if (!file->commit(&why))
+        return fail(error, why + file->failureNote());
     return true;
 }
 
@@ -249,30 +255,26 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
                 {QStringLiteral("rows"), static_cast<qint64>(rows)}};
     r.sampleRate = rate;
     r.channels = Recording::channelsFor(channels);
+    // One transaction, nested in the caller's (the unit an import adds): a failure leaves nothing.
+    Transaction tx(db);
+    if (!tx.active()) {
+        fail(error, tx.error());
+        return std::nullopt;
+    }
     if (!RecordingRepository(db, defaultActor()).create(r, error))
         return std::nullopt;
-
-    WriterOptions wo;
-    wo.durable = false; // the file is still there to import again
-    RecordingWriter writer(databasePath, r.id, wo);
-    if (!writer.start(error))
-        return std::nullopt;
-    const auto chunk = static_cast<std::size_t>(std::max(1.0, std::round(rate)));
-    for (std::size_t from = 0; from < rows; from += chunk) {
-        const std::size_t to = std::min(rows, from + chunk);
-        SampleBlock b;
-        b.reserve(to - from, r.hasTemperature);
-        for (std::size_t i = from; i < to; ++i) {
-            b.t.push_back(columns[0].index >= 0 ? value(0, i) : static_cast<double>(i) / rate);
-            for (int c = 0; c < kValueChannels; ++c)
-                if (channels & valueChannelBit(c))
-                    b.values(c).push_back(value(1 + c, i));
-            b.counter.push_back(columns[8].index >= 0 ? static_cast<std::uint64_t>(value(8, i)) : i);
-        }
-        if (!writer.append(std::move(b)))
-            break;
+    SampleBlock b;
+    b.reserve(rows, r.hasTemperature);
+    for (std::size_t i = 0; i < rows; ++i) {
+        b.t.push_back(columns[0].index >= 0 ? value(0, i) : static_cast<double>(i) / rate);
+        for (int c = 0; c < kValueChannels; ++c)
+            if (channels & valueChannelBit(c))
+                b.values(c).push_back(value(1 + c, i));
+        b.counter.push_back(columns[8].index >= 0 ? static_cast<std::uint64_t>(value(8, i)) : i);
     }
-    if (!writer.finish(error))
+    const bool stored = RecordingWriter::writeWhole(db, r.id, b, error);
+    takeRecordingLock(databasePath, r.id); // create() took it for a live writer; none comes
+    if (!stored || !tx.commit(error))
         return std::nullopt;
     return r.id;
 }

@@ -4,6 +4,7 @@
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/Sql.h"
+#include "platform/Sha256.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -88,6 +89,58 @@ private:
 
 namespace {
 
+/// What every read checks of the chunks it gets: each one's SHA-256 against the digest stored with
+/// it, consecutive sequence numbers, and in the end the count the recording row holds. Errors name
+/// the recording and the span of time that is damaged or missing.
+class ChunkCheck
+{
+public:
+    ChunkCheck(qint64 recordingId, QString *error) : m_id(recordingId), m_error(error) {}
+
+    /// The chunk that comes next in the query starts where the previous one ended.
+    bool follows(qint64 seq, double t0)
+    {
+        return m_last == -2 || seq == m_last + 1 || missing(m_lastT1, t0, m_last + 1, seq - 1);
+    }
+    /// A chunk that follows(): its samples are what was written.
+    bool take(qint64 seq, double t0, double t1, const QByteArray &data, const QByteArray &digest)
+    {
+        if (platform::sha256(data) != digest)
+            return fail(m_error, tr("recording %1 is damaged: the samples from %2 s to %3 s (chunk %4) do not match their "
+                                    "SHA-256 digest; nothing was read")
+                                     .arg(m_id).arg(t0, 0, 'f', 3).arg(t1, 0, 'f', 3).arg(seq));
+        m_last = seq;
+        m_lastT1 = t1;
+        return true;
+    }
+    /// After the last row: the query ended cleanly and, for a read that goes on to the end, no chunk
+    /// is missing there (`chunks` is the count the writer committed).
+    bool end(const QSqlQuery &q, bool toTheEnd, qint64 chunks, double tLast)
+    {
+        if (q.lastError().isValid())
+            return fail(m_error, tr("recording %1 is damaged after %2 s: the database cannot be read there (%3); nothing was read")
+                                     .arg(m_id).arg(m_last >= 0 ? m_lastT1 : 0.0, 0, 'f', 3).arg(sqlMessage(q.lastError())));
+        if (toTheEnd && m_last != -2 && m_last + 1 < chunks)
+            return missing(m_last >= 0 ? m_lastT1 : std::nan(""), tLast, m_last + 1, chunks - 1);
+        return true;
+    }
+    void expectFirst(qint64 seq) { m_last = seq - 1; }
+
+private:
+    bool missing(double from, double to, qint64 a, qint64 b)
+    {
+        const QString span = std::isnan(from) ? tr("up to %1 s").arg(to, 0, 'f', 3)
+                                              : tr("from %1 s to %2 s").arg(from, 0, 'f', 3).arg(to, 0, 'f', 3);
+        return fail(m_error, tr("recording %1 is damaged: the samples %2 (chunks %3 to %4) are missing; nothing was read")
+                                 .arg(m_id).arg(span).arg(a).arg(b));
+    }
+
+    qint64 m_id;
+    QString *m_error;
+    qint64 m_last = -2; ///< the last chunk taken; -2: none yet and any may come first
+    double m_lastT1 = std::nan("");
+};
+
 /// The channels of `want` that a recording storing `stored` has.
 ChannelMask present(ChannelMask want, ChannelMask stored)
 {
@@ -146,17 +199,28 @@ std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, 
     // Chunks are ordered in time; the index on t1 starts at the first chunk that reaches t0 and the
     // loop stops at the first one that starts after t1. Only a chunk cut by the range has its
     // times looked at.
-    Statement q(m_db, QStringLiteral("SELECT seq, t0, t1, n, data FROM chunks WHERE recording_id = ? AND t1 >= ? ORDER BY t1, seq"));
+    Statement q(m_db, QStringLiteral("SELECT seq, t0, t1, n, data, sha256 FROM chunks WHERE recording_id = ? AND t1 >= ? "
+                                     "ORDER BY t1, seq"));
     if (!q.exec({recordingId, std::isfinite(t0) ? t0 : -1e300})) {
         fail(error, q.error());
         return std::nullopt;
     }
+    ChunkCheck check(recordingId, error);
+    if (!(t0 > rec->tFirst))
+        check.expectFirst(0); // from the start: a missing first chunk is damage too
+    bool stoppedEarly = false;
     while (q.next()) {
         const double c0 = q.value(1).toDouble(), c1 = q.value(2).toDouble();
-        if (c0 > t1)
+        if (!check.follows(q.value(0).toLongLong(), c0))
+            return std::nullopt;
+        if (c0 > t1) {
+            stoppedEarly = true;
             break;
+        }
         const auto n = static_cast<std::size_t>(q.value(3).toLongLong());
         const QByteArray data = q.value(4).toByteArray();
+        if (!check.take(q.value(0).toLongLong(), c0, c1, data, q.value(5).toByteArray()))
+            return std::nullopt;
         auto [from, to] = c0 >= t0 && c1 <= t1 ? std::pair<std::size_t, std::size_t>{0, n} : chunk::timeRange(data, n, t0, t1);
         if (!chunk::appendRange(data, n, rec->stored, want, from, to, out)) {
             fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
@@ -165,6 +229,8 @@ std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, 
             return std::nullopt;
         }
     }
+    if (!check.end(q.query(), !stoppedEarly, rec->chunks, rec->tLast))
+        return std::nullopt;
     return out;
 }
 
@@ -174,22 +240,29 @@ bool RecordingReader::forEachChunk(qint64 recordingId, const std::function<bool(
     const auto rec = info(m_db, recordingId, error);
     if (!rec)
         return false;
-    Statement q(m_db, QStringLiteral("SELECT seq, n, data FROM chunks WHERE recording_id = ? ORDER BY seq"));
+    Statement q(m_db, QStringLiteral("SELECT seq, n, data, sha256, t0, t1 FROM chunks WHERE recording_id = ? ORDER BY seq"));
     if (!q.exec({recordingId}))
         return fail(error, q.error());
     SampleBlock block;
     const ChannelMask want = present(kEverything, rec->stored);
+    ChunkCheck check(recordingId, error);
+    check.expectFirst(0);
     while (q.next()) {
         block.clear();
         const auto n = static_cast<std::size_t>(q.value(1).toLongLong());
-        if (!chunk::appendRange(q.value(2).toByteArray(), n, rec->stored, want, 0, n, block))
+        const QByteArray data = q.value(2).toByteArray();
+        const qint64 seq = q.value(0).toLongLong();
+        if (!check.follows(seq, q.value(4).toDouble()) ||
+            !check.take(seq, q.value(4).toDouble(), q.value(5).toDouble(), data, q.value(3).toByteArray()))
+            return false;
+        if (!chunk::appendRange(data, n, rec->stored, want, 0, n, block))
             return fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
                                    .arg(recordingId)
                                    .arg(q.value(0).toLongLong()));
         if (!sink(block))
             return false;
     }
-    return true;
+    return check.end(q.query(), true, rec->chunks, rec->tLast);
 }
 
 std::optional<Overview> RecordingReader::overview(qint64 recordingId, double t0, double t1, int buckets, QString *error) const
@@ -306,11 +379,13 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
         return fail(error, q.error());
     QCryptographicHash content(QCryptographicHash::Sha256);
     while (q.next()) {
-        const QByteArray digest = QCryptographicHash::hash(q.value(2).toByteArray(), QCryptographicHash::Sha256);
+        const QByteArray digest = platform::sha256(q.value(2).toByteArray());
         if (digest != q.value(1).toByteArray())
             return fail(error, tr("recording %1: chunk %2 does not match its digest").arg(recordingId).arg(q.value(0).toLongLong()));
         content.addData(digest);
     }
+    if (q.query().lastError().isValid())
+        return fail(error, tr("recording %1: the database cannot be read: %2").arg(recordingId).arg(sqlMessage(q.query().lastError())));
     if (!open && QString::fromLatin1(content.result().toHex()) != expected)
         return fail(error, tr("recording %1: the chunks do not match the content hash").arg(recordingId));
     return true;

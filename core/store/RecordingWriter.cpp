@@ -4,9 +4,9 @@
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/Sql.h"
+#include "platform/Sha256.h"
 
 #include <QCoreApplication>
-#include <QCryptographicHash>
 #include <QElapsedTimer>
 #include <QLockFile>
 #include <QThread>
@@ -51,16 +51,18 @@ struct Group
 class RecordingWriter::Worker
 {
 public:
-    Worker(Connection &c, qint64 id, ChannelMask stored) : m_db(c.db()), m_id(id), m_stored(stored) {}
+    Worker(QSqlDatabase db, qint64 id, ChannelMask stored) : m_db(std::move(db)), m_id(id), m_stored(stored) {}
 
-    bool writeChunk(const SampleBlock &b, std::size_t n, const AcquisitionCounters &counters, QString *error)
+    /// Samples [from, from + n) of `b` as the next chunk.
+    bool writeChunk(const SampleBlock &b, std::size_t n, const AcquisitionCounters &counters, QString *error,
+                    std::size_t from = 0)
     {
         Transaction tx(m_db);
         if (!begun(tx, error))
             return false;
-        const QByteArray data = chunk::encode(b, 0, n, m_stored);
-        const QByteArray digest = QCryptographicHash::hash(data, QCryptographicHash::Sha256);
-        const double t0 = b.t.front(), t1 = b.t[n - 1];
+        const QByteArray data = chunk::encode(b, from, n, m_stored);
+        const QByteArray digest = platform::sha256(data);
+        const double t0 = b.t[from], t1 = b.t[from + n - 1];
         if (!m_insertChunk.exec({m_id, m_seq, t0, t1, static_cast<qint64>(n), digest, data}))
             return fail(error, m_insertChunk.error());
         Group leaf;
@@ -68,7 +70,7 @@ public:
         leaf.t0 = t0;
         leaf.t1 = t1;
         leaf.n = static_cast<qint64>(n);
-        leaf.mm = chunk::minMax(b, 0, n, m_stored);
+        leaf.mm = chunk::minMax(b, from, n, m_stored);
         if (!insertOverview(0, leaf, error) || !climb(1, leaf, false, error))
             return false;
         if (!m_updateRecording.exec({static_cast<qint64>(n), m_seq + 1, t0, t1, counters.frames, counters.checksumErrors,
@@ -155,6 +157,38 @@ private:
                                                      "WHERE id = ?")};
 };
 
+bool RecordingWriter::writeWhole(const QSqlDatabase &db, qint64 recordingId, const SampleBlock &samples, QString *error,
+                                 double chunkSeconds)
+{
+    RecordingRepository recordings(db, defaultActor());
+    const auto recording = recordings.byId(recordingId, error);
+    if (!recording)
+        return false;
+    const ChannelMask stored = recording->valueChannels();
+    if (const QString why = channelMismatch(samples, stored); !why.isEmpty())
+        return fail(error, why);
+    const auto chunkSamples = static_cast<std::size_t>(std::max(1.0, std::round(recording->sampleRate * chunkSeconds)));
+    Transaction tx(db);
+    if (!tx.active())
+        return fail(error, tx.error());
+    Worker worker(db, recordingId, stored);
+    AcquisitionCounters counters;
+    counters.frames = static_cast<qint64>(samples.size());
+    for (std::size_t from = 0; from < samples.size(); from += chunkSamples) {
+        const std::size_t n = std::min(chunkSamples, samples.size() - from);
+        for (std::size_t i = std::max<std::size_t>(from, 1); i < from + n; ++i)
+            if (samples.counter[i] > samples.counter[i - 1] + 1) {
+                counters.missingSamples += static_cast<qint64>(samples.counter[i] - samples.counter[i - 1] - 1);
+                ++counters.gaps;
+            }
+        if (!worker.writeChunk(samples, n, counters, error, from))
+            return false;
+    }
+    return worker.flushPyramid(error) &&
+           recordings.seal(recordingId, QStringLiteral("complete"), QString(), QStringLiteral("complete"), error) &&
+           tx.commit(error);
+}
+
 RecordingWriter::RecordingWriter(QString databasePath, qint64 recordingId, WriterOptions options)
     : m_path(std::move(databasePath)), m_recordingId(recordingId), m_options(options)
 {
@@ -205,6 +239,13 @@ bool RecordingWriter::append(SampleBlock &&block)
     m_appended += n;
     m_wake.notify_one();
     return true;
+}
+
+void RecordingWriter::endInGap(qint64 missing, const QString &reason)
+{
+    std::lock_guard lock(m_mutex);
+    m_trailingMissing = missing;
+    m_trailingReason = reason;
 }
 
 void RecordingWriter::setSourceCounters(qint64 frames, qint64 checksumErrors, qint64 reconnects)
@@ -281,7 +322,7 @@ void RecordingWriter::run()
         m_maxQueued = static_cast<qint64>(std::ceil(recording->sampleRate * m_options.maxQueuedSeconds));
     }
     started({});
-    Worker worker(*connection, m_recordingId, stored);
+    Worker worker(connection->db(), m_recordingId, stored);
     SampleBlock pending;
     pending.reserve(chunkSamples * 2, stored & kTemperatureChannel);
     QElapsedTimer pendingAge; // wall-clock age of the oldest sample not yet committed
@@ -398,7 +439,20 @@ void RecordingWriter::run()
     // Close the recording. After a write error this may fail too (the disk is still full); then
     // the next open recovers it as `interrupted`, since this lock is released.
     QString sealError;
-    if (!m_failed.load()) {
+    qint64 trailingMissing;
+    QString trailingReason;
+    {
+        std::lock_guard lk(m_mutex);
+        trailingMissing = m_trailingMissing;
+        trailingReason = m_trailingReason;
+    }
+    if (!m_failed.load() && trailingMissing >= 0) {
+        Statement gap(connection->db(), QStringLiteral("UPDATE recordings SET gaps = gaps + 1, missing_samples = missing_samples + ? "
+                                                       "WHERE id = ?"));
+        if (!worker.flushPyramid(&sealError) || !gap.exec({trailingMissing, m_recordingId}) ||
+            !recordings.seal(m_recordingId, QStringLiteral("interrupted"), trailingReason, QStringLiteral("interrupt"), &sealError))
+            failWith(sealError.isEmpty() ? gap.error() : sealError);
+    } else if (!m_failed.load()) {
         if (!worker.flushPyramid(&sealError) ||
             !recordings.seal(m_recordingId, QStringLiteral("complete"), QString(), QStringLiteral("complete"), &sealError))
             failWith(sealError);

@@ -2,6 +2,7 @@
 
 #include "model/SampleBlock.h"
 
+#include <QSqlDatabase>
 #include <QString>
 
 #include <atomic>
@@ -53,11 +54,20 @@ public:
     bool append(SampleBlock &&block);
     /// Link statistics from the source (any thread); missing samples and gaps come from the counters.
     void setSourceCounters(qint64 frames, qint64 checksumErrors, qint64 reconnects);
+    /// The source stopped while its link was lost: the recording counts one more gap of `missing`
+    /// samples and closes `interrupted` with `reason` instead of `complete`.
+    void endInGap(qint64 missing, const QString &reason);
     /// Writes what is queued, closes the recording (`complete`, or `interrupted` after an error),
     /// and joins the thread. False with the reason when anything failed.
     bool finish(QString *error);
 
     [[nodiscard]] QString errorString() const;
+
+    /// Stores `samples` as recording `recordingId`'s chunks (it has none yet), with their overview,
+    /// and closes it `complete`: on the caller's connection and thread, in one transaction, nested in
+    /// the caller's if there is one (an import is all of it or nothing).
+    static bool writeWhole(const QSqlDatabase &db, qint64 recordingId, const SampleBlock &samples, QString *error,
+                           double chunkSeconds = 1.0);
     [[nodiscard]] bool failed() const { return m_failed.load(); }
     [[nodiscard]] qint64 samplesAppended() const { return m_appended.load(); }
     [[nodiscard]] qint64 samplesCommitted() const { return m_committed.load(); }
@@ -84,6 +94,8 @@ private:
     bool m_finished = false;
     QString m_error;
     qint64 m_frames = -1, m_checksumErrors = 0, m_reconnects = 0;
+    qint64 m_trailingMissing = -1; ///< endInGap(): the samples the final gap lost
+    QString m_trailingReason;
 
     std::atomic<bool> m_failed{false};
     std::atomic<qint64> m_appended{0};

@@ -1,5 +1,7 @@
 #include "store/SessionTransfer.h"
 
+#include "platform/OutputFile.h"
+
 #include "store/AuditLog.h"
 #include "store/Database.h"
 #include "store/Sql.h"
@@ -217,24 +219,33 @@ std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, co
 std::optional<TransferReport> SessionTransfer::exportSession(const QSqlDatabase &source, qint64 sessionId,
                                                              const QString &path, QString *error)
 {
-    if (QFileInfo::exists(path)) {
-        fail(error, tr("%1 already exists; a session export goes to a new file").arg(path));
+    // Built in a temporary file beside the target and put in place only when complete.
+    platform::OutputFile::Options o;
+    o.regularFileOnly = true;
+    o.mustBeNew = true;
+    auto file = platform::OutputFile::open(path, o, error);
+    if (!file)
         return std::nullopt;
+    std::optional<TransferReport> report;
+    const QString working = file->workingPath();
+    auto failed = [&] {
+        if (const QString cause = platform::OutputFile::likelyCause(working); !cause.isEmpty() && error)
+            *error = tr("cannot write %1: %2 (%3); nothing is left there").arg(path, cause, *error);
+        return std::nullopt;
+    };
+    {
+        auto target = Connection::open(working, {}, error);
+        if (!target)
+            return failed();
+        report = copy(source, target->db(), sessionId, QStringLiteral("export"), error);
+        if (!report)
+            return failed();
+        // Fold the WAL in, so the export is one self-contained file.
+        Statement checkpoint(target->db(), QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
+        checkpoint.exec();
     }
-    auto target = Connection::open(path, {}, error);
-    if (!target)
+    if (!file->commit(error))
         return std::nullopt;
-    auto report = copy(source, target->db(), sessionId, QStringLiteral("export"), error);
-    if (!report) {
-        const QString name = target->path();
-        target.reset();
-        for (const char *suffix : {"", "-wal", "-shm"})
-            QFile::remove(name + QLatin1String(suffix));
-        return std::nullopt;
-    }
-    // Fold the WAL in, so the export is one self-contained file.
-    Statement checkpoint(target->db(), QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
-    checkpoint.exec();
     return report;
 }
 

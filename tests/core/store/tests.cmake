@@ -23,3 +23,6 @@ add_dependencies(tst_cli_store imulab-cli)
 # Four imulab-cli record on one new file with a reader alongside, as the real binary (a few rounds).
 imulab_add_test(tst_cli_record_concurrent app/tst_cli_record_concurrent.cpp)
 add_dependencies(tst_cli_record_concurrent imulab-cli)
+
+imulab_add_test(tst_cli_evidence app/tst_cli_evidence.cpp)
+add_dependencies(tst_cli_evidence imulab-cli)

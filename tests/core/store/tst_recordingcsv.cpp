@@ -232,7 +232,7 @@ private Q_SLOTS:
         QString error;
         const QString path = m_dir.filePath(QStringLiteral("no/such/dir/out.csv"));
         QVERIFY(!exportRecordingCsv(m_c->db(), id, path, &error));
-        QVERIFY2(error.startsWith(path), qPrintable(error));
+        QVERIFY2(error.contains(path), qPrintable(error));
         QVERIFY(!QFile::exists(path));
     }
 };
