@@ -95,7 +95,11 @@ namespace {
 class ChunkCheck
 {
 public:
-    ChunkCheck(qint64 recordingId, QString *error) : m_id(recordingId), m_error(error) {}
+    /// `reading`: the check guards a read, and a failure says that nothing was read.
+    ChunkCheck(qint64 recordingId, QString *error, bool reading = true)
+        : m_id(recordingId), m_error(error), m_outcome(reading ? tr("; nothing was read") : QString())
+    {
+    }
 
     /// The chunk that comes next in the query starts where the previous one ended.
     bool follows(qint64 seq, double t0)
@@ -107,8 +111,8 @@ public:
     {
         if (platform::sha256(data) != digest)
             return fail(m_error, tr("recording %1 is damaged: the samples from %2 s to %3 s (chunk %4) do not match their "
-                                    "SHA-256 digest; nothing was read")
-                                     .arg(m_id).arg(t0, 0, 'f', 3).arg(t1, 0, 'f', 3).arg(seq));
+                                    "SHA-256 digest%5")
+                                     .arg(m_id).arg(t0, 0, 'f', 3).arg(t1, 0, 'f', 3).arg(seq).arg(m_outcome));
         m_last = seq;
         m_lastT1 = t1;
         return true;
@@ -118,8 +122,8 @@ public:
     bool end(const QSqlQuery &q, bool toTheEnd, qint64 chunks, double tLast)
     {
         if (q.lastError().isValid())
-            return fail(m_error, tr("recording %1 is damaged after %2 s: the database cannot be read there (%3); nothing was read")
-                                     .arg(m_id).arg(m_last >= 0 ? m_lastT1 : 0.0, 0, 'f', 3).arg(sqlMessage(q.lastError())));
+            return fail(m_error, tr("recording %1 is damaged after %2 s: the database cannot be read there (%3)%4")
+                                     .arg(m_id).arg(m_last >= 0 ? m_lastT1 : 0.0, 0, 'f', 3).arg(sqlMessage(q.lastError()), m_outcome));
         if (toTheEnd && m_last != -2 && m_last + 1 < chunks)
             return missing(m_last >= 0 ? m_lastT1 : std::nan(""), tLast, m_last + 1, chunks - 1);
         return true;
@@ -131,12 +135,13 @@ private:
     {
         const QString span = std::isnan(from) ? tr("up to %1 s").arg(to, 0, 'f', 3)
                                               : tr("from %1 s to %2 s").arg(from, 0, 'f', 3).arg(to, 0, 'f', 3);
-        return fail(m_error, tr("recording %1 is damaged: the samples %2 (chunks %3 to %4) are missing; nothing was read")
-                                 .arg(m_id).arg(span).arg(a).arg(b));
+        return fail(m_error, tr("recording %1 is damaged: the samples %2 (chunks %3 to %4) are missing%5")
+                                 .arg(m_id).arg(span).arg(a).arg(b).arg(m_outcome));
     }
 
     qint64 m_id;
     QString *m_error;
+    QString m_outcome;
     qint64 m_last = -2; ///< the last chunk taken; -2: none yet and any may come first
     double m_lastT1 = std::nan("");
 };
@@ -374,14 +379,15 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
         return fail(error, stored.error().isEmpty() ? tr("no recording with id %1").arg(recordingId) : stored.error());
     const QString expected = stored.value(0).toString();
     const bool open = stored.value(1).toString() == QLatin1String("recording");
-    Statement q(m_db, QStringLiteral("SELECT seq, sha256, data FROM chunks WHERE recording_id = ? ORDER BY seq"));
+    Statement q(m_db, QStringLiteral("SELECT seq, sha256, data, t0, t1 FROM chunks WHERE recording_id = ? ORDER BY seq"));
     if (!q.exec({recordingId}))
         return fail(error, q.error());
     QCryptographicHash content(QCryptographicHash::Sha256);
+    ChunkCheck check(recordingId, error, false);
     while (q.next()) {
-        const QByteArray digest = platform::sha256(q.value(2).toByteArray());
-        if (digest != q.value(1).toByteArray())
-            return fail(error, tr("recording %1: chunk %2 does not match its digest").arg(recordingId).arg(q.value(0).toLongLong()));
+        const QByteArray digest = q.value(1).toByteArray();
+        if (!check.take(q.value(0).toLongLong(), q.value(3).toDouble(), q.value(4).toDouble(), q.value(2).toByteArray(), digest))
+            return false;
         content.addData(digest);
     }
     if (q.query().lastError().isValid())

@@ -1,6 +1,7 @@
 #include "store/SessionTransfer.h"
 
 #include "platform/OutputFile.h"
+#include "store/RecordingReader.h"
 
 #include "store/AuditLog.h"
 #include "store/Database.h"
@@ -136,6 +137,14 @@ std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, co
     for (qint64 r : recordings)
         if (!open.exec({r}) || !open.next() || open.value(0).toInt() != 0) {
             fail(error, tr("recording %1 of session %2 is still being written; transfer it once it is closed").arg(r).arg(sessionId));
+            return std::nullopt;
+        }
+
+    // Damaged samples never travel: every chunk is checked against its digest, the chain against the
+    // content hash, before anything is copied.
+    for (qint64 r : recordings)
+        if (!RecordingReader(from).verify(r, &e)) {
+            fail(error, tr("session %1 cannot be transferred: %2").arg(sessionId).arg(e));
             return std::nullopt;
         }
 

@@ -265,7 +265,7 @@ private Q_SLOTS:
         const Run damaged = cli({"db", "check", "--db", lab});
         QCOMPARE(damaged.code, 1);
         QCOMPARE(damaged.err.count(QLatin1Char('\n')), 1);
-        QVERIFY2(damaged.err.contains(QLatin1String("chunk 1 does not match")), qPrintable(damaged.err));
+        QVERIFY2(damaged.err.contains(QLatin1String("(chunk 1) do not match")), qPrintable(damaged.err));
     }
 
     void aNewerFileIsRefusedByEveryCommand()

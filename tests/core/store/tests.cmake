@@ -26,3 +26,5 @@ add_dependencies(tst_cli_record_concurrent imulab-cli)
 
 imulab_add_test(tst_cli_evidence app/tst_cli_evidence.cpp)
 add_dependencies(tst_cli_evidence imulab-cli)
+imulab_add_test(tst_corruption core/store/tst_corruption.cpp)
+add_dependencies(tst_corruption imulab-cli)

@@ -1,0 +1,179 @@
+// A damaged lab file is never read as if good (issue 13): a flipped byte inside a stored chunk, or
+// four pages overwritten in the middle of the file, make every read path — export, allan,
+// calibrate, session export, db check, and the reader itself — refuse with the recording and the
+// span, never a shorter or altered result with exit 0.
+#include "TestSupport.h"
+
+#include "store/Database.h"
+#include "store/RecordingReader.h"
+#include "store/SessionRepository.h"
+#include "store/Sql.h"
+#include "store/UnitRepository.h"
+
+#include <QTest>
+
+using namespace imulab;
+using namespace imulab::test;
+
+class TestCorruption : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    QString m_lab;
+
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+    /// The lab file's bytes and where chunk 100's samples sit in them (-1: not found exactly once).
+    std::pair<QByteArray, qsizetype> labAndChunk100()
+    {
+        QByteArray blob;
+        {
+            QString error;
+            store::OpenOptions o;
+            o.create = false;
+            auto c = store::Connection::open(m_lab, o, &error);
+            store::Statement q(c->db(), QStringLiteral("SELECT data FROM chunks WHERE recording_id = 1 AND seq = 100"));
+            if (!q.exec() || !q.next())
+                return {};
+            blob = q.value(0).toByteArray();
+        }
+        QFile f(m_lab);
+        if (!f.open(QIODevice::ReadOnly))
+            return {};
+        const QByteArray bytes = f.readAll();
+        const QByteArray middle = blob.mid(blob.size() / 2, 64);
+        const qsizetype at = bytes.indexOf(middle);
+        return {bytes, at >= 0 && bytes.indexOf(middle, at + 1) < 0 ? at : -1};
+    }
+    /// A copy of the lab with one byte flipped in the middle of chunk 100's samples.
+    QString flippedCopy()
+    {
+        auto [bytes, at] = labAndChunk100();
+        if (at < 0)
+            return {};
+        bytes[at + 3] = char(bytes[at + 3] ^ 0x10);
+        return writeFile(m_dir, QStringLiteral("flipped.sqlite"), bytes);
+    }
+    /// A copy with the four 64 KiB pages from the one holding chunk 100 overwritten, as a failing
+    /// disk or a stray write does in the middle of a recording.
+    QString overwrittenCopy()
+    {
+        auto [bytes, at] = labAndChunk100();
+        const qsizetype page = 65536, first = at / page;
+        if (at < 0 || (first + 4) * page > bytes.size())
+            return {};
+        std::fill(bytes.begin() + first * page, bytes.begin() + (first + 4) * page, char(0x5a));
+        return writeFile(m_dir, QStringLiteral("overwritten.sqlite"), bytes);
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_lab = path(QStringLiteral("lab.sqlite"));
+        // Six positions of 36 s at 100 Hz with 2 s transitions: 22,600 samples in 226 chunks.
+        const auto r = runCli({"simulate", "--preset", "paper", "--sequence", "+x:36s,-x:36s,+y:36s,-y:36s,+z:36s,-z:36s",
+                               "--transition", "2s", "--unit", "C-1", "--db", m_lab});
+        QCOMPARE(r.code, 0);
+        QString error;
+        auto c = store::Connection::open(m_lab, {}, &error);
+        QVERIFY2(c, qPrintable(error));
+        store::Session s;
+        s.unitId = store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("C-1"))->id;
+        QVERIFY(store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
+        store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
+        QVERIFY(attach.exec({s.id}));
+        QCOMPARE(runCli({"export", "--recording", "1", "--db", m_lab, "-o", path(QStringLiteral("good.csv"))}).code, 0);
+    }
+
+    void everyReadPathRefusesADamagedFile_data()
+    {
+        QTest::addColumn<QString>("damage");
+        QTest::addColumn<QStringList>("args");
+        const QList<QStringList> reads{
+            {"export", "--recording", "1", "-o", "OUT"},
+            {"allan", "--recording", "1", "-o", "OUT"},
+            {"calibrate", "--recording", "1", "-o", "OUT"},
+            {"export", "--session", "1", "-o", "OUT"},
+            {"db", "check"},
+        };
+        for (const char *damage : {"flipped", "overwritten"})
+            for (const auto &r : reads)
+                QTest::addRow("%s: %s", damage, qPrintable(r.join(QLatin1Char(' ')))) << QString::fromLatin1(damage) << r;
+    }
+    void everyReadPathRefusesADamagedFile()
+    {
+        QFETCH(QString, damage);
+        QFETCH(QStringList, args);
+        const QString copy = damage == QLatin1String("flipped") ? flippedCopy() : overwrittenCopy();
+        QVERIFY2(!copy.isEmpty(), "could not damage the copy");
+        const QString out = path(QStringLiteral("out.") + damage);
+        QFile::remove(out);
+        args.replaceInStrings(QStringLiteral("OUT"), out);
+        args << QStringLiteral("--db") << copy;
+        const auto r = runCli(args);
+        QVERIFY2(r.code == 1, qPrintable(QStringLiteral("exit %1: %2").arg(r.code).arg(r.err)));
+        QVERIFY2(!QFileInfo::exists(out), "a result was written from damaged data");
+        if (damage == QLatin1String("flipped") && args.first() != QLatin1String("db")) {
+            // Named: which recording, which span.
+            QVERIFY2(r.err.contains(QLatin1String("recording 1")) && r.err.contains(QLatin1String("100.000 s to 100.990 s")),
+                     qPrintable(r.err));
+        }
+    }
+
+    void theReaderRefusesEveryKindOfDamage()
+    {
+        for (const QString &copy : {flippedCopy(), overwrittenCopy()}) {
+            QString error;
+            store::OpenOptions o;
+            o.create = o.migrate = o.recover = false;
+            auto c = store::Connection::open(copy, o, &error);
+            if (!c)
+                continue; // refused at the door: as good as refusing the read
+            const store::RecordingReader reader(c->db());
+            QVERIFY(!reader.readAll(1, &error));
+            QVERIFY2(error.contains(QLatin1String("recording 1")), qPrintable(error));
+            error.clear();
+            QVERIFY(!reader.forEachChunk(1, [](const SampleBlock &) { return true; }, &error));
+            QVERIFY(!error.isEmpty());
+            // A span that does not touch the damage still reads.
+            error.clear();
+            if (copy.endsWith(QLatin1String("flipped.sqlite"))) {
+                const auto head = reader.read(1, 0, 50, &error);
+                QVERIFY2(head, qPrintable(error));
+                QCOMPARE(head->size(), std::size_t(5001));
+            }
+        }
+    }
+
+    void aMissingChunkIsNamedWithItsSpan()
+    {
+        const QString copy = path(QStringLiteral("missing.sqlite"));
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(m_lab, copy));
+        QString error;
+        store::OpenOptions o;
+        o.create = false;
+        auto c = store::Connection::open(copy, o, &error);
+        QVERIFY2(c, qPrintable(error));
+        store::Statement drop(c->db(), QStringLiteral("DELETE FROM chunks WHERE recording_id = 1 AND seq IN (50, 51)"));
+        QVERIFY2(drop.exec(), qPrintable(drop.error()));
+        const store::RecordingReader reader(c->db());
+        QVERIFY(!reader.readAll(1, &error));
+        QVERIFY2(error.contains(QLatin1String("49.990 s to 52.000 s")) && error.contains(QLatin1String("missing")),
+                 qPrintable(error));
+        error.clear();
+        QVERIFY(!reader.read(1, 45, 60, &error));
+        QVERIFY2(error.contains(QLatin1String("missing")), qPrintable(error));
+        // The last chunk gone: the end is missing, not silently short.
+        store::Statement tail(c->db(), QStringLiteral("DELETE FROM chunks WHERE recording_id = 1 AND seq = 225"));
+        QVERIFY(tail.exec());
+        error.clear();
+        QVERIFY(!reader.read(1, 100, 1e9, &error));
+        QVERIFY2(error.contains(QLatin1String("missing")), qPrintable(error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCorruption)
+#include "tst_corruption.moc"
