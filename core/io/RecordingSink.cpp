@@ -37,6 +37,7 @@ bool RecordingSink::start(QString *error)
     const auto r = store::RecordingRepository(m_connection->db(), store::defaultActor()).byId(m_recordingId, error);
     if (!r)
         return error && !error->isEmpty() ? false : store::fail(error, tr("no recording with id %1").arg(m_recordingId));
+    m_period = r->sampleRate > 0 && m_rate == Rate::AsRecorded ? 1.0 / r->sampleRate : 0.0;
     if (m_rate == Rate::AsRecorded && !startWriter(0)) {
         store::fail(error, m_error);
         return false;
@@ -57,8 +58,12 @@ bool RecordingSink::startWriter(double rate)
         return false;
     }
     m_writer = std::move(writer);
-    for (auto &b : m_held)
+    if (rate > 0)
+        m_period = 1.0 / rate;
+    for (auto &b : m_held) {
+        spreadStacked(b);
         m_writer->append(std::move(b));
+    }
     m_held.clear();
     return true;
 }
@@ -68,10 +73,42 @@ void RecordingSink::consume(const SampleBlock &block)
     if (m_finished || !m_error.isEmpty())
         return;
     m_received += static_cast<qint64>(block.size());
-    if (m_writer)
-        m_writer->append(block); // false once the writer failed: errorString() says why
-    else
+    if (m_writer) {
+        SampleBlock b = block;
+        spreadStacked(b);
+        m_writer->append(std::move(b)); // false once the writer failed: errorString() says why
+    } else {
         m_held.push_back(block);
+    }
+}
+
+void RecordingSink::spreadStacked(SampleBlock &b)
+{
+    constexpr double kSameInstant = 1e-9; // TimeMapper keeps equal times apart by one ulp
+    std::size_t i = 0;
+    while (i < b.size()) {
+        std::size_t j = i + 1;
+        while (j < b.size() && b.t[j] - b.t[j - 1] < kSameInstant)
+            ++j;
+        const std::size_t n = j - i;
+        if (n > 1 && m_period > 0) {
+            // Back from the last one, never before the sample that came before them.
+            const double last = b.t[j - 1], before = i > 0 ? b.t[i - 1] : m_lastT;
+            const double step = std::isfinite(before) ? std::min(m_period, (last - before) / double(n)) : m_period;
+            for (std::size_t k = i; k < j; ++k)
+                b.t[k] = last - double(j - 1 - k) * step;
+            store::Segment s{0, m_recordingId, b.t[i], last,
+                             tr("%1 samples came stamped with one instant; spread at %2 Hz").arg(n).arg(1.0 / step, 0, 'g', 6),
+                             QStringLiteral("burst")};
+            QString e;
+            if (m_connection && !store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
+                qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the burst at" << b.t[i] << "s was not noted:" << e;
+            qCInfo(lcRecordingSink).noquote() << s.label;
+        }
+        i = j;
+    }
+    if (!b.empty())
+        m_lastT = b.t.back();
 }
 
 void RecordingSink::gap(const GapEvent &g)

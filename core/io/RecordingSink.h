@@ -12,6 +12,7 @@
 #include <QString>
 
 #include <memory>
+#include <limits>
 #include <vector>
 
 namespace imulab::io {
@@ -58,6 +59,9 @@ public:
 
 private:
     bool startWriter(double rate);
+    /// Spreads samples that share one instant (several in one read, with no device clock and no
+    /// period yet) back from the last of them at the nominal rate, and records a `burst` segment.
+    void spreadStacked(SampleBlock &b);
     void setError(const QString &e);
 
     QString m_path;
@@ -71,6 +75,8 @@ private:
     bool m_endsInGap = false; ///< the link was lost when the source stopped
     AcquisitionCounters m_counters;
     qint64 m_received = 0;
+    double m_period = 0;           ///< 1 / the nominal rate, once known
+    double m_lastT = -std::numeric_limits<double>::infinity();
     bool m_finished = false;
     QString m_error;
 };

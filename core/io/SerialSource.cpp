@@ -249,9 +249,14 @@ void SerialWorker::onReadyRead()
 {
     if (m_lost)
         return;
-    const QByteArray data = m_port->readAll();
+    QByteArray data = m_port->readAll();
     if (data.isEmpty())
         return;
+    // What the port already holds beyond one read (a burst buffered before it was opened comes in
+    // kernel-sized pieces) is taken now, so it is one read with one arrival: TimeMapper then keeps
+    // its device-clock spacing instead of anchoring each piece on its own arrival.
+    for (int more = 0; more < 256 && data.size() < (1 << 20) && m_port->waitForReadyRead(0); ++more)
+        data += m_port->readAll();
     if (m_raw.isOpen())
         m_raw.write(data);
     const double arrival = now();

@@ -68,34 +68,54 @@ void TimeMapper::map(SampleBlock &b, std::size_t from, double hostArrival)
         m_windowStart = hostArrival;
         m_windowCount = 0;
     }
+    // The offset is settled once per read, from its last device-stamped sample (the least delayed:
+    // all of them arrived at once). Settling it sample by sample would put every sample of a burst
+    // (what the port buffered before it was opened) on the arrival instant; this way they keep the
+    // device clock's spacing, before it.
+    double readLastDevice = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = b.size(); i-- > from;)
+        if (std::isfinite(b.t[i])) {
+            readLastDevice = b.t[i];
+            break;
+        }
+    bool offsetSettled = false;
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t i = from + j;
         const double dev = b.t[i];
         double host;
         if (std::isfinite(dev)) {
             if (m_haveDevice) {
-                if (dev < m_lastDevice - 1.0) // a restarted device clock
+                if (dev < m_lastDevice - 1.0) { // a restarted device clock
                     m_haveOffset = false;
-                else {
+                    offsetSettled = false;
+                } else {
                     noteInterval(dev - m_lastDevice);
                     ++m_deviceIntervals;
                 }
             }
-            const double candidate = hostArrival - dev;
-            if (!m_haveOffset || candidate < m_offset) {
-                m_offset = candidate;
-            } else if (m_haveDevice) {
-                m_offset = std::min(candidate, m_offset + kCreep * std::max(0.0, dev - m_lastDevice));
+            if (!offsetSettled) {
+                // The read's last sample, unless the clock restarted within the read: then this one.
+                const double anchor = readLastDevice >= dev ? readLastDevice : dev;
+                const double candidate = hostArrival - anchor;
+                if (!m_haveOffset || candidate < m_offset)
+                    m_offset = candidate;
+                else if (m_haveDevice)
+                    m_offset = std::min(candidate, m_offset + kCreep * std::max(0.0, anchor - m_lastDevice));
+                m_haveOffset = true;
+                offsetSettled = true;
             }
-            m_haveOffset = true;
             m_lastDevice = dev;
             m_haveDevice = true;
             host = dev + m_offset;
         } else {
             if (j == 0 && m_lastArrival >= 0 && hostArrival > m_lastArrival)
                 noteInterval((hostArrival - m_lastArrival) / double(n));
-            host = hostArrival - double(n - 1 - j) * m_period;
+            const double period = m_period > 0 ? m_period : m_nominalPeriod;
+            if (j == 0 && n > 1 && !(period > 0))
+                m_unspacedSamples += n; // nothing to spread them with yet: RecordingSink does, at the nominal rate
+            host = hostArrival - double(n - 1 - j) * period;
             m_haveDevice = false;
+            offsetSettled = false;
         }
         // Host times never go backwards, whatever the device clock did.
         if (host <= m_lastHost)

@@ -22,7 +22,10 @@ double median(std::vector<double> values);
 /// (arrival − device time), i.e. the least-delayed samples; it may creep up by at most 200 ppm of
 /// elapsed device time so a device clock slower than the host's does not leave samples in the future.
 /// A device clock that jumps backwards (a reboot) re-anchors the offset.
-/// Without one: the samples of one read are spread back from its arrival at the measured period.
+/// The offset is settled once per read (SerialWorker makes a burst the port already held one read),
+/// so a burst keeps the device's spacing.
+/// Without one: the samples of one read are spread back from its arrival at the measured period (or
+/// the nominal one given); before either is known they share the arrival instant, and are counted.
 class TimeMapper
 {
 public:
@@ -35,6 +38,10 @@ public:
     /// the last window of a second.
     [[nodiscard]] double rateHz() const;
     [[nodiscard]] double jitter() const;
+    /// The period to spread samples without a device clock by until one is measured (s; 0: none).
+    void setNominalPeriod(double seconds) { m_nominalPeriod = seconds; }
+    /// Samples that arrived several in a read with no device clock and no period to spread them.
+    [[nodiscard]] std::size_t unspacedSamples() const { return m_unspacedSamples; }
     [[nodiscard]] double period() const { return m_period; } ///< s, smoothed sample interval (0 = unknown)
     [[nodiscard]] double lastHostTime() const { return m_lastHost; }
     [[nodiscard]] double lastDeviceTime() const ///< NaN when unknown
@@ -56,7 +63,9 @@ private:
     double m_offset = 0;
     double m_lastDevice = 0;
     bool m_haveDevice = false;
-    double m_lastHost = -1;
+    double m_lastHost = -std::numeric_limits<double>::infinity(); ///< a burst from before the start is negative
+    double m_nominalPeriod = 0;
+    std::size_t m_unspacedSamples = 0;
     double m_lastArrival = -1;
     double m_period = 0;
     double m_var = 0;

@@ -192,6 +192,64 @@ private Q_SLOTS:
         QVERIFY(QFileInfo(dir.filePath(QStringLiteral("raw.bin"))).size() > 0);
     }
 
+    void aBurstBufferedBeforeTheRecordingKeepsTheDeviceClockSpacing()
+    {
+        // 1.5 s of 100 Hz MAVLink waits in the port before record opens it (issue 13: they were all
+        // stamped with the first read's arrival).
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("lab.sqlite"));
+        PtyDevice pty(dir.filePath(QStringLiteral("ttyIMU0")));
+        QVERIFY(pty.plugIn());
+        Device dev(io::protocol::Protocol::MavLink, 100);
+        const std::size_t buffered = 151, live = 100;
+        QVERIFY(pty.write(dev.next(buffered)));
+        RecordProcess rec({QStringLiteral("--port"), pty.linkPath(), QStringLiteral("--protocol"), QStringLiteral("mavlink"),
+                           QStringLiteral("--rate"), QStringLiteral("100"), QStringLiteral("--unit"), QStringLiteral("BURST-1"),
+                           QStringLiteral("--db"), db});
+        QVERIFY(rec.waitForLine(QStringLiteral(" %1 samples (").arg(buffered)));
+        QVERIFY(pty.write(dev.next(live)));
+        QVERIFY(rec.waitForLine(QStringLiteral(" %1 samples (").arg(buffered + live)));
+        rec.signal(SIGINT);
+        const CliRun r = rec.finish();
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Stored s = readBack(db, r.lastLine().toLongLong());
+        QCOMPARE(s.samples.size(), buffered + live);
+        for (std::size_t i = 1; i < buffered; ++i)
+            QVERIFY2(std::abs(s.samples.t[i] - s.samples.t[i - 1] - 0.01) < 1e-6,
+                     qPrintable(QStringLiteral("sample %1: %2 s after the one before").arg(i).arg(s.samples.t[i] - s.samples.t[i - 1])));
+    }
+
+    void aDeviceLostUntilTheStopIsAGapToTheEnd()
+    {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("lab.sqlite"));
+        PtyDevice pty(dir.filePath(QStringLiteral("ttyIMU0")));
+        QVERIFY(pty.plugIn());
+        RecordProcess rec({QStringLiteral("--port"), pty.linkPath(), QStringLiteral("--protocol"), QStringLiteral("xsens"),
+                           QStringLiteral("--rate"), QStringLiteral("1000"), QStringLiteral("--unit"), QStringLiteral("LOST-1"),
+                           QStringLiteral("--db"), db});
+        const QString running = QStringLiteral("(%1)").arg(io::ImuSource::stateName(io::ImuSource::State::Running));
+        const QString waiting = QStringLiteral("(%1)").arg(io::ImuSource::stateName(io::ImuSource::State::Reconnecting));
+        QVERIFY(rec.waitForLine(running));
+        Device dev(io::protocol::Protocol::Xsens, 1000);
+        QVERIFY(pty.write(dev.next(1000)));
+        QVERIFY(rec.waitForLine(QStringLiteral(" 1000 samples (")));
+        pty.hangUp();
+        QVERIFY(rec.waitForLine(waiting));
+        QVERIFY(rec.waitForProgress(2)); // a while without the device
+        rec.signal(SIGINT);
+        const CliRun r = rec.finish();
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Stored s = readBack(db, r.lastLine().toLongLong());
+        QCOMPARE(s.row.status, QStringLiteral("interrupted"));
+        QVERIFY2(s.row.error.contains(QLatin1String("lost")), qPrintable(s.row.error));
+        QCOMPARE(s.row.counters.gaps, qint64(1));
+        QVERIFY2(s.row.counters.missingSamples > 500, qPrintable(QString::number(s.row.counters.missingSamples)));
+        QCOMPARE(s.segments.size(), std::size_t(1));
+        QCOMPARE(s.segments[0].kind, QStringLiteral("gap"));
+        QVERIFY(s.segments[0].tEnd > s.samples.t.back() + 0.5);
+    }
+
     void aMissingPortIsOneClearLine()
     {
         QTemporaryDir dir;

@@ -17,6 +17,8 @@
 #include "sim/Presets.h"
 #include "store/Database.h"
 #include "store/RecordingReader.h"
+#include "store/Sql.h"
+#include "platform/Sha256.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -75,6 +77,22 @@ int main(int argc, char **argv)
         return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
     const std::size_t n = block->acc[0].size();
     std::printf("%.1f h at %.0f Hz: %zu samples per channel, 3 accelerometer channels\n", hours, model.sampleRate, n);
+    // What every read now spends on checking each chunk against its SHA-256 (all channels' bytes).
+    qint64 blobBytes = 0;
+    {
+        store::Statement q(c->db(), QStringLiteral("SELECT sum(length(data)) FROM chunks WHERE recording_id = ?"));
+        if (q.exec({id}) && q.next())
+            blobBytes = q.value(0).toLongLong();
+    }
+    const double digests = bestOf(3, [&] {
+        store::Statement q(c->db(), QStringLiteral("SELECT data FROM chunks WHERE recording_id = ?"));
+        q.exec({id});
+        QByteArray sink;
+        while (q.next())
+            sink = platform::sha256(q.value(0).toByteArray());
+    });
+    std::printf("store read, 3 channels:                 %.3f s, of which the SHA-256 check of %.0f MB of chunks is at most %.3f s\n",
+                read, double(blobBytes) / 1e6, digests);
 
     std::vector<std::vector<double>> phase(3);
     const double stats = bestOf(3, [&] {
@@ -138,7 +156,6 @@ int main(int argc, char **argv)
     else
         std::printf("numpy baseline failed: %s\n", py.readAllStandardError().constData());
 
-    std::printf("store read, 3 channels:                 %.3f s\n", read);
     std::printf("statistics alone (OADEV, 20/decade, CI): %.3f s\n", stats);
     std::printf("imulab-cli allan from the store:         %.3f s = %.2f x the statistics (target <= 1.3)\n", cli, cli / stats);
     std::printf("statistics + IEEE 952 fit alone:          %.3f s\n", statsAndFit);

@@ -40,9 +40,43 @@ private Q_SLOTS:
         m.map(d, 0, 5.10);
         // The second read had the least delay: its last sample is stamped with its arrival
         QCOMPARE(c.t[1], 5.04);
-        // (plus the allowed creep of 200 ppm of the 10 ms since the anchor)
-        QVERIFY(std::abs(d.t[0] - (1000.04 - 1000.03 + 5.04)) <= 2.1e-6);
+        // (plus the allowed creep of 200 ppm of the 20 ms from the anchor to this read's last sample)
+        QVERIFY(std::abs(d.t[0] - (1000.04 - 1000.03 + 5.04)) <= 4.1e-6);
         QVERIFY(d.t[1] < 5.10); // not stamped with its late arrival
+    }
+
+    void aBurstBufferedBeforeTheOpeningKeepsTheDeviceSpacing()
+    {
+        // 1.5 s of 100 Hz samples the port held when it was opened, all in the first read at 2 ms.
+        TimeMapper m;
+        SampleBlock b;
+        for (int i = 0; i < 151; ++i) {
+            b.t.push_back(1000.0 + i * 0.01);
+            b.counter.push_back(std::uint64_t(i));
+            for (int k = 0; k < 3; ++k)
+                b.acc[k].push_back(0), b.gyro[k].push_back(0);
+        }
+        m.map(b, 0, 0.002);
+        QVERIFY(std::abs(b.t.back() - 0.002) < 1e-9); // the last one arrived as it was sampled
+        for (std::size_t i = 1; i < b.size(); ++i)
+            QVERIFY2(std::abs(b.t[i] - b.t[i - 1] - 0.01) < 1e-9, qPrintable(QString::number(b.t[i] - b.t[i - 1])));
+        QVERIFY(std::abs(b.t.front() - (0.002 - 1.5)) < 1e-9); // before the port was opened
+    }
+
+    void withoutAClockABurstIsSpreadAtTheNominalPeriodOrCounted()
+    {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        TimeMapper counted;
+        SampleBlock b = deviceTimes({nan, nan, nan, nan});
+        counted.map(b, 0, 0.002);
+        QCOMPARE(counted.unspacedSamples(), std::size_t(4)); // nothing to spread them with: told
+        TimeMapper nominal;
+        nominal.setNominalPeriod(0.01);
+        SampleBlock c = deviceTimes({nan, nan, nan, nan});
+        nominal.map(c, 0, 0.032);
+        QCOMPARE(nominal.unspacedSamples(), std::size_t(0));
+        for (std::size_t i = 1; i < c.size(); ++i)
+            QVERIFY(std::abs(c.t[i] - c.t[i - 1] - 0.01) < 1e-12);
     }
 
     void aRestartedDeviceClockReanchors()
