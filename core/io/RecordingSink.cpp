@@ -84,31 +84,30 @@ void RecordingSink::consume(const SampleBlock &block)
 
 void RecordingSink::spreadStacked(SampleBlock &b)
 {
+    // Only the opening burst: with no device clock and no period measured yet, what the port held
+    // arrives stamped with one instant. Later runs of equal stamps come from a device clock outrunning
+    // the host's, whose spacing TimeMapper keeps and this must not touch.
     constexpr double kSameInstant = 1e-9; // TimeMapper keeps equal times apart by one ulp
-    std::size_t i = 0;
-    while (i < b.size()) {
-        std::size_t j = i + 1;
-        while (j < b.size() && b.t[j] - b.t[j - 1] < kSameInstant)
-            ++j;
-        const std::size_t n = j - i;
-        if (n > 1 && m_period > 0) {
-            // Back from the last one, never before the sample that came before them.
-            const double last = b.t[j - 1], before = i > 0 ? b.t[i - 1] : m_lastT;
-            const double step = std::isfinite(before) ? std::min(m_period, (last - before) / double(n)) : m_period;
-            for (std::size_t k = i; k < j; ++k)
-                b.t[k] = last - double(j - 1 - k) * step;
-            store::Segment s{0, m_recordingId, b.t[i], last,
-                             tr("%1 samples came stamped with one instant; spread at %2 Hz").arg(n).arg(1.0 / step, 0, 'g', 6),
-                             QStringLiteral("burst")};
-            QString e;
-            if (m_connection && !store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
-                qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the burst at" << b.t[i] << "s was not noted:" << e;
-            qCInfo(lcRecordingSink).noquote() << s.label;
-        }
-        i = j;
-    }
+    const bool opening = !std::isfinite(m_lastT);
     if (!b.empty())
         m_lastT = b.t.back();
+    if (!opening || m_period <= 0)
+        return;
+    std::size_t n = 1;
+    while (n < b.size() && b.t[n] - b.t[n - 1] < kSameInstant)
+        ++n;
+    if (n < 2)
+        return;
+    const double last = b.t[n - 1];
+    for (std::size_t k = 0; k < n; ++k)
+        b.t[k] = last - double(n - 1 - k) * m_period;
+    store::Segment s{0, m_recordingId, b.t[0], last,
+                     tr("%1 samples the port held came stamped with one instant; spread at %2 Hz").arg(n).arg(1.0 / m_period, 0, 'g', 6),
+                     QStringLiteral("burst")};
+    QString e;
+    if (m_connection && !store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
+        qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the burst was not noted:" << e;
+    qCInfo(lcRecordingSink).noquote() << s.label;
 }
 
 void RecordingSink::gap(const GapEvent &g)

@@ -110,10 +110,7 @@ void TimeMapper::map(SampleBlock &b, std::size_t from, double hostArrival)
         } else {
             if (j == 0 && m_lastArrival >= 0 && hostArrival > m_lastArrival)
                 noteInterval((hostArrival - m_lastArrival) / double(n));
-            const double period = m_period > 0 ? m_period : m_nominalPeriod;
-            if (j == 0 && n > 1 && !(period > 0))
-                m_unspacedSamples += n; // nothing to spread them with yet: RecordingSink does, at the nominal rate
-            host = hostArrival - double(n - 1 - j) * period;
+            host = hostArrival - double(n - 1 - j) * m_period;
             m_haveDevice = false;
             offsetSettled = false;
         }

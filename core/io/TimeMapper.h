@@ -24,8 +24,8 @@ double median(std::vector<double> values);
 /// A device clock that jumps backwards (a reboot) re-anchors the offset.
 /// The offset is settled once per read (SerialWorker makes a burst the port already held one read),
 /// so a burst keeps the device's spacing.
-/// Without one: the samples of one read are spread back from its arrival at the measured period (or
-/// the nominal one given); before either is known they share the arrival instant, and are counted.
+/// Without one: the samples of one read are spread back from its arrival at the measured period;
+/// before it is known they share the arrival instant (RecordingSink spreads them at the nominal rate).
 class TimeMapper
 {
 public:
@@ -38,10 +38,6 @@ public:
     /// the last window of a second.
     [[nodiscard]] double rateHz() const;
     [[nodiscard]] double jitter() const;
-    /// The period to spread samples without a device clock by until one is measured (s; 0: none).
-    void setNominalPeriod(double seconds) { m_nominalPeriod = seconds; }
-    /// Samples that arrived several in a read with no device clock and no period to spread them.
-    [[nodiscard]] std::size_t unspacedSamples() const { return m_unspacedSamples; }
     [[nodiscard]] double period() const { return m_period; } ///< s, smoothed sample interval (0 = unknown)
     [[nodiscard]] double lastHostTime() const { return m_lastHost; }
     [[nodiscard]] double lastDeviceTime() const ///< NaN when unknown
@@ -64,8 +60,6 @@ private:
     double m_lastDevice = 0;
     bool m_haveDevice = false;
     double m_lastHost = -std::numeric_limits<double>::infinity(); ///< a burst from before the start is negative
-    double m_nominalPeriod = 0;
-    std::size_t m_unspacedSamples = 0;
     double m_lastArrival = -1;
     double m_period = 0;
     double m_var = 0;

@@ -63,22 +63,6 @@ private Q_SLOTS:
         QVERIFY(std::abs(b.t.front() - (0.002 - 1.5)) < 1e-9); // before the port was opened
     }
 
-    void withoutAClockABurstIsSpreadAtTheNominalPeriodOrCounted()
-    {
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        TimeMapper counted;
-        SampleBlock b = deviceTimes({nan, nan, nan, nan});
-        counted.map(b, 0, 0.002);
-        QCOMPARE(counted.unspacedSamples(), std::size_t(4)); // nothing to spread them with: told
-        TimeMapper nominal;
-        nominal.setNominalPeriod(0.01);
-        SampleBlock c = deviceTimes({nan, nan, nan, nan});
-        nominal.map(c, 0, 0.032);
-        QCOMPARE(nominal.unspacedSamples(), std::size_t(0));
-        for (std::size_t i = 1; i < c.size(); ++i)
-            QVERIFY(std::abs(c.t[i] - c.t[i - 1] - 0.01) < 1e-12);
-    }
-
     void aRestartedDeviceClockReanchors()
     {
         TimeMapper m;
