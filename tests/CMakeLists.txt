@@ -9,7 +9,8 @@ function(imulab_add_test name source)
   target_link_libraries(${name} PRIVATE imulab_core Qt6::Test ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}) # TestSupport.h, RefDataTestMain.h
   target_compile_definitions(${name} PRIVATE IMULAB_CLI_PATH="$<TARGET_FILE:imulab-cli>"
-                                             IMULAB_GUI_PATH="$<TARGET_FILE:imulab>")
+                                             IMULAB_GUI_PATH="$<TARGET_FILE:imulab>"
+                                             IMULAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set(env "XDG_CONFIG_HOME=${IMULAB_TEST_HOME}/${name}/config" "XDG_DATA_HOME=${IMULAB_TEST_HOME}/${name}/data")
   if(T_GUI)
@@ -56,3 +57,14 @@ include(core/io/tests.cmake OPTIONAL)
 
 add_subdirectory(bench)
 add_subdirectory(screenshots)
+
+# The refdata suites' own lookup of $IMULAB_REFDATA (relative paths, a missing folder or file), run
+# on the real suites.
+imulab_add_test(tst_refdatalookup core/tst_refdatalookup.cpp REFDATA)
+set(_refdata_suites tst_mavlinkdecoder tst_vectornavdecoder tst_xsensdecoder tst_textlinedecoder tst_allan_refdata
+                    tst_calibration_refdata)
+add_dependencies(tst_refdatalookup ${_refdata_suites})
+target_compile_definitions(tst_refdatalookup PRIVATE
+  IMULAB_SUITE_MAVLINK="$<TARGET_FILE:tst_mavlinkdecoder>" IMULAB_SUITE_VECTORNAV="$<TARGET_FILE:tst_vectornavdecoder>"
+  IMULAB_SUITE_XSENS="$<TARGET_FILE:tst_xsensdecoder>" IMULAB_SUITE_TEXTLINE="$<TARGET_FILE:tst_textlinedecoder>"
+  IMULAB_SUITE_ALLAN="$<TARGET_FILE:tst_allan_refdata>" IMULAB_SUITE_CALIBRATION="$<TARGET_FILE:tst_calibration_refdata>")

@@ -40,6 +40,12 @@ class TestMavLinkDecoder : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase()
+    {
+        // Here, so a missing file is one failure naming it, not an empty data table further on.
+        IMULAB_REQUIRE_REFDATA_FILE(refdata(QStringLiteral("mavlink_vectors.txt")));
+    }
+
     void crcCheckValueIsTheDocumentedOne()
     {
         const QByteArray s("123456789");

@@ -33,6 +33,12 @@ class TestTextLineDecoder : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase()
+    {
+        // Here, so a missing file is one failure naming it, not an empty data table further on.
+        IMULAB_REQUIRE_REFDATA_FILE(refdata(QStringLiteral("ascii_csv_vectors.txt")));
+    }
+
     void imuCaptureLinesDecodeInGAndDegreesPerSecond_data()
     {
         QTest::addColumn<QString>("name");

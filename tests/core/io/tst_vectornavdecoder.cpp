@@ -29,6 +29,12 @@ class TestVectorNavDecoder : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase()
+    {
+        // Here, so a missing file is one failure naming it, not an empty data table further on.
+        IMULAB_REQUIRE_REFDATA_FILE(refdata(QStringLiteral("vectornav_vectors.txt")));
+    }
+
     void crcCheckValueIsTheDocumentedOne()
     {
         const QByteArray s("123456789");

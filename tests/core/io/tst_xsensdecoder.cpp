@@ -58,6 +58,14 @@ class TestXsensDecoder : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase()
+    {
+        // Here, so a missing file is one failure naming it, not an empty data table further on.
+        IMULAB_REQUIRE_REFDATA_FILE(refdata(QStringLiteral("xsens_mtdata2_vectors.txt")));
+        IMULAB_REQUIRE_REFDATA_FILE(refdata(QStringLiteral("xsens_go_testdata1/output.golden")));
+        IMULAB_REQUIRE_REFDATA_FILE(refdata(QStringLiteral("xsens_go_testdata1/output.bin")));
+    }
+
     void everyVectorIsAcceptedOrRejectedAsDocumented_data()
     {
         QTest::addColumn<QByteArray>("bytes");

@@ -31,12 +31,14 @@ struct TableRow
     double lo, sigma, hi;
 };
 
-std::vector<TableRow> readTable(const QString &path)
+/// The rows of a Stable32 table; empty, with the reason naming the file in `error`, when it cannot be read.
+std::vector<TableRow> readTable(const QString &path, QString *error)
 {
-    QString error;
-    const auto t = io::readTextTable(path, {}, &error);
-    if (!t)
-        qFatal("%s", qPrintable(error));
+    const auto t = io::readTextTable(path, {}, error);
+    if (!t) {
+        *error = QStringLiteral("cannot read the reference file: %1").arg(*error); // it names the file
+        return {};
+    }
     std::vector<TableRow> rows;
     for (std::size_t i = 0; i < t->rowCount(); ++i) {
         const auto v = [&](int c) { return t->columns[c].values[i]; };
@@ -45,13 +47,16 @@ std::vector<TableRow> readTable(const QString &path)
     return rows;
 }
 
-std::vector<double> readColumn(const QString &path)
+/// The first column of `path` into `out`; false with the reason (which names the file) in `error`.
+bool readColumn(const QString &path, std::vector<double> &out, QString *error)
 {
-    QString error;
-    const auto t = io::readTextTable(path, {}, &error);
-    if (!t)
-        qFatal("%s", qPrintable(error));
-    return t->columns[0].values;
+    const auto t = io::readTextTable(path, {}, error);
+    if (!t || t->columns.empty()) {
+        *error = QStringLiteral("cannot read the reference file: %1").arg(*error); // it names the file
+        return false;
+    }
+    out = t->columns[0].values;
+    return true;
 }
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
@@ -69,8 +74,9 @@ class TestAllanRefdata : public QObject
     void checkTable(const std::vector<double> &x, Estimator e, const QString &file, bool withCi,
                     double devTol = 1e-4, bool checkDev = true)
     {
-        const auto rows = readTable(m_dir + file);
-        QVERIFY2(!rows.empty(), qPrintable(file));
+        QString error;
+        const auto rows = readTable(m_dir + file, &error);
+        QVERIFY2(!rows.empty(), qPrintable(error.isEmpty() ? file : error));
         for (const TableRow &r : rows) {
             const QString where = QStringLiteral("%1 AF %2").arg(file).arg(r.m);
             QCOMPARE(termCount(e, x.size(), r.m), r.n);
@@ -94,7 +100,10 @@ class TestAllanRefdata : public QObject
     void checkNoiseId(const std::vector<double> &x, Estimator e, const QString &file)
     {
         int compared = 0;
-        for (const TableRow &r : readTable(m_dir + file)) {
+        QString error;
+        const auto rows = readTable(m_dir + file, &error);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
+        for (const TableRow &r : rows) {
             // The README's rule (N/AF > 20), and our method's own floor of decimated points.
             if (double(x.size()) / double(r.m) <= 20 || x.size() / r.m + 1 < kMinNoiseIdPoints)
                 continue;
@@ -114,11 +123,13 @@ private Q_SLOTS:
         m_dir = root + QStringLiteral("/allan/");
         QVERIFY2(QDir(m_dir).exists(), qPrintable(m_dir + QStringLiteral(" does not exist")));
 
-        m_phaseDat = readColumn(m_dir + QStringLiteral("phasedat/PHASE.DAT"));
-        m_nbsPhase = readColumn(m_dir + QStringLiteral("nbs14/nbs14_1000_freq.txt"));
+        QString error;
+        QVERIFY2(readColumn(m_dir + QStringLiteral("phasedat/PHASE.DAT"), m_phaseDat, &error), qPrintable(error));
+        QVERIFY2(readColumn(m_dir + QStringLiteral("nbs14/nbs14_1000_freq.txt"), m_nbsPhase, &error), qPrintable(error));
         rateToPhaseInPlace(m_nbsPhase, 1.0);
 
-        std::vector<double> f = readColumn(m_dir + QStringLiteral("ocxo/ocxo_frequency.txt"));
+        std::vector<double> f;
+        QVERIFY2(readColumn(m_dir + QStringLiteral("ocxo/ocxo_frequency.txt"), f, &error), qPrintable(error));
         for (auto &v : f)
             v = (v - 1.0e7) / 1.0e7; // Hz → fractional frequency, nominal 10 MHz
         rateToPhaseInPlace(f, 1.0);
@@ -130,7 +141,7 @@ private Q_SLOTS:
         gunzip.setStandardOutputFile(gps);
         gunzip.start(QStringLiteral("gzip"), {QStringLiteral("-dc"), m_dir + QStringLiteral("gps/gps_1pps_phase_data.txt.gz")});
         QVERIFY2(gunzip.waitForFinished(60000) && gunzip.exitCode() == 0, "gzip -dc failed");
-        m_gps = readColumn(gps);
+        QVERIFY2(readColumn(gps, m_gps, &error), qPrintable(error));
     }
 
     void dataFilesHaveThePublishedSizes()
@@ -237,7 +248,9 @@ private Q_SLOTS:
         AllanOptions o;
         o.estimators = {Estimator::OADEV};
         const auto r = analyzePhase(m_gps, 1.0, o);
-        const auto table = readTable(m_dir + QStringLiteral("gps/stable32_OADEV_octave.txt"));
+        QString error;
+        const auto table = readTable(m_dir + QStringLiteral("gps/stable32_OADEV_octave.txt"), &error);
+        QVERIFY2(error.isEmpty(), qPrintable(error));
         QCOMPARE(r.rows.size(), table.size());
         for (std::size_t i = 0; i < table.size(); ++i) {
             QCOMPARE(r.rows[i].m, table[i].m);

@@ -71,6 +71,13 @@ private Q_SLOTS:
         const QByteArray root = qgetenv("IMULAB_REFDATA"); // set: see RefDataTestMain.h
         m_dir = QDir(QString::fromLocal8Bit(root) + QStringLiteral("/calib"));
         QVERIFY2(m_dir.exists(QStringLiteral("README.txt")), qPrintable(m_dir.path() + QStringLiteral(" has no README.txt")));
+        // Every file the tests read, so a missing one is a failure naming it, not an empty JSON object.
+        for (const char *name : {"imucal_annotated_session.csv", "imucal_expected_annotated_session_cal.json",
+                                 "derived_expected_values.json", "imucal_example_ferraris_session_list.json",
+                                 "imucal_example_ferraris_session.csv", "imucal_generated_example_ferraris_session_cal.json",
+                                 "imucal_expected_example_session_calibrated_head50.csv", "imu_tk_xsens_acc.csv",
+                                 "imu_tk_generated_static_intervals_thmult6.csv"})
+            IMULAB_REQUIRE_REFDATA_FILE(file(name));
     }
 
     void annotatedSessionReproducesImucalBiasAndKR()
