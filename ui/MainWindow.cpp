@@ -104,6 +104,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_deviceState->setObjectName(QStringLiteral("deviceState"));
     statusBar()->addPermanentWidget(m_deviceState);
     m_deviceState->hide(); // the acquisition figures below say it, with the counters
+    m_readOnly = new QLabel(tr("Read-only"), this);
+    m_readOnly->setObjectName(QStringLiteral("readOnlyState"));
+    m_readOnly->setToolTip(tr("The lab database is open read-only: nothing can be recorded, imported, edited or deleted"));
+    statusBar()->addPermanentWidget(m_readOnly);
+    m_readOnly->hide();
     m_acquisition = new AcquisitionStatus(m_bench->devicePanel(), m_bench->recordPanel(), this);
     statusBar()->addPermanentWidget(m_acquisition);
     // Link and recording problems: one counted notice, details in the log.
@@ -248,6 +253,9 @@ bool MainWindow::openDatabase(const QString &path)
     m_notices->clear();
     setWindowFilePath(m_database->path());
     statusBar()->showMessage(tr("Lab database: %1").arg(QDir::toNativeSeparators(m_database->path())), 5000);
+    applyAccess();
+    if (m_database->isReadOnly())
+        return true; // no demo offer: it would write
     const bool declined =
         QSettings().value(QStringLiteral("database/demoDeclined/") + QString::number(qHash(m_database->path()))).toBool();
     if (m_database->isEmpty() && !declined)
@@ -258,9 +266,25 @@ bool MainWindow::openDatabase(const QString &path)
     return true;
 }
 
+void MainWindow::applyAccess()
+{
+    const bool readOnly = m_database->isReadOnly();
+    for (const char *name : {"actionCreateDemo", "actionRecord", "actionSixPosition"})
+        if (auto *a = findChild<QAction *>(QLatin1String(name)))
+            a->setEnabled(!readOnly);
+    m_allan->setStoresResults(!readOnly);
+    m_readOnly->setVisible(readOnly);
+    if (readOnly)
+        m_notices->post(QStringLiteral("readonly"), NoticeBar::Level::Warning,
+                        tr("%1 is open read-only: this user may not write the file or its folder. Everything can be "
+                           "viewed and exported; recording, calibrating, editing notes and deleting are disabled. To "
+                           "change it, open a writable copy (File ▸ Open lab database…).")
+                            .arg(QDir::toNativeSeparators(m_database->path())));
+}
+
 void MainWindow::createDemo()
 {
-    if (!m_database->isOpen() || m_demo->isRunning())
+    if (!m_database->isOpen() || m_database->isReadOnly() || m_demo->isRunning())
         return;
     m_notices->clear();
     m_demo->start(m_database->path());

@@ -47,8 +47,11 @@ private:
     void showAbout();
     void showSerialPorts();
     void browseDatabase();
+    /// Disables every action that would write, and says once that the file is read-only.
+    void applyAccess();
 
     QLabel *m_deviceState = nullptr;
+    QLabel *m_readOnly = nullptr;
     QTabWidget *m_tabs = nullptr;
     LabDatabase *m_database = nullptr;
     NoticeBar *m_notices = nullptr;

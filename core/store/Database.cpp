@@ -12,6 +12,7 @@
 #include <QLockFile>
 #include <QStandardPaths>
 #include <QThread>
+#include <QUrl>
 
 #include <map>
 #include <mutex>
@@ -212,7 +213,7 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
 
     const QFileInfo info(path);
     if (!info.exists()) {
-        if (!options.create) {
+        if (!options.create || options.readOnly) {
             fail(error, tr("%1: no such database").arg(path));
             return nullptr;
         }
@@ -223,27 +224,24 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     }
 
     std::unique_ptr<Connection> c(new Connection(uniqueConnectionName(), path));
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), c->m_name);
-        if (!db.isValid()) {
-            fail(error, tr("the Qt SQLite driver is not installed (Debian package libqt6sql6-sqlite)"));
-            return nullptr;
-        }
-        db.setDatabaseName(path);
-        db.setConnectOptions(QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs));
-        if (!db.open()) {
-            fail(error, tr("%1: cannot open: %2").arg(path, sqlMessage(db.lastError())));
-            return nullptr;
-        }
-        setLockPatience(db, static_cast<int>(options.lockPatienceSeconds * 1000));
-    }
-    const QSqlDatabase db = c->db();
+    c->m_readOnly = options.readOnly;
+    if (!c->connect(options, false, error))
+        return nullptr;
     QString e;
-    auto state = fileState(db, &e);
+    auto state = fileState(c->db(), &e);
+    if (!state && options.readOnly && QFileInfo(path + QStringLiteral("-wal")).size() == 0) {
+        // A WAL file in a folder we cannot write: SQLite cannot create the -shm it reads through.
+        // With no -wal content to miss, an immutable open reads the file alone.
+        qCInfo(lcStore).noquote() << path << "is in a folder this process cannot write; reading it as immutable";
+        if (!c->connect(options, true, error))
+            return nullptr;
+        state = fileState(c->db(), &e);
+    }
     if (!state) {
         fail(error, tr("%1: not a readable SQLite database: %2").arg(path, e));
         return nullptr;
     }
+    const QSqlDatabase db = c->db();
     auto refused = [&](const FileState &now) {
         if (now.version > target)
             return !fail(error, tr("%1 was written by a newer imulab (schema version %2; this version reads up to %3). "
@@ -256,6 +254,16 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     };
     if (refused(*state))
         return nullptr;
+    if (options.readOnly) {
+        // Nothing below may write: no schema lock, no journal switch, no migration, no recovery.
+        if (state->version < target) {
+            fail(error, tr("%1 is read-only and has schema version %2; this imulab needs version %3, and migrating "
+                           "would write to it. Open a writable copy.").arg(path).arg(state->version).arg(target));
+            return nullptr;
+        }
+        report.versionBefore = report.versionAfter = state->version;
+        return c;
+    }
     // Someone else may be creating or migrating this file right now (several recorders started at once):
     // one opener at a time does it, the others wait until it is done or their turn comes.
     std::unique_ptr<QLockFile> schemaLock;
@@ -301,11 +309,38 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     return c;
 }
 
+bool Connection::connect(const OpenOptions &options, bool immutable, QString *error)
+{
+    QSqlDatabase db = QSqlDatabase::database(m_name, false);
+    if (!db.isValid())
+        db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_name);
+    if (!db.isValid())
+        return fail(error, tr("the Qt SQLite driver is not installed (Debian package libqt6sql6-sqlite)"));
+    db.close();
+    QStringList connectOptions{QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs)};
+    if (options.readOnly)
+        connectOptions << QStringLiteral("QSQLITE_OPEN_READONLY");
+    if (immutable) {
+        // SQLite's URI form (path percent-encoded): immutable=1 takes no locks and looks for no WAL.
+        QUrl uri = QUrl::fromLocalFile(m_path);
+        uri.setQuery(QStringLiteral("immutable=1"));
+        db.setDatabaseName(uri.toString(QUrl::FullyEncoded));
+        connectOptions << QStringLiteral("QSQLITE_OPEN_URI");
+    } else {
+        db.setDatabaseName(m_path);
+    }
+    db.setConnectOptions(connectOptions.join(QLatin1Char(';')));
+    if (!db.open())
+        return fail(error, tr("%1: cannot open: %2").arg(m_path, sqlMessage(db.lastError())));
+    setLockPatience(db, static_cast<int>(options.lockPatienceSeconds * 1000));
+    return true;
+}
+
 Connection::~Connection()
 {
     {
         QSqlDatabase db = QSqlDatabase::database(m_name, false);
-        if (db.isOpen()) {
+        if (db.isOpen() && !m_readOnly) {
             // Fold the WAL back into the file when we are the last user; harmless when others remain.
             QSqlQuery q(db);
             q.exec(QStringLiteral("PRAGMA wal_checkpoint(PASSIVE)"));

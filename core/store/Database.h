@@ -26,6 +26,10 @@ struct OpenOptions
     /// How long this connection's write transactions wait for another writer's lock before they fail
     /// (Transaction). Commands and the GUI wait this long; a recording's writer waits much longer.
     double lockPatienceSeconds = 30;
+    /// Opens the file for reading only (SQLITE_OPEN_READONLY): nothing is created, migrated or recovered,
+    /// and every write fails. In a folder where SQLite cannot create the WAL's -shm, it falls back to an
+    /// immutable open (no locking, no WAL), which is only right when no -wal with content sits there.
+    bool readOnly = false;
     /// The schema history to apply; tests pass their own, everyone else the real one.
     const std::vector<Migration> *migrations = nullptr;
 };
@@ -55,6 +59,7 @@ public:
     [[nodiscard]] QSqlDatabase db() const;
     [[nodiscard]] const QString &name() const { return m_name; }
     [[nodiscard]] const QString &path() const { return m_path; }
+    [[nodiscard]] bool isReadOnly() const { return m_readOnly; }
     /// PRAGMA user_version, or -1 when it cannot be read.
     [[nodiscard]] int schemaVersion() const;
     /// PRAGMA integrity_check: "ok", or the problems it lists.
@@ -62,8 +67,10 @@ public:
 
 private:
     Connection(QString name, QString path) : m_name(std::move(name)), m_path(std::move(path)) {}
+    bool connect(const OpenOptions &options, bool immutable, QString *error);
     QString m_name;
     QString m_path;
+    bool m_readOnly = false;
 };
 
 /// The lab database the GUI uses, shared with imulab-cli: AppDataLocation of org "imulab", app

@@ -30,6 +30,7 @@ QVector<AllanCurve> computeAllanCurves(const AllanJob::Request &request,
         oo.create = false;
         oo.migrate = false;
         oo.recover = false;
+        oo.readOnly = true; // it only reads, and so works on a read-only lab database too
         QString openError;
         auto connection = store::Connection::open(request.databasePath, oo, &openError);
         if (!connection)

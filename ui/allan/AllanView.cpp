@@ -125,7 +125,9 @@ AllanView::AllanView(QWidget *parent)
         setBusy(false);
         showCurves(curves);
         QString status = tr("%n curve(s) computed", nullptr, int(curves.size()));
-        if (!m_computing.databasePath.isEmpty()) {
+        if (!m_computing.databasePath.isEmpty() && !m_storesResults) {
+            status += tr(", not saved: the lab database is read-only");
+        } else if (!m_computing.databasePath.isEmpty()) {
             // Results from the lab's data are kept with what produced them.
             QString error;
             if (const auto id = saveAllanResult(m_computing.databasePath, m_computing.recordingId, m_computing.t0,

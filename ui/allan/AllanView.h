@@ -41,6 +41,8 @@ public:
     bool openStoredResult(qint64 resultId);
     /// The id the last computation from a stored recording was saved under (0: none).
     [[nodiscard]] qint64 lastSavedResult() const { return m_lastSaved; }
+    /// Off while the lab database is read-only: curves of stored recordings are shown, not saved.
+    void setStoresResults(bool stores) { m_storesResults = stores; }
 
     [[nodiscard]] AllanPlot *plot() const { return m_plot; }
     [[nodiscard]] QTableWidget *coefficientTable() const { return m_table; }
@@ -79,6 +81,7 @@ private:
         double t0 = 0, t1 = 0;
     } m_computing;
     qint64 m_lastSaved = 0;
+    bool m_storesResults = true;
     QPushButton *m_stored = nullptr;
     void showStoredResultsMenu();
 };

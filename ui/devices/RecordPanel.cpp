@@ -101,6 +101,7 @@ RecordPanel::RecordPanel(LabDatabase *database, DevicePanel *device, QWidget *pa
 
 void RecordPanel::reload()
 {
+    updateControls(); // another database may have been opened, read-only or not
     if (m_recorder->isRecording() || !m_database || !m_database->isOpen())
         return;
     const QString current = m_unit->currentText();
@@ -173,6 +174,10 @@ bool RecordPanel::startRecording()
     }
     if (!m_database || !m_database->isOpen()) {
         Q_EMIT problem(tr("No lab database is open"));
+        return false;
+    }
+    if (m_database->isReadOnly()) {
+        Q_EMIT problem(tr("The lab database is read-only: nothing can be recorded into it"));
         return false;
     }
     const QString actor = store::defaultActor();
@@ -258,12 +263,14 @@ void RecordPanel::tick()
 void RecordPanel::updateControls()
 {
     const bool recording = m_recorder->isRecording();
+    // A read-only lab database takes no recording: say why on the button rather than fail on Start.
+    const bool writable = !m_database || !m_database->isReadOnly();
     m_record->setText(recording ? tr("Stop recording") : m_recorder->isStopping() ? tr("Closing…") : tr("Start recording"));
-    m_record->setEnabled(!m_recorder->isStopping() && (recording || m_device->isConnected()));
-    m_unit->setEnabled(!recording);
-    m_session->setEnabled(!recording);
-    m_step->setEnabled(!recording);
-    m_notes->setEnabled(!recording);
+    m_record->setEnabled(!m_recorder->isStopping() && (recording || (writable && m_device->isConnected())));
+    m_record->setToolTip(writable ? tr("Start or stop recording into the lab database (Ctrl+R)")
+                                  : tr("The lab database is read-only: nothing can be recorded into it"));
+    for (QWidget *w : std::initializer_list<QWidget *>{m_unit, m_session, m_step, m_notes})
+        w->setEnabled(!recording && writable);
 }
 
 } // namespace imulab::ui

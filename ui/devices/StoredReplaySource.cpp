@@ -28,6 +28,7 @@ void StoredReplaySource::start()
     o.create = false;
     o.migrate = false;
     o.recover = false;
+    o.readOnly = true; // it only reads, and so works on a read-only lab database too
     m_connection = store::Connection::open(m_path, o, &error);
     std::optional<store::Recording> r;
     if (m_connection)

@@ -19,12 +19,21 @@ LabDatabase::LabDatabase(QObject *parent) : QObject(parent) {}
 
 LabDatabase::~LabDatabase() = default;
 
+bool LabDatabase::mustOpenReadOnly(const QString &path)
+{
+    // QFileInfo asks access(2), so this is the process's own right (root may write a 0444 file).
+    const QFileInfo file(path);
+    return file.exists() && (!file.isWritable() || !QFileInfo(file.absolutePath()).isWritable());
+}
+
 bool LabDatabase::open(const QString &path)
 {
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    QDir().mkpath(QFileInfo(absolute).absolutePath());
-    QString error;
     store::OpenOptions options;
+    options.readOnly = mustOpenReadOnly(absolute);
+    if (!options.readOnly)
+        QDir().mkpath(QFileInfo(absolute).absolutePath());
+    QString error;
     auto c = store::Connection::open(absolute, options, &error);
     if (!c) {
         m_error = tr("Cannot open the lab database %1: %2").arg(QDir::toNativeSeparators(absolute), error);
@@ -35,11 +44,13 @@ bool LabDatabase::open(const QString &path)
     m_connection = std::move(c);
     m_error.clear();
     QSettings().setValue(kPathKey, absolute);
-    qCDebug(lcLabDb).noquote() << "opened" << absolute;
+    qCDebug(lcLabDb).noquote() << "opened" << absolute << (options.readOnly ? "read-only" : "read-write");
     Q_EMIT opened(absolute);
     Q_EMIT changed();
     return true;
 }
+
+bool LabDatabase::isReadOnly() const { return m_connection && m_connection->isReadOnly(); }
 
 QString LabDatabase::path() const { return m_connection ? m_connection->path() : QString(); }
 

@@ -19,6 +19,9 @@ namespace imulab::ui {
 /// the browser read through it), the file's path remembered in QSettings ("database/path").
 /// Writers (the recorder, the demo builder) open connections of their own on their own threads and
 /// call notifyChanged() when they are done, so the views reload.
+/// A file this process may not write, or one in a folder it may not write (SQLite needs to create its
+/// -wal and -shm there), is opened read-only: the views read it, and whatever would write asks
+/// isReadOnly() first, so the user sees it disabled instead of "attempt to write a readonly database".
 class LabDatabase : public QObject
 {
     Q_OBJECT
@@ -26,9 +29,13 @@ public:
     explicit LabDatabase(QObject *parent = nullptr);
     ~LabDatabase() override;
 
-    /// Opens (creating or migrating) the file; on failure keeps the previous one and emits errorOccurred once.
+    /// Opens (creating or migrating) the file, read-only when mustOpenReadOnly() says so; on failure keeps
+    /// the previous one and emits errorOccurred once.
     bool open(const QString &path);
     [[nodiscard]] bool isOpen() const { return m_connection != nullptr; }
+    [[nodiscard]] bool isReadOnly() const;
+    /// True for an existing file this process cannot write, or whose folder it cannot write.
+    static bool mustOpenReadOnly(const QString &path);
     [[nodiscard]] QString path() const;
     [[nodiscard]] QSqlDatabase db() const;
     [[nodiscard]] QString lastError() const { return m_error; }

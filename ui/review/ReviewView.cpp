@@ -116,6 +116,7 @@ struct ReviewView::Worker
         o.create = false;
         o.migrate = false;
         o.recover = false;
+        o.readOnly = true; // it only reads, and so works on a read-only lab database too
         connection = store::Connection::open(p, o, error);
         path = p;
         return connection != nullptr;

@@ -211,7 +211,7 @@ int StepsModel::columnCount(const QModelIndex &parent) const { return parent.isV
 Qt::ItemFlags StepsModel::flags(const QModelIndex &index) const
 {
     const Qt::ItemFlags f = QAbstractTableModel::flags(index);
-    return index.isValid() && index.column() == Notes ? f | Qt::ItemIsEditable : f;
+    return index.isValid() && index.column() == Notes && m_editable ? f | Qt::ItemIsEditable : f;
 }
 
 QVariant StepsModel::data(const QModelIndex &index, int role) const
@@ -270,7 +270,7 @@ bool StepsModel::setData(const QModelIndex &index, const QVariant &value, int ro
 Qt::ItemFlags RecordingsModel::flags(const QModelIndex &index) const
 {
     const Qt::ItemFlags f = QAbstractTableModel::flags(index);
-    return index.isValid() && index.column() == Notes ? f | Qt::ItemIsEditable : f;
+    return index.isValid() && index.column() == Notes && m_editable ? f | Qt::ItemIsEditable : f;
 }
 
 bool RecordingsModel::setData(const QModelIndex &index, const QVariant &value, int role)

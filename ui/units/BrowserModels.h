@@ -63,6 +63,8 @@ public:
     /// The steps of `sessionId` (none for 0).
     bool reload(const QSqlDatabase &db, qint64 sessionId, QString *error = nullptr);
     void setNotesStore(NotesStore store) { m_store = std::move(store); }
+    /// Off for a read-only lab database: the notes column is not editable.
+    void setEditable(bool editable) { m_editable = editable; }
     [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] int columnCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
@@ -78,6 +80,7 @@ Q_SIGNALS:
 
 private:
     NotesStore m_store;
+    bool m_editable = true;
     qint64 m_sessionId = 0;
     std::vector<store::Step> m_steps;
 };
@@ -93,6 +96,8 @@ public:
     using QAbstractTableModel::QAbstractTableModel;
     bool reload(const QSqlDatabase &db, qint64 unitId, std::optional<qint64> sessionId, QString *error = nullptr);
     void setNotesStore(NotesStore store) { m_store = std::move(store); }
+    /// Off for a read-only lab database: the notes column is not editable.
+    void setEditable(bool editable) { m_editable = editable; }
     [[nodiscard]] Qt::ItemFlags flags(const QModelIndex &index) const override;
     bool setData(const QModelIndex &index, const QVariant &value, int role = Qt::EditRole) override;
     [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
@@ -107,6 +112,7 @@ Q_SIGNALS:
 
 private:
     NotesStore m_store;
+    bool m_editable = true;
     struct Row
     {
         store::Recording recording;

@@ -17,7 +17,7 @@ NotesEditor::NotesEditor(const QString &name, const QString &saveLabel, const QS
     m_save->setToolTip(tr("Store the notes (Ctrl+S); the audit log keeps the text before and after"));
     m_save->setEnabled(false);
     connect(m_edit->document(), &QTextDocument::modificationChanged, m_save,
-            [this](bool modified) { m_save->setEnabled(modified && m_owner > 0); });
+            [this](bool modified) { m_save->setEnabled(modified && m_owner > 0 && !m_readOnly); });
     connect(m_save, &QPushButton::clicked, this, [this] {
         if (m_owner > 0)
             Q_EMIT saveRequested(m_owner, text());
@@ -49,6 +49,13 @@ void NotesEditor::forget()
 {
     m_edit->document()->setModified(false);
     setOwner(0, {});
+}
+
+void NotesEditor::setReadOnly(bool readOnly)
+{
+    m_readOnly = readOnly;
+    m_edit->setReadOnly(readOnly);
+    m_save->setEnabled(!readOnly && m_owner > 0 && isModified());
 }
 
 void NotesEditor::markSaved() { m_edit->document()->setModified(false); }

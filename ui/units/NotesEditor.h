@@ -24,6 +24,8 @@ public:
     void forget();
     /// The text is stored: the Save button goes grey until the next edit.
     void markSaved();
+    /// A read-only lab database: the notes are shown, not edited.
+    void setReadOnly(bool readOnly);
     [[nodiscard]] qint64 owner() const { return m_owner; }
     [[nodiscard]] QString text() const;
     [[nodiscard]] bool isModified() const;
@@ -40,6 +42,7 @@ private:
     QPushButton *m_save;
     QVBoxLayout *m_buttons;
     qint64 m_owner = 0;
+    bool m_readOnly = false;
 };
 
 } // namespace imulab::ui

@@ -258,8 +258,22 @@ QSqlDatabase UnitsBrowser::db() const
     return m_database && m_database->isOpen() ? m_database->db() : QSqlDatabase();
 }
 
+bool UnitsBrowser::writable() const { return m_database && m_database->isOpen() && !m_database->isReadOnly(); }
+
+bool UnitsBrowser::refuseReadOnly()
+{
+    // The window's notice already says the file is read-only; the outcome line only answers the click.
+    say(tr("Nothing was changed: the lab database is read-only."));
+    return false;
+}
+
 void UnitsBrowser::reload()
 {
+    const bool canWrite = writable();
+    m_unitNotes->setReadOnly(!canWrite);
+    m_sessionNotes->setReadOnly(!canWrite);
+    m_steps->setEditable(canWrite);
+    m_recordings->setEditable(canWrite);
     const qint64 unit = currentUnit();
     QString error;
     if (!m_units->reload(db(), &error))
@@ -368,11 +382,12 @@ void UnitsBrowser::updateActions()
     const qint64 sid = currentSession();
     const QModelIndex s = m_sessionView->currentIndex();
     const QString status = sid > 0 ? m_sessions->session(s.row()).status : QString();
-    m_deleteUnit->setEnabled(currentUnit() > 0);
-    m_deleteSession->setEnabled(sid > 0);
-    m_abortSession->setEnabled(sid > 0 && status != QLatin1String("complete") && status != QLatin1String("aborted"));
+    const bool canWrite = writable();
+    m_deleteUnit->setEnabled(canWrite && currentUnit() > 0);
+    m_deleteSession->setEnabled(canWrite && sid > 0);
+    m_abortSession->setEnabled(canWrite && sid > 0 && status != QLatin1String("complete") && status != QLatin1String("aborted"));
     m_review->setEnabled(currentRecording() > 0);
-    m_delete->setEnabled(currentRecording() > 0);
+    m_delete->setEnabled(canWrite && currentRecording() > 0);
 }
 
 void UnitsBrowser::fillResults()
@@ -428,6 +443,8 @@ bool UnitsBrowser::storeUnitNotes(qint64 unitId, const QString &notes, bool now)
 {
     if (unitId <= 0 || !db().isValid())
         return false;
+    if (!writable())
+        return refuseReadOnly();
     QString error;
     if (!setUnitNotes(db(), unitId, notes, store::defaultActor(), &error)) {
         refuse(tr("The notes of the unit were not saved: %1").arg(error));
@@ -445,6 +462,8 @@ bool UnitsBrowser::storeSessionNotes(qint64 sessionId, const QString &notes, boo
 {
     if (sessionId <= 0 || !db().isValid())
         return false;
+    if (!writable())
+        return refuseReadOnly();
     QString error;
     if (!store::SessionRepository(db(), store::defaultActor()).setNotes(sessionId, notes, &error)) {
         refuse(tr("The notes of session %1 were not saved: %2").arg(sessionId).arg(error));
@@ -463,6 +482,8 @@ bool UnitsBrowser::deleteCurrentRecording(bool confirm)
     const qint64 id = currentRecording();
     if (id <= 0 || !db().isValid())
         return false;
+    if (!writable())
+        return refuseReadOnly();
     if (!confirmed(confirm, tr("Delete recording"),
                    tr("Delete recording %1 and all its samples? This cannot be undone; the audit log keeps a note "
                       "of what was deleted.").arg(id)))
@@ -483,6 +504,8 @@ bool UnitsBrowser::deleteCurrentSession(bool confirm)
     const qint64 id = currentSession();
     if (id <= 0 || !db().isValid())
         return false;
+    if (!writable())
+        return refuseReadOnly();
     if (!confirmed(confirm, tr("Delete session"),
                    tr("Delete session %1 with its %2 and %3, samples included? This cannot be undone; the audit "
                       "log keeps a note of what was deleted.")
@@ -507,6 +530,8 @@ bool UnitsBrowser::deleteCurrentUnit(bool confirm)
     const int row = m_units->rowOf(id);
     if (row < 0 || !db().isValid())
         return false;
+    if (!writable())
+        return refuseReadOnly();
     const QString serial = m_units->unit(row).serial;
     store::RecordingFilter f;
     f.unitId = id;
@@ -535,6 +560,8 @@ bool UnitsBrowser::abortCurrentSession(bool confirm)
     const qint64 id = currentSession();
     if (id <= 0 || !db().isValid())
         return false;
+    if (!writable())
+        return refuseReadOnly();
     if (!confirmed(confirm, tr("Mark session aborted"),
                    tr("Mark session %1 aborted? Its end time is stamped now; its recordings and results stay.").arg(id)))
         return false;

@@ -82,6 +82,9 @@ private:
     bool confirmed(bool confirm, const QString &title, const QString &question);
     void say(const QString &message);
     void refuse(const QString &message);
+    /// False for a read-only lab database (or none): every change is disabled, and refused if asked for.
+    [[nodiscard]] bool writable() const;
+    bool refuseReadOnly();
     [[nodiscard]] QSqlDatabase db() const;
 
     LabDatabase *m_database;
