@@ -19,6 +19,7 @@
 
 #include <qcustomplot.h>
 
+#include <QComboBox>
 #include <QFile>
 #include <QPushButton>
 #include <QSettings>
@@ -107,6 +108,33 @@ private Q_SLOTS:
         QCOMPARE(v.spanStart(), 0.0);
         v.showWhole();
         QCOMPARE(v.spanEnd(), 599.99);
+    }
+
+    void theReviewShowsTheRecordingItsSelectorShows()
+    {
+        // Straight to the Review tab, no "Review recording" in Units: what the selector names is drawn.
+        QSettings().clear();
+        ui::MainWindow w;
+        QVERIFY(w.openDatabase(m_path));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        ui::ReviewView *v = w.reviewView();
+        auto *selector = v->findChild<QComboBox *>(QStringLiteral("reviewRecording"));
+        QVERIFY(selector && selector->count() >= 2);
+        QSignalSpy loaded(v, &ui::ReviewView::spanLoaded);
+        w.findChild<QTabWidget *>(QStringLiteral("mainTabs"))->setCurrentWidget(v);
+        QCOMPARE(v->recordingId(), selector->currentData().toLongLong());
+        QVERIFY(loaded.wait(10000));
+        QTRY_VERIFY(!v->isLoading());
+        QVERIFY(v->overviewPlot()->graph(0)->dataCount() > 0);
+        QVERIFY(v->detailPoints() > 0);
+        // Another recording chosen in the selector (here by the program, as a reload does): it follows.
+        const int other = (selector->currentIndex() + 1) % selector->count();
+        loaded.clear();
+        selector->setCurrentIndex(other);
+        QCOMPARE(v->recordingId(), selector->itemData(other).toLongLong());
+        QVERIFY(loaded.wait(10000));
+        QCOMPARE(v->spanEnd(), *v->recording().tLast);
     }
 
     void theDisplayUnitsApplyToTheReview()

@@ -139,7 +139,8 @@ ReviewView::ReviewView(LabDatabase *database, QWidget *parent)
     m_list->setObjectName(QStringLiteral("reviewRecording"));
     m_list->setMinimumContentsLength(40);
     m_list->setToolTip(tr("The recording to review"));
-    connect(m_list, &QComboBox::activated, this, [this](int i) { openRecording(m_list->itemData(i).toLongLong()); });
+    // Any change of the selector, by the user or by a reload, shows what it now names.
+    connect(m_list, &QComboBox::currentIndexChanged, this, &ReviewView::showSelected);
     m_info = new QLabel(this);
     m_info->setObjectName(QStringLiteral("reviewInfo"));
     auto *top = new QHBoxLayout;
@@ -321,6 +322,14 @@ void ReviewView::showEvent(QShowEvent *event)
     QWidget::showEvent(event);
     for (QCustomPlot *p : {m_overview, m_acc, m_gyro})
         p->replot(QCustomPlot::rpQueuedReplot);
+    showSelected();
+}
+
+void ReviewView::showSelected()
+{
+    const qint64 id = m_list->currentData().toLongLong();
+    if (id > 0 && id != m_recording.id && isVisible())
+        open(id, false);
 }
 
 void ReviewView::restyle()
@@ -341,6 +350,7 @@ void ReviewView::post(std::function<void(Worker &)> job)
 void ReviewView::reloadList()
 {
     const qint64 current = m_recording.id;
+    const QSignalBlocker quiet(m_list); // filling moves the index through every item; only the last counts
     m_list->clear();
     if (!m_database || !m_database->isOpen())
         return;
@@ -358,16 +368,24 @@ void ReviewView::reloadList()
         m_recording = {};
         m_info->clear();
     }
+    showSelected();
 }
 
-bool ReviewView::openRecording(qint64 id)
+bool ReviewView::openRecording(qint64 id) { return open(id, true); }
+
+bool ReviewView::open(qint64 id, bool reportProblems)
 {
     if (!m_database || !m_database->isOpen())
         return false;
     QString error;
     const auto r = store::RecordingRepository(m_database->db(), {}).byId(id, &error);
     if (!r || !r->tFirst || !r->tLast) {
-        Q_EMIT problem(tr("Recording %1 cannot be reviewed: %2").arg(id).arg(error.isEmpty() ? tr("it has no samples") : error));
+        const QString why = tr("Recording %1 cannot be reviewed: %2").arg(id).arg(error.isEmpty() ? tr("it has no samples") : error);
+        // Asked for, it is a notice; merely selected (a recording still starting), the info line says it.
+        if (reportProblems)
+            Q_EMIT problem(why);
+        else
+            m_info->setText(why);
         return false;
     }
     m_recording = *r;

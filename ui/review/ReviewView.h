@@ -94,6 +94,9 @@ protected:
 
 private:
     void labelAxes();
+    /// Shows the recording the selector names, once the view is on screen (a hidden plot cannot draw).
+    void showSelected();
+    bool open(qint64 id, bool reportProblems);
     struct Worker;
     void post(std::function<void(Worker &)> job);
     void scheduleLoad();
