@@ -48,6 +48,7 @@ add_dependencies(tst_labdatabase imulab)
 imulab_add_test(tst_devicepanel ui/tst_devicepanel.cpp GUI LIBS imulab_ui)
 imulab_add_test(tst_unitsbrowser ui/tst_unitsbrowser.cpp GUI LIBS imulab_ui)
 imulab_add_test(tst_reviewview ui/tst_reviewview.cpp GUI LIBS imulab_ui)
+imulab_add_test(tst_firstwindow ui/tst_firstwindow.cpp GUI LIBS imulab_ui)
 
 # Capabilities that grow in their own folders register their tests there.
 include(core/analysis/allan/tests.cmake OPTIONAL)

@@ -28,11 +28,18 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QScreen>
 #include <QSplitter>
+#include <QStyle>
 #include <QStatusBar>
 #include <QTabWidget>
 
 namespace imulab::ui {
+
+namespace {
+/// How much of the available screen the first window takes (the frame and title bar fit around it).
+constexpr double kScreenFraction = 0.9;
+} // namespace
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 {
@@ -121,7 +128,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 
     QSettings settings;
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
-        resize(1100, 720);
+        fitToScreen();
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     // The layout inside the tabs too: every named splitter, and the tab last looked at.
     for (auto *split : findChildren<QSplitter *>())
@@ -129,6 +136,18 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
             split->restoreState(settings.value(QStringLiteral("window/splitter/") + split->objectName()).toByteArray());
     if (const int tab = settings.value(QStringLiteral("window/tab"), -1).toInt(); tab >= 0 && tab < m_tabs->count())
         m_tabs->setCurrentIndex(tab);
+}
+
+void MainWindow::fitToScreen()
+{
+    // The first start: most of the screen, centred, so the Units tables show their rows; later starts
+    // restore what the user left. A fixed size was too small on a desktop and too large on a laptop.
+    const QScreen *s = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!s)
+        return;
+    const QRect available = s->availableGeometry();
+    const QSize size = (QSizeF(available.size()) * kScreenFraction).toSize().expandedTo(minimumSizeHint()).boundedTo(available.size());
+    setGeometry(QStyle::alignedRect(Qt::LeftToRight, Qt::AlignCenter, size, available));
 }
 
 void MainWindow::createMenus()

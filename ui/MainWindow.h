@@ -47,6 +47,7 @@ private:
     void showAbout();
     void showSerialPorts();
     void browseDatabase();
+    void fitToScreen();
     /// Disables every action that would write, and says once that the file is read-only.
     void applyAccess();
 

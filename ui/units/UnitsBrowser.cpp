@@ -240,6 +240,7 @@ void UnitsBrowser::buildLayout()
     vsplit->addWidget(recBox);
     vsplit->addWidget(resBox);
     vsplit->setSizes({420, 210, 90}); // all eight steps of the paper's procedure in view
+    vsplit->setStretchFactor(1, 1); // a taller window shows more recordings; the steps are eight at most
     rc->addWidget(vsplit, 1);
 
     auto *split = new QSplitter(Qt::Horizontal, this);
