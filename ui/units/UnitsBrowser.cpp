@@ -239,7 +239,7 @@ void UnitsBrowser::buildLayout()
     vsplit->addWidget(sessionBox);
     vsplit->addWidget(recBox);
     vsplit->addWidget(resBox);
-    vsplit->setSizes({420, 210, 90}); // all eight steps of the paper's procedure in view
+    vsplit->setSizes({380, 280, 90}); // all eight steps of the paper's procedure and six recordings in view
     vsplit->setStretchFactor(1, 1); // a taller window shows more recordings; the steps are eight at most
     rc->addWidget(vsplit, 1);
 
