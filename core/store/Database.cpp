@@ -229,7 +229,14 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
         return nullptr;
     QString e;
     auto state = fileState(c->db(), &e);
-    if (!state && options.readOnly && QFileInfo(path + QStringLiteral("-wal")).size() == 0) {
+    const bool walHasContent = QFileInfo(path + QStringLiteral("-wal")).size() > 0;
+    if (!state && options.readOnly && walHasContent) {
+        fail(error, tr("%1 cannot be read here: its -wal holds changes not yet folded into it (its writer did not "
+                       "close it), and SQLite may not create the -shm it needs. Copy the file and its -wal to a "
+                       "folder you can write (%2).").arg(path, e));
+        return nullptr;
+    }
+    if (!state && options.readOnly) {
         // A WAL file in a folder we cannot write: SQLite cannot create the -shm it reads through.
         // With no -wal content to miss, an immutable open reads the file alone.
         qCInfo(lcStore).noquote() << path << "is in a folder this process cannot write; reading it as immutable";

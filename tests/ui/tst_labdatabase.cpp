@@ -166,7 +166,7 @@ private Q_SLOTS:
         const QByteArray before = contents(path);
         {
             AsUnprivileged nobody;
-            QVERIFY(nobody.active());
+            QVERIFY2(nobody.active(), "running as root, and setresuid() to nobody failed: no read-only case to test");
             ui::MainWindow w;
             QVERIFY(w.openDatabase(path));
             // Said once: one notice, a permanent mark in the status bar.
@@ -216,7 +216,7 @@ private Q_SLOTS:
         QVERIFY(::chmod(QFile::encodeName(folder).constData(), 0555) == 0); // no -shm can be created here
         {
             AsUnprivileged nobody;
-            QVERIFY(nobody.active());
+            QVERIFY2(nobody.active(), "running as root, and setresuid() to nobody failed: no read-only case to test");
             ui::MainWindow w;
             QVERIFY2(w.openDatabase(path), qPrintable(w.notices()->text()));
             QCOMPARE(w.notices()->key(), QStringLiteral("readonly"));
