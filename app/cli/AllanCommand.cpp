@@ -408,7 +408,8 @@ QString AllanCommand::details() const
     return tr("INPUT is a text table: comma, semicolon, tab or whitespace separated, '#' comments, an optional "
               "header row. Without a header, columns are numbered from 1. A column named t or time gives the "
               "sample rate when --rate and --tau0 are absent; the other numeric columns are analysed unless "
-              "--columns picks some.\n\n"
+              "--columns picks some (a text column, with no number in it, is named on stderr and left out). A cell "
+              "that is not a number in a column of numbers is an error naming its row and column, wherever it is.\n\n"
               "--data rate (default): the columns are sensor outputs (m/s², rad/s, fractional frequency); they "
               "are integrated to phase once, after removing the mean, in extended precision.\n"
               "--data phase: the columns are already phase (time error, angle, velocity).\n\n"
@@ -496,11 +497,16 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
         const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
         QStringList names;
         if (s.columns.isEmpty()) {
+            QStringList text;
             for (std::size_t i = 0; i < head.columns.size(); ++i)
-                if (int(i) != timeAt && head.columns[i].numeric)
-                    names << head.columns[i].name;
+                if (int(i) != timeAt)
+                    (head.columns[i].numeric ? names : text) << head.columns[i].name;
             if (names.isEmpty())
-                throw InputError{tr("%1: no numeric data column").arg(s.input)};
+                throw InputError{text.isEmpty() ? tr("%1: no numeric data column").arg(s.input)
+                                                : tr("%1: no numeric data column (text: %2)").arg(s.input, text.join(QStringLiteral(", ")))};
+            // A label column is left out, but not silently.
+            for (const auto &t : text)
+                err << tr("imulab-cli allan: note: %1: column '%2' holds text, not analysed").arg(s.input, t) << '\n';
         } else {
             for (const auto &c : s.columns) {
                 const int at = head.find(c.trimmed());

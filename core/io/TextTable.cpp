@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 namespace imulab::io {
 
@@ -19,8 +20,8 @@ struct Field
     const char *end;
 };
 
-/// Splits one line. The delimiter is chosen once per file from the first row: comma, then
-/// semicolon, then tab, else runs of whitespace.
+/// Splits one line. The delimiter is chosen once per file from the first row: semicolon, then
+/// comma, then tab, else runs of whitespace.
 void split(const char *b, const char *e, char delimiter, std::vector<Field> &out)
 {
     out.clear();
@@ -72,11 +73,38 @@ Parse parseNumber(const Field &f, double &value)
     return std::isfinite(value) ? Parse::Number : Parse::NotFinite;
 }
 
+/// "-0,0501": a number written with a decimal comma, which the C locale does not read.
+bool isDecimalCommaNumber(const Field &f)
+{
+    const char *comma = static_cast<const char *>(std::memchr(f.begin, ',', static_cast<std::size_t>(f.end - f.begin)));
+    if (!comma || std::memchr(comma + 1, ',', static_cast<std::size_t>(f.end - comma - 1)))
+        return false;
+    std::string dotted(f.begin, f.end);
+    dotted[static_cast<std::size_t>(comma - f.begin)] = '.';
+    double v = 0;
+    return parseNumber(Field{dotted.data(), dotted.data() + dotted.size()}, v) == Parse::Number;
+}
+
+QString fieldText(const Field &f) { return QString::fromUtf8(f.begin, static_cast<int>(f.end - f.begin)); }
+
+/// The one message for a cell that should be a number, wherever it sits: its row, column and text.
+QString notANumber(std::size_t row, const QString &column, const Field &cell)
+{
+    if (isDecimalCommaNumber(cell)) {
+        QString dotted = fieldText(cell);
+        dotted.replace(QLatin1Char(','), QLatin1Char('.'));
+        return tr("row %1, column '%2': '%3' is not a number: the decimal separator is a point ('%4')")
+            .arg(row).arg(column, fieldText(cell), dotted);
+    }
+    return tr("row %1, column '%2': '%3' is not a number").arg(row).arg(column, fieldText(cell));
+}
+
 char chooseDelimiter(const char *b, const char *e)
 {
     if (e <= b)
         return ' ';
-    for (char d : {',', ';', '\t'})
+    // A semicolon before a comma: where both appear, the comma is a decimal comma ("0,5;-0,0501").
+    for (char d : {';', ',', '\t'})
         if (std::memchr(b, d, static_cast<std::size_t>(e - b)))
             return d;
     return ' ';
@@ -165,7 +193,7 @@ std::optional<TextTable> readTextTable(const QString &path, const TextTableOptio
             double v;
             bool anyNumber = false;
             for (const auto &f : fields)
-                anyNumber = anyNumber || parseNumber(f, v) != Parse::NotNumber;
+                anyNumber = anyNumber || parseNumber(f, v) != Parse::NotNumber || isDecimalCommaNumber(f);
             table.hasHeader = !anyNumber;
             QStringList names;
             for (std::size_t i = 0; i < fields.size(); ++i)
@@ -202,6 +230,7 @@ std::optional<TextTable> readTextTable(const QString &path, const TextTableOptio
         if (static_cast<int>(fields.size()) != table.fieldCount)
             return fail(line, tr("%1 fields, expected %2").arg(fields.size()).arg(table.fieldCount));
         const bool firstRow = table.lineOfRow.empty();
+        const std::size_t row = table.lineOfRow.size() + 1; // 1-based data row, for messages
         for (std::size_t i = 0; i < fields.size(); ++i) {
             const int c = keepAt[i];
             if (c < 0)
@@ -210,17 +239,23 @@ std::optional<TextTable> readTextTable(const QString &path, const TextTableOptio
             double v = 0;
             const Parse r = parseNumber(fields[i], v);
             if (r == Parse::NotFinite)
-                return fail(line, tr("column '%1': '%2' is not a finite number")
-                                      .arg(col.name, QString::fromUtf8(fields[i].begin, static_cast<int>(fields[i].end - fields[i].begin))));
+                return fail(line, tr("row %1, column '%2': '%3' is not a finite number").arg(row).arg(col.name, fieldText(fields[i])));
+            // One rule wherever the cell sits: a column is text only when none of its cells is a
+            // number (position labels); a decimal comma is never taken for text.
+            if (r == Parse::NotNumber && isDecimalCommaNumber(fields[i]))
+                return fail(line, notANumber(row, col.name, fields[i]));
             if (firstRow)
                 col.numeric = r == Parse::Number;
             if (col.numeric) {
                 if (r != Parse::Number)
-                    return fail(line, tr("column '%1': '%2' is not a number")
-                                          .arg(col.name, QString::fromUtf8(fields[i].begin, static_cast<int>(fields[i].end - fields[i].begin))));
+                    return fail(line, notANumber(row, col.name, fields[i]));
                 col.values.push_back(v);
+            } else if (r == Parse::Number) {
+                // Text above numbers: the first cell was the odd one out.
+                return fail(table.lineOfRow.front(), tr("row 1, column '%1': '%2' is not a number (the column holds numbers from row %3)")
+                                                         .arg(col.name, col.text.front()).arg(row));
             } else {
-                col.text << QString::fromUtf8(fields[i].begin, static_cast<int>(fields[i].end - fields[i].begin));
+                col.text << fieldText(fields[i]);
             }
         }
         table.lineOfRow.push_back(line);

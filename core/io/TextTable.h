@@ -48,7 +48,10 @@ struct TextTableOptions
 
 /// Reads a whole table. On failure returns nullopt and a one-line reason "FILE:LINE: what".
 /// Rejected: an unreadable file, no data rows, rows with a different number of fields,
-/// NaN or infinite values, text in a column that started numeric, an unknown kept column.
+/// NaN or infinite values, an unknown kept column, and a cell that is not a number in a column
+/// that holds numbers anywhere, in its first row as in any other ("FILE:LINE: row R, column 'C':
+/// 'abc' is not a number"). A number with a decimal comma ("-0,0501") is always that error. A
+/// column is text (position labels) only when none of its cells is a number.
 std::optional<TextTable> readTextTable(const QString &path, const TextTableOptions &options, QString *error);
 
 } // namespace imulab::io

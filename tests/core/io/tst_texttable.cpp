@@ -74,7 +74,11 @@ private Q_SLOTS:
         QTest::newRow("nan") << QByteArray("t,x\n0,1\n1,nan\n") << ":3:" << "not a finite number";
         QTest::newRow("inf") << QByteArray("t,x\n0,inf\n") << ":2:" << "not a finite number";
         QTest::newRow("overflow") << QByteArray("t,x\n0,1e999\n") << ":2:" << "not a finite number";
-        QTest::newRow("text in numbers") << QByteArray("t,x\n0,1\n1,abc\n") << ":3:" << "not a number";
+        QTest::newRow("text in numbers") << QByteArray("t,x\n0,1\n1,abc\n") << ":3:" << "row 2, column 'x': 'abc' is not a number";
+        QTest::newRow("text above numbers") << QByteArray("t,x\n0,abc\n1,2\n") << ":2:"
+                                            << "row 1, column 'x': 'abc' is not a number (the column holds numbers from row 2)";
+        QTest::newRow("decimal comma") << QByteArray("t;x\n0;-0,0501\n") << ":2:" << "the decimal separator is a point ('-0.0501')";
+        QTest::newRow("decimal commas only") << QByteArray("0,5;-0,0501\n1,5;2,0\n") << ":1:" << "row 1, column '1': '0,5'";
         QTest::newRow("ragged") << QByteArray("t,x\n0,1\n1,2,3\n") << ":3:" << "3 fields, expected 2";
     }
     void rejectsBadInputWithFileAndLine()
