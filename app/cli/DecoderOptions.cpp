@@ -82,6 +82,8 @@ std::unique_ptr<io::protocol::FrameDecoder> decoderFromOptions(const QCommandLin
             throw UsageError{tr("--acc-unit: '%1' is not g or m/s2").arg(p.value(QStringLiteral("acc-unit")))};
         if (p.isSet(QStringLiteral("gyro-unit")) && !TextLineDecoder::parseGyroUnit(p.value(QStringLiteral("gyro-unit")), &o.gyroUnit))
             throw UsageError{tr("--gyro-unit: '%1' is not dps or rad/s").arg(p.value(QStringLiteral("gyro-unit")))};
+        o.accUnitGiven = p.isSet(QStringLiteral("acc-unit"));
+        o.gyroUnitGiven = p.isSet(QStringLiteral("gyro-unit"));
         if (p.isSet(QStringLiteral("time-unit")) && !TextLineDecoder::parseTimeUnit(p.value(QStringLiteral("time-unit")), &o.timeUnit))
             throw UsageError{tr("--time-unit: '%1' is not s, ms or us").arg(p.value(QStringLiteral("time-unit")))};
         o.prefix = p.value(QStringLiteral("prefix"));

@@ -33,6 +33,24 @@ namespace {
 
 Run cli(const QStringList &args) { return test::runCli(args); }
 
+QByteArray contents(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// The numbers of one CSV row, by header name.
+QMap<QString, double> row(const QByteArray &csv, int index)
+{
+    const QList<QByteArray> lines = csv.split('\n');
+    const QList<QByteArray> head = lines.value(0).trimmed().split(',');
+    const QList<QByteArray> f = lines.value(index + 1).trimmed().split(',');
+    QMap<QString, double> out;
+    for (int i = 0; i < head.size() && i < f.size(); ++i)
+        out.insert(QString::fromLatin1(head[i]), f[i].toDouble());
+    return out;
+}
+
 } // namespace
 
 class TestCliEvidence : public QObject
@@ -86,6 +104,38 @@ private Q_SLOTS:
             QVERIFY2(r.err.contains(line + (message.startsWith(QLatin1String("row")) ? message : QString())), qPrintable(r.err));
             QVERIFY2(r.err.contains(message), qPrintable(r.err));
         }
+    }
+
+    // 13. convert --protocol text reads simulate's and export's own CSV as what they are: SI, with the
+    //     header mapped, not counted as an unknown message.
+    void convertReadsSimulateAndExportHeadersInTheirUnits()
+    {
+        const QString sim = path(QStringLiteral("sim13.csv"));
+        QCOMPARE(cli({"simulate", "--duration", "2s", "--seed", "3", "-o", sim}).code, 0);
+        const QString db = path(QStringLiteral("conv.sqlite"));
+        const Run imported = cli({"import", "--db", db, "--unit", "U-13", sim});
+        QVERIFY2(imported.code == 0, qPrintable(imported.err));
+        const QString exported = path(QStringLiteral("exp13.csv"));
+        QCOMPARE(cli({"export", "--db", db, "--recording", imported.lastLine(), "-o", exported}).code, 0);
+        QVERIFY(contents(exported).startsWith("t [s],acc_x [m/s^2]"));
+
+        const auto original = row(contents(sim), 10);
+        for (const QString &input : {sim, exported}) {
+            const QString out = input + QStringLiteral(".converted.csv");
+            const Run r = cli({"convert", "--protocol", "text", input, "-o", out});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            QVERIFY2(r.err.contains(QLatin1String(" 0 unknown messages, 0 malformed")), qPrintable(r.err));
+            const auto converted = row(contents(out), 10);
+            for (const char *c : {"acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z"})
+                QVERIFY2(std::abs(converted.value(QLatin1String(c)) - original.value(QLatin1String(c))) < 1e-6,
+                         qPrintable(QStringLiteral("%1 %2: %3, simulate wrote %4").arg(input, QLatin1String(c))
+                                        .arg(converted.value(QLatin1String(c))).arg(original.value(QLatin1String(c)))));
+        }
+        // A unit given on the command line still applies to a header without one.
+        const Run g = cli({"convert", "--protocol", "text", "--acc-unit", "g", sim, "-o", path(QStringLiteral("g13.csv"))});
+        QCOMPARE(g.code, 0);
+        const double accZ = row(contents(path(QStringLiteral("g13.csv"))), 10).value(QStringLiteral("acc_z"));
+        QVERIFY2(std::abs(accZ / original.value(QStringLiteral("acc_z")) - 9.80665) < 1e-6, qPrintable(QString::number(accZ)));
     }
 };
 

@@ -4,6 +4,8 @@
 #include "io/protocol/Numbers.h"
 #include "units/Units.h"
 
+#include <QRegularExpression>
+
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -191,30 +193,56 @@ void TextLineDecoder::decode(SampleBlock &out)
     m_pos = i;
 }
 
+void TextLineDecoder::applyHeaderUnit(Role role, const QString &name, const QString &unit)
+{
+    const bool acc = role == AccX || role == AccY || role == AccZ;
+    const bool gyro = role == GyroX || role == GyroY || role == GyroZ;
+    if (!unit.isEmpty()) { // "acc_x [m/s^2]", "gyro_x (rad/s)", "t [ms]"
+        if (acc)
+            parseAccUnit(unit, &m_opt.accUnit);
+        else if (gyro)
+            parseGyroUnit(unit, &m_opt.gyroUnit);
+        else if (role == Time)
+            parseTimeUnit(unit, &m_opt.timeUnit);
+        return;
+    }
+    if (name.endsWith(QLatin1String("_g")))
+        m_opt.accUnit = AccUnit::G;
+    else if (name.endsWith(QLatin1String("_ms2")) || name.endsWith(QLatin1String("_mps2")))
+        m_opt.accUnit = AccUnit::MetrePerSecond2;
+    else if (name.endsWith(QLatin1String("_dps")) || name.endsWith(QLatin1String("_degs")))
+        m_opt.gyroUnit = GyroUnit::DegreePerSecond;
+    else if (name.endsWith(QLatin1String("_rads")))
+        m_opt.gyroUnit = GyroUnit::RadianPerSecond;
+    else if (name.endsWith(QLatin1String("_us")))
+        m_opt.timeUnit = TimeUnit::Microsecond;
+    else if (name.endsWith(QLatin1String("_ms")))
+        m_opt.timeUnit = TimeUnit::Millisecond;
+    else if (!m_opt.accUnitGiven && acc && name.startsWith(QLatin1String("acc_")))
+        m_opt.accUnit = AccUnit::MetrePerSecond2; // simulate's and export's own names are SI
+    else if (!m_opt.gyroUnitGiven && gyro && name.startsWith(QLatin1String("gyro_")))
+        m_opt.gyroUnit = GyroUnit::RadianPerSecond;
+}
+
 bool TextLineDecoder::tryHeader(const std::vector<Token> &tokens)
 {
+    static const QRegularExpression bracket(QStringLiteral(R"(^(.*?)\s*[\[\(]\s*(.*?)\s*[\]\)]$)"));
     std::vector<Role> roles;
+    std::vector<std::pair<QString, QString>> names; // name, bracketed unit
     int knownCount = 0;
     for (const auto &tok : tokens) {
+        QString name = lowerName(tok.first, tok.second), unit;
+        if (const auto m = bracket.match(name); m.hasMatch())
+            name = m.captured(1), unit = m.captured(2);
         bool known = false;
-        const QString name = lowerName(tok.first, tok.second);
         roles.push_back(roleFromName(name, &known));
         knownCount += known;
-        if (name.endsWith(QLatin1String("_g")))
-            m_opt.accUnit = AccUnit::G;
-        else if (name.endsWith(QLatin1String("_ms2")) || name.endsWith(QLatin1String("_mps2")))
-            m_opt.accUnit = AccUnit::MetrePerSecond2;
-        else if (name.endsWith(QLatin1String("_dps")) || name.endsWith(QLatin1String("_degs")))
-            m_opt.gyroUnit = GyroUnit::DegreePerSecond;
-        else if (name.endsWith(QLatin1String("_rads")))
-            m_opt.gyroUnit = GyroUnit::RadianPerSecond;
-        else if (name.endsWith(QLatin1String("_us")))
-            m_opt.timeUnit = TimeUnit::Microsecond;
-        else if (name.endsWith(QLatin1String("_ms")))
-            m_opt.timeUnit = TimeUnit::Millisecond;
+        names.emplace_back(name, unit);
     }
     if (knownCount == 0)
         return false;
+    for (std::size_t k = 0; k < roles.size(); ++k)
+        applyHeaderUnit(roles[k], names[k].first, names[k].second);
     // A header only replaces an automatic mapping; an explicit --columns wins.
     if (m_opt.columns.isEmpty()) {
         m_fromHeader = true;
@@ -306,9 +334,7 @@ void TextLineDecoder::handleLine(const char *s, std::size_t n, SampleBlock &out)
     // Positional numbers: a header line if none of the fields is a number.
     double v0;
     if (!tokens.empty() && !parseDouble(tokens[0].first, tokens[0].second, &v0)) {
-        if (tryHeader(tokens))
-            ++m_counters.unknownMessages; // a valid line, but not a sample
-        else
+        if (!tryHeader(tokens)) // a header is a valid line, neither a sample nor an unknown message
             ++m_counters.malformed;
         return;
     }

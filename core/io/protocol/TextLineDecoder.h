@@ -13,7 +13,9 @@ namespace imulab::io::protocol {
 ///  - Serial Plotter `label:value` pairs (`ax:0.012,ay:-0.004,az:1.003`);
 ///  - a record prefix such as Adafruit's `Uni:` followed by numbers.
 /// Columns are mapped by name (from `columns`, or from a header line, whose `_unit` suffixes such as
-/// `ax_g`, `gx_dps` or `t_us` override the declared units). An optional NMEA-style `*HH` suffix is an
+/// `ax_g`, `gx_dps` or `t_us`, or bracketed units such as `acc_x [m/s^2]`, `gyro_x (rad/s)`, override
+/// the declared units; imulab's own `acc_x … gyro_z` without a unit are SI unless units were given).
+/// A header line is not a sample and not an unknown message: it is not counted. An optional NMEA-style `*HH` suffix is an
 /// XOR of the bytes before '*'. CR LF or LF; blank lines are ignored; the partial first line one gets
 /// when opening a port mid-stream is rejected by its field count.
 class TextLineDecoder : public FrameDecoder
@@ -32,6 +34,10 @@ public:
         AccUnit accUnit = AccUnit::G;                   ///< Arduino_LSM9DS1 prints g
         GyroUnit gyroUnit = GyroUnit::DegreePerSecond;  ///< ... and °/s
         TimeUnit timeUnit = TimeUnit::Second;
+        /// The unit was given (a command-line option), so a header name without a unit does not
+        /// change it; otherwise imulab's own names (acc_x … gyro_z, as simulate writes them) are SI.
+        bool accUnitGiven = false;
+        bool gyroUnitGiven = false;
         QString prefix; ///< accept only records starting "PREFIX:" (e.g. "Uni"); empty = any
         /// Raw integer outputs: m/s² per count and rad/s per count, replacing the units when non-zero
         /// (Adafruit "Raw:" lines: 9.8/8192 and π/180/16).
@@ -63,6 +69,7 @@ protected:
 private:
     void handleLine(const char *s, std::size_t n, SampleBlock &out);
     bool tryHeader(const std::vector<std::pair<const char *, std::size_t>> &tokens);
+    void applyHeaderUnit(Role role, const QString &name, const QString &unit);
     void setRoles(const std::vector<Role> &roles);
     void emitValues(const double *values, const bool *present, SampleBlock &out);
 

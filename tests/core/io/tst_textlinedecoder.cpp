@@ -53,7 +53,7 @@ private Q_SLOTS:
             QCOMPARE(r.block.acc[k][0], f.value(acc[k]).toDouble() * units::kG);
             QCOMPARE(r.block.gyro[k][0], f.value(gyro[k]).toDouble() * units::kDegree);
         }
-        QCOMPARE(r.counters.unknownMessages, std::uint64_t(1)); // the header
+        QCOMPARE(r.counters.unknownMessages, std::uint64_t(0)); // a header is not an unknown message
     }
 
     void blankLinesAreIgnoredAndTheTruncatedFirstLineRejected()
