@@ -94,11 +94,15 @@ Settings parseSettings(const QCommandLineParser &p)
         s.columns = p.value(QStringLiteral("columns")).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (p.isSet(QStringLiteral("rate")) && p.isSet(QStringLiteral("tau0")))
         throw UsageError{tr("give --rate or --tau0, not both")};
+    // 1 ns … 31 years: beyond, τ² and the phase sums under- or overflow into nan.
+    constexpr double kLow = 1e-9, kHigh = 1e9;
     auto positive = [&](const QString &opt) {
         bool ok = false;
         const double v = p.value(opt).toDouble(&ok);
         if (!ok || !std::isfinite(v) || v <= 0)
             throw UsageError{tr("--%1: '%2' is not a positive number").arg(opt, p.value(opt))};
+        if (v < kLow || v > kHigh)
+            throw UsageError{tr("--%1: '%2' is outside %3 … %4").arg(opt, p.value(opt)).arg(kLow).arg(kHigh)};
         return v;
     };
     if (p.isSet(QStringLiteral("rate")))
@@ -216,6 +220,10 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
     c.result = analyzePhase(values, tau0, s.analysis);
     if (!c.result.error.isEmpty())
         throw InputError{tr("%1: column '%2': %3").arg(s.input, name, c.result.error)};
+    for (const auto &r : c.result.rows)
+        if (!std::isfinite(r.dev)) // never print nan as a result
+            throw InputError{tr("%1: column '%2': the deviation at τ = %3 s is not finite (values or τ0 out of range)")
+                                 .arg(s.input, name, number(r.tau))};
     std::vector<AllanRow> oadev;
     for (const auto &r : c.result.rows)
         if (r.estimator == Estimator::OADEV)
@@ -468,8 +476,7 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
             for (const auto &name : s.columns) {
                 const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
                 if (c < 0)
-                    throw InputError{tr("%1: no channel '%2' (acc_x … gyro_z, temp)")
-                                         .arg(tr("recording %1").arg(p.value(QStringLiteral("recording"))), name)};
+                    throw UsageError{tr("--columns: no channel '%1' (acc_x … gyro_z, temp)").arg(name)};
                 channels.push_back(c);
                 mask |= valueChannelBit(c);
             }
@@ -510,8 +517,8 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
         } else {
             for (const auto &c : s.columns) {
                 const int at = head.find(c.trimmed());
-                if (at < 0)
-                    throw InputError{tr("%1: no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
+                if (at < 0) // the option names what the file does not have: a command-line error
+                    throw UsageError{tr("--columns: %1 has no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
                         QStringList all;
                         for (const auto &col : head.columns)
                             all << col.name;

@@ -77,6 +77,16 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
     options.timeUnit = p.value(QStringLiteral("time-unit"));
     options.accelUnit = p.value(QStringLiteral("acc-unit"));
     options.gyroUnit = p.value(QStringLiteral("gyro-unit"));
+    const struct
+    {
+        const char *option, *quantity, *known;
+        QString value;
+    } units[] = {{"time-unit", "t", "s, ms, us", options.timeUnit},
+                 {"acc-unit", "acc", "m/s^2, g, mg", options.accelUnit},
+                 {"gyro-unit", "gyro", "rad/s, deg/s, deg/h", options.gyroUnit}};
+    for (const auto &u : units)
+        if (p.isSet(QLatin1String(u.option)) && !store::isKnownCsvUnit(QLatin1String(u.quantity), u.value))
+            throw UsageError{tr("--%1: '%2' is not %3").arg(QLatin1String(u.option), u.value, QLatin1String(u.known))};
 
     auto c = storecli::open(p, name(), err);
     if (!c)

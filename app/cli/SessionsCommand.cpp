@@ -36,12 +36,14 @@ int SessionsCommand::run(const QCommandLineParser &p, QTextStream &err) const
     if (!p.positionalArguments().isEmpty())
         throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
     const QString format = storecli::format(p);
+    store::SessionFilter filter;
+    filter.status = p.value(QStringLiteral("status"));
+    if (!filter.status.isEmpty() && !QStringList{"planned", "running", "complete", "aborted"}.contains(filter.status))
+        throw UsageError{tr("--status: '%1' is not planned, running, complete or aborted").arg(filter.status)};
     auto c = storecli::open(p, name(), err);
     if (!c)
         return Failed;
     store::UnitRepository units(c->db(), store::defaultActor());
-    store::SessionFilter filter;
-    filter.status = p.value(QStringLiteral("status"));
     if (p.isSet(QStringLiteral("unit"))) {
         const auto u = units.bySerial(p.value(QStringLiteral("unit")));
         if (!u) {

@@ -105,6 +105,9 @@ SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansFore
                         : units::normalGravity(s.env.latitude, numberOption(p, QStringLiteral("altitude"), -500, 9000));
 
     if (p.isSet(QStringLiteral("sequence"))) {
+        // A sequence has its own faces and dwells: a --position beside it would be ignored.
+        if (p.isSet(QStringLiteral("position")))
+            throw UsageError{tr("give --position or --sequence, not both (a sequence names its own faces)")};
         QString error;
         const auto parsed = sim::PoseSequence::parse(p.value(QStringLiteral("sequence")), &error);
         if (!parsed)

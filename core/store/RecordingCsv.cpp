@@ -77,6 +77,12 @@ std::optional<double> factor(const QString &quantity, QString unit)
     return std::nullopt;
 }
 
+} // namespace
+
+bool isKnownCsvUnit(const QString &quantity, const QString &unit) { return factor(quantity, unit.toLower()).has_value(); }
+
+namespace {
+
 struct Column
 {
     int index = -1;

@@ -19,6 +19,10 @@ struct CsvImportOptions
     std::optional<qint64> stepId;
 };
 
+/// Whether `unit` is one importRecordingCsv reads for `quantity` ("t", "acc", "gyro", "temp"), so a
+/// command can refuse a wrong --*-unit before it opens anything.
+bool isKnownCsvUnit(const QString &quantity, const QString &unit);
+
 /// Writes a recording as CSV (RFC 4180: CRLF line ends, C locale): one header line with units,
 /// `t [s],acc_x [m/s^2],acc_y [m/s^2],acc_z [m/s^2],gyro_x [rad/s],gyro_y [rad/s],gyro_z [rad/s][,temp [degC]],counter`,
 /// every value in the shortest text that reads back to the same double. Streams chunk by chunk;

@@ -137,6 +137,59 @@ private Q_SLOTS:
         const double accZ = row(contents(path(QStringLiteral("g13.csv"))), 10).value(QStringLiteral("acc_z"));
         QVERIFY2(std::abs(accZ / original.value(QStringLiteral("acc_z")) - 9.80665) < 1e-6, qPrintable(QString::number(accZ)));
     }
+
+    // 14. The same kind of wrong input is the same answer everywhere: a broken time column is exit 1 for
+    //     calibrate as for allan and import; a wrong option value is exit 2 with one line.
+    void wrongTimeAndWrongOptionValuesAreTheSameEverywhere_data()
+    {
+        QTest::addColumn<QByteArray>("times");
+        QTest::newRow("repeated t") << QByteArray("0.02");
+        QTest::newRow("backward t") << QByteArray("0.005");
+    }
+    void wrongTimeAndWrongOptionValuesAreTheSameEverywhere()
+    {
+        QFETCH(QByteArray, times);
+        QByteArray text = tableWith("0.001", 0);
+        text.replace("\n0.03,", "\n" + times + ","); // row 4: t equal to, or before, row 3's 0.02
+        const QString file = write(QStringLiteral("time-%1.csv").arg(QString::fromLatin1(times)), text);
+        const QString db = path(QStringLiteral("time.sqlite"));
+        for (const QStringList &args : {QStringList{"calibrate", file, "--method", "norm"}, QStringList{"allan", file},
+                                        QStringList{"import", "--db", db, "--unit", "U-14", file}}) {
+            const Run r = cli(args);
+            QVERIFY2(r.code == 1, qPrintable(args.first() + QLatin1String(": ") + r.err));
+            QCOMPARE(r.errLines(), 1);
+            QVERIFY2(r.err.contains(file + QLatin1String(":5: time does not increase")), qPrintable(r.err));
+        }
+    }
+    void optionValuesOutOfRangeAreCommandLineErrors_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("sessions --status") << QStringList{"sessions", "--status", "foo"} << "--status: 'foo'";
+        QTest::newRow("recordings --status") << QStringList{"recordings", "--status", "foo"} << "--status: 'foo'";
+        QTest::newRow("import --acc-unit") << QStringList{"import", "--unit", "U", "--acc-unit", "furlong", "TABLE"} << "--acc-unit: 'furlong'";
+        QTest::newRow("import --gyro-unit") << QStringList{"import", "--unit", "U", "--gyro-unit", "rpm", "TABLE"} << "--gyro-unit: 'rpm'";
+        QTest::newRow("allan --columns 99") << QStringList{"allan", "TABLE", "--columns", "99"} << "--columns:";
+        QTest::newRow("allan --columns name") << QStringList{"allan", "TABLE", "--columns", "gyro_q"} << "no column 'gyro_q'";
+        QTest::newRow("position and sequence") << QStringList{"simulate", "--position", "+x", "--sequence", "+x:1s,-x:1s"}
+                                               << "--position or --sequence";
+        QTest::newRow("allan --tau0 1e-200") << QStringList{"allan", "TABLE", "--tau0", "1e-200"} << "--tau0: '1e-200'";
+        QTest::newRow("allan --rate 1e300") << QStringList{"allan", "TABLE", "--rate", "1e300"} << "--rate: '1e300'";
+    }
+    void optionValuesOutOfRangeAreCommandLineErrors()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const QString table = write(QStringLiteral("ok14.csv"), tableWith("0.001", 0));
+        args.replaceInStrings(QStringLiteral("TABLE"), table);
+        if (args.first() != QLatin1String("allan") && args.first() != QLatin1String("simulate"))
+            args << QStringLiteral("--db") << path(QStringLiteral("options.sqlite")); // never the user's database
+        const Run r = cli(args);
+        QVERIFY2(r.code == 2, qPrintable(QString::number(r.code) + QLatin1Char(' ') + r.err + r.out));
+        QCOMPARE(r.errLines(), 1);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY(!r.out.contains(QLatin1String("nan")));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)

@@ -141,8 +141,19 @@ std::optional<Session> readSession(const QString &path, const SessionOptions &op
     if (s.gyro[0].empty() || s.gyro[1].empty() || s.gyro[2].empty())
         s.gyro = Channels{};
     const int ti = table->findAny({QStringLiteral("t"), QStringLiteral("t_s"), QStringLiteral("time")});
-    if (ti >= 0 && table->columns[std::size_t(ti)].numeric)
+    if (ti >= 0 && table->columns[std::size_t(ti)].numeric) {
         s.t = table->columns[std::size_t(ti)].values;
+        // As allan and import: a repeated or backward time is a broken file, not a rate to guess.
+        for (std::size_t i = 1; i < s.t.size(); ++i)
+            if (!(s.t[i] > s.t[i - 1])) {
+                *error = tr("%1:%2: time does not increase (%3 after %4)")
+                             .arg(path)
+                             .arg(table->lineOfRow[i])
+                             .arg(s.t[i], 0, 'g', 17)
+                             .arg(s.t[i - 1], 0, 'g', 17);
+                return std::nullopt;
+            }
+    }
     const int tempi = table->findAny({QStringLiteral("temp"), QStringLiteral("temperature")});
     if (tempi >= 0 && table->columns[std::size_t(tempi)].numeric)
         s.temperature = table->columns[std::size_t(tempi)].values;
