@@ -318,6 +318,23 @@ bool addNormFit(QJsonObject &o, const MultiPositionOptions &opt, const MethodCon
                          {QStringLiteral("trials"), trials}});
     o.insert(QStringLiteral("positions"), positionsJson(r->positions, f.calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(f.calibration, r->positions, c.physical));
+    o.insert(QStringLiteral("pose_constraint"),
+             QJsonObject{{QStringLiteral("rank"), r->constraint.rank},
+                         {QStringLiteral("parameters"), 9},
+                         {QStringLiteral("condition"), std::isfinite(r->constraint.condition) ? QJsonValue(r->constraint.condition)
+                                                                                               : QJsonValue()}});
+    if (!r->constraint.constrained()) {
+        // Six faces satisfy |a| = g for a whole family of misalignments: say so instead of printing one.
+        QJsonArray warnings = o.value(QStringLiteral("warnings")).toArray();
+        warnings.append(tr("the %1 static intervals determine only %2 of the 9 parameters (pose-design condition number %3, "
+                           "above %4): the misalignment and scale factors are fitted to noise; for axis-aligned faces use "
+                           "--method six or lsq, or add poses between the faces")
+                            .arg(r->intervals.size())
+                            .arg(r->constraint.rank)
+                            .arg(r->constraint.condition, 0, 'g', 3)
+                            .arg(PoseConstraint::kConditionLimit));
+        o.insert(QStringLiteral("warnings"), warnings);
+    }
     if (!c.session.gyro[0].empty()) {
         // imu_tk's gyro bias: the initial static period, with its up direction from the calibrated
         // accelerometer so the vertical Earth rate can be removed.
@@ -563,6 +580,8 @@ int CalibrateCommand::run(const QCommandLineParser &p, QTextStream &err) const
         err << prefix << error << '\n';
         return Failed;
     }
+    for (const auto &w : o.value(QStringLiteral("warnings")).toArray())
+        err << prefix << tr("warning: %1").arg(w.toString()) << '\n';
 
     const QByteArray bytes = format == QLatin1String("json") ? QJsonDocument(o).toJson(QJsonDocument::Indented)
                                                                : textReport(o).toUtf8();

@@ -51,6 +51,27 @@ QMap<QString, double> row(const QByteArray &csv, int index)
     return out;
 }
 
+QJsonObject json(const Run &r) { return QJsonDocument::fromJson(r.out.toUtf8()).object(); }
+
+/// The virtual paper unit through `dwells` (20 s each after 40 s on the first), 3 s turns, as simulate's CSV.
+void writePoses(const QString &path, const std::vector<sim::Pose> &poses)
+{
+    sim::PoseSequence seq;
+    seq.transition = 3;
+    for (const auto &p : poses)
+        seq.dwells.push_back({p, seq.dwells.empty() ? 40.0 : 20.0});
+    sim::VirtualImu imu(*sim::preset(QStringLiteral("paper")), sim::Environment::torino(), 4);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QTextStream out(&f);
+    out << "t,acc_x,acc_y,acc_z\n";
+    sim::runSequence(imu, seq, 100, [&](const SampleBlock &b) {
+        for (std::size_t i = 0; i < b.size(); ++i)
+            out << QString::asprintf("%.2f,%.7f,%.7f,%.7f\n", b.t[i], b.acc[0][i], b.acc[1][i], b.acc[2][i]);
+        return true;
+    });
+}
+
 } // namespace
 
 class TestCliEvidence : public QObject
@@ -189,6 +210,37 @@ private Q_SLOTS:
         QCOMPARE(r.errLines(), 1);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QVERIFY(!r.out.contains(QLatin1String("nan")));
+    }
+
+    // 15. Six axis-aligned faces do not constrain the norm fit's misalignment: it says so on stderr and
+    //     in the JSON instead of printing an angle as if it were measured; poses in between do not warn.
+    void normFitWarnsWhenSixFacesCannotConstrainIt()
+    {
+        const QString six = path(QStringLiteral("six15.csv"));
+        QCOMPARE(cli({"simulate", "--sequence", "+z:40s,+x:20s,-x:20s,+y:20s,-y:20s,+z:20s,-z:20s,+x:20s,-x:20s,+y:20s,-y:20s,-z:20s",
+                      "--transition", "3s", "--seed", "4", "-o", six}).code, 0);
+        const Run r = cli({"calibrate", six, "--method", "norm"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = json(r);
+        const QJsonArray warnings = o.value(QStringLiteral("warnings")).toArray();
+        QCOMPARE(warnings.size(), 1);
+        QVERIFY2(warnings[0].toString().contains(QLatin1String("only 6 of the 9 parameters")), qPrintable(warnings[0].toString()));
+        QVERIFY2(r.err.contains(QLatin1String("warning: ") + warnings[0].toString()), qPrintable(r.err));
+        QCOMPARE(o.value(QStringLiteral("pose_constraint")).toObject().value(QStringLiteral("rank")).toInt(), 6);
+
+        // Six faces level and six tilted 30° East, 20° North: twelve attitudes, every parameter constrained.
+        std::vector<sim::Pose> poses{sim::Pose{sim::Face::ZUp}};
+        for (double tilt : {0.0, 1.0})
+            for (sim::Face face : sim::kAllFaces)
+                poses.push_back(sim::Pose{face, tilt * 30 * M_PI / 180, tilt * 20 * M_PI / 180, 0});
+        const QString tumble = path(QStringLiteral("tumble15.csv"));
+        writePoses(tumble, poses);
+        const Run t = cli({"calibrate", tumble, "--method", "norm"});
+        QVERIFY2(t.code == 0, qPrintable(t.err));
+        const QJsonObject to = json(t);
+        QCOMPARE(to.value(QStringLiteral("pose_constraint")).toObject().value(QStringLiteral("rank")).toInt(), 9);
+        QVERIFY(!to.contains(QStringLiteral("warnings")));
+        QVERIFY2(!t.err.contains(QLatin1String("warning")), qPrintable(t.err));
     }
 };
 

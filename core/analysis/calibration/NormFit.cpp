@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <limits>
@@ -171,6 +172,30 @@ std::optional<NormFitResult> normFit(const std::vector<Eigen::Vector3d> &xs, dou
     return out;
 }
 
+PoseConstraint poseConstraint(const std::vector<Eigen::Vector3d> &poseMeans, const NormFitResult &fit, double g)
+{
+    Vec9 p;
+    p << fit.T(0, 1), fit.T(0, 2), fit.T(1, 2), fit.scale, fit.bias;
+    Eigen::VectorXd r;
+    Eigen::Matrix<double, Eigen::Dynamic, 9> J;
+    evaluate(p, poseMeans, g, r, &J);
+    PoseConstraint c;
+    c.condition = std::numeric_limits<double>::infinity();
+    if (J.rows() == 0)
+        return c;
+    // Unit columns: the parameters have different units (1, m/s² per input unit, input unit).
+    for (int j = 0; j < 9; ++j)
+        if (const double n = J.col(j).norm(); n > 0)
+            J.col(j) /= n;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    const Eigen::VectorXd sv = svd.singularValues();
+    for (Eigen::Index i = 0; i < sv.size(); ++i)
+        c.rank += sv[i] > sv[0] / PoseConstraint::kConditionLimit;
+    if (sv.size() == 9 && sv[8] > 0)
+        c.condition = sv[0] / sv[8];
+    return c;
+}
+
 std::size_t initialStaticSamples(const std::vector<double> &t, double seconds)
 {
     std::size_t i = 0;
@@ -254,6 +279,10 @@ std::optional<MultiPositionResult> multiPositionCalibration(const Channels &acc,
         Section s{QStringLiteral("static %1").arg(k + 1, 2, 10, QLatin1Char('0')), best.intervals[k].begin, best.intervals[k].end, std::nullopt};
         best.positions.push_back(positionStats(s, acc, none, {}));
     }
+    std::vector<Eigen::Vector3d> means;
+    for (const auto &pos : best.positions)
+        means.push_back(pos.mean);
+    best.constraint = poseConstraint(means, best.fit, o.g);
     return best;
 }
 

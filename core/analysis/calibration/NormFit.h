@@ -32,6 +32,19 @@ struct NormFitResult
 /// attitudes; fails with a reason when the problem is singular or does not converge.
 std::optional<NormFitResult> normFit(const std::vector<Eigen::Vector3d> &samples, double g, QString *error);
 
+/// How well static poses determine the nine parameters at a fitted point: the singular values of the
+/// Jacobian with one row per pose (its mean), columns scaled to unit length. The samples of one pose
+/// only repeat its equation, so six axis-aligned faces give rank 6, however long each is held: the
+/// remaining three directions (misalignment, scale) are then fitted to noise.
+struct PoseConstraint
+{
+    int rank = 0;          ///< singular values above kConditionLimit⁻¹ × the largest
+    double condition = 0;  ///< largest / smallest singular value (infinite below 9 poses or rank 9)
+    static constexpr double kConditionLimit = 100;
+    [[nodiscard]] bool constrained() const { return rank == 9; }
+};
+PoseConstraint poseConstraint(const std::vector<Eigen::Vector3d> &poseMeans, const NormFitResult &fit, double g);
+
 /// The whole unknown-orientation procedure on a recording: the reference variance of an initial static
 /// period, imu_tk's static-interval rule at threshold multipliers (default 2…10), per multiplier the
 /// intervals with at least `intervalSamples` samples, their first `intervalSamples` samples (or their
@@ -55,6 +68,7 @@ struct MultiPositionResult
     double threshold = 0;             ///< input unit²
     std::vector<StillInterval> intervals; ///< the static intervals used (≥ minIntervalLength), rows [begin, end)
     std::vector<PositionStats> positions; ///< statistics of each used interval
+    PoseConstraint constraint;            ///< of the used intervals' means, at the fit
     struct Trial
     {
         double multiplier = 0;
