@@ -214,6 +214,14 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
 {
     ColumnResult c{name, quantityForColumn(name), {}, {}, {}};
     if (!s.phase) {
+        // Counted in the rows the user gave, not in the phase points they become (one more).
+        for (Estimator e : s.analysis.estimators)
+            if (values.size() + 1 < std::size_t(stopRatio(e)))
+                throw InputError{tr("%1: column '%2': %3 too few for %4 (it needs at least %5)")
+                                     .arg(s.input, name,
+                                          values.size() == 1 ? tr("1 sample is") : tr("%1 samples are").arg(values.size()),
+                                          estimatorName(e))
+                                     .arg(stopRatio(e) - 1)};
         values.reserve(values.size() + 1);
         rateToPhaseInPlace(values, tau0);
     }

@@ -242,6 +242,26 @@ private Q_SLOTS:
         QVERIFY(!to.contains(QStringLiteral("warnings")));
         QVERIFY2(!t.err.contains(QLatin1String("warning")), qPrintable(t.err));
     }
+
+    // 16. Messages that say what is true, times that match the data, no duplicate import, no binary noise.
+    void migratingAnEmptyFileNamesNoMissingBackup()
+    {
+        const QString empty = write(QStringLiteral("empty.sqlite"), QByteArray());
+        const Run r = cli({"db", "migrate", "--db", empty});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(!r.err.contains(QLatin1String("kept as \n")) && !r.err.trimmed().endsWith(QLatin1String("kept as")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QLatin1String("was empty")), qPrintable(r.err));
+    }
+    void tooFewSamplesCountsTheRowsGiven()
+    {
+        const Run two = cli({"allan", write(QStringLiteral("two.csv"), "t,x\n0,1\n1,2\n")});
+        QCOMPARE(two.code, 1);
+        QVERIFY2(two.err.contains(QLatin1String("2 samples are too few for oadev")), qPrintable(two.err));
+        const Run one = cli({"allan", write(QStringLiteral("one.csv"), "x\n1\n"), "--rate", "1"});
+        QCOMPARE(one.code, 1);
+        QVERIFY2(one.err.contains(QLatin1String("1 sample is too few")), qPrintable(one.err));
+        QVERIFY(!one.err.contains(QLatin1String("1 samples")));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)

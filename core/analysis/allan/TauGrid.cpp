@@ -108,8 +108,10 @@ std::vector<std::size_t> TauGrid::averagingFactors(Estimator e, std::size_t phas
     std::sort(m.begin(), m.end());
     m.erase(std::unique(m.begin(), m.end()), m.end());
     if (m.empty() && error)
-        *error = tr("%1 samples are too few for %2 (it needs at least %3 phase points)")
-                     .arg(phasePoints).arg(estimatorName(e)).arg(stopRatio(e));
+        *error = (phasePoints == 1 ? tr("1 phase point is too few for %2 (it needs at least %3)")
+                                   : tr("%1 phase points are too few for %2 (it needs at least %3)").arg(phasePoints))
+                     .arg(estimatorName(e))
+                     .arg(stopRatio(e));
     return m;
 }
 
