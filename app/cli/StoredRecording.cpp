@@ -32,9 +32,18 @@ std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, 
             *error = tr("%1: no such lab database").arg(db);
         return std::nullopt;
     }
+    // Open the file first: an error about it names it once, not after "recording N in FILE" again.
+    QString why;
+    store::OpenOptions readOnly;
+    readOnly.create = readOnly.migrate = readOnly.recover = false;
+    const auto c = store::Connection::open(db, readOnly, &why);
+    if (!c) {
+        if (error)
+            *error = why;
+        return std::nullopt;
+    }
     StoredRecording r;
     r.description = tr("recording %1 in %2").arg(id).arg(db);
-    QString why;
     auto samples = store::readRecording(db, id, &why, &r.sampleRate, want);
     if (!samples) {
         if (error)
@@ -42,12 +51,8 @@ std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, 
         return std::nullopt;
     }
     r.samples = std::move(*samples);
-    store::OpenOptions readOnly;
-    readOnly.create = readOnly.migrate = readOnly.recover = false;
-    const auto c = store::Connection::open(db, readOnly, &why);
-    if (c)
-        r.segments = store::RecordingRepository(c->db(), store::defaultActor()).segments(id, &why);
-    if (!c || !why.isEmpty()) {
+    r.segments = store::RecordingRepository(c->db(), store::defaultActor()).segments(id, &why);
+    if (!why.isEmpty()) {
         if (error)
             *error = QStringLiteral("%1: %2").arg(r.description, why);
         return std::nullopt;

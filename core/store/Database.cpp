@@ -241,7 +241,15 @@ std::unique_ptr<Connection> Connection::open(const QString &path, const OpenOpti
     QString e;
     auto state = fileState(db, &e);
     if (!state) {
-        fail(error, tr("%1: not a readable SQLite database: %2").arg(path, e));
+        // SQLite keeps its WAL index beside the file, so a read-only folder fails even a read, with an
+        // error about writing: name the folder instead of calling the database unreadable.
+        const QFileInfo folder(QFileInfo(path).absolutePath());
+        if (!folder.isWritable())
+            fail(error, tr("%1: cannot open: its folder %2 is not writable, and SQLite needs to create %3-wal and %3-shm "
+                           "there (make the folder writable, or copy the database to one that is)")
+                            .arg(path, folder.filePath(), QFileInfo(path).fileName()));
+        else
+            fail(error, tr("%1: not a readable SQLite database: %2").arg(path, e));
         return nullptr;
     }
     auto refused = [&](const FileState &now) {

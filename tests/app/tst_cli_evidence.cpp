@@ -262,6 +262,50 @@ private Q_SLOTS:
         QVERIFY2(one.err.contains(QLatin1String("1 sample is too few")), qPrintable(one.err));
         QVERIFY(!one.err.contains(QLatin1String("1 samples")));
     }
+    void databaseOpenMessagesSayWhatIsWrongOnce()
+    {
+        const QString notDb = write(QStringLiteral("notes.sqlite"), QByteArray("these are my notes, not a database\n").repeated(200));
+        for (const QStringList &args : {QStringList{"units", "--db", notDb}, QStringList{"allan", "--db", notDb, "--recording", "1"},
+                                        QStringList{"calibrate", "--db", notDb, "--recording", "1"}}) {
+            const Run r = cli(args);
+            QCOMPARE(r.code, 1);
+            QCOMPARE(r.errLines(), 1);
+            QVERIFY2(r.err.count(notDb) == 1, qPrintable(r.err));
+        }
+    }
+    void aReadOnlyFolderIsNotCalledAnUnreadableDatabase()
+    {
+        // A folder its user cannot write to. Root writes anywhere, so as root the CLI runs as nobody.
+        QTemporaryDir base;
+        QVERIFY(QFile::setPermissions(base.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner |
+                                                       QFileDevice::ReadOther | QFileDevice::ExeOther));
+        const QString folder = base.filePath(QStringLiteral("ro"));
+        QVERIFY(QDir().mkpath(folder));
+        const QString db = folder + QStringLiteral("/lab.sqlite");
+        QCOMPARE(cli({"simulate", "--db", db, "--unit", "U-16", "--duration", "1s"}).code, 0);
+        QVERIFY(!QFile::exists(db + QStringLiteral("-shm")));
+        QVERIFY(QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::ExeOwner | QFileDevice::ReadOther |
+                                                  QFileDevice::ExeOther));
+        QFile::setPermissions(db, QFileDevice::ReadOwner | QFileDevice::ReadOther);
+        QString program = QStringLiteral(IMULAB_CLI_PATH);
+        QStringList args{QStringLiteral("recordings"), QStringLiteral("--db"), db};
+        if (::geteuid() == 0) {
+            if (QStandardPaths::findExecutable(QStringLiteral("setpriv")).isEmpty())
+                QSKIP("running as root without setpriv: no user for whom a folder is read-only");
+            args = QStringList{QStringLiteral("--reuid=65534"), QStringLiteral("--regid=65534"), QStringLiteral("--clear-groups"),
+                               program} + args;
+            program = QStringLiteral("setpriv");
+        }
+        QProcess p;
+        p.start(program, args);
+        QVERIFY(p.waitForFinished(60000));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        QCOMPARE(p.exitCode(), 1);
+        QCOMPARE(int(err.count(QLatin1Char('\n'))), 1);
+        QVERIFY2(!err.contains(QLatin1String("not a readable SQLite database")), qPrintable(err));
+        QVERIFY2(err.contains(QLatin1String("its folder ") + folder + QLatin1String(" is not writable")), qPrintable(err));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)
