@@ -168,18 +168,26 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
     while (digests.next())
         hash.addData(digests.value(0).toByteArray());
 
+    QString started = r->startedAt;
     QString ended = nowUtc();
-    if (status != QLatin1String("complete") && !tLast.isNull()) {
-        // After a crash the end is where the stored samples end, not when someone reopened the file.
-        const QDateTime start = QDateTime::fromString(r->startedAt, Qt::ISODateWithMs);
-        const double span = tLast.toDouble() - tFirst.toDouble();
-        if (start.isValid())
-            ended = start.addMSecs(static_cast<qint64>(std::llround(span * 1000.0))).toString(Qt::ISODateWithMs);
+    const QDateTime start = QDateTime::fromString(r->startedAt, Qt::ISODateWithMs);
+    if (!tLast.isNull() && start.isValid()) {
+        const QDateTime now = QDateTime::fromString(ended, Qt::ISODateWithMs);
+        const qint64 spanMs = std::llround((tLast.toDouble() - tFirst.toDouble()) * 1000.0);
+        const QDateTime dataEnd = start.addMSecs(spanMs);
+        if (dataEnd > now) {
+            // Made faster than real time (the virtual IMU, a replay): the times describe the data,
+            // which cannot have ended after it was stored, so it ends now and starts its span before.
+            started = now.addMSecs(-spanMs).toString(Qt::ISODateWithMs);
+        } else if (status != QLatin1String("complete")) {
+            // After a crash the end is where the stored samples end, not when someone reopened the file.
+            ended = dataEnd.toString(Qt::ISODateWithMs);
+        }
     }
-    Statement q(m_db, QStringLiteral("UPDATE recordings SET status = ?, error = ?, ended_at = ?, t_first = ?, t_last = ?, "
-                                     "sample_count = ?, chunk_count = ?, content_hash = ? WHERE id = ?"));
+    Statement q(m_db, QStringLiteral("UPDATE recordings SET status = ?, error = ?, started_at = ?, ended_at = ?, t_first = ?, "
+                                     "t_last = ?, sample_count = ?, chunk_count = ?, content_hash = ? WHERE id = ?"));
     const QString hex = QString::fromLatin1(hash.result().toHex());
-    if (!q.exec({status, message, ended, tFirst, tLast, samples, chunks, hex, id}))
+    if (!q.exec({status, message, started, ended, tFirst, tLast, samples, chunks, hex, id}))
         return fail(error, q.error());
     const QJsonObject details{{QStringLiteral("status"), status},
                               {QStringLiteral("samples"), samples},

@@ -306,6 +306,40 @@ private Q_SLOTS:
         QVERIFY2(!err.contains(QLatin1String("not a readable SQLite database")), qPrintable(err));
         QVERIFY2(err.contains(QLatin1String("its folder ") + folder + QLatin1String(" is not writable")), qPrintable(err));
     }
+    void simulatedRecordingsSpanTheirData()
+    {
+        const QString db = path(QStringLiteral("times.sqlite"));
+        QCOMPARE(cli({"simulate", "--db", db, "--unit", "U-16", "--duration", "600s", "--rate", "50"}).code, 0);
+        const QJsonArray list = QJsonDocument::fromJson(cli({"recordings", "--db", db, "--format", "json"}).out.toUtf8()).array();
+        QCOMPARE(list.size(), 1);
+        const QJsonObject rec = list[0].toObject();
+        const QDateTime start = QDateTime::fromString(rec.value(QStringLiteral("start")).toString(), Qt::ISODateWithMs);
+        const QDateTime end = QDateTime::fromString(rec.value(QStringLiteral("end")).toString(), Qt::ISODateWithMs);
+        QVERIFY(start.isValid() && end.isValid());
+        QVERIFY2(std::abs(start.msecsTo(end) / 1000.0 - 599.98) < 0.01, qPrintable(QString::number(start.msecsTo(end))));
+        QVERIFY2(end <= QDateTime::currentDateTimeUtc(), qPrintable(end.toString(Qt::ISODateWithMs)));
+    }
+    void anInterruptedSimulationDoesNotEndInTheFuture()
+    {
+        const QString db = path(QStringLiteral("interrupted.sqlite"));
+        QCOMPARE(cli({"simulate", "--db", db, "--unit", "U-16", "--duration", "60s"}).code, 0);
+        {
+            // A writer that died: the recording still open, as the store finds it after kill -9.
+            QString error;
+            auto c = store::Connection::open(db, {}, &error);
+            QVERIFY2(c, qPrintable(error));
+            store::Statement reopen(c->db(), QStringLiteral("UPDATE recordings SET status = 'recording', ended_at = NULL"));
+            QVERIFY(reopen.exec());
+        }
+        const Run check = cli({"recordings", "--db", db, "--format", "json"});
+        QVERIFY2(check.code == 0, qPrintable(check.err));
+        const QJsonObject rec = QJsonDocument::fromJson(check.out.toUtf8()).array()[0].toObject();
+        QCOMPARE(rec.value(QStringLiteral("status")).toString(), QStringLiteral("interrupted"));
+        const QDateTime start = QDateTime::fromString(rec.value(QStringLiteral("start")).toString(), Qt::ISODateWithMs);
+        const QDateTime end = QDateTime::fromString(rec.value(QStringLiteral("end")).toString(), Qt::ISODateWithMs);
+        QVERIFY2(end <= QDateTime::currentDateTimeUtc(), qPrintable(end.toString(Qt::ISODateWithMs)));
+        QVERIFY2(std::abs(start.msecsTo(end) / 1000.0 - 59.99) < 0.01, qPrintable(QString::number(start.msecsTo(end))));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)
