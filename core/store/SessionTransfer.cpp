@@ -107,6 +107,37 @@ std::vector<qint64> ids(const QSqlDatabase &db, const QString &sql, qint64 key, 
     return out;
 }
 
+/// A recording of `recordings` that `to` already holds: the same unit, start and content hash (a chain
+/// of the chunk digests, so the same samples). Empty when none; else "recording A is recording B of
+/// session C there". Importing a session file twice would otherwise duplicate every sample silently.
+QString alreadyThere(const QSqlDatabase &from, const QSqlDatabase &to, const std::vector<qint64> &recordings, QString *error)
+{
+    Statement mine(from, QStringLiteral("SELECT r.content_hash, r.started_at, u.serial FROM recordings r "
+                                        "JOIN units u ON u.id = r.unit_id WHERE r.id = ? AND r.sample_count > 0"));
+    Statement theirs(to, QStringLiteral("SELECT r.id, r.session_id FROM recordings r JOIN units u ON u.id = r.unit_id "
+                                        "WHERE r.content_hash = ? AND r.started_at = ? AND u.serial = ? ORDER BY r.id"));
+    for (qint64 id : recordings) {
+        if (!mine.exec({id})) {
+            fail(error, mine.error());
+            return {};
+        }
+        if (!mine.next() || mine.value(0).toString().isEmpty())
+            continue;
+        const QString hash = mine.value(0).toString(), serial = mine.value(2).toString();
+        if (!theirs.exec({hash, mine.value(1), serial})) {
+            fail(error, theirs.error());
+            return {};
+        }
+        if (theirs.next())
+            return tr("its recording %1 (unit %2, content %3…) is already there as recording %4 of session %5")
+                .arg(id)
+                .arg(serial, hash.left(12))
+                .arg(theirs.value(0).toLongLong())
+                .arg(theirs.value(1).isNull() ? tr("none") : theirs.value(1).toString());
+    }
+    return {};
+}
+
 } // namespace
 
 std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, const QSqlDatabase &to, qint64 sessionId,
@@ -136,6 +167,14 @@ std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, co
             fail(error, tr("recording %1 of session %2 is still being written; transfer it once it is closed").arg(r).arg(sessionId));
             return std::nullopt;
         }
+
+    QString checkError;
+    if (const QString there = alreadyThere(from, to, recordings, &checkError); !there.isEmpty() || !checkError.isEmpty()) {
+        fail(error, checkError.isEmpty() ? tr("session %1 of unit %2 is already in this lab database: %3; nothing was copied")
+                                               .arg(sessionId).arg(serial, there)
+                                         : checkError);
+        return std::nullopt;
+    }
 
     Transaction tx(to);
     if (!tx.active()) {

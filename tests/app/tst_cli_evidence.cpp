@@ -340,6 +340,32 @@ private Q_SLOTS:
         QVERIFY2(end <= QDateTime::currentDateTimeUtc(), qPrintable(end.toString(Qt::ISODateWithMs)));
         QVERIFY2(std::abs(start.msecsTo(end) / 1000.0 - 59.99) < 0.01, qPrintable(QString::number(start.msecsTo(end))));
     }
+    void importingTheSameSessionTwiceIsRefused()
+    {
+        const QString lab = path(QStringLiteral("twice-a.sqlite")), other = path(QStringLiteral("twice-b.sqlite"));
+        QCOMPARE(cli({"simulate", "--db", lab, "--unit", "S-16", "--duration", "2s"}).code, 0);
+        {
+            QString error;
+            auto c = store::Connection::open(lab, {}, &error);
+            QVERIFY2(c, qPrintable(error));
+            store::Session s;
+            s.unitId = store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("S-16"))->id;
+            QVERIFY(store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
+            store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
+            QVERIFY(attach.exec({s.id}));
+        }
+        const QString carrier = path(QStringLiteral("twice.imulab"));
+        QCOMPARE(cli({"export", "--db", lab, "--session", "1", "-o", carrier}).code, 0);
+        const Run first = cli({"import", "--db", other, carrier});
+        QVERIFY2(first.code == 0, qPrintable(first.err));
+        const Run second = cli({"import", "--db", other, carrier});
+        QCOMPARE(second.code, 1);
+        QCOMPARE(second.errLines(), 1);
+        QVERIFY2(second.err.contains(QLatin1String("already in this lab database")), qPrintable(second.err));
+        QVERIFY2(second.err.contains(QLatin1String("recording ") + first.lastLine()), qPrintable(second.err));
+        const QJsonArray sessions = QJsonDocument::fromJson(cli({"sessions", "--db", other, "--format", "json"}).out.toUtf8()).array();
+        QCOMPARE(sessions.size(), 1);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)

@@ -117,9 +117,20 @@ private Q_SLOTS:
         QCOMPARE(AuditLog(b->db(), QStringLiteral("t")).entries(QStringLiteral("session"), rep.sessionId).back().action,
                  QStringLiteral("import"));
 
-        // Importing again into a lab that knows the unit reuses it.
-        QVERIFY(SessionTransfer::importSessions(b->db(), carrier, &error));
+        // Importing the same file again is refused, naming the recording already there; nothing is added.
+        QVERIFY(!SessionTransfer::importSessions(b->db(), carrier, &error));
+        QVERIFY2(error.contains(QStringLiteral("already there as recording %1").arg(r->id)), qPrintable(error));
+        QCOMPARE(SessionRepository(b->db(), QStringLiteral("t")).list({}).size(), std::size_t(1));
+
+        // Another session of the same unit, into a lab that knows the unit, reuses it.
+        Session next;
+        next.unitId = UnitRepository(a->db(), QStringLiteral("t")).bySerial(QStringLiteral("AIS-7"))->id;
+        QVERIFY(SessionRepository(a->db(), QStringLiteral("t")).add(next, &error));
+        const QString second = dir.filePath(QStringLiteral("next.imulab"));
+        QVERIFY2(SessionTransfer::exportSession(a->db(), next.id, second, &error), qPrintable(error));
+        QVERIFY2(SessionTransfer::importSessions(b->db(), second, &error), qPrintable(error));
         QCOMPARE(UnitRepository(b->db(), QStringLiteral("t")).all().size(), std::size_t(2));
+        QCOMPARE(SessionRepository(b->db(), QStringLiteral("t")).list({}).size(), std::size_t(2));
     }
 
     void aSessionWithARecordingStillBeingWrittenIsNotExported()
