@@ -6,6 +6,8 @@
 
 #include <QCoreApplication>
 
+#include <cmath>
+
 namespace imulab::cli {
 
 namespace {
@@ -67,7 +69,9 @@ int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
     std::vector<QJsonObject> rows;
     for (const auto &r : list) {
         const auto u = units.byId(r.unitId);
-        const double duration = r.tFirst && r.tLast ? *r.tLast - *r.tFirst + 1.0 / r.sampleRate : 0.0;
+        // A difference of sample times carries binary noise (2.9699999999999998): to the microsecond.
+        const double duration =
+            r.tFirst && r.tLast ? std::round((*r.tLast - *r.tFirst + 1.0 / r.sampleRate) * 1e6) / 1e6 : 0.0;
         rows.push_back({{"id", r.id},
                         {"unit", u ? u->serial : QString()},
                         {"session", r.sessionId ? QJsonValue(*r.sessionId) : QJsonValue()},

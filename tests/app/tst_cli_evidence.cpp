@@ -366,6 +366,17 @@ private Q_SLOTS:
         const QJsonArray sessions = QJsonDocument::fromJson(cli({"sessions", "--db", other, "--format", "json"}).out.toUtf8()).array();
         QCOMPARE(sessions.size(), 1);
     }
+    void listingsPrintDurationsWithoutBinaryNoise()
+    {
+        const QString db = path(QStringLiteral("durations.sqlite"));
+        QCOMPARE(cli({"simulate", "--db", db, "--unit", "U-16", "--duration", "2.97s"}).code, 0);
+        const Run r = cli({"recordings", "--db", db});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QStringList lines = r.out.split(QStringLiteral("\r\n"));
+        const QStringList head = lines[0].split(QLatin1Char(','));
+        const QStringList fields = lines[1].split(QLatin1Char(','));
+        QCOMPARE(fields[head.indexOf(QStringLiteral("duration"))], QStringLiteral("2.97"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)
