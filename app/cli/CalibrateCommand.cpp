@@ -192,6 +192,18 @@ struct MethodContext
     bool physical;
 };
 
+/// The gyroscope keys of six and lsq (the same meaning and units).
+void insertGyroStatic(QJsonObject &o, const GyroStatic &gyro, const MethodContext &c)
+{
+    o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
+    o.insert(QStringLiteral("gyro_bias"), json(gyro.bias));
+    o.insert(QStringLiteral("gyro_g_sensitivity"), json(gyro.gSensitivity));
+    o.insert(QStringLiteral("gyro_g_sensitivity_unit"), gyroUnitName(c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
+    o.insert(QStringLiteral("earth_rate_removed"), gyro.earthRateRemoved);
+    if (gyro.earthRateRemoved)
+        o.insert(QStringLiteral("earth_rate_vertical_rad_s"), gyro.earthRateVertical);
+}
+
 bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, const MethodContext &c, QString *error)
 {
     SixPositionOptions opt;
@@ -220,15 +232,8 @@ bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, con
                          {QStringLiteral("bias"), json(r->sigmaBias)}});
     o.insert(QStringLiteral("positions"), positionsJson(r->positions, r->calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(r->calibration, r->positions, c.physical));
-    if (r->gyro) {
-        o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
-        o.insert(QStringLiteral("gyro_bias"), json(r->gyro->bias));
-        o.insert(QStringLiteral("gyro_g_sensitivity"), json(r->gyro->gSensitivity));
-        o.insert(QStringLiteral("gyro_g_sensitivity_unit"), gyroUnitName(c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
-        o.insert(QStringLiteral("earth_rate_removed"), r->gyro->earthRateRemoved);
-        if (r->gyro->earthRateRemoved)
-            o.insert(QStringLiteral("earth_rate_vertical_rad_s"), r->gyro->earthRateVertical);
-    }
+    if (r->gyro)
+        insertGyroStatic(o, *r->gyro, c);
     return true;
 }
 
@@ -262,6 +267,8 @@ bool addLeastSquares(QJsonObject &o, const std::vector<PositionStats> &stats, co
                          {QStringLiteral("scale_factor"), json(Eigen::Vector3d(r->sigmaM.diagonal()))}});
     o.insert(QStringLiteral("positions"), positionsJson(used, r->calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(r->calibration, used, c.physical));
+    if (const auto gyro = gyroLeastSquares(used, c.g, c.latitude))
+        insertGyroStatic(o, *gyro, c);
     return true;
 }
 
@@ -389,7 +396,9 @@ QString CalibrateCommand::details() const
         "needs a t column or --rate); --interval-samples is the number of samples taken from each interval "
         "(default 100, as imu_tk; 0 = interval means).\n\n"
         "Output: JSON (default) with method, g, unit, bias, bias_all_six, scale_factor, M, misalignment, "
-        "residual, positions, gravity_check, uncertainty, gyro_bias, intervals; or --format text.\n"
+        "residual, positions, gravity_check, uncertainty, gyro_bias and gyro_g_sensitivity (six, lsq), intervals "
+        "and pose_constraint (norm), warnings (when there are); or --format text. norm warns when its static "
+        "poses cannot determine the nine parameters (six axis-aligned faces give rank 6).\n"
         "Exit status 1 with the reason when the data cannot give a calibration (a position missing or twice, "
         "the wrong sign, too few static intervals, a singular fit).\n\n"
         "Example: imulab-cli calibrate six.csv --labels position --latitude 45.06 --altitude 240");

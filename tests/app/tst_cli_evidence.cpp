@@ -377,6 +377,35 @@ private Q_SLOTS:
         const QStringList fields = lines[1].split(QLatin1Char(','));
         QCOMPARE(fields[head.indexOf(QStringLiteral("duration"))], QStringLiteral("2.97"));
     }
+
+    // 17. lsq reports the gyroscope bias and g-sensitivity the docs promise, equal to six's on six faces.
+    void leastSquaresReportsTheGyroFigures()
+    {
+        const QString six = path(QStringLiteral("six17.csv"));
+        QCOMPARE(cli({"simulate", "--sequence", "+x:20s,-x:20s,+y:20s,-y:20s,+z:20s,-z:20s", "--transition", "5s", "--seed", "9",
+                      "--set", "gyro.bias=0.001,-0.002,0.003", "-o", six}).code, 0);
+        const Run s = cli({"calibrate", six, "--latitude", "45.06"});
+        const Run l = cli({"calibrate", six, "--method", "lsq", "--latitude", "45.06"});
+        QVERIFY2(s.code == 0 && l.code == 0, qPrintable(s.err + l.err));
+        const QJsonObject so = json(s), lo = json(l);
+        for (const char *key : {"gyro_bias", "gyro_g_sensitivity", "gyro_unit", "gyro_g_sensitivity_unit", "earth_rate_removed"})
+            QVERIFY2(lo.contains(QLatin1String(key)), key);
+        QCOMPARE(lo.value(QStringLiteral("gyro_unit")), so.value(QStringLiteral("gyro_unit")));
+        const QJsonArray b = lo.value(QStringLiteral("gyro_bias")).toArray(), sb = so.value(QStringLiteral("gyro_bias")).toArray();
+        for (int i = 0; i < 3; ++i) {
+            // Six pools the samples, lsq weighs the poses alike (the -z pose is 5 % longer): equal to
+            // well under the 0.2 mrad/s spread of the bias itself.
+            QVERIFY2(std::abs(b[i].toDouble()) > 1e-3, qPrintable(QString::number(b[i].toDouble())));
+            QVERIFY2(std::abs(b[i].toDouble() - sb[i].toDouble()) < 1e-5, qPrintable(QString::number(b[i].toDouble())));
+        }
+        const QJsonArray G = lo.value(QStringLiteral("gyro_g_sensitivity")).toArray();
+        const QJsonArray sG = so.value(QStringLiteral("gyro_g_sensitivity")).toArray();
+        QCOMPARE(G.size(), 3);
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                QVERIFY2(std::abs(G[r].toArray()[c].toDouble() - sG[r].toArray()[c].toDouble()) < 1e-12,
+                         qPrintable(QStringLiteral("G(%1,%2)").arg(r).arg(c)));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEvidence)

@@ -2,6 +2,7 @@
 
 #include "analysis/calibration/Calibration.h"
 #include "analysis/calibration/Position.h"
+#include "analysis/calibration/SixPosition.h"
 
 #include <optional>
 
@@ -25,5 +26,11 @@ struct LeastSquaresResult
 /// Every pose needs `up` (sensor-frame unit vector pointing up). Fails with a reason when there are
 /// fewer than 6 poses or when their orientations do not span three dimensions.
 std::optional<LeastSquaresResult> leastSquaresFit(const std::vector<PositionStats> &poses, double g, QString *error);
+
+/// The gyroscope figures of the same poses, by the same least squares: ω_k − Ω·sinφ·u_k = G·(g·u_k) + b_g,
+/// so G (rate per m/s² of specific force) and b_g mean what the six-position ones mean and equal them
+/// on the six standard poses of equal length. The vertical Earth rate is removed when `latitude` is
+/// given. Nullopt when a pose has no gyroscope mean or the poses do not span three dimensions.
+std::optional<GyroStatic> gyroLeastSquares(const std::vector<PositionStats> &poses, double g, std::optional<double> latitude);
 
 } // namespace imulab::calibration
