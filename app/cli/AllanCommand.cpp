@@ -96,11 +96,15 @@ Settings parseSettings(const QCommandLineParser &p)
         s.columns = p.value(QStringLiteral("columns")).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (p.isSet(QStringLiteral("rate")) && p.isSet(QStringLiteral("tau0")))
         throw UsageError{tr("give --rate or --tau0, not both")};
+    // 1 ns … 31 years: beyond, τ² and the phase sums under- or overflow into nan.
+    constexpr double kLow = 1e-9, kHigh = 1e9;
     auto positive = [&](const QString &opt) {
         bool ok = false;
         const double v = p.value(opt).toDouble(&ok);
         if (!ok || !std::isfinite(v) || v <= 0)
             throw UsageError{tr("--%1: '%2' is not a positive number").arg(opt, p.value(opt))};
+        if (v < kLow || v > kHigh)
+            throw UsageError{tr("--%1: '%2' is outside %3 … %4").arg(opt, p.value(opt)).arg(kLow).arg(kHigh)};
         return v;
     };
     if (p.isSet(QStringLiteral("rate")))
@@ -212,12 +216,24 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
 {
     ColumnResult c{name, quantityForColumn(name), {}, {}, {}};
     if (!s.phase) {
+        // Counted in the rows the user gave, not in the phase points they become (one more).
+        for (Estimator e : s.analysis.estimators)
+            if (values.size() + 1 < std::size_t(stopRatio(e)))
+                throw InputError{tr("%1: column '%2': %3 too few for %4 (it needs at least %5)")
+                                     .arg(s.input, name,
+                                          values.size() == 1 ? tr("1 sample is") : tr("%1 samples are").arg(values.size()),
+                                          estimatorName(e))
+                                     .arg(stopRatio(e) - 1)};
         values.reserve(values.size() + 1);
         rateToPhaseInPlace(values, tau0);
     }
     c.result = analyzePhase(values, tau0, s.analysis);
     if (!c.result.error.isEmpty())
         throw InputError{tr("%1: column '%2': %3").arg(s.input, name, c.result.error)};
+    for (const auto &r : c.result.rows)
+        if (!std::isfinite(r.dev)) // never print nan as a result
+            throw InputError{tr("%1: column '%2': the deviation at τ = %3 s is not finite (values or τ0 out of range)")
+                                 .arg(s.input, name, number(r.tau))};
     std::vector<AllanRow> oadev;
     for (const auto &r : c.result.rows)
         if (r.estimator == Estimator::OADEV)
@@ -400,7 +416,8 @@ QString AllanCommand::details() const
     return tr("INPUT is a text table: comma, semicolon, tab or whitespace separated, '#' comments, an optional "
               "header row. Without a header, columns are numbered from 1. A column named t or time gives the "
               "sample rate when --rate and --tau0 are absent; the other numeric columns are analysed unless "
-              "--columns picks some.\n\n"
+              "--columns picks some (a text column, with no number in it, is named on stderr and left out). A cell "
+              "that is not a number in a column of numbers is an error naming its row and column, wherever it is.\n\n"
               "--data rate (default): the columns are sensor outputs (m/s², rad/s, fractional frequency); they "
               "are integrated to phase once, after removing the mean, in extended precision.\n"
               "--data phase: the columns are already phase (time error, angle, velocity).\n\n"
@@ -459,8 +476,7 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
             for (const auto &name : s.columns) {
                 const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
                 if (c < 0)
-                    throw InputError{tr("%1: no channel '%2' (acc_x … gyro_z, temp)")
-                                         .arg(tr("recording %1").arg(p.value(QStringLiteral("recording"))), name)};
+                    throw UsageError{tr("--columns: no channel '%1' (acc_x … gyro_z, temp)").arg(name)};
                 channels.push_back(c);
                 mask |= valueChannelBit(c);
             }
@@ -488,16 +504,21 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
         const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
         QStringList names;
         if (s.columns.isEmpty()) {
+            QStringList text;
             for (std::size_t i = 0; i < head.columns.size(); ++i)
-                if (int(i) != timeAt && head.columns[i].numeric)
-                    names << head.columns[i].name;
+                if (int(i) != timeAt)
+                    (head.columns[i].numeric ? names : text) << head.columns[i].name;
             if (names.isEmpty())
-                throw InputError{tr("%1: no numeric data column").arg(s.input)};
+                throw InputError{text.isEmpty() ? tr("%1: no numeric data column").arg(s.input)
+                                                : tr("%1: no numeric data column (text: %2)").arg(s.input, text.join(QStringLiteral(", ")))};
+            // A label column is left out, but not silently.
+            for (const auto &t : text)
+                err << tr("imulab-cli allan: note: %1: column '%2' holds text, not analysed").arg(s.input, t) << '\n';
         } else {
             for (const auto &c : s.columns) {
                 const int at = head.find(c.trimmed());
-                if (at < 0)
-                    throw InputError{tr("%1: no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
+                if (at < 0) // the option names what the file does not have: a command-line error
+                    throw UsageError{tr("--columns: %1 has no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
                         QStringList all;
                         for (const auto &col : head.columns)
                             all << col.name;

@@ -193,6 +193,18 @@ struct MethodContext
     bool physical;
 };
 
+/// The gyroscope keys of six and lsq (the same meaning and units).
+void insertGyroStatic(QJsonObject &o, const GyroStatic &gyro, const MethodContext &c)
+{
+    o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
+    o.insert(QStringLiteral("gyro_bias"), json(gyro.bias));
+    o.insert(QStringLiteral("gyro_g_sensitivity"), json(gyro.gSensitivity));
+    o.insert(QStringLiteral("gyro_g_sensitivity_unit"), gyroUnitName(c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
+    o.insert(QStringLiteral("earth_rate_removed"), gyro.earthRateRemoved);
+    if (gyro.earthRateRemoved)
+        o.insert(QStringLiteral("earth_rate_vertical_rad_s"), gyro.earthRateVertical);
+}
+
 bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, const MethodContext &c, QString *error)
 {
     SixPositionOptions opt;
@@ -221,15 +233,8 @@ bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, con
                          {QStringLiteral("bias"), json(r->sigmaBias)}});
     o.insert(QStringLiteral("positions"), positionsJson(r->positions, r->calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(r->calibration, r->positions, c.physical));
-    if (r->gyro) {
-        o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
-        o.insert(QStringLiteral("gyro_bias"), json(r->gyro->bias));
-        o.insert(QStringLiteral("gyro_g_sensitivity"), json(r->gyro->gSensitivity));
-        o.insert(QStringLiteral("gyro_g_sensitivity_unit"), gyroUnitName(c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
-        o.insert(QStringLiteral("earth_rate_removed"), r->gyro->earthRateRemoved);
-        if (r->gyro->earthRateRemoved)
-            o.insert(QStringLiteral("earth_rate_vertical_rad_s"), r->gyro->earthRateVertical);
-    }
+    if (r->gyro)
+        insertGyroStatic(o, *r->gyro, c);
     return true;
 }
 
@@ -263,6 +268,8 @@ bool addLeastSquares(QJsonObject &o, const std::vector<PositionStats> &stats, co
                          {QStringLiteral("scale_factor"), json(Eigen::Vector3d(r->sigmaM.diagonal()))}});
     o.insert(QStringLiteral("positions"), positionsJson(used, r->calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(r->calibration, used, c.physical));
+    if (const auto gyro = gyroLeastSquares(used, c.g, c.latitude))
+        insertGyroStatic(o, *gyro, c);
     return true;
 }
 
@@ -319,6 +326,23 @@ bool addNormFit(QJsonObject &o, const MultiPositionOptions &opt, const MethodCon
                          {QStringLiteral("trials"), trials}});
     o.insert(QStringLiteral("positions"), positionsJson(r->positions, f.calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(f.calibration, r->positions, c.physical));
+    o.insert(QStringLiteral("pose_constraint"),
+             QJsonObject{{QStringLiteral("rank"), r->constraint.rank},
+                         {QStringLiteral("parameters"), 9},
+                         {QStringLiteral("condition"), std::isfinite(r->constraint.condition) ? QJsonValue(r->constraint.condition)
+                                                                                               : QJsonValue()}});
+    if (!r->constraint.constrained()) {
+        // Six faces satisfy |a| = g for a whole family of misalignments: say so instead of printing one.
+        QJsonArray warnings = o.value(QStringLiteral("warnings")).toArray();
+        warnings.append(tr("the %1 static intervals determine only %2 of the 9 parameters (pose-design condition number %3, "
+                           "above %4): the misalignment and scale factors are fitted to noise; for axis-aligned faces use "
+                           "--method six or lsq, or add poses between the faces")
+                            .arg(r->intervals.size())
+                            .arg(r->constraint.rank)
+                            .arg(r->constraint.condition, 0, 'g', 3)
+                            .arg(PoseConstraint::kConditionLimit));
+        o.insert(QStringLiteral("warnings"), warnings);
+    }
     if (!c.session.gyro[0].empty()) {
         // imu_tk's gyro bias: the initial static period, with its up direction from the calibrated
         // accelerometer so the vertical Earth rate can be removed.
@@ -373,7 +397,9 @@ QString CalibrateCommand::details() const
         "needs a t column or --rate); --interval-samples is the number of samples taken from each interval "
         "(default 100, as imu_tk; 0 = interval means).\n\n"
         "Output: JSON (default) with method, g, unit, bias, bias_all_six, scale_factor, M, misalignment, "
-        "residual, positions, gravity_check, uncertainty, gyro_bias, intervals; or --format text.\n"
+        "residual, positions, gravity_check, uncertainty, gyro_bias and gyro_g_sensitivity (six, lsq), intervals "
+        "and pose_constraint (norm), warnings (when there are); or --format text. norm warns when its static "
+        "poses cannot determine the nine parameters (six axis-aligned faces give rank 6).\n"
         "Exit status 1 with the reason when the data cannot give a calibration (a position missing or twice, "
         "the wrong sign, too few static intervals, a singular fit).\n\n"
         "Example: imulab-cli calibrate six.csv --labels position --latitude 45.06 --altitude 240");
@@ -564,6 +590,8 @@ int CalibrateCommand::run(const QCommandLineParser &p, QTextStream &err) const
         err << prefix << error << '\n';
         return Failed;
     }
+    for (const auto &w : o.value(QStringLiteral("warnings")).toArray())
+        err << prefix << tr("warning: %1").arg(w.toString()) << '\n';
 
     const QByteArray bytes = format == QLatin1String("json") ? QJsonDocument(o).toJson(QJsonDocument::Indented)
                                                                : textReport(o).toUtf8();
