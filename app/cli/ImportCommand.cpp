@@ -103,15 +103,19 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
             c.reset();
             for (const char *suffix : {"", "-wal", "-shm"})
                 QFile::remove(path + QLatin1String(suffix));
-            err << tr("imulab-cli import: nothing was imported; the new lab database %1 is removed again").arg(path) << '\n';
         }
         return Failed;
+    };
+    auto created = [&] {
+        if (opened.created)
+            err << tr("imulab-cli import: created new lab database %1").arg(c->path()) << '\n';
     };
     QString error;
     if (session) {
         const auto reports = store::SessionTransfer::importSessions(c->db(), file, &error);
         if (!reports)
             return failed(error);
+        created();
         for (const auto &r : *reports) {
             err << tr("imulab-cli import: session %1 with %2 recordings and %3 results")
                        .arg(r.sessionId).arg(r.recordingIds.size()).arg(r.results)
@@ -122,17 +126,19 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         return Ok;
     }
     std::optional<qint64> id;
+    bool ok = false;
     {
         store::Transaction tx(c->db());
-        if (!tx.active())
-            return failed(tx.error());
-        const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
-        if (!unit)
-            return failed(error);
-        id = store::importRecordingCsv(c->db(), c->path(), unit->id, file, options, &error);
-        if (!id || !tx.commit(&error))
-            return failed(error);
-    }
+        if (!tx.active()) {
+            error = tx.error();
+        } else if (const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
+            id = store::importRecordingCsv(c->db(), c->path(), unit->id, file, options, &error);
+            ok = id && tx.commit(&error);
+        }
+    } // rolled back here unless committed
+    if (!ok)
+        return failed(error);
+    created();
     std::printf("%lld\n", static_cast<long long>(*id));
     return Ok;
 }

@@ -73,7 +73,7 @@ std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const 
     auto c = store::Connection::open(databasePath(parser), options, &error, &report);
     if (!c)
         err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
-    else if (report.created)
+    else if (report.created && !reportOut) // a caller that asks for the report says it when it is true
         err << tr("imulab-cli %1: created new lab database %2").arg(command, c->path()) << '\n';
     return c;
 }

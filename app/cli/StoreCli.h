@@ -22,7 +22,8 @@ QString databasePath(const QCommandLineParser &parser);
 /// An existing lab database: listings, exports and analyses never create one.
 store::OpenOptions existingDatabase();
 /// Opens the database or prints "imulab-cli COMMAND: reason" and returns null. Only commands that
-/// record or import pass options with `create`; they then say when the file is new.
+/// record or import pass options with `create`; a new file is announced here, or, when the caller
+/// takes the `report`, by the caller once it is sure to keep it.
 std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const QString &command, QTextStream &err,
                                         const store::OpenOptions &options = existingDatabase(),
                                         store::OpenReport *report = nullptr);

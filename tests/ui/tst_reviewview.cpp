@@ -13,6 +13,7 @@
 #include "store/RecordingReader.h"
 #include "store/RecordingRepository.h"
 #include "store/RecordingWriter.h"
+#include "store/Sql.h"
 #include "store/UnitRepository.h"
 #include "units/BrowserModels.h"
 #include "units/UnitsBrowser.h"
@@ -27,6 +28,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QLabel>
 #include <QTest>
 
 #include <cmath>
@@ -135,6 +137,38 @@ private Q_SLOTS:
         QCOMPARE(v->recordingId(), selector->itemData(other).toLongLong());
         QVERIFY(loaded.wait(10000));
         QCOMPARE(v->spanEnd(), *v->recording().tLast);
+    }
+
+    void aDamagedRecordingIsShownAsDamaged()
+    {
+        // A copy of the lab with one chunk's stored samples altered (the trigger that forbids it is
+        // dropped in the copy only): the overview still comes from the summaries, the review says damaged.
+        const QString copy = m_dir.filePath(QStringLiteral("damaged.sqlite"));
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(m_path, copy));
+        {
+            QString error;
+            store::OpenOptions o;
+            o.create = false;
+            auto c = store::Connection::open(copy, o, &error);
+            QVERIFY2(c, qPrintable(error));
+            store::Statement drop(c->db(), QStringLiteral("DROP TRIGGER chunks_immutable"));
+            QVERIFY(drop.exec());
+            store::Statement flip(c->db(), QStringLiteral("UPDATE chunks SET data = zeroblob(length(data)) "
+                                                           "WHERE recording_id = ? AND seq = 300"));
+            QVERIFY(flip.exec({m_static}));
+        }
+        ui::LabDatabase db;
+        QVERIFY(db.open(copy));
+        ui::ReviewView v(&db);
+        v.resize(1200, 700);
+        v.show();
+        QVERIFY(v.openRecording(m_static));
+        auto *info = v.findChild<QLabel *>(QStringLiteral("reviewInfo"));
+        QVERIFY(info);
+        QTRY_VERIFY_WITH_TIMEOUT(info->text().startsWith(QLatin1String("Damaged")), 10000);
+        QVERIFY2(info->text().contains(QLatin1String("300.000 s")), qPrintable(info->text()));
+        QTRY_VERIFY(!v.isLoading());
     }
 
     void theDisplayUnitsApplyToTheReview()

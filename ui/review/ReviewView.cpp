@@ -392,6 +392,8 @@ bool ReviewView::open(qint64 id, bool reportProblems)
     if (const int i = m_list->findData(id); i >= 0)
         m_list->setCurrentIndex(i);
     const double seconds = *r->tLast - *r->tFirst;
+    m_info->setStyleSheet(QString());
+    m_info->setToolTip(QString());
     m_info->setText(tr("%1 samples at %2 Hz over %3 — %4").arg(QLocale().toString(r->sampleCount))
                         .arg(r->sampleRate)
                         .arg(seconds >= 3600 ? tr("%1 h").arg(seconds / 3600, 0, 'f', 2) : tr("%1 min").arg(seconds / 60, 0, 'f', 1))
@@ -415,6 +417,23 @@ bool ReviewView::open(qint64 id, bool reportProblems)
                 drawOverview(*o);
             else
                 Q_EMIT problem(e);
+        });
+    });
+    // Then every chunk against its digest: the overview comes from summaries written beside the
+    // samples, so a damaged recording would otherwise look whole here.
+    post([this, path, id](Worker &w) {
+        QString e;
+        const bool intact = w.ensure(path, &e) && store::RecordingReader(w.connection->db()).verify(id, &e);
+        QMetaObject::invokeMethod(this, [this, intact, e, id] {
+            --m_pending;
+            if (id != m_recording.id || intact)
+                return;
+            m_info->setText(tr("Damaged — %1").arg(e));
+            m_info->setToolTip(tr("The stored samples do not match their SHA-256 digests or are missing: "
+                                  "no analysis or export of this recording is made from them."));
+            m_info->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+            for (QPushButton *b : {m_export, m_allan})
+                b->setEnabled(false);
         });
     });
     m_spanRect->setVisible(true);
