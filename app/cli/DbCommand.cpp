@@ -60,14 +60,11 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
                                          {"version_before", report.versionBefore},
                                          {"version_after", report.versionAfter},
                                          {"backup", report.backupPath}}});
-        // An empty file gets its schema with no backup: there was nothing to keep.
+        // An empty file is refused by Connection::open (only recording and importing create a lab).
         err << (report.versionBefore == report.versionAfter ? tr("imulab-cli db migrate: %1 is already at schema version %2")
                                                                   .arg(path).arg(report.versionAfter)
-                : report.backupPath.isEmpty()
-                    ? tr("imulab-cli db migrate: %1 was empty; it now has schema version %2 (no backup, nothing to keep)")
-                          .arg(path).arg(report.versionAfter)
-                    : tr("imulab-cli db migrate: %1 migrated from schema version %2 to %3; the old file is kept as %4")
-                          .arg(path).arg(report.versionBefore).arg(report.versionAfter).arg(report.backupPath))
+                                                            : tr("imulab-cli db migrate: %1 migrated from schema version %2 to %3; the old file is kept as %4")
+                                                                  .arg(path).arg(report.versionBefore).arg(report.versionAfter).arg(report.backupPath))
             << '\n';
         return Ok;
     }

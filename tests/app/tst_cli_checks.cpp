@@ -247,10 +247,12 @@ private Q_SLOTS:
     void migratingAnEmptyFileNamesNoMissingBackup()
     {
         const QString empty = write(QStringLiteral("empty.sqlite"), QByteArray());
+        // Not a lab database, and migrating must not make it one (only recording and importing create one).
         const Run r = cli({"db", "migrate", "--db", empty});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
-        QVERIFY2(!r.err.contains(QLatin1String("kept as \n")) && !r.err.trimmed().endsWith(QLatin1String("kept as")), qPrintable(r.err));
-        QVERIFY2(r.err.contains(QLatin1String("was empty")), qPrintable(r.err));
+        QVERIFY2(r.code == 1, qPrintable(r.err));
+        QVERIFY2(!r.err.contains(QLatin1String("kept as")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QLatin1String("empty file")), qPrintable(r.err));
+        QCOMPARE(QFileInfo(empty).size(), 0);
     }
     void tooFewSamplesCountsTheRowsGiven()
     {
