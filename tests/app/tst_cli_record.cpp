@@ -219,6 +219,35 @@ private Q_SLOTS:
                      qPrintable(QStringLiteral("sample %1: %2 s after the one before").arg(i).arg(s.samples.t[i] - s.samples.t[i - 1])));
     }
 
+    void aBurstWithoutADeviceClockIsSpreadAtTheNominalRateAndNoted()
+    {
+        // Text lines with no time column: the 150 lines the port held arrive in one read, stamped with
+        // one instant; the recording spreads them at the rate given and notes a burst segment.
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("lab.sqlite"));
+        PtyDevice pty(dir.filePath(QStringLiteral("ttyIMU0")));
+        QVERIFY(pty.plugIn());
+        std::string lines;
+        for (int i = 0; i < 150; ++i)
+            lines += "0.01,0.02,9.80,0.001,0.002,0.003\n";
+        QVERIFY(pty.write(lines));
+        RecordProcess rec({QStringLiteral("--port"), pty.linkPath(), QStringLiteral("--protocol"), QStringLiteral("text"),
+                           QStringLiteral("--columns"), QStringLiteral("ax,ay,az,gx,gy,gz"), QStringLiteral("--rate"),
+                           QStringLiteral("100"), QStringLiteral("--unit"), QStringLiteral("TEXT-1"), QStringLiteral("--db"), db});
+        QVERIFY(rec.waitForLine(QStringLiteral(" 150 samples (")));
+        rec.signal(SIGINT);
+        const CliRun r = rec.finish();
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Stored s = readBack(db, r.lastLine().toLongLong());
+        QCOMPARE(s.samples.size(), std::size_t(150));
+        for (std::size_t i = 1; i < s.samples.size(); ++i)
+            QVERIFY2(std::abs(s.samples.t[i] - s.samples.t[i - 1] - 0.01) < 1e-9,
+                     qPrintable(QStringLiteral("sample %1: %2 s after the one before").arg(i).arg(s.samples.t[i] - s.samples.t[i - 1])));
+        QCOMPARE(s.segments.size(), std::size_t(1));
+        QCOMPARE(s.segments[0].kind, QStringLiteral("burst"));
+        QVERIFY2(s.segments[0].label.startsWith(QLatin1String("150 samples")), qPrintable(s.segments[0].label));
+    }
+
     void aDeviceLostUntilTheStopIsAGapToTheEnd()
     {
         QTemporaryDir dir;
