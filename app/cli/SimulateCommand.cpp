@@ -28,6 +28,9 @@ namespace imulab::cli {
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::SimulateCommand", s); }
 
+/// "1 sample", "600 samples".
+QString samplesText(qint64 n) { return n == 1 ? tr("1 sample") : tr("%1 samples").arg(n); }
+
 /// Bytes of CSV a simulation writes, a little under what it takes (rows of shortest round-trip
 /// doubles: about 19 characters a value), so that only an output that surely cannot fit is refused.
 qint64 csvBytesEstimate(const sim::ImuModel &model, double seconds)
@@ -92,8 +95,8 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
         t += length;
     }
     const auto stored = recordings.byId(r.id);
-    err << tr("imulab-cli simulate: %1 samples (%2 dropped) of unit %3 stored as recording %4 in %5")
-               .arg(stored ? stored->sampleCount : 0)
+    err << tr("imulab-cli simulate: %1 (%2 dropped) of unit %3 stored as recording %4 in %5")
+               .arg(samplesText(stored ? stored->sampleCount : 0))
                .arg(imu.samplesDropped())
                .arg(unit->serial)
                .arg(r.id)
@@ -173,8 +176,8 @@ int SimulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
             << '\n';
         return Failed;
     }
-    err << tr("imulab-cli simulate: %1 samples (%2 dropped), %3 at %4 Hz, preset %5%6, seed %7, %8 in %9 s")
-               .arg(writer.rowsWritten())
+    err << tr("imulab-cli simulate: %1 (%2 dropped), %3 at %4 Hz, preset %5%6, seed %7, %8 in %9 s")
+               .arg(samplesText(qint64(writer.rowsWritten())))
                .arg(imu.samplesDropped())
                .arg(units::formatDuration(seq.totalDuration()))
                .arg(model->sampleRate)

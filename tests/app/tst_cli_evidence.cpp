@@ -347,6 +347,14 @@ private Q_SLOTS:
         QVERIFY2(ok.err.contains(QLatin1String("created new lab database")), qPrintable(ok.err));
     }
 
+    void oneSampleIsOneSample()
+    {
+        const auto r = runCli({"simulate", "--duration", "0.01s", "-o", path(QStringLiteral("one.csv"))});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.err.contains(QLatin1String("simulate: 1 sample (")) && !r.err.contains(QLatin1String("1 samples")),
+                 qPrintable(r.err));
+    }
+
     void recordRefusesWhatIsNotASerialPort_data()
     {
         QTest::addColumn<QString>("port");
