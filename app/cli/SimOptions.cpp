@@ -108,6 +108,8 @@ SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansFore
         // A sequence has its own faces and dwells: a --position beside it would be ignored.
         if (p.isSet(QStringLiteral("position")))
             throw UsageError{tr("give --position or --sequence, not both (a sequence names its own faces)")};
+        if (p.isSet(QStringLiteral("duration")) && !zeroDurationMeansForever) // record and emulate: how long to run
+            throw UsageError{tr("give --duration or --sequence, not both (a sequence gives each dwell its own duration)")};
         QString error;
         const auto parsed = sim::PoseSequence::parse(p.value(QStringLiteral("sequence")), &error);
         if (!parsed)
@@ -115,6 +117,8 @@ SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansFore
         s.sequence = *parsed;
         s.sequence.transition = durationOption(p, QStringLiteral("transition"));
     } else {
+        if (p.isSet(QStringLiteral("transition")))
+            throw UsageError{tr("--transition is the turn between the positions of a --sequence; there is none here")};
         const auto face = sim::parseFace(p.value(QStringLiteral("position")));
         if (!face)
             throw UsageError{tr("--position: '%1' is not one of +x -x +y -y +z -z").arg(p.value(QStringLiteral("position")))};

@@ -355,6 +355,22 @@ private Q_SLOTS:
                  qPrintable(r.err));
     }
 
+    void optionsThatWouldBeIgnoredAreRefused_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("--duration with --sequence")
+            << QStringList{"simulate", "--sequence", "+x:2s,-x:2s", "--duration", "12h", "-o", "-"};
+        QTest::newRow("--transition without --sequence") << QStringList{"simulate", "--transition", "3s", "-o", "-"};
+    }
+    void optionsThatWouldBeIgnoredAreRefused()
+    {
+        QFETCH(QStringList, args);
+        const auto r = runCli(args);
+        QCOMPARE(r.code, 2);
+        QCOMPARE(r.errLines(), 1);
+        QVERIFY(r.out.isEmpty());
+    }
+
     void recordRefusesWhatIsNotASerialPort_data()
     {
         QTest::addColumn<QString>("port");
