@@ -81,16 +81,10 @@ std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const 
 bool writeOutput(const QString &path, const QByteArray &bytes, const QString &command, QTextStream &err)
 {
     QString error;
-    platform::OutputFile::Options o;
-    o.expectedBytes = bytes.size();
-    auto out = platform::OutputFile::open(path, o, &error);
-    if (out)
-        out->write(bytes); // a failure is kept for commit()
-    if (!out || !out->commit(&error)) {
-        err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
-        return false;
-    }
-    return true;
+    if (platform::OutputFile::writeAll(path, bytes, &error))
+        return true;
+    err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
+    return false;
 }
 
 QString format(const QCommandLineParser &parser)
@@ -119,11 +113,8 @@ bool printRows(const QString &format, const QStringList &columns, const std::vec
         }
         out = (lines.join(QStringLiteral("\r\n")) + QStringLiteral("\r\n")).toUtf8();
     }
-    QString error;
-    const auto stream = platform::OutputFile::open(QString(), &error);
-    if (stream)
-        stream->write(out);
-    return stream && stream->commit(&error);
+    QString error; // main() reports a failed standard output
+    return platform::OutputFile::writeAll(QString(), out, &error);
 }
 
 qint64 idOption(const QCommandLineParser &parser, const QString &option)

@@ -65,15 +65,9 @@ int main(int argc, char **argv)
     QTextStream out(&text), err(stderr);
     const int status = run(app, out, err);
     out.flush();
-    if (!text.isEmpty() && status == Ok) {
-        QString error;
-        const auto stream = imulab::platform::OutputFile::open(QString(), &error);
-        if (stream)
-            stream->write(text.toUtf8());
-        if (!stream || !stream->commit(&error)) {
-            err << QStringLiteral("imulab-cli: %1").arg(error) << '\n';
-            return Failed;
-        }
+    if (QString error; !text.isEmpty() && status == Ok && !imulab::platform::OutputFile::writeAll(QString(), text.toUtf8(), &error)) {
+        err << QStringLiteral("imulab-cli: %1").arg(error) << '\n';
+        return Failed;
     }
     return checkedStandardOutput(status, err);
 }

@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLoggingCategory>
+#include <QScopedValueRollback>
 #include <QSerialPortInfo>
 
 #include <cmath>
@@ -247,8 +248,11 @@ bool SerialWorker::configure()
 
 void SerialWorker::onReadyRead()
 {
-    if (m_lost)
+    // waitForReadyRead() below may emit readyRead() again: the nested call would decode newer bytes
+    // before these. What it would have read stays in the port's buffer for the loop's next readAll().
+    if (m_lost || m_reading)
         return;
+    const QScopedValueRollback<bool> reading(m_reading, true);
     QByteArray data = m_port->readAll();
     if (data.isEmpty())
         return;

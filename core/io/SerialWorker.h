@@ -75,6 +75,7 @@ private:
     double m_periodAtLoss = 0;
     bool m_reportedOpenFailure = false;
     bool m_lost = false;
+    bool m_reading = false; ///< inside onReadyRead(), which must not nest
     std::uint64_t m_otherErrors = 0;
     QString m_lastError;
 };

@@ -261,6 +261,17 @@ std::unique_ptr<OutputFile> OutputFile::open(const QString &path, const Options 
     return out;
 }
 
+bool OutputFile::writeAll(const QString &path, const QByteArray &bytes, QString *error)
+{
+    Options o;
+    o.expectedBytes = bytes.size();
+    const auto out = open(path, o, error);
+    if (!out)
+        return false;
+    out->write(bytes); // a failure is kept for commit()
+    return out->commit(error);
+}
+
 OutputFile::~OutputFile()
 {
     if (!m_committed)

@@ -31,6 +31,8 @@ public:
     /// Null with a one-line reason when the target is refused or cannot be opened.
     static std::unique_ptr<OutputFile> open(const QString &path, const Options &options, QString *error);
     static std::unique_ptr<OutputFile> open(const QString &path, QString *error) { return open(path, Options{}, error); }
+    /// The whole of `bytes` to `path` ("" or "-": standard output): open, write, commit.
+    static bool writeAll(const QString &path, const QByteArray &bytes, QString *error);
     ~OutputFile(); ///< removes the temporary file unless commit() succeeded
     OutputFile(const OutputFile &) = delete;
     OutputFile &operator=(const OutputFile &) = delete;

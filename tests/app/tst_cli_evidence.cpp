@@ -5,10 +5,7 @@
 // database; a failed import leaves nothing; `record` refuses what is not a serial port.
 #include "TestSupport.h"
 
-#include "store/Database.h"
-#include "store/SessionRepository.h"
-#include "store/Sql.h"
-#include "store/UnitRepository.h"
+#include "core/store/SessionTestSupport.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -129,15 +126,9 @@ private Q_SLOTS:
         const auto sixStored = runCli({"simulate", "--preset", "paper", "--sequence", "+x:20s,-x:20s,+y:20s,-y:20s,+z:20s,-z:20s",
                                        "--transition", "2s", "--unit", "EV-1", "--db", m_lab});
         QCOMPARE(sixStored.lastLine(), QStringLiteral("2"));
-        // A session holding the recording, for `export --session`.
+        // A session holding the recordings, for `export --session`.
         QString error;
-        auto c = imulab::store::Connection::open(m_lab, {}, &error);
-        QVERIFY2(c, qPrintable(error));
-        imulab::store::Session s;
-        s.unitId = imulab::store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("EV-1"))->id;
-        QVERIFY(imulab::store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
-        imulab::store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
-        QVERIFY(attach.exec({s.id}));
+        QVERIFY2(putRecordingsInNewSession(m_lab, QStringLiteral("EV-1"), &error), qPrintable(error));
     }
 
     void outputOntoTheLabDatabaseIsRefused_data()

@@ -1,6 +1,7 @@
 // Runs the real imulab-cli against lab databases: db info/check/migrate, the listings, export and
 // import (CSV and session files), simulate into the store, and the command-line contracts.
 #include "TestSupport.h"
+#include "core/store/SessionTestSupport.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/SessionRepository.h"
@@ -143,13 +144,7 @@ private Q_SLOTS:
         QCOMPARE(cli({"simulate", "--db", labA, "--unit", "S-1", "--duration", "2s"}).code, 0);
         {
             QString error;
-            auto c = imulab::store::Connection::open(labA, {}, &error);
-            QVERIFY2(c, qPrintable(error));
-            imulab::store::Session s;
-            s.unitId = imulab::store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("S-1"))->id;
-            QVERIFY(imulab::store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
-            imulab::store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
-            QVERIFY(attach.exec({s.id}));
+            QVERIFY2(imulab::test::putRecordingsInNewSession(labA, QStringLiteral("S-1"), &error), qPrintable(error));
         }
         QCOMPARE(cli({"simulate", "--db", labB, "--unit", "OTHER", "--duration", "1s"}).code, 0);
         const QString carrier = m_dir.filePath(QStringLiteral("s.imulab"));
@@ -215,13 +210,7 @@ private Q_SLOTS:
         // Carried to another lab in a session file: the same channels and content.
         {
             QString error;
-            auto c = imulab::store::Connection::open(lab, {}, &error);
-            QVERIFY2(c, qPrintable(error));
-            imulab::store::Session s;
-            s.unitId = imulab::store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("ACC-1"))->id;
-            QVERIFY(imulab::store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
-            imulab::store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
-            QVERIFY(attach.exec({s.id}));
+            QVERIFY2(imulab::test::putRecordingsInNewSession(lab, QStringLiteral("ACC-1"), &error), qPrintable(error));
         }
         const QString carrier = m_dir.filePath(QStringLiteral("partial.imulab")), other = db("partial-b.sqlite");
         QCOMPARE(cli({"export", "--db", lab, "--session", "1", "-o", carrier}).code, 0);

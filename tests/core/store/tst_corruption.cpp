@@ -3,12 +3,11 @@
 // calibrate, session export, db check, and the reader itself — refuse with the recording and the
 // span, never a shorter or altered result with exit 0.
 #include "TestSupport.h"
+#include "core/store/SessionTestSupport.h"
 
 #include "store/Database.h"
 #include "store/RecordingReader.h"
-#include "store/SessionRepository.h"
 #include "store/Sql.h"
-#include "store/UnitRepository.h"
 
 #include <QTest>
 
@@ -77,13 +76,7 @@ private Q_SLOTS:
                                "--transition", "2s", "--unit", "C-1", "--db", m_lab});
         QCOMPARE(r.code, 0);
         QString error;
-        auto c = store::Connection::open(m_lab, {}, &error);
-        QVERIFY2(c, qPrintable(error));
-        store::Session s;
-        s.unitId = store::UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("C-1"))->id;
-        QVERIFY(store::SessionRepository(c->db(), QStringLiteral("t")).add(s, &error));
-        store::Statement attach(c->db(), QStringLiteral("UPDATE recordings SET session_id = ?"));
-        QVERIFY(attach.exec({s.id}));
+        QVERIFY2(putRecordingsInNewSession(m_lab, QStringLiteral("C-1"), &error), qPrintable(error));
         QCOMPARE(runCli({"export", "--recording", "1", "--db", m_lab, "-o", path(QStringLiteral("good.csv"))}).code, 0);
     }
 
