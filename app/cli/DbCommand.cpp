@@ -3,7 +3,8 @@
 #include "cli/StoreCli.h"
 #include "store/RecordingReader.h"
 #include "store/Schema.h"
-#include "store/Sql.h"
+#include "store/Database.h"
+#include "store/RecordingRepository.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -73,14 +74,14 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
         QJsonObject info{{"path", QFileInfo(path).absoluteFilePath()},
                          {"schema_version", c->schemaVersion()},
                          {"supported_version", store::currentSchemaVersion()},
-                         {"bytes", QFileInfo(path).size() + QFileInfo(path + QStringLiteral("-wal")).size()}};
-        for (const char *table : {"units", "sessions", "steps", "recordings", "chunks", "segments", "results", "audit_log"}) {
-            // The table names are our own constants, not input.
-            store::Statement q(c->db(), QStringLiteral("SELECT count(*) FROM %1").arg(QLatin1String(table)));
-            info.insert(QLatin1String(table), q.exec() && q.next() ? q.value(0).toLongLong() : -1);
-        }
-        store::Statement open(c->db(), QStringLiteral("SELECT count(*) FROM recordings WHERE status = 'recording'"));
-        info.insert(QStringLiteral("recordings_open"), open.exec() && open.next() ? open.value(0).toLongLong() : -1);
+                         {"bytes", c->sizeOnDisk()}};
+        for (const auto &[table, rows] : c->rowCounts())
+            info.insert(table, rows);
+        store::RecordingFilter writing;
+        writing.status = store::RecordingStatus::Recording;
+        QString openError;
+        const auto open = store::RecordingRepository(*c, store::defaultActor()).ids(writing, &openError);
+        info.insert(QStringLiteral("recordings_open"), openError.isEmpty() ? qint64(open.size()) : qint64(-1));
         std::vector<QJsonObject> rows;
         if (format == QLatin1String("json")) {
             rows.push_back(info);
@@ -99,21 +100,17 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
     if (integrity != QLatin1String("ok"))
         for (const auto &line : integrity.split(QLatin1Char('\n')))
             problems.push_back({{"what", "integrity"}, {"detail", line}});
-    store::Statement fk(c->db(), QStringLiteral("SELECT \"table\", rowid, parent FROM pragma_foreign_key_check"));
-    if (fk.exec())
-        while (fk.next())
+    if (const auto dangling = c->danglingReferences(nullptr))
+        for (const auto &d : *dangling)
             problems.push_back({{"what", "foreign_key"},
-                                {"detail", tr("%1 row %2 refers to a missing %3 row")
-                                               .arg(fk.value(0).toString()).arg(fk.value(1).toLongLong()).arg(fk.value(2).toString())}});
-    store::Statement ids(c->db(), QStringLiteral("SELECT id FROM recordings ORDER BY id"));
+                                {"detail", tr("%1 row %2 refers to a missing %3 row").arg(d.table).arg(d.row).arg(d.parent)}});
     qint64 recordings = 0;
-    if (ids.exec())
-        while (ids.next()) {
-            ++recordings;
-            QString e;
-            if (!store::RecordingReader(c->db()).verify(ids.value(0).toLongLong(), &e))
-                problems.push_back({{"what", "recording"}, {"detail", e}});
-        }
+    for (const qint64 id : store::RecordingRepository(*c, store::defaultActor()).ids({})) {
+        ++recordings;
+        QString e;
+        if (!store::RecordingReader(*c).verify(id, &e))
+            problems.push_back({{"what", "recording"}, {"detail", e}});
+    }
     if (problems.empty()) {
         storecli::printRows(format, {"what", "detail"},
                             {QJsonObject{{"what", "ok"}, {"detail", tr("integrity ok, foreign keys ok, %1 recordings verified").arg(recordings)}}});

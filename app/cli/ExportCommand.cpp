@@ -51,7 +51,7 @@ int ExportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         return Failed;
     QString error;
     if (recording) {
-        if (!store::exportRecordingCsv(c->db(), id, out, &error)) {
+        if (!store::exportRecordingCsv(*c, id, out, &error)) {
             err << QStringLiteral("imulab-cli export: %1").arg(error) << '\n';
             return Failed;
         }
@@ -61,7 +61,7 @@ int ExportCommand::run(const QCommandLineParser &p, QTextStream &err) const
             << '\n';
         return Ok;
     }
-    const auto report = store::SessionTransfer::exportSession(c->db(), id, out, &error);
+    const auto report = store::SessionTransfer::exportSession(*c, id, out, &error);
     if (!report) {
         err << QStringLiteral("imulab-cli export: %1").arg(error) << '\n';
         return Failed;

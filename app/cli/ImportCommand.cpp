@@ -3,6 +3,7 @@
 #include "cli/StoreCli.h"
 #include "store/RecordingCsv.h"
 #include "store/SessionTransfer.h"
+#include "store/Database.h"
 #include "store/Sql.h"
 #include "store/UnitRepository.h"
 
@@ -17,12 +18,6 @@ namespace imulab::cli {
 namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::ImportCommand", s); }
-
-bool isSqliteFile(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) && f.read(16) == QByteArray("SQLite format 3\0", 16);
-}
 
 } // namespace
 
@@ -64,7 +59,7 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         err << tr("imulab-cli import: %1: no such file").arg(file) << '\n';
         return Failed;
     }
-    const bool session = isSqliteFile(file);
+    const bool session = store::SessionTransfer::isSessionFile(file);
     if (!session && !p.isSet(QStringLiteral("unit")))
         throw UsageError{tr("--unit SERIAL is required to import a CSV recording")};
     store::CsvImportOptions options;
@@ -101,8 +96,7 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         if (opened.created) {
             const QString path = c->path();
             c.reset();
-            for (const char *suffix : {"", "-wal", "-shm"})
-                QFile::remove(path + QLatin1String(suffix));
+            store::removeDatabase(path);
         }
         return Failed;
     };
@@ -112,7 +106,7 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
     };
     QString error;
     if (session) {
-        const auto reports = store::SessionTransfer::importSessions(c->db(), file, &error);
+        const auto reports = store::SessionTransfer::importSessions(*c, file, &error);
         if (!reports)
             return failed(error);
         created();
@@ -128,11 +122,11 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
     std::optional<qint64> id;
     bool ok = false;
     {
-        store::Transaction tx(c->db());
+        store::Transaction tx(*c);
         if (!tx.active()) {
             error = tx.error();
-        } else if (const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
-            id = store::importRecordingCsv(c->db(), c->path(), unit->id, file, options, &error);
+        } else if (const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
+            id = store::importRecordingCsv(*c, unit->id, file, options, &error);
             ok = id && tx.commit(&error);
         }
     } // rolled back here unless committed

@@ -7,6 +7,7 @@
 #include "io/RecordingSink.h"
 #include "io/SerialSource.h"
 #include "io/SimulatedSource.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
 #include "units/Duration.h"
@@ -83,7 +84,7 @@ Acquisition serialAcquisition(const QCommandLineParser &p)
         settings.insert(QStringLiteral("raw"), QFileInfo(s.rawCapturePath).absoluteFilePath());
     auto decoder = decoderFromOptions(p);
     Acquisition a;
-    a.recording.sourceKind = QStringLiteral("serial");
+    a.recording.sourceKind = store::SourceKind::Serial;
     a.recording.source = settings;
     // The device's rate is what it streams, not what we ask: without --rate the sink measures it and
     // replaces this provisional 1 Hz before the first sample is stored.
@@ -108,7 +109,7 @@ Acquisition simulatedAcquisition(const QCommandLineParser &p, double duration)
     sim->setSpeed(1); // a live device: real time
     sim->setDuration(duration);
     Acquisition a;
-    a.recording.sourceKind = QStringLiteral("virtual");
+    a.recording.sourceKind = store::SourceKind::Virtual;
     a.recording.sampleRate = setup.model.sampleRate;
     a.recording.hasTemperature = setup.model.temperature.enabled;
     a.recording.source = {{QStringLiteral("preset"), setup.model.name},
@@ -225,9 +226,9 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
     if (!c)
         return Failed;
     QString error;
-    const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
+    const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     a.recording.unitId = unit ? unit->id : 0;
-    store::RecordingRepository recordings(c->db(), store::defaultActor());
+    store::RecordingRepository recordings(*c, store::defaultActor());
     if (!unit || !recordings.create(a.recording, &error)) {
         err << QStringLiteral("imulab-cli record: %1").arg(error) << '\n';
         return Failed;
@@ -280,7 +281,7 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
                .arg(stored ? stored->sampleCount : 0)
                .arg(unit->serial, a.what)
                .arg(id)
-               .arg(stored ? stored->status : QString(), c->path())
+               .arg(stored ? store::keyword(stored->status) : QString(), c->path())
                .arg(stored ? stored->counters.missingSamples : 0)
                .arg(stored ? stored->counters.gaps : 0)
                .arg(stored ? stored->counters.checksumErrors : 0)

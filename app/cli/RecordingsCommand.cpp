@@ -1,6 +1,7 @@
 #include "cli/RecordingsCommand.h"
 
 #include "cli/StoreCli.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
 
@@ -43,15 +44,17 @@ int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
         throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
     const QString format = storecli::format(p);
     store::RecordingFilter filter;
-    filter.status = p.value(QStringLiteral("status"));
-    if (!filter.status.isEmpty() && !QStringList{"recording", "complete", "interrupted"}.contains(filter.status))
-        throw UsageError{tr("--status: '%1' is not recording, complete or interrupted").arg(filter.status)};
+    if (const QString status = p.value(QStringLiteral("status")); !status.isEmpty()) {
+        filter.status = store::fromKeyword<store::RecordingStatus>(status);
+        if (!filter.status)
+            throw UsageError{tr("--status: '%1' is not recording, complete or interrupted").arg(status)};
+    }
     if (p.isSet(QStringLiteral("session")))
         filter.sessionId = storecli::idOption(p, QStringLiteral("session"));
     auto c = storecli::open(p, name(), err);
     if (!c)
         return Failed;
-    store::UnitRepository units(c->db(), store::defaultActor());
+    store::UnitRepository units(*c, store::defaultActor());
     if (p.isSet(QStringLiteral("unit"))) {
         const auto u = units.bySerial(p.value(QStringLiteral("unit")));
         if (!u) {
@@ -61,7 +64,7 @@ int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
         filter.unitId = u->id;
     }
     QString error;
-    const auto list = store::RecordingRepository(c->db(), store::defaultActor()).list(filter, &error);
+    const auto list = store::RecordingRepository(*c, store::defaultActor()).list(filter, &error);
     if (!error.isEmpty()) {
         err << QStringLiteral("imulab-cli recordings: %1").arg(error) << '\n';
         return Failed;
@@ -82,8 +85,8 @@ int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
                         {"channels", r.channelList().remove(QLatin1Char(' ')).replace(QLatin1Char(','), QLatin1Char(' '))},
                         {"samples", r.sampleCount},
                         {"duration", r.sampleCount > 0 ? duration : 0.0},
-                        {"status", r.status},
-                        {"source", r.sourceKind},
+                        {"status", store::keyword(r.status)},
+                        {"source", store::keyword(r.sourceKind)},
                         {"missing_samples", r.counters.missingSamples},
                         {"gaps", r.counters.gaps},
                         {"content_hash", r.contentHash}});

@@ -1,6 +1,7 @@
 #include "cli/SessionsCommand.h"
 
 #include "cli/StoreCli.h"
+#include "store/Keywords.h"
 #include "store/SessionRepository.h"
 #include "store/UnitRepository.h"
 
@@ -37,13 +38,15 @@ int SessionsCommand::run(const QCommandLineParser &p, QTextStream &err) const
         throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
     const QString format = storecli::format(p);
     store::SessionFilter filter;
-    filter.status = p.value(QStringLiteral("status"));
-    if (!filter.status.isEmpty() && !QStringList{"planned", "running", "complete", "aborted"}.contains(filter.status))
-        throw UsageError{tr("--status: '%1' is not planned, running, complete or aborted").arg(filter.status)};
+    if (const QString status = p.value(QStringLiteral("status")); !status.isEmpty()) {
+        filter.status = store::fromKeyword<store::SessionStatus>(status);
+        if (!filter.status)
+            throw UsageError{tr("--status: '%1' is not planned, running, complete or aborted").arg(status)};
+    }
     auto c = storecli::open(p, name(), err);
     if (!c)
         return Failed;
-    store::UnitRepository units(c->db(), store::defaultActor());
+    store::UnitRepository units(*c, store::defaultActor());
     if (p.isSet(QStringLiteral("unit"))) {
         const auto u = units.bySerial(p.value(QStringLiteral("unit")));
         if (!u) {
@@ -53,7 +56,7 @@ int SessionsCommand::run(const QCommandLineParser &p, QTextStream &err) const
         filter.unitId = u->id;
     }
     QString error;
-    const auto sessions = store::SessionRepository(c->db(), store::defaultActor()).list(filter, &error);
+    const auto sessions = store::SessionRepository(*c, store::defaultActor()).list(filter, &error);
     if (!error.isEmpty()) {
         err << QStringLiteral("imulab-cli sessions: %1").arg(error) << '\n';
         return Failed;
@@ -62,13 +65,13 @@ int SessionsCommand::run(const QCommandLineParser &p, QTextStream &err) const
     for (const auto &s : sessions) {
         const auto u = units.byId(s.unitId);
         QJsonObject o{{"id", s.id}, {"unit", u ? u->serial : QString()}, {"operator", s.operatorName},
-                      {"procedure", s.procedure}, {"status", s.status}, {"start", s.startedAt}, {"end", s.endedAt}};
+                      {"procedure", s.procedure}, {"status", store::keyword(s.status)}, {"start", s.startedAt}, {"end", s.endedAt}};
         QJsonArray steps;
         QStringList compact;
         for (const auto &st : s.steps) {
-            steps.append(QJsonObject{{"id", st.id}, {"position", st.position}, {"kind", st.kind}, {"status", st.status},
+            steps.append(QJsonObject{{"id", st.id}, {"position", st.position}, {"kind", store::keyword(st.kind)}, {"status", store::keyword(st.status)},
                                      {"start", st.startedAt}, {"end", st.endedAt}});
-            compact << st.kind + QLatin1Char(':') + st.status;
+            compact << store::keyword(st.kind) + QLatin1Char(':') + store::keyword(st.status);
         }
         o.insert(QStringLiteral("steps"), format == QLatin1String("json") ? QJsonValue(steps) : QJsonValue(compact.join(QLatin1Char(';'))));
         rows.push_back(o);

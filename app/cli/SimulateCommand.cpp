@@ -49,10 +49,10 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
     if (!c)
         return Failed;
     QString error;
-    const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
+    const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     store::Recording r;
     r.unitId = unit ? unit->id : 0;
-    r.sourceKind = QStringLiteral("virtual");
+    r.sourceKind = store::SourceKind::Virtual;
     r.sampleRate = model.sampleRate;
     r.hasTemperature = model.temperature.enabled;
     r.source = {{QStringLiteral("preset"), model.name},
@@ -63,7 +63,7 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
                                                                                        p.value(QStringLiteral("duration"))},
                 {QStringLiteral("tilt_deg"), p.value(QStringLiteral("tilt")).toDouble()},
                 {QStringLiteral("overrides"), p.values(QStringLiteral("set")).join(QLatin1Char(' '))}};
-    store::RecordingRepository recordings(c->db(), store::defaultActor());
+    store::RecordingRepository recordings(*c, store::defaultActor());
     if (!unit || !recordings.create(r, &error)) {
         err << QStringLiteral("imulab-cli simulate: %1").arg(error) << '\n';
         return Failed;
@@ -87,7 +87,7 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
         if (i > 0)
             t += std::llround(seq.transition * model.sampleRate) / model.sampleRate;
         const double length = std::llround(seq.dwells[i].duration * model.sampleRate) / model.sampleRate;
-        store::Segment s{0, r.id, t, t + length, sim::faceName(seq.dwells[i].pose.up), QStringLiteral("position")};
+        store::Segment s{0, r.id, t, t + length, sim::faceName(seq.dwells[i].pose.up), store::SegmentKind::Position};
         if (seq.dwells.size() > 1 && !recordings.addSegment(s, &error)) {
             err << QStringLiteral("imulab-cli simulate: %1").arg(error) << '\n';
             return Failed;

@@ -51,7 +51,7 @@ std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, 
         return std::nullopt;
     }
     r.samples = std::move(*samples);
-    r.segments = store::RecordingRepository(c->db(), store::defaultActor()).segments(id, &why);
+    r.segments = store::RecordingRepository(*c, store::defaultActor()).segments(id, &why);
     if (!why.isEmpty()) {
         if (error)
             *error = QStringLiteral("%1: %2").arg(r.description, why);

@@ -36,7 +36,7 @@ int UnitsCommand::run(const QCommandLineParser &p, QTextStream &err) const
     if (!c)
         return Failed;
     QString error;
-    const auto units = store::UnitRepository(c->db(), store::defaultActor()).all(&error);
+    const auto units = store::UnitRepository(*c, store::defaultActor()).all(&error);
     if (!error.isEmpty()) {
         err << QStringLiteral("imulab-cli units: %1").arg(error) << '\n';
         return Failed;

@@ -103,7 +103,7 @@ void RecordingSink::spreadStacked(SampleBlock &b)
         b.t[k] = last - double(n - 1 - k) * m_period;
     store::Segment s{0, m_recordingId, b.t[0], last,
                      tr("%1 samples the port held came stamped with one instant; spread at %2 Hz").arg(n).arg(1.0 / m_period, 0, 'g', 6),
-                     QStringLiteral("burst")};
+                     store::SegmentKind::Burst};
     QString e;
     if (m_connection && !store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
         qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the burst was not noted:" << e;
@@ -118,7 +118,7 @@ void RecordingSink::gap(const GapEvent &g)
     if (!m_connection)
         return;
     // Written at once, not at the end, so a crash later keeps where the link was lost.
-    store::Segment s{0, m_recordingId, g.start, std::max(g.start, g.end), QString::number(g.missingSamples), QStringLiteral("gap")};
+    store::Segment s{0, m_recordingId, g.start, std::max(g.start, g.end), QString::number(g.missingSamples), store::SegmentKind::Gap};
     QString e;
     if (!store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
         qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the gap at" << g.start << "s was not stored:" << e;

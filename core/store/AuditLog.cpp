@@ -1,11 +1,14 @@
 #include "store/AuditLog.h"
 
+#include "store/Database.h"
 #include "store/Sql.h"
 
 #include <QCoreApplication>
 #include <QJsonObject>
 
 namespace imulab::store {
+
+AuditLog::AuditLog(const Connection &connection, QString actor) : AuditLog(connection.db(), std::move(actor)) {}
 
 bool AuditLog::append(const QString &action, const QString &entity, std::optional<qint64> entityId,
                       const QJsonObject &details, QString *error) const

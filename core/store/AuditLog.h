@@ -9,11 +9,14 @@
 
 namespace imulab::store {
 
+class Connection;
+
 /// The append-only record of every change: who, when, what. Repositories write it inside the same
 /// transaction as the change, so a change and its audit entry exist together or not at all.
 class AuditLog
 {
 public:
+    AuditLog(const Connection &connection, QString actor);
     AuditLog(QSqlDatabase db, QString actor) : m_db(std::move(db)), m_actor(std::move(actor)) {}
     bool append(const QString &action, const QString &entity, std::optional<qint64> entityId,
                 const QJsonObject &details, QString *error) const;

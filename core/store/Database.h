@@ -1,5 +1,6 @@
 #pragma once
 
+#include "store/Engine.h"
 #include "store/Schema.h"
 
 #include <QLockFile>
@@ -8,6 +9,8 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 Q_DECLARE_LOGGING_CATEGORY(lcStore)
@@ -30,7 +33,7 @@ struct OpenOptions
     /// and every write fails. In a folder where SQLite cannot create the WAL's -shm, it falls back to an
     /// immutable open (no locking, no WAL), which is only right when no -wal with content sits there.
     bool readOnly = false;
-    /// The schema history to apply; tests pass their own, everyone else the real one.
+    /// The schema history to apply; tests pass their own, everyone else the real one (migrations()).
     const std::vector<Migration> *migrations = nullptr;
 };
 
@@ -45,9 +48,10 @@ struct OpenReport
 };
 
 /// One named QSqlDatabase connection to a lab database, owned by the thread that opened it
-/// (Qt forbids using a connection from another thread). WAL journal, foreign keys on, the busy timeout
-/// and lock patience of Sql.h, the schema checked (and created or migrated, by one opener at a time:
-/// FILE.schema.lock) on open. Removes its connection when destroyed.
+/// (Qt forbids using a connection from another thread), through the engine its location names
+/// (engineFor(): SQLite for a file). SQLite: WAL journal, foreign keys on, the busy timeout and lock
+/// patience of Sql.h. The schema is checked (and created or migrated, by one opener at a time: the
+/// engine's schema lock) on open. Removes its connection when destroyed.
 class Connection
 {
 public:
@@ -57,18 +61,29 @@ public:
     Connection(const Connection &) = delete;
     Connection &operator=(const Connection &) = delete;
 
+    /// The Qt SQL handle, for the store's own classes (the repositories take the Connection itself).
     [[nodiscard]] QSqlDatabase db() const;
+    [[nodiscard]] const Engine &engine() const { return *m_engine; }
     [[nodiscard]] const QString &name() const { return m_name; }
     [[nodiscard]] const QString &path() const { return m_path; }
     [[nodiscard]] bool isReadOnly() const { return m_readOnly; }
-    /// PRAGMA user_version, or -1 when it cannot be read.
+    /// The schema version the database holds, or -1 when it cannot be read.
     [[nodiscard]] int schemaVersion() const;
-    /// PRAGMA integrity_check: "ok", or the problems it lists.
+    /// The engine's consistency check (SQLite: PRAGMA integrity_check): "ok", or the problems it lists.
     [[nodiscard]] QString integrityCheck() const;
+    /// Rows whose reference points at no row (foreign keys).
+    std::optional<std::vector<DanglingReference>> danglingReferences(QString *error) const;
+    /// Bytes the database takes on disk (SQLite: the file and its -wal).
+    [[nodiscard]] qint64 sizeOnDisk() const;
+    /// Rows in each of the lab's main tables (units … audit_log), -1 for a table that cannot be counted.
+    [[nodiscard]] std::vector<std::pair<QString, qint64>> rowCounts() const;
 
 private:
-    Connection(QString name, QString path) : m_name(std::move(name)), m_path(std::move(path)) {}
-    bool connect(const OpenOptions &options, bool immutable, QString *error);
+    Connection(const Engine &engine, QString name, QString path)
+        : m_engine(&engine), m_name(std::move(name)), m_path(std::move(path))
+    {
+    }
+    const Engine *m_engine;
     QString m_name;
     QString m_path;
     bool m_readOnly = false;
@@ -77,6 +92,9 @@ private:
 /// The lab database the GUI uses, shared with imulab-cli: AppDataLocation of org "imulab", app
 /// "imulab" (computed explicitly, since imulab-cli runs under another application name).
 QString defaultDatabasePath();
+/// Removes the lab database at `location` (with its journal files) once no connection is open on it:
+/// a new one whose first import failed.
+void removeDatabase(const QString &location);
 /// Who is making a change, for the audit log: the login name, or "unknown".
 QString defaultActor();
 /// The lock file a live writer holds for a recording; recovery takes it to know the writer is gone.

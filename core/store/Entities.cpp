@@ -6,14 +6,15 @@ namespace imulab::store {
 
 std::vector<Step> Session::paperSteps()
 {
-    const char *kinds[] = {"six_position",       "static_allan",       "signal_tests",       "vibration",
-                           "six_position_after", "static_allan_after", "signal_tests_after", "comparison"};
+    const StepKind kinds[] = {StepKind::SixPosition,      StepKind::StaticAllan,      StepKind::SignalTests,
+                              StepKind::Vibration,        StepKind::SixPositionAfter, StepKind::StaticAllanAfter,
+                              StepKind::SignalTestsAfter, StepKind::Comparison};
     std::vector<Step> steps;
     int position = 1;
-    for (const char *k : kinds) {
+    for (const StepKind k : kinds) {
         Step s;
         s.position = position++;
-        s.kind = QLatin1String(k);
+        s.kind = k;
         steps.push_back(s);
     }
     return steps;
@@ -32,6 +33,15 @@ std::vector<Channel> Recording::channelsFor(ChannelMask mask)
             c.push_back({QLatin1String(valueChannelName(k)),
                          k < 3 ? QStringLiteral("m/s^2") : k < 6 ? QStringLiteral("rad/s") : QStringLiteral("degC")});
     return c;
+}
+
+SourceKind Recording::sourceKindOf(QStringView deviceKind)
+{
+    if (deviceKind == QLatin1String("serial"))
+        return SourceKind::Serial;
+    if (deviceKind == QLatin1String("replay") || deviceKind == QLatin1String("capture"))
+        return SourceKind::Import;
+    return SourceKind::Virtual;
 }
 
 ChannelMask Recording::valueChannels() const

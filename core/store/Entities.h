@@ -9,8 +9,30 @@
 #include <vector>
 
 // The rows of the lab database as plain values. Physical quantities are SI; times of day are
-// ISO 8601 UTC strings as stored; ids are 0 until the row exists.
+// ISO 8601 UTC strings as stored; ids are 0 until the row exists. Statuses and kinds are enums here;
+// the database (and imulab-cli's output) spells them as keywords: store/Keywords.h.
 namespace imulab::store {
+
+enum class SessionStatus { Planned, Running, Complete, Aborted };
+/// The steps of the paper's procedure; the *After ones repeat a characterisation after vibration.
+enum class StepKind {
+    SixPosition,
+    StaticAllan,
+    SignalTests,
+    Vibration,
+    SixPositionAfter,
+    StaticAllanAfter,
+    SignalTestsAfter,
+    Comparison,
+};
+enum class StepStatus { Pending, Running, Done, Failed, Skipped };
+/// Where a recording's samples came from: the virtual IMU, a serial device, or a file (or a replay).
+enum class SourceKind { Virtual, Serial, Import };
+enum class RecordingStatus { Recording, Complete, Interrupted };
+/// What a labelled time span of a recording is: a six-position face (and a face's disturbed, excluded
+/// or withdrawn stretch), or a stretch where samples were missing (gap) or arrived in a burst.
+enum class SegmentKind { Position, Gap, Burst, Excluded, Disturbed, Withdrawn };
+enum class ResultKind { Calibration, Allan };
 
 struct Unit
 {
@@ -30,8 +52,8 @@ struct Step
     qint64 id = 0;
     qint64 sessionId = 0;
     int position = 0;  ///< order inside the session, from 1
-    QString kind;      ///< six_position, static_allan, signal_tests, vibration, ..._after, comparison
-    QString status = QStringLiteral("pending"); ///< pending, running, done, failed, skipped
+    StepKind kind = StepKind::SixPosition;
+    StepStatus status = StepStatus::Pending;
     QString startedAt;
     QString endedAt;
     QString notes;
@@ -44,7 +66,7 @@ struct Session
     qint64 unitId = 0;
     QString operatorName;
     QString procedure = QStringLiteral("de-pasquale-soma-2010");
-    QString status = QStringLiteral("planned"); ///< planned, running, complete, aborted
+    SessionStatus status = SessionStatus::Planned;
     QString startedAt;
     QString endedAt;
     QString notes;
@@ -77,9 +99,9 @@ struct Recording
     qint64 unitId = 0;
     std::optional<qint64> sessionId;
     std::optional<qint64> stepId;
-    QString sourceKind = QStringLiteral("virtual"); ///< virtual, serial, import
-    QJsonObject source;                             ///< preset/seed, port/protocol/settings, or file
-    double sampleRate = 0;                          ///< Hz, nominal
+    SourceKind sourceKind = SourceKind::Virtual;
+    QJsonObject source;    ///< preset/seed, port/protocol/settings, or file
+    double sampleRate = 0; ///< Hz, nominal
     bool hasTemperature = false;
     QString startedAt;
     QString endedAt;
@@ -88,7 +110,7 @@ struct Recording
     qint64 sampleCount = 0;
     qint64 chunkCount = 0;
     AcquisitionCounters counters;
-    QString status = QStringLiteral("recording"); ///< recording, complete, interrupted
+    RecordingStatus status = RecordingStatus::Recording;
     QString error;
     QString contentHash; ///< hex SHA-256 over the chunks' SHA-256 digests, empty while recording
     QString notes;
@@ -102,6 +124,9 @@ struct Recording
     static std::vector<Channel> standardChannels(bool withTemperature);
     /// t and the value channels of `mask`, in blob order, with their SI units.
     static std::vector<Channel> channelsFor(ChannelMask mask);
+    /// What a recording from a bench source is, by the source description's `kind` (serial, virtual,
+    /// replay, capture): a replay of a stored recording or of a raw capture is data imported again.
+    static SourceKind sourceKindOf(QStringView deviceKind);
 };
 
 /// A labelled time span of a recording, e.g. one face of the six-position test.
@@ -111,8 +136,8 @@ struct Segment
     qint64 recordingId = 0;
     double tStart = 0; ///< s, source time
     double tEnd = 0;
-    QString label;     ///< +x, -x, +y, -y, +z, -z
-    QString kind = QStringLiteral("position");
+    QString label;     ///< +x, -x, +y, -y, +z, -z (for a gap: the samples missing)
+    SegmentKind kind = SegmentKind::Position;
 };
 
 struct AllanPoint
@@ -135,7 +160,7 @@ struct ResultInput
 struct Result
 {
     qint64 id = 0;
-    QString kind; ///< calibration, allan
+    ResultKind kind = ResultKind::Calibration;
     qint64 unitId = 0;
     std::optional<qint64> sessionId;
     std::optional<qint64> stepId;

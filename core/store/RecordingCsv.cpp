@@ -92,7 +92,7 @@ struct Column
 
 } // namespace
 
-bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QString &csvPath, QString *error)
+bool exportRecordingCsv(const Connection &db, qint64 recordingId, const QString &csvPath, QString *error)
 {
     const auto rec = RecordingRepository(db, defaultActor()).byId(recordingId, error);
     if (!rec)
@@ -141,8 +141,8 @@ bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QStrin
     return true;
 }
 
-std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &databasePath, qint64 unitId,
-                                         const QString &csvPath, const CsvImportOptions &options, QString *error)
+std::optional<qint64> importRecordingCsv(const Connection &db, qint64 unitId, const QString &csvPath,
+                                         const CsvImportOptions &options, QString *error)
 {
     QString e;
     const auto table = io::readTextTable(csvPath, {}, &e);
@@ -255,7 +255,7 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
     r.unitId = unitId;
     r.sessionId = options.sessionId;
     r.stepId = options.stepId;
-    r.sourceKind = QStringLiteral("import");
+    r.sourceKind = SourceKind::Import;
     r.source = {{QStringLiteral("file"), QFileInfo(csvPath).absoluteFilePath()},
                 {QStringLiteral("sha256"), QString::fromLatin1(fileHash.result().toHex())},
                 {QStringLiteral("rows"), static_cast<qint64>(rows)}};
@@ -278,8 +278,8 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
                 b.values(c).push_back(value(1 + c, i));
         b.counter.push_back(columns[8].index >= 0 ? static_cast<std::uint64_t>(value(8, i)) : i);
     }
-    const bool stored = RecordingWriter::writeWhole(db, r.id, b, error);
-    takeRecordingLock(databasePath, r.id); // create() took it for a live writer; none comes
+    const bool stored = RecordingWriter::writeWhole(db.db(), r.id, b, error);
+    takeRecordingLock(db.path(), r.id); // create() took it for a live writer; none comes
     if (!stored || !tx.commit(error))
         return std::nullopt;
     return r.id;

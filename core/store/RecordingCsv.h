@@ -1,12 +1,13 @@
 #pragma once
 
 #include <QJsonObject>
-#include <QSqlDatabase>
 #include <QString>
 
 #include <optional>
 
 namespace imulab::store {
+
+class Connection;
 
 /// How to read a CSV recording whose header does not say everything.
 struct CsvImportOptions
@@ -27,12 +28,12 @@ bool isKnownCsvUnit(const QString &quantity, const QString &unit);
 /// `t [s],acc_x [m/s^2],acc_y [m/s^2],acc_z [m/s^2],gyro_x [rad/s],gyro_y [rad/s],gyro_z [rad/s][,temp [degC]],counter`,
 /// every value in the shortest text that reads back to the same double. Streams chunk by chunk;
 /// the file appears complete or not at all.
-bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QString &csvPath, QString *error);
+bool exportRecordingCsv(const Connection &db, qint64 recordingId, const QString &csvPath, QString *error);
 
 /// Imports a CSV recording (the export format, `imulab-cli simulate` output, or any table with
-/// recognisable columns) into the database at `databasePath` for unit `unitId`, through the
-/// recording writer. Converts to SI. Returns the new recording's id, or nullopt and "FILE:LINE: what".
-std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &databasePath, qint64 unitId,
-                                         const QString &csvPath, const CsvImportOptions &options, QString *error);
+/// recognisable columns) into `db` for unit `unitId`, through the recording writer. Converts to SI.
+/// Returns the new recording's id, or nullopt and "FILE:LINE: what".
+std::optional<qint64> importRecordingCsv(const Connection &db, qint64 unitId, const QString &csvPath,
+                                         const CsvImportOptions &options, QString *error);
 
 } // namespace imulab::store

@@ -1,5 +1,6 @@
 #include "store/RecordingReader.h"
 
+#include "store/Keywords.h"
 #include "store/ChunkCodec.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
@@ -86,6 +87,8 @@ private:
 };
 
 } // namespace
+
+RecordingReader::RecordingReader(const Connection &connection) : RecordingReader(connection.db()) {}
 
 namespace {
 
@@ -378,7 +381,7 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
     if (!stored.exec({recordingId}) || !stored.next())
         return fail(error, stored.error().isEmpty() ? tr("no recording with id %1").arg(recordingId) : stored.error());
     const QString expected = stored.value(0).toString();
-    const bool open = stored.value(1).toString() == QLatin1String("recording");
+    const bool open = stored.value(1).toString() == keyword(RecordingStatus::Recording);
     Statement q(m_db, QStringLiteral("SELECT seq, sha256, data, t0, t1 FROM chunks WHERE recording_id = ? ORDER BY seq"));
     if (!q.exec({recordingId}))
         return fail(error, q.error());
@@ -412,7 +415,7 @@ std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 rec
         fail(error, e.isEmpty() ? tr("%1: no recording with id %2").arg(databasePath).arg(recordingId) : e);
         return std::nullopt;
     }
-    if (r->status == QLatin1String("recording")) {
+    if (r->status == RecordingStatus::Recording) {
         fail(error, tr("%1: recording %2 is still being written").arg(databasePath).arg(recordingId));
         return std::nullopt;
     }

@@ -12,6 +12,8 @@
 
 namespace imulab::store {
 
+class Connection;
+
 /// Min/max per bucket of equal width over [t0, t1], for plotting. Channels: acc x,y,z, gyro x,y,z,
 /// temp (when recorded). Empty buckets, and every bucket of a channel the recording lacks, hold NaN;
 /// empty buckets a zero count.
@@ -35,6 +37,7 @@ struct Overview
 class RecordingReader
 {
 public:
+    explicit RecordingReader(const Connection &connection);
     explicit RecordingReader(QSqlDatabase db) : m_db(std::move(db)) {}
     /// Every channel = time, counter and every value channel the recording has.
     static constexpr ChannelMask kEverything = ~0u;

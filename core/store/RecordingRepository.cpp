@@ -2,6 +2,7 @@
 
 #include "store/Database.h"
 #include "store/Deletion.h"
+#include "store/Keywords.h"
 #include "store/Sql.h"
 
 #include <QCoreApplication>
@@ -21,14 +22,21 @@ const QString kColumns = QStringLiteral(
     "t_first, t_last, sample_count, chunk_count, frames, checksum_errors, missing_samples, gaps, reconnects, status, "
     "error, content_hash, notes");
 
-Recording fromRow(const Statement &q)
+std::optional<Recording> fromRow(const Statement &q, QString *error)
 {
     Recording r;
     r.id = q.value(0).toLongLong();
     r.unitId = q.value(1).toLongLong();
     r.sessionId = optionalId(q.value(2));
     r.stepId = optionalId(q.value(3));
-    r.sourceKind = q.value(4).toString();
+    const auto source = keywordFromDatabase<SourceKind>(q.value(4).toString(), tr("the source of recording %1").arg(r.id), error);
+    const auto status = source ? keywordFromDatabase<RecordingStatus>(q.value(19).toString(),
+                                                                     tr("the status of recording %1").arg(r.id), error)
+                               : std::nullopt;
+    if (!status)
+        return std::nullopt;
+    r.sourceKind = *source;
+    r.status = *status;
     r.source = fromJson(q.value(5).toString());
     r.sampleRate = q.value(6).toDouble();
     r.hasTemperature = q.value(7).toBool();
@@ -40,14 +48,27 @@ Recording fromRow(const Statement &q)
     r.chunkCount = q.value(13).toLongLong();
     r.counters = {q.value(14).toLongLong(), q.value(15).toLongLong(), q.value(16).toLongLong(),
                   q.value(17).toLongLong(), q.value(18).toLongLong()};
-    r.status = q.value(19).toString();
     r.error = q.value(20).toString();
     r.contentHash = q.value(21).toString();
     r.notes = q.value(22).toString();
     return r;
 }
 
+/// A RecordingFilter as SQL: execFiltered() binds its values.
+const QString kFilter = QStringLiteral("WHERE (? IS NULL OR unit_id = ?) AND (? IS NULL OR session_id = ?) AND "
+                                       "(? IS NULL OR status = ?)");
+
+bool execFiltered(Statement &q, const RecordingFilter &f)
+{
+    const QVariant status = f.status ? QVariant(keyword(*f.status)) : QVariant();
+    return q.exec({nullable(f.unitId), nullable(f.unitId), nullable(f.sessionId), nullable(f.sessionId), status, status});
+}
+
 } // namespace
+
+RecordingRepository::RecordingRepository(const Connection &connection, QString actor) : RecordingRepository(connection.db(), std::move(actor))
+{
+}
 
 std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) const
 {
@@ -70,10 +91,10 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
     }
     if (r.startedAt.isEmpty())
         r.startedAt = nowUtc();
-    r.status = QStringLiteral("recording");
+    r.status = RecordingStatus::Recording;
     Statement q(m_db, QStringLiteral("INSERT INTO recordings(unit_id, session_id, step_id, source_kind, source, sample_rate, "
                                      "has_temperature, started_at, notes) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?)"));
-    if (!q.exec({r.unitId, nullable(r.sessionId), nullable(r.stepId), r.sourceKind, toJson(r.source), r.sampleRate,
+    if (!q.exec({r.unitId, nullable(r.sessionId), nullable(r.stepId), keyword(r.sourceKind), toJson(r.source), r.sampleRate,
                  r.hasTemperature, r.startedAt, r.notes})) {
         fail(error, q.error().contains(QLatin1String("FOREIGN KEY"))
                         ? tr("the recording's unit, session or step does not exist")
@@ -88,7 +109,7 @@ std::optional<qint64> RecordingRepository::create(Recording &r, QString *error) 
             return std::nullopt;
         }
     const QJsonObject details{{QStringLiteral("unit_id"), r.unitId},
-                              {QStringLiteral("source_kind"), r.sourceKind},
+                              {QStringLiteral("source_kind"), keyword(r.sourceKind)},
                               {QStringLiteral("source"), r.source},
                               {QStringLiteral("sample_rate"), r.sampleRate}};
     if (!m_audit.append(QStringLiteral("create"), QStringLiteral("recording"), r.id, details, error) ||
@@ -110,28 +131,42 @@ std::optional<Recording> RecordingRepository::byId(qint64 id, QString *error) co
     }
     if (!q.next())
         return std::nullopt;
-    Recording r = fromRow(q);
-    if (!loadChannels(r, error))
+    auto r = fromRow(q, error);
+    if (!r || !loadChannels(*r, error))
         return std::nullopt;
     return r;
 }
 
 std::vector<Recording> RecordingRepository::list(const RecordingFilter &f, QString *error) const
 {
-    Statement q(m_db, QStringLiteral("SELECT %1 FROM recordings WHERE (? IS NULL OR unit_id = ?) AND "
-                                     "(? IS NULL OR session_id = ?) AND (? IS NULL OR status = ?) ORDER BY id")
-                          .arg(kColumns));
+    Statement q(m_db, QStringLiteral("SELECT %1 FROM recordings %2 ORDER BY id").arg(kColumns, kFilter));
     std::vector<Recording> out;
-    if (!q.exec({nullable(f.unitId), nullable(f.unitId), nullable(f.sessionId), nullable(f.sessionId),
-                 nullableText(f.status), nullableText(f.status)})) {
+    if (!execFiltered(q, f)) {
+        fail(error, q.error());
+        return out;
+    }
+    while (q.next()) {
+        auto r = fromRow(q, error);
+        if (!r)
+            return {};
+        out.push_back(std::move(*r));
+    }
+    for (auto &r : out) // so a listing can say which channels each one has
+        if (!loadChannels(r, error))
+            return {};
+    return out;
+}
+
+std::vector<qint64> RecordingRepository::ids(const RecordingFilter &f, QString *error) const
+{
+    Statement q(m_db, QStringLiteral("SELECT id FROM recordings %1 ORDER BY id").arg(kFilter));
+    std::vector<qint64> out;
+    if (!execFiltered(q, f)) {
         fail(error, q.error());
         return out;
     }
     while (q.next())
-        out.push_back(fromRow(q));
-    for (auto &r : out) // so a listing can say which channels each one has
-        if (!loadChannels(r, error))
-            return {};
+        out.push_back(q.value(0).toLongLong());
     return out;
 }
 
@@ -145,7 +180,7 @@ bool RecordingRepository::loadChannels(Recording &r, QString *error) const
     return true;
 }
 
-bool RecordingRepository::seal(qint64 id, const QString &status, const QString &message, const QString &action,
+bool RecordingRepository::seal(qint64 id, RecordingStatus status, const QString &message, const QString &action,
                                QString *error) const
 {
     Transaction tx(m_db);
@@ -179,7 +214,7 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
             // Made faster than real time (the virtual IMU, a replay): the times describe the data,
             // which cannot have ended after it was stored, so it ends now and starts its span before.
             started = now.addMSecs(-spanMs).toString(Qt::ISODateWithMs);
-        } else if (status != QLatin1String("complete")) {
+        } else if (status != RecordingStatus::Complete) {
             // After a crash the end is where the stored samples end, not when someone reopened the file.
             ended = dataEnd.toString(Qt::ISODateWithMs);
         }
@@ -187,9 +222,9 @@ bool RecordingRepository::seal(qint64 id, const QString &status, const QString &
     Statement q(m_db, QStringLiteral("UPDATE recordings SET status = ?, error = ?, started_at = ?, ended_at = ?, t_first = ?, "
                                      "t_last = ?, sample_count = ?, chunk_count = ?, content_hash = ? WHERE id = ?"));
     const QString hex = QString::fromLatin1(hash.result().toHex());
-    if (!q.exec({status, message, started, ended, tFirst, tLast, samples, chunks, hex, id}))
+    if (!q.exec({keyword(status), message, started, ended, tFirst, tLast, samples, chunks, hex, id}))
         return fail(error, q.error());
-    const QJsonObject details{{QStringLiteral("status"), status},
+    const QJsonObject details{{QStringLiteral("status"), keyword(status)},
                               {QStringLiteral("samples"), samples},
                               {QStringLiteral("content_hash"), hex},
                               {QStringLiteral("message"), message}};
@@ -253,7 +288,7 @@ std::optional<qint64> RecordingRepository::addSegment(Segment &s, QString *error
         return std::nullopt;
     }
     Statement q(m_db, QStringLiteral("INSERT INTO segments(recording_id, t_start, t_end, label, kind) VALUES(?, ?, ?, ?, ?)"));
-    if (!q.exec({s.recordingId, s.tStart, s.tEnd, s.label, s.kind})) {
+    if (!q.exec({s.recordingId, s.tStart, s.tEnd, s.label, keyword(s.kind)})) {
         fail(error, q.error());
         return std::nullopt;
     }
@@ -274,9 +309,13 @@ std::vector<Segment> RecordingRepository::segments(qint64 recordingId, QString *
         fail(error, q.error());
         return out;
     }
-    while (q.next())
-        out.push_back({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toDouble(), q.value(3).toDouble(),
-                       q.value(4).toString(), q.value(5).toString()});
+    while (q.next()) {
+        const qint64 id = q.value(0).toLongLong();
+        const auto kind = keywordFromDatabase<SegmentKind>(q.value(5).toString(), tr("the kind of segment %1").arg(id), error);
+        if (!kind)
+            return {};
+        out.push_back({id, q.value(1).toLongLong(), q.value(2).toDouble(), q.value(3).toDouble(), q.value(4).toString(), *kind});
+    }
     return out;
 }
 

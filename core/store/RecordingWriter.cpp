@@ -1,5 +1,6 @@
 #include "store/RecordingWriter.h"
 
+#include "store/Keywords.h"
 #include "store/ChunkCodec.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
@@ -185,7 +186,7 @@ bool RecordingWriter::writeWhole(const QSqlDatabase &db, qint64 recordingId, con
             return false;
     }
     return worker.flushPyramid(error) &&
-           recordings.seal(recordingId, QStringLiteral("complete"), QString(), QStringLiteral("complete"), error) &&
+           recordings.seal(recordingId, RecordingStatus::Complete, QString(), QStringLiteral("complete"), error) &&
            tx.commit(error);
 }
 
@@ -313,8 +314,8 @@ void RecordingWriter::run()
     const auto recording = recordings.byId(m_recordingId, &e);
     if (!recording)
         return started(e.isEmpty() ? tr("no recording with id %1").arg(m_recordingId) : e);
-    if (recording->status != QLatin1String("recording") || recording->chunkCount > 0)
-        return started(tr("recording %1 is %2 and cannot take more samples").arg(m_recordingId).arg(recording->status));
+    if (recording->status != RecordingStatus::Recording || recording->chunkCount > 0)
+        return started(tr("recording %1 is %2 and cannot take more samples").arg(m_recordingId).arg(keyword(recording->status)));
     const ChannelMask stored = recording->valueChannels();
     const auto chunkSamples = static_cast<std::size_t>(std::max(1.0, std::round(recording->sampleRate * m_options.chunkSeconds)));
     {
@@ -450,16 +451,16 @@ void RecordingWriter::run()
         Statement gap(connection->db(), QStringLiteral("UPDATE recordings SET gaps = gaps + 1, missing_samples = missing_samples + ? "
                                                        "WHERE id = ?"));
         if (!worker.flushPyramid(&sealError) || !gap.exec({trailingMissing, m_recordingId}) ||
-            !recordings.seal(m_recordingId, QStringLiteral("interrupted"), trailingReason, QStringLiteral("interrupt"), &sealError))
+            !recordings.seal(m_recordingId, RecordingStatus::Interrupted, trailingReason, QStringLiteral("interrupt"), &sealError))
             failWith(sealError.isEmpty() ? gap.error() : sealError);
     } else if (!m_failed.load()) {
         if (!worker.flushPyramid(&sealError) ||
-            !recordings.seal(m_recordingId, QStringLiteral("complete"), QString(), QStringLiteral("complete"), &sealError))
+            !recordings.seal(m_recordingId, RecordingStatus::Complete, QString(), QStringLiteral("complete"), &sealError))
             failWith(sealError);
     } else {
         if (worker.lockedOut())
             setLockPatience(connection->db(), 0); // one more try, not another long wait
-        if (!recordings.seal(m_recordingId, QStringLiteral("interrupted"), errorString(), QStringLiteral("interrupt"), &sealError))
+        if (!recordings.seal(m_recordingId, RecordingStatus::Interrupted, errorString(), QStringLiteral("interrupt"), &sealError))
             qCWarning(lcStore) << "recording" << m_recordingId << "could not be closed now:" << sealError;
     }
     if (m_failed.load())

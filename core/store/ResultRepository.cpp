@@ -1,5 +1,8 @@
 #include "store/ResultRepository.h"
 
+#include "store/Database.h"
+
+#include "store/Keywords.h"
 #include "store/Sql.h"
 
 #include "imulab/version.h"
@@ -18,6 +21,10 @@ const QString kColumns = QStringLiteral("id, kind, unit_id, session_id, step_id,
 
 } // namespace
 
+ResultRepository::ResultRepository(const Connection &connection, QString actor) : ResultRepository(connection.db(), std::move(actor))
+{
+}
+
 std::optional<qint64> ResultRepository::add(Result &r, QString *error) const
 {
     Transaction tx(m_db);
@@ -32,7 +39,7 @@ std::optional<qint64> ResultRepository::add(Result &r, QString *error) const
             fail(error, hashOf.error().isEmpty() ? tr("no recording with id %1").arg(in.recordingId) : hashOf.error());
             return std::nullopt;
         }
-        if (hashOf.value(1).toString() == QLatin1String("recording")) {
+        if (hashOf.value(1).toString() == keyword(RecordingStatus::Recording)) {
             fail(error, tr("recording %1 is still being written; results need closed recordings").arg(in.recordingId));
             return std::nullopt;
         }
@@ -47,7 +54,7 @@ std::optional<qint64> ResultRepository::add(Result &r, QString *error) const
     Statement q(m_db, QStringLiteral("INSERT INTO results(kind, unit_id, session_id, step_id, parameters, coefficients, "
                                      "inputs_hash, software_version, created_at, created_by, supersedes, reason) "
                                      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
-    if (!q.exec({r.kind, r.unitId, nullable(r.sessionId), nullable(r.stepId), toJson(r.parameters), toJson(r.coefficients),
+    if (!q.exec({keyword(r.kind), r.unitId, nullable(r.sessionId), nullable(r.stepId), toJson(r.parameters), toJson(r.coefficients),
                  r.inputsHash, r.softwareVersion, r.createdAt, r.createdBy, nullable(r.supersedes), r.reason})) {
         fail(error, q.error());
         return std::nullopt;
@@ -67,7 +74,7 @@ std::optional<qint64> ResultRepository::add(Result &r, QString *error) const
             fail(error, point.error());
             return std::nullopt;
         }
-    QJsonObject details{{QStringLiteral("kind"), r.kind}, {QStringLiteral("unit_id"), r.unitId},
+    QJsonObject details{{QStringLiteral("kind"), keyword(r.kind)}, {QStringLiteral("unit_id"), r.unitId},
                         {QStringLiteral("inputs_hash"), r.inputsHash}};
     if (r.supersedes) {
         details.insert(QStringLiteral("supersedes"), *r.supersedes);
@@ -107,7 +114,10 @@ std::optional<Result> ResultRepository::byId(qint64 id, QString *error) const
         return std::nullopt;
     Result r;
     r.id = q.value(0).toLongLong();
-    r.kind = q.value(1).toString();
+    const auto kind = keywordFromDatabase<ResultKind>(q.value(1).toString(), tr("the kind of result %1").arg(r.id), error);
+    if (!kind)
+        return std::nullopt;
+    r.kind = *kind;
     r.unitId = q.value(2).toLongLong();
     r.sessionId = optionalId(q.value(3));
     r.stepId = optionalId(q.value(4));
@@ -151,9 +161,12 @@ std::vector<Result> ResultRepository::forUnit(qint64 unitId, bool current, QStri
     std::vector<qint64> ids;
     while (q.next())
         ids.push_back(q.value(0).toLongLong());
-    for (qint64 id : ids)
-        if (auto r = byId(id, error))
-            out.push_back(std::move(*r));
+    for (qint64 id : ids) {
+        auto r = byId(id, error);
+        if (!r)
+            return {};
+        out.push_back(std::move(*r));
+    }
     return out;
 }
 

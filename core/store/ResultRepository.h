@@ -10,11 +10,15 @@
 
 namespace imulab::store {
 
+class Connection;
+
 /// Calibration and Allan results with their parameters, inputs and software version. Rows are never
 /// edited or deleted (the schema's triggers refuse it); a correction is a new row that supersedes one.
 class ResultRepository
 {
 public:
+    ResultRepository(const Connection &connection, QString actor);
+    /// On a connection the store's own code holds (a transfer's other file, recovery during open).
     ResultRepository(QSqlDatabase db, QString actor) : m_db(db), m_audit(db, std::move(actor)) {}
     /// Stores `result`: each input's content hash is taken from its recording (which must be closed),
     /// inputs_hash, software version, creator and time are filled in.

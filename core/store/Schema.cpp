@@ -1,25 +1,29 @@
 #include "store/Schema.h"
 
+#include "store/Engine.h"
+
 namespace imulab::store {
 
 namespace {
 
 // Version 1: the whole procedure of De Pasquale & Somà (2010). Times of day are ISO 8601 UTC text;
 // every physical quantity is SI (m/s², rad/s, s, °C, Hz). JSON columns hold open-ended settings.
-const QStringList kVersion1 = {
-    QStringLiteral(R"(CREATE TABLE units(
-        id INTEGER PRIMARY KEY,
+// The column types the engines spell differently are placeholders ${key} ${int} ${real} ${bool} ${blob},
+// filled in from the engine (render()): SQLite gets exactly the text the first release wrote.
+const char *const kVersion1Tables[] = {
+    R"(CREATE TABLE units(
+        id ${key},
         serial TEXT NOT NULL UNIQUE CHECK(length(serial) > 0),
         model TEXT NOT NULL DEFAULT '',
         manufacturer TEXT NOT NULL DEFAULT '',
-        accel_range REAL,            -- m/s², full scale (±)
-        gyro_range REAL,             -- rad/s, full scale (±)
+        accel_range ${real},            -- m/s², full scale (±)
+        gyro_range ${real},             -- rad/s, full scale (±)
         notes TEXT NOT NULL DEFAULT '',
         created_at TEXT NOT NULL,
-        updated_at TEXT NOT NULL))"),
-    QStringLiteral(R"(CREATE TABLE sessions(
-        id INTEGER PRIMARY KEY,
-        unit_id INTEGER NOT NULL REFERENCES units(id),
+        updated_at TEXT NOT NULL))",
+    R"(CREATE TABLE sessions(
+        id ${key},
+        unit_id ${int} NOT NULL REFERENCES units(id),
         operator TEXT NOT NULL DEFAULT '',
         procedure TEXT NOT NULL DEFAULT 'de-pasquale-soma-2010',
         status TEXT NOT NULL DEFAULT 'planned'
@@ -27,149 +31,178 @@ const QStringList kVersion1 = {
         started_at TEXT,
         ended_at TEXT,
         notes TEXT NOT NULL DEFAULT '',
-        created_at TEXT NOT NULL))"),
-    QStringLiteral("CREATE INDEX sessions_unit ON sessions(unit_id)"),
-    QStringLiteral(R"(CREATE TABLE steps(
-        id INTEGER PRIMARY KEY,
-        session_id INTEGER NOT NULL REFERENCES sessions(id),
-        position INTEGER NOT NULL,
+        created_at TEXT NOT NULL))",
+    "CREATE INDEX sessions_unit ON sessions(unit_id)",
+    R"(CREATE TABLE steps(
+        id ${key},
+        session_id ${int} NOT NULL REFERENCES sessions(id),
+        position ${int} NOT NULL,
         kind TEXT NOT NULL,          -- six_position, static_allan, signal_tests, vibration, ..._after, comparison
         status TEXT NOT NULL DEFAULT 'pending'
             CHECK(status IN ('pending', 'running', 'done', 'failed', 'skipped')),
         started_at TEXT,
         ended_at TEXT,
         notes TEXT NOT NULL DEFAULT '',
-        UNIQUE(session_id, position)))"),
-    QStringLiteral(R"(CREATE TABLE recordings(
-        id INTEGER PRIMARY KEY,
-        unit_id INTEGER NOT NULL REFERENCES units(id),
-        session_id INTEGER REFERENCES sessions(id),
-        step_id INTEGER REFERENCES steps(id),
+        UNIQUE(session_id, position)))",
+    R"(CREATE TABLE recordings(
+        id ${key},
+        unit_id ${int} NOT NULL REFERENCES units(id),
+        session_id ${int} REFERENCES sessions(id),
+        step_id ${int} REFERENCES steps(id),
         source_kind TEXT NOT NULL CHECK(source_kind IN ('virtual', 'serial', 'import')),
         source TEXT NOT NULL DEFAULT '{}', -- JSON: preset and seed, port + protocol + settings, or file
-        sample_rate REAL NOT NULL CHECK(sample_rate > 0),
-        has_temperature INTEGER NOT NULL DEFAULT 0,
+        sample_rate ${real} NOT NULL CHECK(sample_rate > 0),
+        has_temperature ${bool} NOT NULL DEFAULT 0,
         started_at TEXT NOT NULL,
         ended_at TEXT,
-        t_first REAL,                -- s, source time of the first stored sample
-        t_last REAL,
-        sample_count INTEGER NOT NULL DEFAULT 0,
-        chunk_count INTEGER NOT NULL DEFAULT 0,
-        frames INTEGER NOT NULL DEFAULT 0,
-        checksum_errors INTEGER NOT NULL DEFAULT 0,
-        missing_samples INTEGER NOT NULL DEFAULT 0,
-        gaps INTEGER NOT NULL DEFAULT 0,
-        reconnects INTEGER NOT NULL DEFAULT 0,
+        t_first ${real},                -- s, source time of the first stored sample
+        t_last ${real},
+        sample_count ${int} NOT NULL DEFAULT 0,
+        chunk_count ${int} NOT NULL DEFAULT 0,
+        frames ${int} NOT NULL DEFAULT 0,
+        checksum_errors ${int} NOT NULL DEFAULT 0,
+        missing_samples ${int} NOT NULL DEFAULT 0,
+        gaps ${int} NOT NULL DEFAULT 0,
+        reconnects ${int} NOT NULL DEFAULT 0,
         status TEXT NOT NULL DEFAULT 'recording'
             CHECK(status IN ('recording', 'complete', 'interrupted')),
         error TEXT NOT NULL DEFAULT '',
         content_hash TEXT,           -- hex SHA-256 over the chunks' SHA-256 digests, in order
-        notes TEXT NOT NULL DEFAULT ''))"),
-    QStringLiteral("CREATE INDEX recordings_unit ON recordings(unit_id)"),
-    QStringLiteral("CREATE INDEX recordings_session ON recordings(session_id)"),
-    QStringLiteral(R"(CREATE TABLE recording_channels(
-        recording_id INTEGER NOT NULL REFERENCES recordings(id),
-        position INTEGER NOT NULL,   -- order of the channel's array inside each chunk blob
+        notes TEXT NOT NULL DEFAULT ''))",
+    "CREATE INDEX recordings_unit ON recordings(unit_id)",
+    "CREATE INDEX recordings_session ON recordings(session_id)",
+    R"(CREATE TABLE recording_channels(
+        recording_id ${int} NOT NULL REFERENCES recordings(id),
+        position ${int} NOT NULL,   -- order of the channel's array inside each chunk blob
         name TEXT NOT NULL,
         unit TEXT NOT NULL,
-        PRIMARY KEY(recording_id, position)))"),
+        PRIMARY KEY(recording_id, position)))",
     // About one second of samples per row: channel arrays one after another, little-endian doubles,
     // then the device counters as little-endian uint64.
-    QStringLiteral(R"(CREATE TABLE chunks(
-        id INTEGER PRIMARY KEY,
-        recording_id INTEGER NOT NULL REFERENCES recordings(id),
-        seq INTEGER NOT NULL,
-        t0 REAL NOT NULL,
-        t1 REAL NOT NULL,
-        n INTEGER NOT NULL CHECK(n > 0),
-        sha256 BLOB NOT NULL,
-        data BLOB NOT NULL,
-        UNIQUE(recording_id, seq)))"),
-    QStringLiteral("CREATE INDEX chunks_time ON chunks(recording_id, t1)"),
+    R"(CREATE TABLE chunks(
+        id ${key},
+        recording_id ${int} NOT NULL REFERENCES recordings(id),
+        seq ${int} NOT NULL,
+        t0 ${real} NOT NULL,
+        t1 ${real} NOT NULL,
+        n ${int} NOT NULL CHECK(n > 0),
+        sha256 ${blob} NOT NULL,
+        data ${blob} NOT NULL,
+        UNIQUE(recording_id, seq)))",
+    "CREATE INDEX chunks_time ON chunks(recording_id, t1)",
     // Min/max pyramid for plotting: level 0 summarises one chunk, level k groups 16^k chunks.
-    QStringLiteral(R"(CREATE TABLE overview(
-        recording_id INTEGER NOT NULL REFERENCES recordings(id),
-        level INTEGER NOT NULL,
-        first_seq INTEGER NOT NULL,
-        last_seq INTEGER NOT NULL,
-        t0 REAL NOT NULL,
-        t1 REAL NOT NULL,
-        n INTEGER NOT NULL,
-        minmax BLOB NOT NULL,        -- per value channel: min, max (little-endian doubles)
-        PRIMARY KEY(recording_id, level, first_seq)))"),
-    QStringLiteral(R"(CREATE TABLE segments(
-        id INTEGER PRIMARY KEY,
-        recording_id INTEGER NOT NULL REFERENCES recordings(id),
-        t_start REAL NOT NULL,
-        t_end REAL NOT NULL CHECK(t_end >= t_start),
+    R"(CREATE TABLE overview(
+        recording_id ${int} NOT NULL REFERENCES recordings(id),
+        level ${int} NOT NULL,
+        first_seq ${int} NOT NULL,
+        last_seq ${int} NOT NULL,
+        t0 ${real} NOT NULL,
+        t1 ${real} NOT NULL,
+        n ${int} NOT NULL,
+        minmax ${blob} NOT NULL,        -- per value channel: min, max (little-endian doubles)
+        PRIMARY KEY(recording_id, level, first_seq)))",
+    R"(CREATE TABLE segments(
+        id ${key},
+        recording_id ${int} NOT NULL REFERENCES recordings(id),
+        t_start ${real} NOT NULL,
+        t_end ${real} NOT NULL CHECK(t_end >= t_start),
         label TEXT NOT NULL,         -- +x, -x, +y, -y, +z, -z for the six-position test
-        kind TEXT NOT NULL DEFAULT 'position'))"),
-    QStringLiteral("CREATE INDEX segments_recording ON segments(recording_id)"),
-    QStringLiteral(R"(CREATE TABLE results(
-        id INTEGER PRIMARY KEY,
+        kind TEXT NOT NULL DEFAULT 'position'))",
+    "CREATE INDEX segments_recording ON segments(recording_id)",
+    R"(CREATE TABLE results(
+        id ${key},
         kind TEXT NOT NULL CHECK(kind IN ('calibration', 'allan')),
-        unit_id INTEGER NOT NULL REFERENCES units(id),
-        session_id INTEGER REFERENCES sessions(id),
-        step_id INTEGER REFERENCES steps(id),
+        unit_id ${int} NOT NULL REFERENCES units(id),
+        session_id ${int} REFERENCES sessions(id),
+        step_id ${int} REFERENCES steps(id),
         parameters TEXT NOT NULL,    -- JSON, SI units
         coefficients TEXT NOT NULL,  -- JSON, SI units
         inputs_hash TEXT NOT NULL,   -- hex SHA-256 over the inputs' content hashes, in order
         software_version TEXT NOT NULL,
         created_at TEXT NOT NULL,
         created_by TEXT NOT NULL,
-        supersedes INTEGER REFERENCES results(id),
-        reason TEXT NOT NULL DEFAULT ''))"),
-    QStringLiteral(R"(CREATE TABLE result_inputs(
-        result_id INTEGER NOT NULL REFERENCES results(id),
-        position INTEGER NOT NULL,
-        recording_id INTEGER NOT NULL REFERENCES recordings(id),
+        supersedes ${int} REFERENCES results(id),
+        reason TEXT NOT NULL DEFAULT ''))",
+    R"(CREATE TABLE result_inputs(
+        result_id ${int} NOT NULL REFERENCES results(id),
+        position ${int} NOT NULL,
+        recording_id ${int} NOT NULL REFERENCES recordings(id),
         content_hash TEXT NOT NULL,
-        PRIMARY KEY(result_id, position)))"),
-    QStringLiteral(R"(CREATE TABLE allan_points(
-        result_id INTEGER NOT NULL REFERENCES results(id),
+        PRIMARY KEY(result_id, position)))",
+    R"(CREATE TABLE allan_points(
+        result_id ${int} NOT NULL REFERENCES results(id),
         channel TEXT NOT NULL,
-        tau REAL NOT NULL,           -- s
-        adev REAL NOT NULL,          -- channel unit
-        adev_error REAL,
-        clusters INTEGER,
-        PRIMARY KEY(result_id, channel, tau)))"),
-    QStringLiteral(R"(CREATE TABLE audit_log(
-        id INTEGER PRIMARY KEY,
+        tau ${real} NOT NULL,           -- s
+        adev ${real} NOT NULL,          -- channel unit
+        adev_error ${real},
+        clusters ${int},
+        PRIMARY KEY(result_id, channel, tau)))",
+    R"(CREATE TABLE audit_log(
+        id ${key},
         at TEXT NOT NULL,
         actor TEXT NOT NULL,
         action TEXT NOT NULL,
         entity TEXT NOT NULL,
-        entity_id INTEGER,
-        details TEXT NOT NULL DEFAULT '{}'))"),
-    QStringLiteral("CREATE INDEX audit_entity ON audit_log(entity, entity_id)"),
-    // Results and the audit trail are evidence: the database itself refuses to edit or delete them.
-    QStringLiteral("CREATE TRIGGER results_immutable BEFORE UPDATE ON results BEGIN "
-                   "SELECT RAISE(ABORT, 'results are never edited; store a correction as a new result'); END"),
-    QStringLiteral("CREATE TRIGGER results_undeletable BEFORE DELETE ON results BEGIN "
-                   "SELECT RAISE(ABORT, 'results are never deleted'); END"),
-    QStringLiteral("CREATE TRIGGER result_inputs_immutable BEFORE UPDATE ON result_inputs BEGIN "
-                   "SELECT RAISE(ABORT, 'result inputs are never edited'); END"),
-    QStringLiteral("CREATE TRIGGER allan_points_immutable BEFORE UPDATE ON allan_points BEGIN "
-                   "SELECT RAISE(ABORT, 'Allan curves are never edited'); END"),
-    QStringLiteral("CREATE TRIGGER audit_immutable BEFORE UPDATE ON audit_log BEGIN "
-                   "SELECT RAISE(ABORT, 'the audit log is append-only'); END"),
-    QStringLiteral("CREATE TRIGGER audit_undeletable BEFORE DELETE ON audit_log BEGIN "
-                   "SELECT RAISE(ABORT, 'the audit log is append-only'); END"),
-    QStringLiteral("CREATE TRIGGER chunks_immutable BEFORE UPDATE ON chunks BEGIN "
-                   "SELECT RAISE(ABORT, 'raw samples are never edited'); END"),
+        entity_id ${int},
+        details TEXT NOT NULL DEFAULT '{}'))",
+    "CREATE INDEX audit_entity ON audit_log(entity, entity_id)",
 };
+
+/// What version 1 makes the database refuse: results and the audit trail are evidence, raw samples too.
+struct Refusal
+{
+    const char *name;
+    const char *table;
+    Engine::Change change;
+    const char *message;
+};
+const Refusal kVersion1Refusals[] = {
+    {"results_immutable", "results", Engine::Change::Update, "results are never edited; store a correction as a new result"},
+    {"results_undeletable", "results", Engine::Change::Delete, "results are never deleted"},
+    {"result_inputs_immutable", "result_inputs", Engine::Change::Update, "result inputs are never edited"},
+    {"allan_points_immutable", "allan_points", Engine::Change::Update, "Allan curves are never edited"},
+    {"audit_immutable", "audit_log", Engine::Change::Update, "the audit log is append-only"},
+    {"audit_undeletable", "audit_log", Engine::Change::Delete, "the audit log is append-only"},
+    {"chunks_immutable", "chunks", Engine::Change::Update, "raw samples are never edited"},
+};
+
+QString render(const char *text, const Engine &engine)
+{
+    QString sql = QString::fromUtf8(text);
+    const std::pair<const char *, Engine::Column> types[] = {
+        {"${key}", Engine::Column::Key},   {"${int}", Engine::Column::Integer}, {"${real}", Engine::Column::Real},
+        {"${bool}", Engine::Column::Boolean}, {"${blob}", Engine::Column::Blob},
+    };
+    for (const auto &[placeholder, type] : types)
+        sql.replace(QLatin1String(placeholder), engine.columnType(type));
+    Q_ASSERT(!sql.contains(QLatin1String("${")));
+    return sql;
+}
+
+QStringList version1(const Engine &engine)
+{
+    QStringList out;
+    for (const char *table : kVersion1Tables)
+        out << render(table, engine);
+    for (const Refusal &r : kVersion1Refusals)
+        out << engine.refusal(QLatin1String(r.name), QLatin1String(r.table), r.change, QLatin1String(r.message));
+    return out;
+}
+
+constexpr int kCurrentVersion = 1;
 
 } // namespace
 
-const std::vector<Migration> &migrations()
+std::vector<Migration> migrations(const Engine &engine)
 {
-    static const std::vector<Migration> steps = {
+    std::vector<Migration> steps = {
         {1, QStringLiteral("units, sessions and steps, chunked recordings with an overview pyramid, results, audit log"),
-         kVersion1},
+         version1(engine)},
     };
+    Q_ASSERT(steps.back().version == kCurrentVersion);
     return steps;
 }
 
-int currentSchemaVersion() { return migrations().back().version; }
+int currentSchemaVersion() { return kCurrentVersion; }
 
 } // namespace imulab::store

@@ -7,6 +7,8 @@
 
 namespace imulab::store {
 
+class Engine;
+
 /// One forward-only schema step: run `statements` on a file at version `version - 1` to reach `version`.
 /// Steps are history: once released, a step is never edited, only followed by a new one.
 struct Migration
@@ -16,8 +18,9 @@ struct Migration
     QStringList statements;
 };
 
-/// Every schema step, oldest first. The last one's version is the schema this build writes.
-const std::vector<Migration> &migrations();
+/// Every schema step, oldest first, in `engine`'s dialect. The last one's version is the schema this build
+/// writes; the steps and their versions are the same on every engine.
+std::vector<Migration> migrations(const Engine &engine);
 /// The schema version this build writes (PRAGMA user_version).
 int currentSchemaVersion();
 

@@ -1,6 +1,9 @@
 #include "store/SessionRepository.h"
 
+#include "store/Database.h"
+
 #include "store/Deletion.h"
+#include "store/Keywords.h"
 #include "store/Sql.h"
 
 #include <QCoreApplication>
@@ -14,14 +17,17 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::store::S
 const QString kColumns =
     QStringLiteral("id, unit_id, operator, procedure, status, started_at, ended_at, notes, created_at");
 
-Session fromRow(const Statement &q)
+std::optional<Session> fromRow(const Statement &q, QString *error)
 {
     Session s;
     s.id = q.value(0).toLongLong();
     s.unitId = q.value(1).toLongLong();
     s.operatorName = q.value(2).toString();
     s.procedure = q.value(3).toString();
-    s.status = q.value(4).toString();
+    const auto status = keywordFromDatabase<SessionStatus>(q.value(4).toString(), tr("the status of session %1").arg(s.id), error);
+    if (!status)
+        return std::nullopt;
+    s.status = *status;
     s.startedAt = q.value(5).toString();
     s.endedAt = q.value(6).toString();
     s.notes = q.value(7).toString();
@@ -29,13 +35,14 @@ Session fromRow(const Statement &q)
     return s;
 }
 
-bool isEnd(const QString &status)
-{
-    return status == QLatin1String("complete") || status == QLatin1String("aborted") ||
-           status == QLatin1String("done") || status == QLatin1String("failed") || status == QLatin1String("skipped");
-}
+bool isEnd(SessionStatus s) { return s == SessionStatus::Complete || s == SessionStatus::Aborted; }
+bool isEnd(StepStatus s) { return s == StepStatus::Done || s == StepStatus::Failed || s == StepStatus::Skipped; }
 
 } // namespace
+
+SessionRepository::SessionRepository(const Connection &connection, QString actor) : SessionRepository(connection.db(), std::move(actor))
+{
+}
 
 std::optional<qint64> SessionRepository::add(Session &session, QString *error) const
 {
@@ -49,7 +56,7 @@ std::optional<qint64> SessionRepository::add(Session &session, QString *error) c
     session.createdAt = nowUtc();
     Statement q(m_db, QStringLiteral("INSERT INTO sessions(unit_id, operator, procedure, status, started_at, ended_at, "
                                      "notes, created_at) VALUES(?, ?, ?, ?, ?, ?, ?, ?)"));
-    if (!q.exec({session.unitId, session.operatorName, session.procedure, session.status,
+    if (!q.exec({session.unitId, session.operatorName, session.procedure, keyword(session.status),
                  nullableText(session.startedAt), nullableText(session.endedAt), session.notes, session.createdAt})) {
         fail(error, q.error().contains(QLatin1String("FOREIGN KEY")) ? tr("no unit with id %1").arg(session.unitId)
                                                                      : q.error());
@@ -60,7 +67,7 @@ std::optional<qint64> SessionRepository::add(Session &session, QString *error) c
                                         "VALUES(?, ?, ?, ?, ?, ?, ?)"));
     for (auto &s : session.steps) {
         s.sessionId = session.id;
-        if (!step.exec({s.sessionId, s.position, s.kind, s.status, nullableText(s.startedAt), nullableText(s.endedAt),
+        if (!step.exec({s.sessionId, s.position, keyword(s.kind), keyword(s.status), nullableText(s.startedAt), nullableText(s.endedAt),
                         s.notes})) {
             fail(error, step.error());
             return std::nullopt;
@@ -84,9 +91,23 @@ bool SessionRepository::loadSteps(Session &s, QString *error) const
     if (!q.exec({s.id}))
         return fail(error, q.error());
     s.steps.clear();
-    while (q.next())
-        s.steps.push_back({q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toInt(), q.value(3).toString(),
-                           q.value(4).toString(), q.value(5).toString(), q.value(6).toString(), q.value(7).toString()});
+    while (q.next()) {
+        Step st;
+        st.id = q.value(0).toLongLong();
+        st.sessionId = q.value(1).toLongLong();
+        st.position = q.value(2).toInt();
+        const auto kind = keywordFromDatabase<StepKind>(q.value(3).toString(), tr("the kind of step %1").arg(st.id), error);
+        const auto status = kind ? keywordFromDatabase<StepStatus>(q.value(4).toString(), tr("the status of step %1").arg(st.id), error)
+                                 : std::nullopt;
+        if (!status)
+            return false;
+        st.kind = *kind;
+        st.status = *status;
+        st.startedAt = q.value(5).toString();
+        st.endedAt = q.value(6).toString();
+        st.notes = q.value(7).toString();
+        s.steps.push_back(std::move(st));
+    }
     return true;
 }
 
@@ -99,8 +120,8 @@ std::optional<Session> SessionRepository::byId(qint64 id, QString *error) const
     }
     if (!q.next())
         return std::nullopt;
-    Session s = fromRow(q);
-    if (!loadSteps(s, error))
+    auto s = fromRow(q, error);
+    if (!s || !loadSteps(*s, error))
         return std::nullopt;
     return s;
 }
@@ -110,51 +131,51 @@ std::vector<Session> SessionRepository::list(const SessionFilter &f, QString *er
     Statement q(m_db, QStringLiteral("SELECT %1 FROM sessions WHERE (? IS NULL OR unit_id = ?) AND (? IS NULL OR status = ?) "
                                      "ORDER BY id").arg(kColumns));
     std::vector<Session> out;
-    if (!q.exec({nullable(f.unitId), nullable(f.unitId), nullableText(f.status), nullableText(f.status)})) {
+    const QVariant status = f.status ? QVariant(keyword(*f.status)) : QVariant();
+    if (!q.exec({nullable(f.unitId), nullable(f.unitId), status, status})) {
         fail(error, q.error());
         return out;
     }
-    while (q.next())
-        out.push_back(fromRow(q));
+    while (q.next()) {
+        auto s = fromRow(q, error);
+        if (!s)
+            return {};
+        out.push_back(std::move(*s));
+    }
     for (auto &s : out)
         if (!loadSteps(s, error))
             return {};
     return out;
 }
 
-bool SessionRepository::setStatus(qint64 sessionId, const QString &status, QString *error) const
+bool SessionRepository::setStatus(qint64 sessionId, SessionStatus status, QString *error) const
 {
-    Transaction tx(m_db);
-    if (!tx.active())
-        return fail(error, tx.error());
-    const QString now = nowUtc();
-    Statement q(m_db, QStringLiteral("UPDATE sessions SET status = ?, "
-                                     "started_at = CASE WHEN ? = 'running' AND started_at IS NULL THEN ? ELSE started_at END, "
-                                     "ended_at = CASE WHEN ? THEN ? ELSE ended_at END WHERE id = ?"));
-    if (!q.exec({status, status, now, isEnd(status), now, sessionId}))
-        return fail(error, q.error());
-    if (q.rowsAffected() != 1)
-        return fail(error, tr("no session with id %1").arg(sessionId));
-    return m_audit.append(QStringLiteral("status"), QStringLiteral("session"), sessionId,
-                          {{QStringLiteral("status"), status}}, error) &&
-           tx.commit(error);
+    return setStatusOf(QStringLiteral("sessions"), QStringLiteral("session"), sessionId, keyword(status), isEnd(status),
+                       tr("no session with id %1").arg(sessionId), error);
 }
 
-bool SessionRepository::setStepStatus(qint64 stepId, const QString &status, QString *error) const
+bool SessionRepository::setStepStatus(qint64 stepId, StepStatus status, QString *error) const
+{
+    return setStatusOf(QStringLiteral("steps"), QStringLiteral("step"), stepId, keyword(status), isEnd(status),
+                       tr("no step with id %1").arg(stepId), error);
+}
+
+bool SessionRepository::setStatusOf(const QString &table, const QString &entity, qint64 id, const QString &status,
+                                    bool ends, const QString &missing, QString *error) const
 {
     Transaction tx(m_db);
     if (!tx.active())
         return fail(error, tx.error());
     const QString now = nowUtc();
-    Statement q(m_db, QStringLiteral("UPDATE steps SET status = ?, "
+    // The table is one of our own two names, never input.
+    Statement q(m_db, QStringLiteral("UPDATE %1 SET status = ?, "
                                      "started_at = CASE WHEN ? = 'running' AND started_at IS NULL THEN ? ELSE started_at END, "
-                                     "ended_at = CASE WHEN ? THEN ? ELSE ended_at END WHERE id = ?"));
-    if (!q.exec({status, status, now, isEnd(status), now, stepId}))
+                                     "ended_at = CASE WHEN ? THEN ? ELSE ended_at END WHERE id = ?").arg(table));
+    if (!q.exec({status, status, now, ends, now, id}))
         return fail(error, q.error());
     if (q.rowsAffected() != 1)
-        return fail(error, tr("no step with id %1").arg(stepId));
-    return m_audit.append(QStringLiteral("status"), QStringLiteral("step"), stepId, {{QStringLiteral("status"), status}},
-                          error) &&
+        return fail(error, missing);
+    return m_audit.append(QStringLiteral("status"), entity, id, {{QStringLiteral("status"), status}}, error) &&
            tx.commit(error);
 }
 

@@ -10,10 +10,12 @@
 
 namespace imulab::store {
 
+class Connection;
+
 struct SessionFilter
 {
     std::optional<qint64> unitId;
-    QString status; ///< empty: any
+    std::optional<SessionStatus> status; ///< none: any
 };
 
 /// Test sessions and their ordered steps. Status changes stamp the start and end times and are audited;
@@ -21,15 +23,17 @@ struct SessionFilter
 class SessionRepository
 {
 public:
+    SessionRepository(const Connection &connection, QString actor);
+    /// On a connection the store's own code holds (a transfer's other file, recovery during open).
     SessionRepository(QSqlDatabase db, QString actor) : m_db(db), m_audit(db, std::move(actor)) {}
     /// Inserts the session and its steps (the paper's when `session.steps` is empty) in one transaction.
     std::optional<qint64> add(Session &session, QString *error) const;
     [[nodiscard]] std::optional<Session> byId(qint64 id, QString *error = nullptr) const;
     [[nodiscard]] std::vector<Session> list(const SessionFilter &filter, QString *error = nullptr) const;
     /// planned → running stamps started_at; complete/aborted stamp ended_at.
-    bool setStatus(qint64 sessionId, const QString &status, QString *error) const;
+    bool setStatus(qint64 sessionId, SessionStatus status, QString *error) const;
     /// pending → running stamps started_at; done/failed/skipped stamp ended_at.
-    bool setStepStatus(qint64 stepId, const QString &status, QString *error) const;
+    bool setStepStatus(qint64 stepId, StepStatus status, QString *error) const;
     /// Replaces the notes; audited with the text before and after (an unchanged text writes nothing).
     bool setNotes(qint64 sessionId, const QString &notes, QString *error) const;
     bool setStepNotes(qint64 stepId, const QString &notes, QString *error) const;
@@ -40,6 +44,10 @@ public:
 
 private:
     bool loadSteps(Session &s, QString *error) const;
+    /// Sets a session's or a step's status (its keyword) and stamps its times (`ends`: a final status);
+    /// `missing` is the message when there is no such row.
+    bool setStatusOf(const QString &table, const QString &entity, qint64 id, const QString &status, bool ends,
+                     const QString &missing, QString *error) const;
     bool setNotesOf(const QString &table, const QString &entity, qint64 id, const QString &notes, QString *error) const;
     QSqlDatabase m_db;
     AuditLog m_audit;

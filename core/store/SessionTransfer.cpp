@@ -5,7 +5,9 @@
 
 #include "store/AuditLog.h"
 #include "store/Database.h"
+#include "store/Engine.h"
 #include "store/Sql.h"
+#include "store/sqlite/SqliteEngine.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -45,7 +47,7 @@ public:
         // Table and column names come from the schema itself, never from input.
         Statement select(m_from, QStringLiteral("SELECT %1%2 FROM %3 WHERE %4 = ? ORDER BY %5")
                                      .arg(hasId ? QStringLiteral("id, ") : QString(), kept.join(QStringLiteral(", ")), table,
-                                          keyColumn, hasId ? QStringLiteral("id") : QStringLiteral("rowid")));
+                                          keyColumn, hasId ? QStringLiteral("id") : engineOf(m_from).insertionOrder()));
         QStringList marks;
         for (int i = 0; i < kept.size(); ++i)
             marks << QStringLiteral("?");
@@ -81,16 +83,10 @@ public:
 private:
     QStringList columnsOf(const QString &table, QString *error)
     {
-        Statement q(m_from, QStringLiteral("SELECT name FROM pragma_table_info(?) ORDER BY cid"));
-        QStringList out;
-        if (!q.exec({table})) {
-            fail(error, q.error());
-            return out;
-        }
-        while (q.next())
-            out << q.value(0).toString();
+        QString e;
+        const QStringList out = engineOf(m_from).columns(m_from, table, &e);
         if (out.isEmpty())
-            fail(error, tr("no table %1").arg(table));
+            fail(error, e.isEmpty() ? tr("no table %1").arg(table) : e);
         return out;
     }
 
@@ -264,7 +260,9 @@ std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, co
     return report;
 }
 
-std::optional<TransferReport> SessionTransfer::exportSession(const QSqlDatabase &source, qint64 sessionId,
+bool SessionTransfer::isSessionFile(const QString &path) { return sqlite::isDatabaseFile(path); }
+
+std::optional<TransferReport> SessionTransfer::exportSession(const Connection &source, qint64 sessionId,
                                                              const QString &path, QString *error)
 {
     // Built in a temporary file beside the target and put in place only when complete.
@@ -285,19 +283,18 @@ std::optional<TransferReport> SessionTransfer::exportSession(const QSqlDatabase 
         auto target = Connection::open(working, {}, error);
         if (!target)
             return failed();
-        report = copy(source, target->db(), sessionId, QStringLiteral("export"), error);
+        report = copy(source.db(), target->db(), sessionId, QStringLiteral("export"), error);
         if (!report)
             return failed();
-        // Fold the WAL in, so the export is one self-contained file.
-        Statement checkpoint(target->db(), QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
-        checkpoint.exec();
+        // One self-contained file (SQLite: the WAL folded in).
+        target->engine().makeSelfContained(target->db());
     }
     if (!file->commit(error))
         return std::nullopt;
     return report;
 }
 
-std::optional<std::vector<TransferReport>> SessionTransfer::importSessions(const QSqlDatabase &destination,
+std::optional<std::vector<TransferReport>> SessionTransfer::importSessions(const Connection &destination,
                                                                            const QString &path, QString *error)
 {
     OpenOptions o;
@@ -319,7 +316,7 @@ std::optional<std::vector<TransferReport>> SessionTransfer::importSessions(const
     }
     std::vector<TransferReport> out;
     for (qint64 s : sessions) {
-        auto r = copy(source->db(), destination, s, QStringLiteral("import"), error);
+        auto r = copy(source->db(), destination.db(), s, QStringLiteral("import"), error);
         if (!r)
             return std::nullopt;
         out.push_back(*r);

@@ -8,6 +8,8 @@
 
 namespace imulab::store {
 
+class Connection;
+
 struct TransferReport
 {
     qint64 sessionId = 0;             ///< in the destination
@@ -22,12 +24,14 @@ struct TransferReport
 class SessionTransfer
 {
 public:
+    /// Whether `path` looks like such a session file (rather than, say, a CSV recording).
+    static bool isSessionFile(const QString &path);
     /// Writes session `sessionId` of `source` into a new file at `path` (which must not exist).
-    static std::optional<TransferReport> exportSession(const QSqlDatabase &source, qint64 sessionId, const QString &path,
+    static std::optional<TransferReport> exportSession(const Connection &source, qint64 sessionId, const QString &path,
                                                        QString *error);
     /// Imports every session of the standalone file at `path` into `destination`, in one transaction.
     /// The unit is matched by serial number (created when the lab does not know it).
-    static std::optional<std::vector<TransferReport>> importSessions(const QSqlDatabase &destination, const QString &path,
+    static std::optional<std::vector<TransferReport>> importSessions(const Connection &destination, const QString &path,
                                                                      QString *error);
     /// Copies one session between two open lab databases of the same schema, in one transaction.
     static std::optional<TransferReport> copy(const QSqlDatabase &from, const QSqlDatabase &to, qint64 sessionId,

@@ -15,10 +15,10 @@
 namespace imulab::store {
 
 namespace {
-const QString kPosition = QStringLiteral("position");
-const QString kExcluded = QStringLiteral("excluded");
-const QString kDisturbed = QStringLiteral("disturbed");
-const QString kWithdrawn = QStringLiteral("withdrawn");
+constexpr SegmentKind kPosition = SegmentKind::Position;
+constexpr SegmentKind kExcluded = SegmentKind::Excluded;
+constexpr SegmentKind kDisturbed = SegmentKind::Disturbed;
+constexpr SegmentKind kWithdrawn = SegmentKind::Withdrawn;
 
 QJsonArray vec(const Eigen::Vector3d &v) { return {v[0], v[1], v[2]}; }
 QJsonArray mat(const Eigen::Matrix3d &m)
@@ -130,7 +130,7 @@ SixPositionStepStore::StoredPoses SixPositionStepStore::loadFrom(const QSqlDatab
     return stored;
 }
 
-bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature, const QString &sourceKind,
+bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature, SourceKind sourceKind,
                                           const QJsonObject &source, bool durable, QString *error)
 {
     if (m_writer)
@@ -155,7 +155,7 @@ bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature
         m_writer.reset();
         return false;
     }
-    SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, QStringLiteral("running"), nullptr);
+    SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, StepStatus::Running, nullptr);
     return true;
 }
 
@@ -242,7 +242,7 @@ std::optional<qint64> SixPositionStepStore::saveResult(const calibration::SixPos
     if (!finishRecording(error))
         return std::nullopt;
     Result res;
-    res.kind = QStringLiteral("calibration");
+    res.kind = ResultKind::Calibration;
     res.unitId = m_unitId;
     res.sessionId = m_sessionId;
     res.stepId = m_stepId;
@@ -254,7 +254,7 @@ std::optional<qint64> SixPositionStepStore::saveResult(const calibration::SixPos
         res.inputs.push_back({id, {}});
     const auto id = ResultRepository(m_db, defaultActor()).add(res, error);
     if (id)
-        SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, QStringLiteral("done"), nullptr);
+        SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, StepStatus::Done, nullptr);
     return id;
 }
 
@@ -262,7 +262,7 @@ std::optional<Result> SixPositionStepStore::previousCalibration(QString *error) 
 {
     const auto all = ResultRepository(m_db, defaultActor()).forUnit(m_unitId, true, error);
     for (auto it = all.rbegin(); it != all.rend(); ++it)
-        if (it->kind == QLatin1String("calibration") && it->stepId != m_stepId)
+        if (it->kind == ResultKind::Calibration && it->stepId != m_stepId)
             return *it;
     return std::nullopt;
 }

@@ -41,7 +41,7 @@ public:
     std::array<std::optional<calibration::AcquiredPose>, 6> load(QString *error);
 
     /// Opens the run's recording and its writer (`durable`: synchronous=FULL, for live hardware).
-    bool beginRecording(double sampleRate, bool hasTemperature, const QString &sourceKind, const QJsonObject &source,
+    bool beginRecording(double sampleRate, bool hasTemperature, SourceKind sourceKind, const QJsonObject &source,
                         bool durable, QString *error);
     [[nodiscard]] bool recording() const { return m_writer != nullptr; }
     [[nodiscard]] qint64 recordingId() const { return m_recordingId; }

@@ -1,6 +1,7 @@
 #include "store/Sql.h"
 
 #include "store/Database.h"
+#include "store/Engine.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -58,8 +59,11 @@ void setDriverInt(const QSqlDatabase &db, const char *property, int value)
 
 } // namespace
 
+Transaction::Transaction(const Connection &connection) : Transaction(connection.db()) {}
+
 Transaction::Transaction(const QSqlDatabase &db) : m_db(db)
 {
+    const Engine &engine = engineOf(m_db);
     const int depth = driverInt(m_db, kDepthProperty);
     m_outermost = depth == 0;
     QSqlQuery q(m_db);
@@ -71,7 +75,7 @@ Transaction::Transaction(const QSqlDatabase &db) : m_db(db)
         const int patience = driverInt(m_db, kPatienceProperty);
         bool waiting = false;
         // Each failed BEGIN has already waited the busy timeout inside SQLite.
-        while (!(m_active = q.exec(QStringLiteral("BEGIN IMMEDIATE"))) && isLockError(q.lastError()) &&
+        while (!(m_active = q.exec(engine.beginWrite())) && engine.isLockError(q.lastError()) &&
                waited.elapsed() < patience) {
             if (!waiting)
                 qCWarning(lcStore).noquote() << m_db.databaseName() << "is locked by another writer; waiting for it";
@@ -84,7 +88,7 @@ Transaction::Transaction(const QSqlDatabase &db) : m_db(db)
         setDriverInt(m_db, kDepthProperty, depth + 1);
         return;
     }
-    m_locked = isLockError(q.lastError());
+    m_locked = engine.isLockError(q.lastError());
     m_error = m_locked ? QCoreApplication::translate("imulab::store::Transaction", "%1 stayed locked by another writer for %2 s")
                              .arg(m_db.databaseName())
                              .arg(waited.elapsed() / 1000)
@@ -112,7 +116,7 @@ bool Transaction::commit(QString *error)
     QSqlQuery q(m_db);
     if (!q.exec(m_outermost ? QStringLiteral("COMMIT") : QStringLiteral("RELEASE imulab"))) {
         // The destructor rolls back what a failed commit (a full disk, an I/O error) left open.
-        m_locked = isLockError(q.lastError());
+        m_locked = engineOf(m_db).isLockError(q.lastError());
         return fail(error, sqlMessage(q.lastError()));
     }
     m_active = false;
@@ -123,14 +127,6 @@ bool Transaction::commit(QString *error)
 void Transaction::end() { setDriverInt(m_db, kDepthProperty, driverInt(m_db, kDepthProperty) - 1); }
 
 void setLockPatience(const QSqlDatabase &db, int milliseconds) { setDriverInt(db, kPatienceProperty, milliseconds); }
-
-bool isLockError(const QSqlError &e)
-{
-    // SQLITE_BUSY (5) and SQLITE_LOCKED (6); extended codes keep the primary one in the low byte.
-    bool ok = false;
-    const int code = e.nativeErrorCode().toInt(&ok) & 0xff;
-    return ok && (code == 5 || code == 6);
-}
 
 QString sqlMessage(const QSqlError &e)
 {

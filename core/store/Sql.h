@@ -13,6 +13,8 @@
 
 namespace imulab::store {
 
+class Connection;
+
 /// Prepared statements with bound values, and a one-line message when they fail. Every SQL in the
 /// store goes through here: no value is ever spliced into SQL text.
 class Statement
@@ -36,15 +38,16 @@ private:
 };
 
 /// A write transaction that rolls back unless commit() succeeds, so an early return never leaves one open.
-/// The outermost one is BEGIN IMMEDIATE: it takes the database's write lock before reading anything, so
-/// another writer committing meanwhile cannot invalidate what it read (a deferred transaction would get
-/// SQLITE_BUSY on its first write, which no waiting resolves). While another connection holds the lock,
-/// BEGIN is retried past the busy timeout until the connection's lock patience (setLockPatience) is
-/// spent; then active() is false and locked() true. Inner ones are SAVEPOINTs, so repositories nest
-/// inside a caller's larger transaction (a session import).
+/// The outermost one is the engine's beginWrite() (SQLite: BEGIN IMMEDIATE): it takes the database's
+/// write lock before reading anything, so another writer committing meanwhile cannot invalidate what it
+/// read (a deferred transaction would get SQLITE_BUSY on its first write, which no waiting resolves).
+/// While another connection holds the lock, BEGIN is retried past the busy timeout until the
+/// connection's lock patience (setLockPatience) is spent; then active() is false and locked() true.
+/// Inner ones are SAVEPOINTs, so repositories nest inside a caller's larger transaction (a session import).
 class Transaction
 {
 public:
+    explicit Transaction(const Connection &connection);
     explicit Transaction(const QSqlDatabase &db);
     ~Transaction();
     Transaction(const Transaction &) = delete;
@@ -66,14 +69,12 @@ private:
     QString m_error;
 };
 
-/// How long one SQLite call waits for another connection's lock (QSQLITE_BUSY_TIMEOUT). Writers hold
+/// How long one call waits for another connection's lock (SQLite: QSQLITE_BUSY_TIMEOUT). Writers hold
 /// the lock for one chunk commit at a time (milliseconds, an fsync), so this is rarely reached; a
 /// transaction's BEGIN is retried beyond it (see Transaction).
 constexpr int kBusyTimeoutMs = 2000;
 /// How long a connection's write transactions keep retrying for the write lock (0: only the busy timeout).
 void setLockPatience(const QSqlDatabase &db, int milliseconds);
-/// SQLITE_BUSY or SQLITE_LOCKED (with any extended code): another connection holds the lock.
-bool isLockError(const QSqlError &e);
 
 /// The driver's message for a failed SQL call, without Qt's "Unable to fetch row" noise.
 QString sqlMessage(const QSqlError &e);

@@ -1,5 +1,7 @@
 #include "store/UnitRepository.h"
 
+#include "store/Database.h"
+
 #include "store/Deletion.h"
 #include "store/Sql.h"
 
@@ -42,6 +44,10 @@ QJsonObject describe(const Unit &u)
 }
 
 } // namespace
+
+UnitRepository::UnitRepository(const Connection &connection, QString actor) : UnitRepository(connection.db(), std::move(actor))
+{
+}
 
 std::optional<qint64> UnitRepository::add(Unit &unit, QString *error) const
 {
@@ -165,6 +171,16 @@ std::vector<Unit> UnitRepository::all(QString *error) const
     while (q.next())
         out.push_back(fromRow(q));
     return out;
+}
+
+qint64 UnitRepository::count(QString *error) const
+{
+    Statement q(m_db, QStringLiteral("SELECT count(*) FROM units"));
+    if (!q.exec() || !q.next()) {
+        fail(error, q.error());
+        return -1;
+    }
+    return q.value(0).toLongLong();
 }
 
 } // namespace imulab::store

@@ -10,11 +10,15 @@
 
 namespace imulab::store {
 
+class Connection;
+
 /// The units under test. Edits are allowed (a unit's notes grow) and each one is audited with the
 /// values before and after; so is a deletion, with what the unit held.
 class UnitRepository
 {
 public:
+    UnitRepository(const Connection &connection, QString actor);
+    /// On a connection the store's own code holds (a transfer's other file, recovery during open).
     UnitRepository(QSqlDatabase db, QString actor) : m_db(db), m_audit(db, std::move(actor)) {}
     /// Inserts `unit` (serial unique); fills id and times. Returns the id, or nullopt with a reason.
     std::optional<qint64> add(Unit &unit, QString *error) const;
@@ -28,6 +32,8 @@ public:
     /// The unit with this serial, created (with nothing but the serial) when the lab has none yet.
     std::optional<Unit> findOrAdd(const QString &serial, QString *error) const;
     [[nodiscard]] std::vector<Unit> all(QString *error = nullptr) const;
+    /// How many units the lab holds, or -1 when that cannot be read.
+    [[nodiscard]] qint64 count(QString *error = nullptr) const;
 
 private:
     std::optional<Unit> one(const QString &where, const QVariant &key, QString *error) const;

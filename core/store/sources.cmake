@@ -1,5 +1,5 @@
-# The lab's SQLite store: schema and migrations, repositories, the recording writer and reader,
-# CSV and session transfer.
+# The lab's store: the engine seam with its SQLite engine (sqlite/), schema and migrations,
+# repositories, the recording writer and reader, CSV and session transfer.
 target_sources(imulab_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/SixPositionStepStore.h
   ${CMAKE_CURRENT_LIST_DIR}/SixPositionStepStore.cpp
@@ -11,8 +11,12 @@ target_sources(imulab_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Database.h
   ${CMAKE_CURRENT_LIST_DIR}/Deletion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Deletion.h
+  ${CMAKE_CURRENT_LIST_DIR}/Engine.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Engine.h
   ${CMAKE_CURRENT_LIST_DIR}/Entities.cpp
   ${CMAKE_CURRENT_LIST_DIR}/Entities.h
+  ${CMAKE_CURRENT_LIST_DIR}/Keywords.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Keywords.h
   ${CMAKE_CURRENT_LIST_DIR}/RecordingCsv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RecordingCsv.h
   ${CMAKE_CURRENT_LIST_DIR}/RecordingReader.cpp
@@ -33,4 +37,6 @@ target_sources(imulab_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/Sql.h
   ${CMAKE_CURRENT_LIST_DIR}/UnitRepository.cpp
   ${CMAKE_CURRENT_LIST_DIR}/UnitRepository.h
+  ${CMAKE_CURRENT_LIST_DIR}/sqlite/SqliteEngine.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sqlite/SqliteEngine.h
 )

@@ -126,8 +126,8 @@ private Q_SLOTS:
         const qint64 id = r.lastLine().toLongLong(&ok);
         QVERIFY(ok && id > 0);
         const Stored s = readBack(db, id);
-        QCOMPARE(s.row.status, QStringLiteral("complete"));
-        QCOMPARE(s.row.sourceKind, QStringLiteral("virtual"));
+        QCOMPARE(s.row.status, store::RecordingStatus::Complete);
+        QCOMPARE(s.row.sourceKind, store::SourceKind::Virtual);
         QCOMPARE(s.row.sampleRate, 200.0);
         QVERIFY(s.row.sampleCount >= 400); // at least the two seconds before the third progress line
         QCOMPARE(qint64(s.samples.size()), s.row.sampleCount);
@@ -146,7 +146,7 @@ private Q_SLOTS:
                                  QStringLiteral("SIM-2"), QStringLiteral("--db"), db});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const Stored s = readBack(db, r.lastLine().toLongLong());
-        QCOMPARE(s.row.status, QStringLiteral("complete"));
+        QCOMPARE(s.row.status, store::RecordingStatus::Complete);
         QCOMPARE(s.row.sampleCount, qint64(200));
         QCOMPARE(s.samples.size(), std::size_t(200));
     }
@@ -178,15 +178,15 @@ private Q_SLOTS:
         const CliRun r = rec.finish();
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const Stored s = readBack(db, r.lastLine().toLongLong());
-        QCOMPARE(s.row.status, QStringLiteral("complete"));
-        QCOMPARE(s.row.sourceKind, QStringLiteral("serial"));
+        QCOMPARE(s.row.status, store::RecordingStatus::Complete);
+        QCOMPARE(s.row.sourceKind, store::SourceKind::Serial);
         QCOMPARE(s.row.sampleCount, qint64(before + after));
         QCOMPARE(s.row.counters.missingSamples, qint64(lost));
         QCOMPARE(s.row.counters.gaps, qint64(1));
         QCOMPARE(s.row.counters.reconnects, qint64(1));
         QCOMPARE(s.samples.counter[before], s.samples.counter[before - 1] + lost + 1);
         QCOMPARE(s.segments.size(), std::size_t(1));
-        QCOMPARE(s.segments[0].kind, QStringLiteral("gap"));
+        QCOMPARE(s.segments[0].kind, store::SegmentKind::Gap);
         QCOMPARE(s.segments[0].label, QString::number(lost));
         QVERIFY(s.segments[0].tEnd > s.segments[0].tStart);
         QVERIFY(QFileInfo(dir.filePath(QStringLiteral("raw.bin"))).size() > 0);
@@ -244,7 +244,7 @@ private Q_SLOTS:
             QVERIFY2(std::abs(s.samples.t[i] - s.samples.t[i - 1] - 0.01) < 1e-9,
                      qPrintable(QStringLiteral("sample %1: %2 s after the one before").arg(i).arg(s.samples.t[i] - s.samples.t[i - 1])));
         QCOMPARE(s.segments.size(), std::size_t(1));
-        QCOMPARE(s.segments[0].kind, QStringLiteral("burst"));
+        QCOMPARE(s.segments[0].kind, store::SegmentKind::Burst);
         QVERIFY2(s.segments[0].label.startsWith(QLatin1String("150 samples")), qPrintable(s.segments[0].label));
     }
 
@@ -270,12 +270,12 @@ private Q_SLOTS:
         const CliRun r = rec.finish();
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const Stored s = readBack(db, r.lastLine().toLongLong());
-        QCOMPARE(s.row.status, QStringLiteral("interrupted"));
+        QCOMPARE(s.row.status, store::RecordingStatus::Interrupted);
         QVERIFY2(s.row.error.contains(QLatin1String("lost")), qPrintable(s.row.error));
         QCOMPARE(s.row.counters.gaps, qint64(1));
         QVERIFY2(s.row.counters.missingSamples > 500, qPrintable(QString::number(s.row.counters.missingSamples)));
         QCOMPARE(s.segments.size(), std::size_t(1));
-        QCOMPARE(s.segments[0].kind, QStringLiteral("gap"));
+        QCOMPARE(s.segments[0].kind, store::SegmentKind::Gap);
         QVERIFY(s.segments[0].tEnd > s.samples.t.back() + 0.5);
     }
 

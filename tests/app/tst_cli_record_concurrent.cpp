@@ -106,7 +106,7 @@ private Q_SLOTS:
             for (qint64 id : ids) {
                 const auto row = repo.byId(id);
                 QVERIFY(row);
-                QCOMPARE(row->status, QStringLiteral("complete"));
+                QCOMPARE(row->status, store::RecordingStatus::Complete);
                 QCOMPARE(row->sampleCount, qint64(kRateHz) * kSeconds);
                 QCOMPARE(row->counters.missingSamples, qint64(0));
                 QCOMPARE(row->counters.gaps, qint64(0));

@@ -44,7 +44,7 @@ int main(int argc, char **argv)
     const auto unit = store::UnitRepository(c->db(), QStringLiteral("bench")).findOrAdd(QStringLiteral("BENCH"), &e);
     store::Recording r;
     r.unitId = unit ? unit->id : 0;
-    r.sourceKind = QStringLiteral("serial");
+    r.sourceKind = store::SourceKind::Serial;
     r.sampleRate = rate;
     r.hasTemperature = true;
     if (!unit || !store::RecordingRepository(c->db(), QStringLiteral("bench")).create(r, &e))

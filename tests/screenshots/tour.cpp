@@ -98,7 +98,7 @@ int main(int argc, char **argv)
     device->disconnectDevice();
 
     // Review: the static recording after vibration, whole, then one second of it
-    const auto recs = store::RecordingRepository(window.database()->db(), {}).list({});
+    const auto recs = store::RecordingRepository(*window.database()->connection(), {}).list({});
     qint64 before = 0, after = 0, six = 0;
     for (const auto &r : recs) {
         const bool damaged = r.source.value(QStringLiteral("damaged")).toBool();

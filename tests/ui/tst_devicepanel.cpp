@@ -142,7 +142,7 @@ private Q_SLOTS:
         QVERIFY(device->connectDevice());
         QTRY_COMPARE_WITH_TIMEOUT(device->state(), State::Running, 5000);
         record->setUnitSerial(QStringLiteral("AIS-TEST-7"));
-        record->setSession(0, QStringLiteral("static_allan"));
+        record->setSession(0, store::StepKind::StaticAllan);
         QSignalSpy stopped(record->recorder(), &ui::Recorder::stopped);
         QVERIFY(record->startRecording());
         QVERIFY(record->recorder()->isRecording());
@@ -158,22 +158,22 @@ private Q_SLOTS:
         QVERIFY(!w.acquisitionStatus()->text().contains(QStringLiteral("REC")));
         device->disconnectDevice();
 
-        const auto r = store::RecordingRepository(w.database()->db(), {}).byId(id);
+        const auto r = store::RecordingRepository(*w.database()->connection(), {}).byId(id);
         QVERIFY(r);
-        QCOMPARE(r->status, QStringLiteral("complete"));
-        QCOMPARE(r->sourceKind, QStringLiteral("virtual"));
+        QCOMPARE(r->status, store::RecordingStatus::Complete);
+        QCOMPARE(r->sourceKind, store::SourceKind::Virtual);
         QCOMPARE(r->sampleRate, 100.0);
         // about 2.2 s at 100 Hz went in (more when a loaded machine stretches the wait)
         QVERIFY2(r->sampleCount >= 150 && r->sampleCount <= 2000, qPrintable(QString::number(r->sampleCount)));
-        const auto unit = store::UnitRepository(w.database()->db(), {}).bySerial(QStringLiteral("AIS-TEST-7"));
+        const auto unit = store::UnitRepository(*w.database()->connection(), {}).bySerial(QStringLiteral("AIS-TEST-7"));
         QVERIFY(unit);
         QCOMPARE(r->unitId, unit->id);
         QVERIFY(r->sessionId && r->stepId);
-        const auto session = store::SessionRepository(w.database()->db(), {}).byId(*r->sessionId);
+        const auto session = store::SessionRepository(*w.database()->connection(), {}).byId(*r->sessionId);
         QVERIFY(session);
         for (const auto &st : session->steps)
             if (st.id == *r->stepId)
-                QCOMPARE(st.kind, QStringLiteral("static_allan"));
+                QCOMPARE(st.kind, store::StepKind::StaticAllan);
     }
 
     void aStoredRecordingReplaysAsADevice()
@@ -188,7 +188,7 @@ private Q_SLOTS:
         QVERIFY2(ui::buildDemo(path, small, {}, &error), qPrintable(error));
         ui::LabDatabase db;
         QVERIFY(db.open(path));
-        const auto recs = store::RecordingRepository(db.db(), {}).list({});
+        const auto recs = store::RecordingRepository(*db.connection(), {}).list({});
         const auto stat = std::find_if(recs.begin(), recs.end(), [](const auto &r) { return r.sampleCount == 300; });
         QVERIFY(stat != recs.end());
         ui::DevicePanel panel(&db);
@@ -318,10 +318,10 @@ private Q_SLOTS:
         QVERIFY(record.startRecording());
         QVERIFY(stopped.wait(30000)); // by itself, at the end of the file
         QVERIFY2(stopped.first().at(0).toBool(), qPrintable(stopped.first().at(1).toString()));
-        const auto r = store::RecordingRepository(db.db(), {}).byId(stopped.first().at(2).toLongLong());
+        const auto r = store::RecordingRepository(*db.connection(), {}).byId(stopped.first().at(2).toLongLong());
         QVERIFY(r);
-        QCOMPARE(r->status, QStringLiteral("complete"));
-        QCOMPARE(r->sourceKind, QStringLiteral("import"));
+        QCOMPARE(r->status, store::RecordingStatus::Complete);
+        QCOMPARE(r->sourceKind, store::SourceKind::Import);
         QCOMPARE(r->sampleRate, 100.0);
         QVERIFY2(r->sampleCount > 1000 && r->sampleCount <= 2000, qPrintable(QString::number(r->sampleCount)));
         QCOMPARE(r->source.value(QStringLiteral("kind")).toString(), QStringLiteral("capture"));

@@ -10,6 +10,7 @@
 #include "units/BrowserModels.h"
 #include "units/NotesEditor.h"
 #include "units/UnitsBrowser.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/SessionRepository.h"
 #include "store/UnitRepository.h"
@@ -123,14 +124,14 @@ private Q_SLOTS:
         QVERIFY2(done.first().at(0).toBool(), qPrintable(done.first().at(1).toString()));
         QCOMPARE(changed.count(), 1);
         QVERIFY(!w.database()->isEmpty());
-        const auto units = store::UnitRepository(w.database()->db(), QStringLiteral("t")).all();
+        const auto units = store::UnitRepository(*w.database()->connection(), QStringLiteral("t")).all();
         QCOMPARE(units.size(), std::size_t(1));
-        store::RecordingRepository recs(w.database()->db(), QStringLiteral("t"));
+        store::RecordingRepository recs(*w.database()->connection(), QStringLiteral("t"));
         const auto list = recs.list({});
         QCOMPARE(list.size(), std::size_t(4));
         int withFaces = 0, damaged = 0;
         for (const auto &r : list) {
-            QCOMPARE(r.status, QStringLiteral("complete"));
+            QCOMPARE(r.status, store::RecordingStatus::Complete);
             QVERIFY(r.sessionId && r.stepId);
             const auto seg = recs.segments(r.id);
             if (seg.size() == 6) {
@@ -143,13 +144,13 @@ private Q_SLOTS:
         QCOMPARE(withFaces, 2);
         QCOMPARE(damaged, 2);
         // The steps that hold recordings are done, with a start and an end, as a real run leaves them.
-        const auto session = store::SessionRepository(w.database()->db(), QStringLiteral("t")).byId(*list.front().sessionId);
+        const auto session = store::SessionRepository(*w.database()->connection(), QStringLiteral("t")).byId(*list.front().sessionId);
         QVERIFY(session);
         int doneSteps = 0;
         for (const auto &st : session->steps)
-            if (st.status == QLatin1String("done")) {
+            if (st.status == store::StepStatus::Done) {
                 ++doneSteps;
-                QVERIFY2(!st.startedAt.isEmpty() && !st.endedAt.isEmpty() && st.startedAt <= st.endedAt, qPrintable(st.kind));
+                QVERIFY2(!st.startedAt.isEmpty() && !st.endedAt.isEmpty() && st.startedAt <= st.endedAt, qPrintable(store::keyword(st.kind)));
             }
         QVERIFY(doneSteps >= 2);
         QCOMPARE(w.notices()->key(), QStringLiteral("demo-done"));

@@ -45,17 +45,17 @@ qint64 residentBytes()
 qint64 storeSimulated(LabDatabase &db, const QString &serial, double seconds)
 {
     QString error;
-    const auto unit = store::UnitRepository(db.db(), {}).findOrAdd(serial, &error);
+    const auto unit = store::UnitRepository(*db.connection(), {}).findOrAdd(serial, &error);
     if (!unit)
         return 0;
     const auto model = *sim::preset(QStringLiteral("paper"));
     store::Recording r;
     r.unitId = unit->id;
-    r.sourceKind = QStringLiteral("virtual");
+    r.sourceKind = store::SourceKind::Virtual;
     r.sampleRate = model.sampleRate;
     r.hasTemperature = model.temperature.enabled;
     r.source = {{QStringLiteral("preset"), model.name}};
-    if (!store::RecordingRepository(db.db(), {}).create(r, &error))
+    if (!store::RecordingRepository(*db.connection(), {}).create(r, &error))
         return 0;
     store::WriterOptions wo;
     wo.durable = false;
@@ -105,7 +105,7 @@ private Q_SLOTS:
         const qint64 baseline = residentBytes();
         QVERIFY(panel.connectDevice());
         record.setUnitSerial(QStringLiteral("AIS-12H"));
-        record.setSession(0, QStringLiteral("static_allan"));
+        record.setSession(0, store::StepKind::StaticAllan);
         QSignalSpy stopped(record.recorder(), &Recorder::stopped);
         QVERIFY(record.startRecording());
         qint64 peak = baseline;
@@ -124,17 +124,17 @@ private Q_SLOTS:
         QVERIFY2(grown < wholeBytes / 3, qPrintable(QString::number(grown / 1e6) + QStringLiteral(" MB")));
 
         const qint64 id = stopped.first().at(2).toLongLong();
-        store::RecordingRepository recordings(db.db(), {});
+        store::RecordingRepository recordings(*db.connection(), {});
         const auto r = recordings.byId(id);
         QVERIFY(r);
-        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->status, store::RecordingStatus::Complete);
         QCOMPARE(r->counters.missingSamples, qint64(0));
         QCOMPARE(r->counters.gaps, qint64(0));
         // Contiguous from the first recorded sample to the source's last one.
         double first = -1, last = -1, worstStep = 0;
         qint64 seen = 0;
         QString error;
-        QVERIFY2(store::RecordingReader(db.db()).forEachChunk(
+        QVERIFY2(store::RecordingReader(*db.connection()).forEachChunk(
                      id,
                      [&](const SampleBlock &b) {
                          for (std::size_t i = 0; i < b.size(); ++i) {
@@ -175,7 +175,7 @@ private Q_SLOTS:
         QVERIFY(panel.connectDevice());
         QTRY_VERIFY_WITH_TIMEOUT(panel.state() == State::Running && panel.counters().rateHz > 0, kWait);
         record.setUnitSerial(QStringLiteral("HW-GAP"));
-        record.setSession(0, QStringLiteral("static_allan"));
+        record.setSession(0, store::StepKind::StaticAllan);
         QSignalSpy stopped(record.recorder(), &Recorder::stopped);
         QVERIFY(record.startRecording());
 
@@ -194,11 +194,11 @@ private Q_SLOTS:
         panel.disconnectDevice();
 
         const qint64 id = stopped.first().at(2).toLongLong();
-        store::RecordingRepository recordings(db.db(), {});
+        store::RecordingRepository recordings(*db.connection(), {});
         const auto r = recordings.byId(id);
         QVERIFY(r);
-        QCOMPARE(r->status, QStringLiteral("complete"));
-        QCOMPARE(r->sourceKind, QStringLiteral("serial"));
+        QCOMPARE(r->status, store::RecordingStatus::Complete);
+        QCOMPARE(r->sourceKind, store::SourceKind::Serial);
         QCOMPARE(r->sampleRate, 100.0); // the configured rate, not the measured 99.9x Hz
         QCOMPARE(r->counters.gaps, qint64(1));
         QCOMPARE(r->counters.reconnects, qint64(1));
@@ -206,7 +206,7 @@ private Q_SLOTS:
         QVERIFY2(r->counters.missingSamples >= unit.unsent,
                  qPrintable(QStringLiteral("%1 < %2").arg(r->counters.missingSamples).arg(unit.unsent)));
         QString error;
-        const auto stored = store::RecordingReader(db.db()).readAll(id, &error);
+        const auto stored = store::RecordingReader(*db.connection()).readAll(id, &error);
         QVERIFY2(stored, qPrintable(error));
         QCOMPARE(qint64(stored->size()), r->sampleCount);
         const auto span = qint64(stored->counter.back() - stored->counter.front()) + 1;
@@ -214,7 +214,7 @@ private Q_SLOTS:
         // The gap is a segment of the recording, spanning the silence, labelled with what it cost.
         const auto segments = recordings.segments(id);
         QCOMPARE(segments.size(), std::size_t(1));
-        QCOMPARE(segments[0].kind, QStringLiteral("gap"));
+        QCOMPARE(segments[0].kind, store::SegmentKind::Gap);
         QCOMPARE(segments[0].label, QString::number(r->counters.missingSamples));
         QVERIFY(segments[0].tEnd - segments[0].tStart > 1.0);
     }

@@ -55,7 +55,7 @@ private Q_SLOTS:
         QVERIFY2(ui::buildDemo(m_path, small, {}, &error), qPrintable(error));
         ui::LabDatabase db;
         QVERIFY(db.open(m_path));
-        for (const auto &r : store::RecordingRepository(db.db(), {}).list({}))
+        for (const auto &r : store::RecordingRepository(*db.connection(), {}).list({}))
             if (r.sampleCount == 60000 && !m_static)
                 m_static = r.id;
         QVERIFY(m_static > 0);
@@ -201,9 +201,9 @@ private Q_SLOTS:
         ui::LabDatabase db;
         QVERIFY(db.open(m_path));
         QString error;
-        const auto s = ui::spanStatistics(db.db(), m_static, 10, 590, &error);
+        const auto s = ui::spanStatistics(*db.connection(), m_static, 10, 590, &error);
         QVERIFY2(s, qPrintable(error));
-        const auto block = store::RecordingReader(db.db()).read(m_static, 10, 590, &error);
+        const auto block = store::RecordingReader(*db.connection()).read(m_static, 10, 590, &error);
         QVERIFY(block);
         double sum = 0;
         for (double v : block->acc[2])

@@ -135,12 +135,12 @@ private Q_SLOTS:
         for (const auto &in : r->inputs) {
             const auto rec = recordings.byId(in.recordingId);
             QVERIFY(rec);
-            QCOMPARE(rec->sourceKind, QStringLiteral("serial"));
+            QCOMPARE(rec->sourceKind, store::SourceKind::Serial);
             QCOMPARE(rec->source.value(QStringLiteral("protocol")).toString(), QStringLiteral("mavlink"));
             QCOMPARE(rec->sampleRate, 100.0);
-            QCOMPARE(rec->status, QStringLiteral("complete"));
+            QCOMPARE(rec->status, store::RecordingStatus::Complete);
             for (const auto &seg : recordings.segments(in.recordingId))
-                positions += seg.kind == QLatin1String("position");
+                positions += seg.kind == store::SegmentKind::Position;
         }
         QCOMPARE(positions, 6);
     }

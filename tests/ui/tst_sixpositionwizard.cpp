@@ -38,7 +38,7 @@ using test::knownUnit;
 struct Harness
 {
     SixPositionWizard wizard;
-    explicit Harness(const QString &db, const QString &step = QStringLiteral("six_position"), double speed = 20)
+    explicit Harness(const QString &db, store::StepKind step = store::StepKind::SixPosition, double speed = 20)
     {
         wizard.setVirtualModel(knownUnit());
         wizard.setSourceSpeed(speed); // paced: the virtual unit runs `speed` times faster than real time
@@ -47,10 +47,10 @@ struct Harness
         wizard.findChild<QDoubleSpinBox *>(QStringLiteral("dwellMinutes"))->setValue(20);
         wizard.findChild<QDoubleSpinBox *>(QStringLiteral("timeFactor"))->setValue(100); // 12 s of data
         auto *stepBox = wizard.findChild<QComboBox *>(QStringLiteral("step"));
-        stepBox->setCurrentIndex(stepBox->findData(step));
+        stepBox->setCurrentIndex(stepBox->findData(int(step)));
         wizard.show();
         wizard.restart(); // refreshes the sessions for the database and unit set above
-        stepBox->setCurrentIndex(stepBox->findData(step));
+        stepBox->setCurrentIndex(stepBox->findData(int(step)));
     }
     SixPositionPositionsPage *page() const { return wizard.positionsPage(); }
     calibration::SixPositionProcedure *procedure() const { return wizard.run()->procedure(); }
@@ -115,7 +115,7 @@ private Q_SLOTS:
         QVERIFY2(c, qPrintable(error));
         const auto r = store::ResultRepository(c->db(), store::defaultActor()).byId(*id, &error);
         QVERIFY2(r, qPrintable(error));
-        QCOMPARE(r->kind, QStringLiteral("calibration"));
+        QCOMPARE(r->kind, store::ResultKind::Calibration);
         QCOMPARE(r->stepId, std::optional<qint64>(h.wizard.run()->stepId()));
         // 12 s at 100 Hz per position; placement tilt ≤ 0.02°·√2.
         const QString off = test::differenceFromTruth(*r, knownUnit(), 1200, 0.03);
@@ -127,9 +127,9 @@ private Q_SLOTS:
         store::RecordingRepository recordings(c->db(), store::defaultActor());
         int positions = 0;
         for (const auto &s : recordings.segments(r->inputs[0].recordingId))
-            positions += s.kind == QLatin1String("position");
+            positions += s.kind == store::SegmentKind::Position;
         QCOMPARE(positions, 6);
-        QCOMPARE(recordings.byId(r->inputs[0].recordingId)->status, QStringLiteral("complete"));
+        QCOMPARE(recordings.byId(r->inputs[0].recordingId)->status, store::RecordingStatus::Complete);
 
         // Copy to the clipboard.
         h.wizard.findChild<QPushButton *>(QStringLiteral("copyButton"))->click();
@@ -182,7 +182,7 @@ private Q_SLOTS:
         QCOMPARE(r->inputs.size(), std::size_t(2)); // both runs' recordings
 
         // The after-vibration step of the same session compares with this one.
-        Harness after(db, QStringLiteral("six_position_after"));
+        Harness after(db, store::StepKind::SixPositionAfter);
         after.wizard.next();
         QCOMPARE(after.wizard.run()->sessionId(), second.wizard.run()->sessionId());
         QTRY_VERIFY_WITH_TIMEOUT(!after.wizard.run()->isLoading(), kWait);
@@ -197,7 +197,7 @@ private Q_SLOTS:
     void motionDuringTheDwellIsMarkedAndCanBeExcluded()
     {
         QTemporaryDir dir;
-        Harness h(dir.filePath(QStringLiteral("lab.sqlite")), QStringLiteral("six_position"), 4);
+        Harness h(dir.filePath(QStringLiteral("lab.sqlite")), store::StepKind::SixPosition, 4);
         h.wizard.next();
         auto *p = h.procedure();
         h.page()->fixture()->turnTo(4);

@@ -4,6 +4,7 @@
 #include "lab/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "store/AuditLog.h"
+#include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
@@ -46,7 +47,7 @@ class TestUnitsBrowser : public QObject
 
     static qint64 count(const ui::LabDatabase &db, const QString &table)
     {
-        store::Statement q(db.db(), QStringLiteral("SELECT count(*) FROM %1").arg(table));
+        store::Statement q(db.connection()->db(), QStringLiteral("SELECT count(*) FROM %1").arg(table));
         if (!q.exec() || !q.next())
             qFatal("%s", qPrintable(q.error()));
         return q.value(0).toLongLong();
@@ -54,7 +55,7 @@ class TestUnitsBrowser : public QObject
 
     static qint64 demoUnit(const ui::LabDatabase &db)
     {
-        return store::UnitRepository(db.db(), {}).bySerial(QStringLiteral("VIRT-DEMO-01"))->id;
+        return store::UnitRepository(*db.connection(), {}).bySerial(QStringLiteral("VIRT-DEMO-01"))->id;
     }
 
     static QPushButton *button(const ui::UnitsBrowser &b, const char *name)
@@ -84,7 +85,7 @@ private Q_SLOTS:
             u.model = QStringLiteral("AIS402");
             u.manufacturer = QStringLiteral("AXIS");
             u.accelRange = 2 * 9.80665;
-            QVERIFY(store::UnitRepository(db.db(), QStringLiteral("t")).add(u, &error));
+            QVERIFY(store::UnitRepository(*db.connection(), QStringLiteral("t")).add(u, &error));
         } // closed, so the file alone holds everything (WAL checkpointed)
         m_pristine = m_dir.filePath(QStringLiteral("pristine.sqlite"));
         QVERIFY(QFile::copy(m_path, m_pristine));
@@ -102,18 +103,18 @@ private Q_SLOTS:
         ui::LabDatabase db;
         QVERIFY(db.open(m_path));
         ui::UnitsModel units;
-        QVERIFY(units.reload(db.db()));
+        QVERIFY(units.reload(db.connection()));
         QCOMPARE(units.rowCount(), 2);
-        const int aisRow = units.rowOf(store::UnitRepository(db.db(), {}).bySerial(QStringLiteral("AIS-0042"))->id);
+        const int aisRow = units.rowOf(store::UnitRepository(*db.connection(), {}).bySerial(QStringLiteral("AIS-0042"))->id);
         QCOMPARE(units.index(aisRow, ui::UnitsModel::AccelRange).data().toString(), QStringLiteral("± 2.0"));
         QVERIFY(units.headerData(ui::UnitsModel::AccelRange, Qt::Horizontal).toString().contains(QStringLiteral("(g)")));
-        const qint64 demo = store::UnitRepository(db.db(), {}).bySerial(QStringLiteral("VIRT-DEMO-01"))->id;
+        const qint64 demo = store::UnitRepository(*db.connection(), {}).bySerial(QStringLiteral("VIRT-DEMO-01"))->id;
         ui::SessionsModel sessions;
-        QVERIFY(sessions.reload(db.db(), demo));
+        QVERIFY(sessions.reload(db.connection(), demo));
         QCOMPARE(sessions.rowCount(), 1);
         QCOMPARE(sessions.index(0, ui::SessionsModel::StepsDone).data().toString(), QStringLiteral("4 / 8"));
         ui::RecordingsModel recs;
-        QVERIFY(recs.reload(db.db(), demo, sessions.session(0).id));
+        QVERIFY(recs.reload(db.connection(), demo, sessions.session(0).id));
         QCOMPARE(recs.rowCount(), 4);
         QCOMPARE(recs.index(0, ui::RecordingsModel::Step).data().toString(), QStringLiteral("Six-position test")); // not the keyword
         QCOMPARE(recs.index(0, ui::RecordingsModel::Segments).data().toString(), QStringLiteral("+x -x +y -y +z -z"));
@@ -140,8 +141,8 @@ private Q_SLOTS:
         QCOMPARE(b.recordingsModel()->rowCount(), 4);
         const qint64 unit = b.currentUnit();
         QVERIFY(b.saveNotes(QStringLiteral("Mounted with M3 screws.")));
-        QCOMPARE(store::UnitRepository(db.db(), {}).byId(unit)->notes, QStringLiteral("Mounted with M3 screws."));
-        const auto audit = store::AuditLog(db.db(), {}).entries(QStringLiteral("unit"), unit);
+        QCOMPARE(store::UnitRepository(*db.connection(), {}).byId(unit)->notes, QStringLiteral("Mounted with M3 screws."));
+        const auto audit = store::AuditLog(*db.connection(), {}).entries(QStringLiteral("unit"), unit);
         QVERIFY(!audit.empty());
         QCOMPARE(audit.back().action, QStringLiteral("update"));
         b.setFilter(QStringLiteral("M3 screws"));
@@ -154,14 +155,14 @@ private Q_SLOTS:
         ui::LabDatabase db;
         QVERIFY(db.open(m_path));
         ui::UnitsBrowser b(&db);
-        b.selectUnit(store::UnitRepository(db.db(), {}).bySerial(QStringLiteral("VIRT-DEMO-01"))->id);
+        b.selectUnit(store::UnitRepository(*db.connection(), {}).bySerial(QStringLiteral("VIRT-DEMO-01"))->id);
         QCOMPARE(b.recordingsModel()->rowCount(), 4);
         b.selectRecordingRow(3);
         const qint64 id = b.currentRecording();
         QVERIFY(b.deleteCurrentRecording(false));
         QCOMPARE(b.recordingsModel()->rowCount(), 3); // the browser reloaded
-        QVERIFY(!store::RecordingRepository(db.db(), {}).byId(id));
-        const auto audit = store::AuditLog(db.db(), {}).entries(QStringLiteral("recording"), id);
+        QVERIFY(!store::RecordingRepository(*db.connection(), {}).byId(id));
+        const auto audit = store::AuditLog(*db.connection(), {}).entries(QStringLiteral("recording"), id);
         QCOMPARE(audit.back().action, QStringLiteral("delete"));
         QCOMPARE(audit.back().details.value(QStringLiteral("samples")).toInteger(), 500);
     }
@@ -177,7 +178,7 @@ private Q_SLOTS:
         QVERIFY(b.selectUnit(demoUnit(db)));
         const qint64 sid = b.currentSession();
         QVERIFY(sid > 0);
-        const QString before = store::SessionRepository(db.db(), {}).byId(sid)->notes;
+        const QString before = store::SessionRepository(*db.connection(), {}).byId(sid)->notes;
 
         // the session's notes: typed into its editor, stored with its button
         QPlainTextEdit *sessionEdit = b.sessionNotes()->editor();
@@ -189,8 +190,8 @@ private Q_SLOTS:
         QVERIFY2(b.outcome().contains(QStringLiteral("saved")), qPrintable(b.outcome()));
         QVERIFY(!b.sessionNotes()->saveButton()->isEnabled());
         const QString after = before + QStringLiteral(" Shaker at 5 g rms.");
-        QCOMPARE(store::SessionRepository(db.db(), {}).byId(sid)->notes, after);
-        const auto log = store::AuditLog(db.db(), {}).entries(QStringLiteral("session"), sid);
+        QCOMPARE(store::SessionRepository(*db.connection(), {}).byId(sid)->notes, after);
+        const auto log = store::AuditLog(*db.connection(), {}).entries(QStringLiteral("session"), sid);
         QCOMPARE(log.back().action, QStringLiteral("update"));
         QCOMPARE(log.back().details.value(QStringLiteral("before")).toObject().value(QStringLiteral("notes")).toString(), before);
         QCOMPARE(log.back().details.value(QStringLiteral("after")).toObject().value(QStringLiteral("notes")).toString(), after);
@@ -208,7 +209,7 @@ private Q_SLOTS:
         QTest::keyClick(editor, Qt::Key_Return); // the delegate commits on the next event-loop turn
         QTRY_VERIFY2(b.outcome().contains(QStringLiteral("step 4 (Vibration) saved")), qPrintable(b.outcome()));
         const qint64 stepId = b.stepsModel()->step(3).id;
-        QCOMPARE(store::AuditLog(db.db(), {}).entries(QStringLiteral("step"), stepId).back().action, QStringLiteral("update"));
+        QCOMPARE(store::AuditLog(*db.connection(), {}).entries(QStringLiteral("step"), stepId).back().action, QStringLiteral("update"));
 
         // a new browser reads both back
         ui::UnitsBrowser again(&db);
@@ -216,7 +217,7 @@ private Q_SLOTS:
         QCOMPARE(again.sessionNotes()->text(), after);
         QCOMPARE(again.sessionsModel()->index(0, ui::SessionsModel::Notes).data().toString(), after);
         QCOMPARE(again.stepsModel()->index(3, ui::StepsModel::Notes).data().toString(), QStringLiteral("2 h random, 5 g rms"));
-        QCOMPARE(store::SessionRepository(db.db(), {}).byId(sid)->steps[3].notes, QStringLiteral("2 h random, 5 g rms"));
+        QCOMPARE(store::SessionRepository(*db.connection(), {}).byId(sid)->steps[3].notes, QStringLiteral("2 h random, 5 g rms"));
         // only the Notes column is editable
         QVERIFY(!(b.stepsModel()->flags(b.stepsModel()->index(3, ui::StepsModel::Status)) & Qt::ItemIsEditable));
 
@@ -230,8 +231,8 @@ private Q_SLOTS:
         const QString earlier = recs->recording(0).notes;
         QVERIFY(recs->setData(note, QStringLiteral("cable re-seated at 02:10")));
         QTRY_VERIFY2(b.outcome().contains(QStringLiteral("Notes of recording %1 saved").arg(recordingId)), qPrintable(b.outcome()));
-        QCOMPARE(store::RecordingRepository(db.db(), {}).byId(recordingId)->notes, QStringLiteral("cable re-seated at 02:10"));
-        const auto audit = store::AuditLog(db.db(), {}).entries(QStringLiteral("recording"), recordingId);
+        QCOMPARE(store::RecordingRepository(*db.connection(), {}).byId(recordingId)->notes, QStringLiteral("cable re-seated at 02:10"));
+        const auto audit = store::AuditLog(*db.connection(), {}).entries(QStringLiteral("recording"), recordingId);
         QVERIFY(!audit.empty());
         QCOMPARE(audit.back().details.value(QStringLiteral("before")).toObject().value(QStringLiteral("notes")).toString(), earlier);
     }
@@ -250,12 +251,12 @@ private Q_SLOTS:
         QCOMPARE(b.unitNotes()->text(), QStringLiteral("typed, not saved yet"));
         QCOMPARE(b.sessionNotes()->text(), QStringLiteral("session text, not saved yet"));
         QVERIFY(b.unitNotes()->isModified());
-        QVERIFY(store::UnitRepository(db.db(), {}).byId(demo)->notes != QStringLiteral("typed, not saved yet"));
+        QVERIFY(store::UnitRepository(*db.connection(), {}).byId(demo)->notes != QStringLiteral("typed, not saved yet"));
 
         // choosing another unit stores both edits instead of dropping them
-        QVERIFY(b.selectUnit(store::UnitRepository(db.db(), {}).bySerial(QStringLiteral("AIS-0042"))->id));
-        QCOMPARE(store::UnitRepository(db.db(), {}).byId(demo)->notes, QStringLiteral("typed, not saved yet"));
-        QCOMPARE(store::SessionRepository(db.db(), {}).byId(sid)->notes, QStringLiteral("session text, not saved yet"));
+        QVERIFY(b.selectUnit(store::UnitRepository(*db.connection(), {}).bySerial(QStringLiteral("AIS-0042"))->id));
+        QCOMPARE(store::UnitRepository(*db.connection(), {}).byId(demo)->notes, QStringLiteral("typed, not saved yet"));
+        QCOMPARE(store::SessionRepository(*db.connection(), {}).byId(sid)->notes, QStringLiteral("session text, not saved yet"));
         QVERIFY(!b.sessionNotes()->editor()->isEnabled()); // AIS-0042 has no session
         QCoreApplication::processEvents(); // the deferred reload
         QVERIFY(b.selectUnit(demo));
@@ -280,10 +281,10 @@ private Q_SLOTS:
         QCOMPARE(b.recordingsModel()->rowCount(), 0);
         QVERIFY(!button(b, "deleteSession")->isEnabled()); // nothing selected now
         QVERIFY(!button(b, "abortSession")->isEnabled());
-        QVERIFY(!store::SessionRepository(db.db(), {}).byId(sid));
+        QVERIFY(!store::SessionRepository(*db.connection(), {}).byId(sid));
         for (const char *table : {"sessions", "steps", "recordings", "recording_channels", "chunks", "overview", "segments"})
             QVERIFY2(count(db, QLatin1String(table)) == 0, table); // the demo has this one session only
-        const auto log = store::AuditLog(db.db(), {}).entries(QStringLiteral("session"), sid);
+        const auto log = store::AuditLog(*db.connection(), {}).entries(QStringLiteral("session"), sid);
         QCOMPARE(log.back().action, QStringLiteral("delete"));
         QCOMPARE(log.back().details.value(QStringLiteral("recordings")).toArray().size(), 4);
         QCOMPARE(log.back().details.value(QStringLiteral("steps")).toArray().size(), 8);
@@ -299,13 +300,13 @@ private Q_SLOTS:
         QVERIFY(b.selectUnit(demo));
         const qint64 sid = b.currentSession();
         store::Result r;
-        r.kind = QStringLiteral("allan");
+        r.kind = store::ResultKind::Allan;
         r.unitId = demo;
         r.sessionId = sid;
         r.inputs = {{b.recordingsModel()->recording(1).id, {}}};
         r.coefficients = {{QStringLiteral("gyro_x.N"), 1.2e-4}};
         QString error;
-        QVERIFY2(store::ResultRepository(db.db(), QStringLiteral("t")).add(r, &error), qPrintable(error));
+        QVERIFY2(store::ResultRepository(*db.connection(), QStringLiteral("t")).add(r, &error), qPrintable(error));
         db.notifyChanged();
         QCOMPARE(b.resultsTable()->rowCount(), 1);
         const qint64 chunks = count(db, QStringLiteral("chunks")), audits = count(db, QStringLiteral("audit_log"));
@@ -332,7 +333,7 @@ private Q_SLOTS:
         // what the message offers instead
         QVERIFY(button(b, "abortSession")->isEnabled());
         QVERIFY(b.abortCurrentSession(false));
-        QCOMPARE(store::SessionRepository(db.db(), {}).byId(sid)->status, QStringLiteral("aborted"));
+        QCOMPARE(store::SessionRepository(*db.connection(), {}).byId(sid)->status, store::SessionStatus::Aborted);
         QVERIFY(!button(b, "abortSession")->isEnabled());
     }
 
@@ -346,13 +347,13 @@ private Q_SLOTS:
         QVERIFY(button(b, "deleteUnit")->isEnabled());
         QVERIFY(b.deleteCurrentUnit(false));
         QCOMPARE(b.unitsModel()->rowCount(), 1);
-        QVERIFY(!store::UnitRepository(db.db(), {}).byId(demo));
+        QVERIFY(!store::UnitRepository(*db.connection(), {}).byId(demo));
         QCOMPARE(count(db, QStringLiteral("recordings")), 0);
         QCOMPARE(b.unitsModel()->unit(0).serial, QStringLiteral("AIS-0042"));
         QCOMPARE(b.currentUnit(), b.unitsModel()->unit(0).id); // the browser shows what is left
         QCOMPARE(b.sessionsModel()->rowCount(), 0);
         QVERIFY(!button(b, "deleteSession")->isEnabled());
-        const auto log = store::AuditLog(db.db(), {}).entries(QStringLiteral("unit"), demo);
+        const auto log = store::AuditLog(*db.connection(), {}).entries(QStringLiteral("unit"), demo);
         QCOMPARE(log.back().action, QStringLiteral("delete"));
         QCOMPARE(log.back().details.value(QStringLiteral("serial")).toString(), QStringLiteral("VIRT-DEMO-01"));
         QCOMPARE(log.back().details.value(QStringLiteral("recordings")).toArray().size(), 4);

@@ -1,6 +1,7 @@
 #include "allan/AllanResults.h"
 
 #include "store/Database.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
 
@@ -131,7 +132,7 @@ std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 record
     if (!recording)
         return std::nullopt;
     store::Result r;
-    r.kind = QStringLiteral("allan");
+    r.kind = store::ResultKind::Allan;
     r.unitId = recording->unitId;
     r.sessionId = recording->sessionId;
     r.stepId = recording->stepId;
@@ -165,7 +166,7 @@ std::vector<StoredAllanResult> allanResultsForRecording(const QString &databaseP
         return out;
     const auto results = store::ResultRepository(c->db(), store::defaultActor()).forUnit(recording->unitId, true, error);
     for (auto it = results.rbegin(); it != results.rend(); ++it) {
-        if (it->kind != QLatin1String("allan"))
+        if (it->kind != store::ResultKind::Allan)
             continue;
         QStringList labels;
         for (const auto &v : it->coefficients.value(QStringLiteral("curves")).toArray())
@@ -183,9 +184,9 @@ std::optional<QVector<AllanCurve>> loadAllanResult(const QString &databasePath, 
     const auto r = store::ResultRepository(c->db(), store::defaultActor()).byId(resultId, error);
     if (!r)
         return std::nullopt;
-    if (r->kind != QLatin1String("allan")) {
+    if (r->kind != store::ResultKind::Allan) {
         if (error)
-            *error = tr("result %1 is a %2 result, not an Allan deviation").arg(resultId).arg(r->kind);
+            *error = tr("result %1 is a %2 result, not an Allan deviation").arg(resultId).arg(store::keyword(r->kind));
         return std::nullopt;
     }
     QVector<AllanCurve> curves;

@@ -2,6 +2,7 @@
 
 #include "io/SimulatedSource.h"
 #include "store/Database.h"
+#include "store/Keywords.h"
 #include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
 #include "store/SixPositionStepStore.h"
@@ -66,7 +67,7 @@ bool SixPositionRun::open(const SixPositionSettings &settings, QString *error)
             m_stepId = st.id;
     if (!m_stepId) {
         if (error)
-            *error = tr("Session %1 has no step \"%2\"").arg(m_sessionId).arg(settings.stepKind);
+            *error = tr("Session %1 has no step \"%2\"").arg(m_sessionId).arg(store::keyword(settings.stepKind));
         return false;
     }
     m_store = std::make_unique<store::SixPositionStepStore>(db, m_db->path(), m_unitId, m_sessionId, m_stepId);
@@ -172,7 +173,7 @@ bool SixPositionRun::beginRecording(bool hasTemperature, QString *error)
     if (m_settings.source == SixPositionSettings::Source::Device) {
         QJsonObject src = m_settings.deviceDescription;
         src.insert(QStringLiteral("time_factor"), m_settings.procedure.timeFactor);
-        const QString kind = src.value(QStringLiteral("kind")).toString(QStringLiteral("serial"));
+        const auto kind = store::Recording::sourceKindOf(src.value(QStringLiteral("kind")).toString(QStringLiteral("serial")));
         // Live hardware cannot be made again: every chunk is made durable.
         return m_store->beginRecording(m_settings.deviceRate, hasTemperature, kind, src, true, error);
     }
@@ -181,7 +182,7 @@ bool SixPositionRun::beginRecording(bool hasTemperature, QString *error)
                           {QStringLiteral("seed"), QString::number(m_settings.seed)},
                           {QStringLiteral("time_factor"), m_settings.procedure.timeFactor}};
     // The virtual unit's data can be made again from its seed: no fsync per chunk.
-    return m_store->beginRecording(m.sampleRate, hasTemperature, QStringLiteral("virtual"), src, false, error);
+    return m_store->beginRecording(m.sampleRate, hasTemperature, store::SourceKind::Virtual, src, false, error);
 }
 
 void SixPositionRun::attachDevice(io::ImuSource *device, const QJsonObject &description)

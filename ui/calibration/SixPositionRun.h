@@ -33,7 +33,7 @@ struct SixPositionSettings
     QString databasePath;
     QString unitSerial;
     qint64 sessionId = 0;       ///< 0: a new session with the paper's steps
-    QString stepKind = QStringLiteral("six_position");
+    store::StepKind stepKind = store::StepKind::SixPosition;
     calibration::ProcedureConfig procedure;
     std::optional<double> latitude; ///< rad, for the gyro Earth-rate removal
     /// Where the samples come from: the wizard's own virtual IMU (with the fixture), or the bench

@@ -66,8 +66,8 @@ SixPositionSetupPage::SixPositionSetupPage(SixPositionWizard *wizard) : QWizardP
     m_session->setObjectName(QStringLiteral("session"));
     m_step = new QComboBox(unitBox);
     m_step->setObjectName(QStringLiteral("step"));
-    m_step->addItem(tr("Six-position (before vibration)"), QStringLiteral("six_position"));
-    m_step->addItem(tr("Six-position (after vibration)"), QStringLiteral("six_position_after"));
+    m_step->addItem(tr("Six-position (before vibration)"), int(store::StepKind::SixPosition));
+    m_step->addItem(tr("Six-position (after vibration)"), int(store::StepKind::SixPositionAfter));
     uf->addRow(tr("Database:"), m_database);
     uf->addRow(tr("Unit serial:"), m_serial);
     uf->addRow(tr("Session:"), m_session);
@@ -334,12 +334,12 @@ void SixPositionSetupPage::refreshSessions()
     auto c = store::Connection::open(m_database->text(), o, &error);
     if (!c)
         return;
-    const auto unit = store::UnitRepository(c->db(), store::defaultActor()).bySerial(m_serial->text().trimmed());
+    const auto unit = store::UnitRepository(*c, store::defaultActor()).bySerial(m_serial->text().trimmed());
     if (!unit)
         return;
     store::SessionFilter f;
     f.unitId = unit->id;
-    for (const auto &s : store::SessionRepository(c->db(), store::defaultActor()).list(f))
+    for (const auto &s : store::SessionRepository(*c, store::defaultActor()).list(f))
         m_session->addItem(tr("Session %1 (%2, %3)").arg(s.id).arg(statusName(s.status), s.createdAt.left(10)), s.id);
     const int i = m_session->findData(keep);
     // Resuming is the common case: the newest session of the unit is preselected.
@@ -352,7 +352,7 @@ SixPositionSettings SixPositionSetupPage::settings() const
     s.databasePath = m_database->text();
     s.unitSerial = m_serial->text().trimmed();
     s.sessionId = m_session->currentData().toLongLong();
-    s.stepKind = m_step->currentData().toString();
+    s.stepKind = static_cast<store::StepKind>(m_step->currentData().toInt());
     s.model = model();
     s.seed = std::uint64_t(m_seed->value());
     s.sourceSpeed = m_wizard->sourceSpeed();

@@ -380,10 +380,10 @@ void DevicePanel::refreshRecordings()
     if (!m_database || !m_database->isOpen())
         return;
     std::map<qint64, QString> serials;
-    for (const auto &u : store::UnitRepository(m_database->db(), QString()).all())
+    for (const auto &u : store::UnitRepository(*m_database->connection(), QString()).all())
         serials[u.id] = u.serial;
-    for (const auto &r : store::RecordingRepository(m_database->db(), QString()).list({})) {
-        if (r.status == QLatin1String("recording") || !r.tFirst)
+    for (const auto &r : store::RecordingRepository(*m_database->connection(), QString()).list({})) {
+        if (r.status == store::RecordingStatus::Recording || !r.tFirst)
             continue;
         const double minutes = (r.tLast.value_or(0) - r.tFirst.value_or(0)) / 60.0;
         m_recording->addItem(tr("#%1 %2, %3 min, %4").arg(r.id).arg(serials[r.unitId]).arg(minutes, 0, 'f', 1).arg(r.notes), r.id);
@@ -438,7 +438,7 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
             *error = tr("Choose a stored recording to replay first");
             return nullptr;
         }
-        const auto r = store::RecordingRepository(m_database->db(), QString()).byId(s.recordingId, error);
+        const auto r = store::RecordingRepository(*m_database->connection(), QString()).byId(s.recordingId, error);
         if (!r)
             return nullptr;
         m_nominalRate = r->sampleRate * s.speed;

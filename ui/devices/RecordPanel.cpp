@@ -107,7 +107,7 @@ void RecordPanel::reload()
     const QString current = m_unit->currentText();
     const QSignalBlocker block(m_unit);
     m_unit->clear();
-    for (const auto &u : store::UnitRepository(m_database->db(), QString()).all())
+    for (const auto &u : store::UnitRepository(*m_database->connection(), QString()).all())
         m_unit->addItem(u.serial, u.id);
     m_unit->setCurrentText(current.isEmpty() && m_unit->count() ? m_unit->itemText(0) : current);
     reloadSessions();
@@ -120,10 +120,10 @@ void RecordPanel::reloadSessions()
     m_session->clear();
     m_session->addItem(tr("New session"), 0);
     if (m_database && m_database->isOpen()) {
-        if (const auto u = store::UnitRepository(m_database->db(), QString()).bySerial(m_unit->currentText().trimmed())) {
+        if (const auto u = store::UnitRepository(*m_database->connection(), QString()).bySerial(m_unit->currentText().trimmed())) {
             store::SessionFilter f;
             f.unitId = u->id;
-            for (const auto &s : store::SessionRepository(m_database->db(), QString()).list(f))
+            for (const auto &s : store::SessionRepository(*m_database->connection(), QString()).list(f))
                 m_session->addItem(tr("#%1 %2, %3").arg(s.id).arg(statusName(s.status), s.createdAt.left(10)), s.id);
         }
     }
@@ -134,16 +134,16 @@ void RecordPanel::reloadSessions()
 
 void RecordPanel::reloadSteps()
 {
-    const QString current = m_step->currentData().toString();
+    const QVariant current = m_step->currentData();
     m_step->clear();
-    m_step->addItem(tr("No step"), QString());
+    m_step->addItem(tr("No step"), -1);
     const qint64 sid = m_session->currentData().toLongLong();
     std::vector<store::Step> steps = store::Session::paperSteps();
     if (sid > 0 && m_database && m_database->isOpen())
-        if (const auto s = store::SessionRepository(m_database->db(), QString()).byId(sid))
+        if (const auto s = store::SessionRepository(*m_database->connection(), QString()).byId(sid))
             steps = s->steps;
     for (const auto &st : steps)
-        m_step->addItem(tr("%1. %2").arg(st.position).arg(stepKindName(st.kind)), st.kind);
+        m_step->addItem(tr("%1. %2").arg(st.position).arg(stepKindName(st.kind)), int(st.kind));
     if (const int i = m_step->findData(current); i >= 0)
         m_step->setCurrentIndex(i);
 }
@@ -152,11 +152,11 @@ void RecordPanel::setUnitSerial(const QString &serial) { m_unit->setCurrentText(
 
 QString RecordPanel::unitSerial() const { return m_unit->currentText().trimmed(); }
 
-void RecordPanel::setSession(qint64 sessionId, const QString &stepKind)
+void RecordPanel::setSession(qint64 sessionId, std::optional<store::StepKind> stepKind)
 {
     if (const int i = m_session->findData(sessionId); i >= 0)
         m_session->setCurrentIndex(i);
-    if (const int i = m_step->findData(stepKind); i >= 0)
+    if (const int i = m_step->findData(stepKind ? int(*stepKind) : -1); i >= 0)
         m_step->setCurrentIndex(i);
 }
 
@@ -181,14 +181,14 @@ bool RecordPanel::startRecording()
         return false;
     }
     const QString actor = store::defaultActor();
-    const auto unit = store::UnitRepository(m_database->db(), actor).findOrAdd(serial, &error);
+    const auto unit = store::UnitRepository(*m_database->connection(), actor).findOrAdd(serial, &error);
     if (!unit) {
         Q_EMIT problem(error);
         return false;
     }
-    store::SessionRepository sessions(m_database->db(), actor);
+    store::SessionRepository sessions(*m_database->connection(), actor);
     qint64 sid = m_session->currentData().toLongLong();
-    const QString stepKind = m_step->currentData().toString();
+    const int stepKind = m_step->currentData().toInt(); // a StepKind, or -1 for none
     if (sid == 0) {
         store::Session s;
         s.unitId = unit->id;
@@ -198,20 +198,17 @@ bool RecordPanel::startRecording()
             return false;
         }
         sid = s.id;
-        sessions.setStatus(sid, QStringLiteral("running"), &error);
+        sessions.setStatus(sid, store::SessionStatus::Running, &error);
     }
     store::Recording r;
     r.unitId = unit->id;
     r.sessionId = sid;
     if (const auto s = sessions.byId(sid))
         for (const auto &st : s->steps)
-            if (st.kind == stepKind)
+            if (int(st.kind) == stepKind)
                 r.stepId = st.id;
-    const QString kind = m_source.value(QStringLiteral("kind")).toString();
     // A replay, of a stored recording or of a raw capture, is data imported again, not a live unit.
-    r.sourceKind = kind == QLatin1String("serial")                                           ? QStringLiteral("serial")
-                   : kind == QLatin1String("replay") || kind == QLatin1String("capture") ? QStringLiteral("import")
-                                                                                         : QStringLiteral("virtual");
+    r.sourceKind = store::Recording::sourceKindOf(m_source.value(QStringLiteral("kind")).toString());
     r.source = m_source;
     r.sampleRate = m_source.value(QStringLiteral("rate")).toDouble();
     if (r.sampleRate <= 0) // a serial device: the rate it was configured to, from the measured one
@@ -235,7 +232,7 @@ bool RecordPanel::startRecording()
         return false;
     }
     if (r.stepId)
-        sessions.setStepStatus(*r.stepId, QStringLiteral("running"), &error);
+        sessions.setStepStatus(*r.stepId, store::StepStatus::Running, &error);
     m_timer->start();
     tick();
     updateControls();

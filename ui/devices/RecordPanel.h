@@ -1,7 +1,11 @@
 #pragma once
 
+#include "store/Entities.h"
+
 #include <QJsonObject>
 #include <QWidget>
+
+#include <optional>
 
 class QComboBox;
 class QLabel;
@@ -27,8 +31,8 @@ public:
     [[nodiscard]] Recorder *recorder() const { return m_recorder; }
     void setUnitSerial(const QString &serial);
     [[nodiscard]] QString unitSerial() const;
-    /// Chooses a session by id (0: a new one) and a step by kind (empty: none).
-    void setSession(qint64 sessionId, const QString &stepKind = {});
+    /// Chooses a session by id (0: a new one) and a step by kind (none: no step).
+    void setSession(qint64 sessionId, std::optional<store::StepKind> stepKind = std::nullopt);
     [[nodiscard]] QString elapsedText() const;
     [[nodiscard]] QString sizeText() const;
 

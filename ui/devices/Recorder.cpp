@@ -58,7 +58,7 @@ bool Recorder::start(store::Recording r, io::ImuSource *source, QString *error)
     }
     if (r.channels.empty())
         r.channels = store::Recording::standardChannels(r.hasTemperature);
-    store::RecordingRepository repo(m_database->db(), store::defaultActor());
+    store::RecordingRepository repo(*m_database->connection(), store::defaultActor());
     if (!repo.create(r, error))
         return false;
 
@@ -77,7 +77,7 @@ bool Recorder::start(store::Recording r, io::ImuSource *source, QString *error)
     if (!link) {
         *error = why;
         QString ignored;
-        repo.seal(r.id, QStringLiteral("interrupted"), why, QStringLiteral("interrupt"), &ignored);
+        repo.seal(r.id, store::RecordingStatus::Interrupted, why, QStringLiteral("interrupt"), &ignored);
         return false;
     }
     m_sink = sink;

@@ -21,14 +21,14 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::ui::Demo
 
 struct DemoRecording
 {
-    QString stepKind;
+    store::StepKind stepKind;
     QString sequence;
     bool damaged;
     std::uint64_t seed;
     QString notes;
 };
 
-qint64 stepId(const store::Session &s, const QString &kind)
+qint64 stepId(const store::Session &s, store::StepKind kind)
 {
     for (const auto &st : s.steps)
         if (st.kind == kind)
@@ -69,7 +69,7 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
     const auto full = sessions.byId(session.id, error);
     if (!full)
         return false;
-    sessions.setStatus(session.id, QStringLiteral("running"), error);
+    sessions.setStatus(session.id, store::SessionStatus::Running, error);
 
     const QString dwell = QString::number(contents.dwellSeconds) + QLatin1Char('s');
     QStringList faces;
@@ -78,10 +78,10 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
     const QString sixPosition = faces.join(QLatin1Char(','));
     const QString stat = QStringLiteral("+z:") + QString::number(contents.staticSeconds) + QLatin1Char('s');
     const DemoRecording plan[] = {
-        {QStringLiteral("six_position"), sixPosition, false, 5, tr("Six positions, before vibration")},
-        {QStringLiteral("static_allan"), stat, false, 6, tr("Static, z up, before vibration")},
-        {QStringLiteral("six_position_after"), sixPosition, true, 11, tr("Six positions, after vibration")},
-        {QStringLiteral("static_allan_after"), stat, true, 12, tr("Static, z up, after vibration")},
+        {store::StepKind::SixPosition, sixPosition, false, 5, tr("Six positions, before vibration")},
+        {store::StepKind::StaticAllan, stat, false, 6, tr("Static, z up, before vibration")},
+        {store::StepKind::SixPositionAfter, sixPosition, true, 11, tr("Six positions, after vibration")},
+        {store::StepKind::StaticAllanAfter, stat, true, 12, tr("Static, z up, after vibration")},
     };
     double total = 0;
     for (const auto &r : plan)
@@ -101,7 +101,7 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
         rec.unitId = unit.id;
         rec.sessionId = session.id;
         rec.stepId = stepId(*full, r.stepKind);
-        rec.sourceKind = QStringLiteral("virtual");
+        rec.sourceKind = store::SourceKind::Virtual;
         rec.sampleRate = m.sampleRate;
         rec.hasTemperature = m.temperature.enabled;
         rec.notes = r.notes;
@@ -113,7 +113,7 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
         if (!recordings.create(rec, error))
             return false;
         // Running while its recording is written, so the step has a start time as a real one would.
-        if (rec.stepId && !sessions.setStepStatus(*rec.stepId, QStringLiteral("running"), error))
+        if (rec.stepId && !sessions.setStepStatus(*rec.stepId, store::StepStatus::Running, error))
             return false;
         store::WriterOptions wo;
         wo.durable = false; // re-creatable from the seed
@@ -145,13 +145,13 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
                 if (i > 0)
                     t += std::llround(seq->transition * m.sampleRate) / m.sampleRate;
                 const double len = std::llround(seq->dwells[i].duration * m.sampleRate) / m.sampleRate;
-                store::Segment s{0, rec.id, t, t + len, sim::faceName(seq->dwells[i].pose.up), QStringLiteral("position")};
+                store::Segment s{0, rec.id, t, t + len, sim::faceName(seq->dwells[i].pose.up), store::SegmentKind::Position};
                 if (!recordings.addSegment(s, error))
                     return false;
                 t += len;
             }
         }
-        if (rec.stepId && !sessions.setStepStatus(*rec.stepId, QStringLiteral("done"), error))
+        if (rec.stepId && !sessions.setStepStatus(*rec.stepId, store::StepStatus::Done, error))
             return false;
     }
     if (progress)

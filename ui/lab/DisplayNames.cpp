@@ -8,47 +8,56 @@ namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::ui::DisplayNames", s); }
 } // namespace
 
-QString stepKindName(const QString &kind)
+QString stepKindName(store::StepKind kind)
 {
-    const bool after = kind.endsWith(QLatin1String("_after"));
-    const QString base = after ? kind.chopped(6) : kind;
-    QString name;
-    if (base == QLatin1String("six_position"))
-        name = tr("Six-position test");
-    else if (base == QLatin1String("static_allan"))
-        name = tr("Static recording (Allan)");
-    else if (base == QLatin1String("signal_tests"))
-        name = tr("Signal tests");
-    else if (base == QLatin1String("vibration"))
-        name = tr("Vibration");
-    else if (base == QLatin1String("comparison"))
-        name = tr("Before/after comparison");
-    else
-        return kind;
-    return after ? tr("%1, after vibration").arg(name) : name;
+    using K = store::StepKind;
+    switch (kind) {
+    case K::SixPosition: return tr("Six-position test");
+    case K::StaticAllan: return tr("Static recording (Allan)");
+    case K::SignalTests: return tr("Signal tests");
+    case K::Vibration: return tr("Vibration");
+    case K::SixPositionAfter: return tr("%1, after vibration").arg(tr("Six-position test"));
+    case K::StaticAllanAfter: return tr("%1, after vibration").arg(tr("Static recording (Allan)"));
+    case K::SignalTestsAfter: return tr("%1, after vibration").arg(tr("Signal tests"));
+    case K::Comparison: return tr("Before/after comparison");
+    }
+    return {};
 }
 
-QString statusName(const QString &status)
+QString statusName(store::SessionStatus status)
 {
-    if (status == QLatin1String("pending"))
-        return tr("pending");
-    if (status == QLatin1String("running"))
-        return tr("running");
-    if (status == QLatin1String("done"))
-        return tr("done");
-    if (status == QLatin1String("failed"))
-        return tr("failed");
-    if (status == QLatin1String("skipped"))
-        return tr("skipped");
-    if (status == QLatin1String("aborted"))
-        return tr("aborted");
-    if (status == QLatin1String("recording"))
-        return tr("recording");
-    if (status == QLatin1String("complete"))
-        return tr("complete");
-    if (status == QLatin1String("interrupted"))
-        return tr("interrupted");
-    return status;
+    using S = store::SessionStatus;
+    switch (status) {
+    case S::Planned: return tr("planned");
+    case S::Running: return tr("running");
+    case S::Complete: return tr("complete");
+    case S::Aborted: return tr("aborted");
+    }
+    return {};
+}
+
+QString statusName(store::StepStatus status)
+{
+    using S = store::StepStatus;
+    switch (status) {
+    case S::Pending: return tr("pending");
+    case S::Running: return tr("running");
+    case S::Done: return tr("done");
+    case S::Failed: return tr("failed");
+    case S::Skipped: return tr("skipped");
+    }
+    return {};
+}
+
+QString statusName(store::RecordingStatus status)
+{
+    using S = store::RecordingStatus;
+    switch (status) {
+    case S::Recording: return tr("recording");
+    case S::Complete: return tr("complete");
+    case S::Interrupted: return tr("interrupted");
+    }
+    return {};
 }
 
 } // namespace imulab::ui

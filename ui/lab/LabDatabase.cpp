@@ -1,11 +1,11 @@
 #include "lab/LabDatabase.h"
 
 #include "store/Database.h"
+#include "store/UnitRepository.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QSettings>
-#include <QSqlQuery>
 
 Q_LOGGING_CATEGORY(lcLabDb, "imulab.ui.database", QtInfoMsg)
 
@@ -54,14 +54,11 @@ bool LabDatabase::isReadOnly() const { return m_connection && m_connection->isRe
 
 QString LabDatabase::path() const { return m_connection ? m_connection->path() : QString(); }
 
-QSqlDatabase LabDatabase::db() const { return m_connection ? m_connection->db() : QSqlDatabase(); }
-
 bool LabDatabase::isEmpty() const
 {
     if (!m_connection)
         return false;
-    QSqlQuery q(m_connection->db());
-    return q.exec(QStringLiteral("SELECT COUNT(*) FROM units")) && q.next() && q.value(0).toLongLong() == 0;
+    return store::UnitRepository(*m_connection, {}).count() == 0;
 }
 
 QString LabDatabase::rememberedPath()

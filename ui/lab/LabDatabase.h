@@ -2,7 +2,6 @@
 
 #include <QLoggingCategory>
 #include <QObject>
-#include <QSqlDatabase>
 #include <QString>
 
 #include <memory>
@@ -37,7 +36,8 @@ public:
     /// True for an existing file this process cannot write, or whose folder it cannot write.
     static bool mustOpenReadOnly(const QString &path);
     [[nodiscard]] QString path() const;
-    [[nodiscard]] QSqlDatabase db() const;
+    /// The GUI thread's connection, for the store's repositories and readers; null when none is open.
+    [[nodiscard]] const store::Connection *connection() const { return m_connection.get(); }
     [[nodiscard]] QString lastError() const { return m_error; }
     /// True when the file holds no unit yet (the first start: offer the demo).
     [[nodiscard]] bool isEmpty() const;

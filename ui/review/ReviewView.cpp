@@ -55,7 +55,7 @@ const std::vector<double> &channelOf(const SampleBlock &b, int c)
 }
 } // namespace
 
-std::optional<std::array<SpanStats, 6>> spanStatistics(const QSqlDatabase &db, qint64 recordingId, double t0, double t1,
+std::optional<std::array<SpanStats, 6>> spanStatistics(const store::Connection &db, qint64 recordingId, double t0, double t1,
                                                        QString *error)
 {
     std::array<SpanStats, 6> out{};
@@ -355,9 +355,9 @@ void ReviewView::reloadList()
     if (!m_database || !m_database->isOpen())
         return;
     std::map<qint64, QString> serials;
-    for (const auto &u : store::UnitRepository(m_database->db(), {}).all())
+    for (const auto &u : store::UnitRepository(*m_database->connection(), {}).all())
         serials[u.id] = u.serial;
-    for (const auto &r : store::RecordingRepository(m_database->db(), {}).list({})) {
+    for (const auto &r : store::RecordingRepository(*m_database->connection(), {}).list({})) {
         const double minutes = (r.tLast.value_or(0) - r.tFirst.value_or(0)) / 60.0;
         m_list->addItem(tr("#%1 %2 — %3 min, %4 · %5").arg(r.id).arg(serials[r.unitId]).arg(minutes, 0, 'f', 1).arg(statusName(r.status), r.notes), r.id);
     }
@@ -378,7 +378,7 @@ bool ReviewView::open(qint64 id, bool reportProblems)
     if (!m_database || !m_database->isOpen())
         return false;
     QString error;
-    const auto r = store::RecordingRepository(m_database->db(), {}).byId(id, &error);
+    const auto r = store::RecordingRepository(*m_database->connection(), {}).byId(id, &error);
     if (!r || !r->tFirst || !r->tLast) {
         const QString why = tr("Recording %1 cannot be reviewed: %2").arg(id).arg(error.isEmpty() ? tr("it has no samples") : error);
         // Asked for, it is a notice; merely selected (a recording still starting), the info line says it.
@@ -408,7 +408,7 @@ bool ReviewView::open(qint64 id, bool reportProblems)
         QString e;
         std::optional<store::Overview> o;
         if (w.ensure(path, &e))
-            o = store::RecordingReader(w.connection->db()).overview(id, t0, t1, buckets, &e);
+            o = store::RecordingReader(*w.connection).overview(id, t0, t1, buckets, &e);
         QMetaObject::invokeMethod(this, [this, o, e, id] {
             --m_pending;
             if (id != m_recording.id)
@@ -423,7 +423,7 @@ bool ReviewView::open(qint64 id, bool reportProblems)
     // samples, so a damaged recording would otherwise look whole here.
     post([this, path, id](Worker &w) {
         QString e;
-        const bool intact = w.ensure(path, &e) && store::RecordingReader(w.connection->db()).verify(id, &e);
+        const bool intact = w.ensure(path, &e) && store::RecordingReader(*w.connection).verify(id, &e);
         QMetaObject::invokeMethod(this, [this, intact, e, id] {
             --m_pending;
             if (id != m_recording.id || intact)
@@ -538,7 +538,7 @@ void ReviewView::load()
         std::optional<SampleBlock> block;
         std::optional<store::Overview> o;
         if (w.ensure(path, &e)) {
-            store::RecordingReader reader(w.connection->db());
+            store::RecordingReader reader(*w.connection);
             if (samples)
                 block = reader.read(id, t0, t1, &e);
             else
@@ -559,7 +559,7 @@ void ReviewView::load()
         std::optional<std::array<SpanStats, 6>> stats;
         QString se;
         if (e.isEmpty() && w.latest == gen)
-            stats = spanStatistics(w.connection->db(), id, t0, t1, &se);
+            stats = spanStatistics(*w.connection, id, t0, t1, &se);
         QMetaObject::invokeMethod(this, [this, stats, e = se, gen] {
             --m_pending;
             if (gen != m_generation)
@@ -709,7 +709,7 @@ void ReviewView::exportSpan(const QString &path)
         }
         if (ok) {
             io::CsvSampleWriter writer(f, channels); // the recording's own channels, no empty columns
-            store::RecordingReader reader(w.connection->db());
+            store::RecordingReader reader(*w.connection);
             for (double a = t0; ok && a <= t1; a += 600) {
                 const double b = std::min(t1, a + 600);
                 auto block = reader.read(id, a, b, &e);

@@ -22,6 +22,10 @@ class QTableWidget;
 class QThread;
 class QTimer;
 
+namespace imulab::store {
+class Connection;
+}
+
 namespace imulab::ui {
 
 class LabDatabase;
@@ -35,7 +39,7 @@ struct SpanStats
 
 /// Statistics of acc x,y,z and gyro x,y,z over [t0, t1] of a recording, read in pieces of ten minutes
 /// so a 12-hour span never sits in memory whole.
-std::optional<std::array<SpanStats, 6>> spanStatistics(const QSqlDatabase &db, qint64 recordingId, double t0, double t1,
+std::optional<std::array<SpanStats, 6>> spanStatistics(const store::Connection &db, qint64 recordingId, double t0, double t1,
                                                        QString *error);
 
 /// The Review tab: a stored recording's whole duration as an overview (the store's min/max pyramid,

@@ -45,11 +45,11 @@ QString when(QString t) { return t.left(16).replace(QLatin1Char('T'), QLatin1Cha
 
 // ---- units
 
-bool UnitsModel::reload(const QSqlDatabase &db, QString *error)
+bool UnitsModel::reload(const store::Connection *db, QString *error)
 {
     beginResetModel();
     QString e;
-    m_units = db.isValid() ? store::UnitRepository(db, {}).all(&e) : std::vector<store::Unit>{};
+    m_units = db ? store::UnitRepository(*db, {}).all(&e) : std::vector<store::Unit>{};
     endResetModel();
     if (error)
         *error = e;
@@ -118,15 +118,15 @@ QVariant UnitsModel::headerData(int section, Qt::Orientation o, int role) const
 
 // ---- sessions
 
-bool SessionsModel::reload(const QSqlDatabase &db, qint64 unitId, QString *error)
+bool SessionsModel::reload(const store::Connection *db, qint64 unitId, QString *error)
 {
     beginResetModel();
     QString e;
     m_sessions.clear();
-    if (db.isValid() && unitId > 0) {
+    if (db && unitId > 0) {
         store::SessionFilter f;
         f.unitId = unitId;
-        m_sessions = store::SessionRepository(db, {}).list(f, &e);
+        m_sessions = store::SessionRepository(*db, {}).list(f, &e);
     }
     endResetModel();
     if (error)
@@ -157,7 +157,7 @@ QVariant SessionsModel::data(const QModelIndex &index, int role) const
     case StepsDone: {
         int done = 0;
         for (const auto &st : s.steps)
-            done += st.status == QLatin1String("done");
+            done += st.status == store::StepStatus::Done;
         return tr("%1 / %2").arg(done).arg(s.steps.size());
     }
     case Notes: return s.notes;
@@ -187,14 +187,14 @@ QVariant SessionsModel::headerData(int section, Qt::Orientation o, int role) con
 
 // ---- steps
 
-bool StepsModel::reload(const QSqlDatabase &db, qint64 sessionId, QString *error)
+bool StepsModel::reload(const store::Connection *db, qint64 sessionId, QString *error)
 {
     beginResetModel();
     QString e;
     m_sessionId = 0;
     m_steps.clear();
-    if (db.isValid() && sessionId > 0) {
-        if (auto s = store::SessionRepository(db, {}).byId(sessionId, &e)) {
+    if (db && sessionId > 0) {
+        if (auto s = store::SessionRepository(*db, {}).byId(sessionId, &e)) {
             m_sessionId = sessionId;
             m_steps = std::move(s->steps);
         }
@@ -307,25 +307,26 @@ QVariant StepsModel::headerData(int section, Qt::Orientation o, int role) const
 
 // ---- recordings
 
-bool RecordingsModel::reload(const QSqlDatabase &db, qint64 unitId, std::optional<qint64> sessionId, QString *error)
+bool RecordingsModel::reload(const store::Connection *db, qint64 unitId, std::optional<qint64> sessionId, QString *error)
 {
     beginResetModel();
     QString e;
     m_rows.clear();
-    if (db.isValid() && unitId > 0) {
+    if (db && unitId > 0) {
         store::RecordingFilter f;
         f.unitId = unitId;
         f.sessionId = sessionId;
-        store::RecordingRepository repo(db, {});
-        std::map<qint64, QString> stepKinds;
+        store::RecordingRepository repo(*db, {});
+        std::map<qint64, store::StepKind> stepKinds;
         store::SessionFilter sf;
         sf.unitId = unitId;
-        for (const auto &s : store::SessionRepository(db, {}).list(sf, &e))
+        for (const auto &s : store::SessionRepository(*db, {}).list(sf, &e))
             for (const auto &st : s.steps)
                 stepKinds[st.id] = st.kind;
         for (auto &r : repo.list(f, &e)) {
             Row row;
-            row.stepKind = r.stepId ? stepKinds[*r.stepId] : QString();
+            if (const auto kind = r.stepId ? stepKinds.find(*r.stepId) : stepKinds.end(); kind != stepKinds.end())
+                row.stepKind = kind->second;
             for (const auto &seg : repo.segments(r.id))
                 row.faces << seg.label;
             row.recording = std::move(r);
@@ -361,7 +362,7 @@ QVariant RecordingsModel::data(const QModelIndex &index, int role) const
     const QLocale l;
     switch (index.column()) {
     case Id: return r.id;
-    case Step: return stepKindName(row.stepKind);
+    case Step: return row.stepKind ? stepKindName(*row.stepKind) : QString();
     case Status: return statusName(r.status);
     case Duration: return r.tFirst && r.tLast ? l.toString((*r.tLast - *r.tFirst) / 60.0, 'f', 1) : QString();
     case Samples: return l.toString(r.sampleCount);
@@ -408,7 +409,7 @@ QVariant RecordingsModel::headerData(int section, Qt::Orientation o, int role) c
 
 // ---- changes
 
-bool setUnitNotes(const QSqlDatabase &db, qint64 unitId, const QString &notes, const QString &actor, QString *error)
+bool setUnitNotes(const store::Connection &db, qint64 unitId, const QString &notes, const QString &actor, QString *error)
 {
     store::UnitRepository repo(db, actor);
     auto u = repo.byId(unitId, error);

@@ -3,10 +3,13 @@
 #include "store/Entities.h"
 
 #include <QAbstractTableModel>
-#include <QSqlDatabase>
 
 #include <functional>
 #include <vector>
+
+namespace imulab::store {
+class Connection;
+}
 
 namespace imulab::ui {
 
@@ -18,7 +21,8 @@ class UnitsModel : public QAbstractTableModel
 public:
     enum Column { Serial, Model, Manufacturer, AccelRange, GyroRange, Notes, Created, ColumnCount };
     using QAbstractTableModel::QAbstractTableModel;
-    bool reload(const QSqlDatabase &db, QString *error = nullptr);
+    /// The units of `db` (none when it is null).
+    bool reload(const store::Connection *db, QString *error = nullptr);
     [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] int columnCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
@@ -37,7 +41,7 @@ class SessionsModel : public QAbstractTableModel
 public:
     enum Column { Id, Status, Operator, Started, Ended, StepsDone, Notes, ColumnCount };
     using QAbstractTableModel::QAbstractTableModel;
-    bool reload(const QSqlDatabase &db, qint64 unitId, QString *error = nullptr);
+    bool reload(const store::Connection *db, qint64 unitId, QString *error = nullptr);
     [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] int columnCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] QVariant data(const QModelIndex &index, int role = Qt::DisplayRole) const override;
@@ -61,7 +65,7 @@ public:
     using NotesStore = std::function<bool(qint64 stepId, const QString &notes, QString *error)>;
     using QAbstractTableModel::QAbstractTableModel;
     /// The steps of `sessionId` (none for 0).
-    bool reload(const QSqlDatabase &db, qint64 sessionId, QString *error = nullptr);
+    bool reload(const store::Connection *db, qint64 sessionId, QString *error = nullptr);
     void setNotesStore(NotesStore store) { m_store = std::move(store); }
     /// Off for a read-only lab database: the notes column is not editable.
     void setEditable(bool editable) { m_editable = editable; }
@@ -94,7 +98,7 @@ public:
     enum Column { Id, Step, Status, Duration, Samples, Rate, Channels, Missing, Segments, Notes, ColumnCount };
     using NotesStore = StepsModel::NotesStore;
     using QAbstractTableModel::QAbstractTableModel;
-    bool reload(const QSqlDatabase &db, qint64 unitId, std::optional<qint64> sessionId, QString *error = nullptr);
+    bool reload(const store::Connection *db, qint64 unitId, std::optional<qint64> sessionId, QString *error = nullptr);
     void setNotesStore(NotesStore store) { m_store = std::move(store); }
     /// Off for a read-only lab database: the notes column is not editable.
     void setEditable(bool editable) { m_editable = editable; }
@@ -116,13 +120,13 @@ private:
     struct Row
     {
         store::Recording recording;
-        QString stepKind;
+        std::optional<store::StepKind> stepKind;
         QStringList faces;
     };
     std::vector<Row> m_rows;
 };
 
 /// Changes a unit's notes (audited by the repository with before and after).
-bool setUnitNotes(const QSqlDatabase &db, qint64 unitId, const QString &notes, const QString &actor, QString *error);
+bool setUnitNotes(const store::Connection &db, qint64 unitId, const QString &notes, const QString &actor, QString *error);
 
 } // namespace imulab::ui

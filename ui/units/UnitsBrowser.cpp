@@ -3,6 +3,7 @@
 
 #include "lab/LabDatabase.h"
 #include "store/Database.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
@@ -120,7 +121,7 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     });
     addAction(save);
     m_steps->setNotesStore([this](qint64 stepId, const QString &notes, QString *error) {
-        return db().isValid() && store::SessionRepository(db(), store::defaultActor()).setStepNotes(stepId, notes, error);
+        return connection() && store::SessionRepository(*connection(), store::defaultActor()).setStepNotes(stepId, notes, error);
     });
     // Step notes are shown here only, so a save updates the row in place and reloads nothing (a reload
     // would also move the recording selection under the user).
@@ -133,7 +134,7 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
         refuse(tr("The notes of step %1 were not saved: %2").arg(m_steps->step(row).position).arg(error));
     });
     m_recordings->setNotesStore([this](qint64 recordingId, const QString &notes, QString *error) {
-        return db().isValid() && store::RecordingRepository(db(), store::defaultActor()).setNotes(recordingId, notes, error);
+        return connection() && store::RecordingRepository(*connection(), store::defaultActor()).setNotes(recordingId, notes, error);
     });
     connect(m_recordings, &RecordingsModel::notesSaved, this, [this](int row) {
         const qint64 id = m_recordings->recording(row).id;
@@ -254,10 +255,7 @@ void UnitsBrowser::buildLayout()
     top->addWidget(split);
 }
 
-QSqlDatabase UnitsBrowser::db() const
-{
-    return m_database && m_database->isOpen() ? m_database->db() : QSqlDatabase();
-}
+const store::Connection *UnitsBrowser::connection() const { return m_database ? m_database->connection() : nullptr; }
 
 bool UnitsBrowser::writable() const { return m_database && m_database->isOpen() && !m_database->isReadOnly(); }
 
@@ -277,7 +275,7 @@ void UnitsBrowser::reload()
     m_recordings->setEditable(canWrite);
     const qint64 unit = currentUnit();
     QString error;
-    if (!m_units->reload(db(), &error))
+    if (!m_units->reload(connection(), &error))
         Q_EMIT problem(error);
     for (int c = 0; c < UnitsModel::Notes; ++c)
         m_unitView->resizeColumnToContents(c);
@@ -348,7 +346,7 @@ void UnitsBrowser::unitChanged()
     }
     const qint64 session = currentSession();
     QString error;
-    if (!m_sessions->reload(db(), row >= 0 ? id : 0, &error))
+    if (!m_sessions->reload(connection(), row >= 0 ? id : 0, &error))
         Q_EMIT problem(error);
     m_sessionView->resizeColumnsToContents();
     int pick = m_sessions->rowCount() - 1;
@@ -366,10 +364,10 @@ void UnitsBrowser::sessionChanged()
     const QModelIndex current = m_sessionView->currentIndex();
     m_sessionNotes->setOwner(sid, sid > 0 ? m_sessions->session(current.row()).notes : QString());
     QString error;
-    if (!m_steps->reload(db(), sid, &error))
+    if (!m_steps->reload(connection(), sid, &error))
         Q_EMIT problem(error);
     m_stepView->resizeColumnsToContents();
-    if (!m_recordings->reload(db(), currentUnit(), sid > 0 ? std::optional<qint64>(sid) : std::nullopt, &error))
+    if (!m_recordings->reload(connection(), currentUnit(), sid > 0 ? std::optional<qint64>(sid) : std::nullopt, &error))
         Q_EMIT problem(error);
     m_recordingView->resizeColumnsToContents();
     if (m_recordings->rowCount() > 0)
@@ -382,11 +380,11 @@ void UnitsBrowser::updateActions()
 {
     const qint64 sid = currentSession();
     const QModelIndex s = m_sessionView->currentIndex();
-    const QString status = sid > 0 ? m_sessions->session(s.row()).status : QString();
+    const auto status = sid > 0 ? std::optional(m_sessions->session(s.row()).status) : std::nullopt;
     const bool canWrite = writable();
     m_deleteUnit->setEnabled(canWrite && currentUnit() > 0);
     m_deleteSession->setEnabled(canWrite && sid > 0);
-    m_abortSession->setEnabled(canWrite && sid > 0 && status != QLatin1String("complete") && status != QLatin1String("aborted"));
+    m_abortSession->setEnabled(canWrite && sid > 0 && status != store::SessionStatus::Complete && status != store::SessionStatus::Aborted);
     m_review->setEnabled(currentRecording() > 0);
     m_delete->setEnabled(canWrite && currentRecording() > 0);
 }
@@ -394,10 +392,10 @@ void UnitsBrowser::updateActions()
 void UnitsBrowser::fillResults()
 {
     m_results->setRowCount(0);
-    if (!db().isValid() || currentUnit() <= 0)
+    if (!connection() || currentUnit() <= 0)
         return;
     const qint64 sid = currentSession();
-    for (const auto &r : store::ResultRepository(db(), {}).forUnit(currentUnit(), true)) {
+    for (const auto &r : store::ResultRepository(*connection(), {}).forUnit(currentUnit(), true)) {
         if (sid > 0 && r.sessionId != sid)
             continue;
         const int row = m_results->rowCount();
@@ -405,7 +403,7 @@ void UnitsBrowser::fillResults()
         QStringList inputs;
         for (const auto &in : r.inputs)
             inputs << QStringLiteral("#%1").arg(in.recordingId);
-        const QStringList cells{QString::number(r.id), r.kind, r.createdAt.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')),
+        const QStringList cells{QString::number(r.id), store::keyword(r.kind), r.createdAt.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')),
                                 inputs.join(QLatin1Char(' ')), r.softwareVersion};
         for (int c = 0; c < cells.size(); ++c)
             m_results->setItem(row, c, new QTableWidgetItem(cells[c]));
@@ -442,12 +440,12 @@ bool UnitsBrowser::saveSessionNotes(const QString &notes) { return storeSessionN
 
 bool UnitsBrowser::storeUnitNotes(qint64 unitId, const QString &notes, bool now)
 {
-    if (unitId <= 0 || !db().isValid())
+    if (unitId <= 0 || !connection())
         return false;
     if (!writable())
         return refuseReadOnly();
     QString error;
-    if (!setUnitNotes(db(), unitId, notes, store::defaultActor(), &error)) {
+    if (!setUnitNotes(*connection(), unitId, notes, store::defaultActor(), &error)) {
         refuse(tr("The notes of the unit were not saved: %1").arg(error));
         return false;
     }
@@ -461,12 +459,12 @@ bool UnitsBrowser::storeUnitNotes(qint64 unitId, const QString &notes, bool now)
 
 bool UnitsBrowser::storeSessionNotes(qint64 sessionId, const QString &notes, bool now)
 {
-    if (sessionId <= 0 || !db().isValid())
+    if (sessionId <= 0 || !connection())
         return false;
     if (!writable())
         return refuseReadOnly();
     QString error;
-    if (!store::SessionRepository(db(), store::defaultActor()).setNotes(sessionId, notes, &error)) {
+    if (!store::SessionRepository(*connection(), store::defaultActor()).setNotes(sessionId, notes, &error)) {
         refuse(tr("The notes of session %1 were not saved: %2").arg(sessionId).arg(error));
         return false;
     }
@@ -481,7 +479,7 @@ bool UnitsBrowser::storeSessionNotes(qint64 sessionId, const QString &notes, boo
 bool UnitsBrowser::deleteCurrentRecording(bool confirm)
 {
     const qint64 id = currentRecording();
-    if (id <= 0 || !db().isValid())
+    if (id <= 0 || !connection())
         return false;
     if (!writable())
         return refuseReadOnly();
@@ -490,7 +488,7 @@ bool UnitsBrowser::deleteCurrentRecording(bool confirm)
                       "of what was deleted.").arg(id)))
         return false;
     QString error;
-    if (!store::RecordingRepository(db(), store::defaultActor()).remove(id, &error)) {
+    if (!store::RecordingRepository(*connection(), store::defaultActor()).remove(id, &error)) {
         refuse(tr("Recording %1 was not deleted: %2").arg(id).arg(error));
         return false;
     }
@@ -503,7 +501,7 @@ bool UnitsBrowser::deleteCurrentRecording(bool confirm)
 bool UnitsBrowser::deleteCurrentSession(bool confirm)
 {
     const qint64 id = currentSession();
-    if (id <= 0 || !db().isValid())
+    if (id <= 0 || !connection())
         return false;
     if (!writable())
         return refuseReadOnly();
@@ -514,7 +512,7 @@ bool UnitsBrowser::deleteCurrentSession(bool confirm)
                        .arg(tr("%n step(s)", nullptr, m_steps->rowCount()), tr("%n recording(s)", nullptr, m_recordings->rowCount()))))
         return false;
     QString error;
-    if (!store::SessionRepository(db(), store::defaultActor()).remove(id, &error)) {
+    if (!store::SessionRepository(*connection(), store::defaultActor()).remove(id, &error)) {
         refuse(tr("Session %1 was not deleted: %2").arg(id).arg(error));
         return false;
     }
@@ -529,14 +527,14 @@ bool UnitsBrowser::deleteCurrentUnit(bool confirm)
 {
     const qint64 id = currentUnit();
     const int row = m_units->rowOf(id);
-    if (row < 0 || !db().isValid())
+    if (row < 0 || !connection())
         return false;
     if (!writable())
         return refuseReadOnly();
     const QString serial = m_units->unit(row).serial;
     store::RecordingFilter f;
     f.unitId = id;
-    const auto recordings = store::RecordingRepository(db(), {}).list(f).size();
+    const auto recordings = store::RecordingRepository(*connection(), {}).list(f).size();
     if (!confirmed(confirm, tr("Delete unit"),
                    tr("Delete unit %1 with its %2 and %3, samples included? This cannot be undone; the audit log "
                       "keeps a note of what was deleted.")
@@ -544,7 +542,7 @@ bool UnitsBrowser::deleteCurrentUnit(bool confirm)
                             tr("%n recording(s)", nullptr, int(recordings)))))
         return false;
     QString error;
-    if (!store::UnitRepository(db(), store::defaultActor()).remove(id, &error)) {
+    if (!store::UnitRepository(*connection(), store::defaultActor()).remove(id, &error)) {
         refuse(tr("Unit %1 was not deleted: %2").arg(serial, error));
         return false;
     }
@@ -559,7 +557,7 @@ bool UnitsBrowser::deleteCurrentUnit(bool confirm)
 bool UnitsBrowser::abortCurrentSession(bool confirm)
 {
     const qint64 id = currentSession();
-    if (id <= 0 || !db().isValid())
+    if (id <= 0 || !connection())
         return false;
     if (!writable())
         return refuseReadOnly();
@@ -567,7 +565,7 @@ bool UnitsBrowser::abortCurrentSession(bool confirm)
                    tr("Mark session %1 aborted? Its end time is stamped now; its recordings and results stay.").arg(id)))
         return false;
     QString error;
-    if (!store::SessionRepository(db(), store::defaultActor()).setStatus(id, QStringLiteral("aborted"), &error)) {
+    if (!store::SessionRepository(*connection(), store::defaultActor()).setStatus(id, store::SessionStatus::Aborted, &error)) {
         refuse(tr("Session %1 was not marked aborted: %2").arg(id).arg(error));
         return false;
     }

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <QLoggingCategory>
-#include <QSqlDatabase>
 #include <QWidget>
 
 class QLabel;
@@ -12,6 +11,10 @@ class QTableView;
 class QTableWidget;
 
 Q_DECLARE_LOGGING_CATEGORY(lcUnits)
+
+namespace imulab::store {
+class Connection;
+}
 
 namespace imulab::ui {
 
@@ -85,7 +88,8 @@ private:
     /// False for a read-only lab database (or none): every change is disabled, and refused if asked for.
     [[nodiscard]] bool writable() const;
     bool refuseReadOnly();
-    [[nodiscard]] QSqlDatabase db() const;
+    /// The lab database's connection, null while none is open.
+    [[nodiscard]] const store::Connection *connection() const;
 
     LabDatabase *m_database;
     UnitsModel *m_units;

@@ -43,7 +43,7 @@ struct Lab
         const auto unit = store::UnitRepository(connection->db(), QStringLiteral("test")).findOrAdd(QStringLiteral("PTY-1"), &e);
         store::Recording r;
         r.unitId = unit ? unit->id : 0;
-        r.sourceKind = QStringLiteral("serial");
+        r.sourceKind = store::SourceKind::Serial;
         r.sampleRate = rate;
         r.hasTemperature = true;
         if (unit && repository().create(r, &e))
@@ -122,7 +122,7 @@ private Q_SLOTS:
         QVERIFY2(sink.close(&e), qPrintable(e));
 
         const store::Recording r = lab.row();
-        QCOMPARE(r.status, QStringLiteral("complete"));
+        QCOMPARE(r.status, store::RecordingStatus::Complete);
         QCOMPARE(r.sampleCount, qint64(n));
         QCOMPARE(r.counters.frames, qint64(sink.lastCounters().frames));
         QVERIFY(r.counters.frames >= qint64(n));
@@ -174,7 +174,7 @@ private Q_SLOTS:
         QVERIFY2(sink.close(&e), qPrintable(e));
 
         const store::Recording r = lab.row();
-        QCOMPARE(r.status, QStringLiteral("complete"));
+        QCOMPARE(r.status, store::RecordingStatus::Complete);
         QCOMPARE(r.sampleCount, qint64(before + after));
         QCOMPARE(r.counters.missingSamples, qint64(lost));
         QCOMPARE(r.counters.gaps, qint64(1));
@@ -192,7 +192,7 @@ private Q_SLOTS:
         const GapEvent &g = sink.gaps().front();
         const auto segments = lab.repository().segments(lab.recordingId);
         QCOMPARE(segments.size(), std::size_t(1));
-        QCOMPARE(segments[0].kind, QStringLiteral("gap"));
+        QCOMPARE(segments[0].kind, store::SegmentKind::Gap);
         QCOMPARE(segments[0].label, QString::number(lost));
         QCOMPARE(segments[0].tStart, g.start);
         QCOMPARE(segments[0].tEnd, g.end);
@@ -231,7 +231,7 @@ private Q_SLOTS:
         QVERIFY2(sink.close(&e), qPrintable(e));
 
         const store::Recording r = lab.row();
-        QCOMPARE(r.status, QStringLiteral("complete"));
+        QCOMPARE(r.status, store::RecordingStatus::Complete);
         QCOMPARE(r.sampleCount, qint64(n));
         QCOMPARE(r.counters.missingSamples, qint64(0));
         QCOMPARE(r.counters.checksumErrors, qint64(0));

@@ -61,7 +61,7 @@ private Q_SLOTS:
         QCOMPARE(report.recovered, std::vector<qint64>{id});
         const auto r = RecordingRepository(c->db(), QStringLiteral("t")).byId(id);
         QVERIFY(r);
-        QCOMPARE(r->status, QStringLiteral("interrupted"));
+        QCOMPARE(r->status, RecordingStatus::Interrupted);
         const qint64 lost = handed - r->sampleCount;
         qInfo("rate %g Hz, killed after %d ms: %lld handed over, %lld stored, %lld lost", rate, killAfterMs,
               static_cast<long long>(handed), static_cast<long long>(r->sampleCount), static_cast<long long>(lost));

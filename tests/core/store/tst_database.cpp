@@ -8,6 +8,7 @@
 #include "store/Schema.h"
 #include "store/Sql.h"
 #include "store/UnitRepository.h"
+#include "store/sqlite/SqliteEngine.h"
 
 #include <QDir>
 #include <QFile>
@@ -70,7 +71,7 @@ private:
 void buildAtVersion(const QString &path, int version)
 {
     RawFile f(path);
-    for (const auto &m : migrations()) {
+    for (const auto &m : migrations(sqlite::engine())) {
         if (m.version > version)
             break;
         for (const auto &sql : m.statements)
@@ -113,12 +114,61 @@ std::vector<Opened> openAtOnce(const QString &path, int n, const OpenOptions &op
     return out;
 }
 
+/// The SQLite engine with its schema pieces replaced by markers, to see what the generic schema asks for.
+class MarkerEngine : public sqlite::SqliteEngine
+{
+public:
+    QString columnType(Column type) const override
+    {
+        switch (type) {
+        case Column::Key: return QStringLiteral("<key>");
+        case Column::Integer: return QStringLiteral("<int>");
+        case Column::Real: return QStringLiteral("<real>");
+        case Column::Boolean: return QStringLiteral("<bool>");
+        case Column::Blob: return QStringLiteral("<blob>");
+        }
+        return {};
+    }
+    QStringList refusal(const QString &name, const QString &table, Change change, const QString &message) const override
+    {
+        return {QStringLiteral("<refuse %1 %2 on %3: %4>")
+                    .arg(name, change == Change::Update ? QStringLiteral("update") : QStringLiteral("delete"), table, message)};
+    }
+};
+
 } // namespace
 
 class TestDatabase : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void theGenericSchemaTakesEveryEngineSpecificPieceFromTheEngine()
+    {
+        // What a server engine must supply: nothing of SQLite's own dialect is left once the pieces are its.
+        const MarkerEngine marker;
+        QStringList refusals;
+        QString all;
+        for (const auto &m : migrations(marker))
+            for (const auto &sql : m.statements) {
+                if (sql.startsWith(QLatin1String("<refuse ")))
+                    refusals << sql;
+                all += sql + QLatin1Char('\n');
+            }
+        for (const char *sqliteOnly : {"INTEGER", "REAL", "BLOB", "TRIGGER", "RAISE", "AUTOINCREMENT", "PRAGMA", "${"})
+            QVERIFY2(!all.contains(QLatin1String(sqliteOnly)), sqliteOnly);
+        QVERIFY(all.contains(QLatin1String("id <key>,")));
+        QVERIFY(all.contains(QLatin1String("data <blob> NOT NULL")));
+        QVERIFY(all.contains(QLatin1String("has_temperature <bool> NOT NULL DEFAULT 0")));
+        QCOMPARE(refusals, (QStringList{
+                               QStringLiteral("<refuse results_immutable update on results: results are never edited; store a correction as a new result>"),
+                               QStringLiteral("<refuse results_undeletable delete on results: results are never deleted>"),
+                               QStringLiteral("<refuse result_inputs_immutable update on result_inputs: result inputs are never edited>"),
+                               QStringLiteral("<refuse allan_points_immutable update on allan_points: Allan curves are never edited>"),
+                               QStringLiteral("<refuse audit_immutable update on audit_log: the audit log is append-only>"),
+                               QStringLiteral("<refuse audit_undeletable delete on audit_log: the audit log is append-only>"),
+                               QStringLiteral("<refuse chunks_immutable update on chunks: raw samples are never edited>")}));
+    }
+
     void aNewFileGetsTheCurrentSchemaInWalWithForeignKeys()
     {
         QTemporaryDir dir;
@@ -223,7 +273,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
         buildAtVersion(path, currentSchemaVersion());
-        std::vector<Migration> steps = migrations();
+        std::vector<Migration> steps = migrations(sqlite::engine());
         const int next = currentSchemaVersion() + 1;
         steps.push_back({next, QStringLiteral("broken"),
                          {QStringLiteral("CREATE TABLE firmware(id INTEGER PRIMARY KEY)"), QStringLiteral("CREATE TABLE")}});
@@ -245,7 +295,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
         buildAtVersion(path, currentSchemaVersion());
-        std::vector<Migration> steps = migrations();
+        std::vector<Migration> steps = migrations(sqlite::engine());
         steps.push_back({currentSchemaVersion() + 1, QStringLiteral("firmware"),
                          {QStringLiteral("ALTER TABLE units ADD COLUMN firmware TEXT NOT NULL DEFAULT ''")}});
         OpenOptions o;
@@ -332,7 +382,7 @@ private Q_SLOTS:
 
     void anOlderFileOpenedByManyAtOnceIsMigratedOnceWithOneBackup()
     {
-        std::vector<Migration> steps = migrations();
+        std::vector<Migration> steps = migrations(sqlite::engine());
         steps.push_back({currentSchemaVersion() + 1, QStringLiteral("firmware"),
                          {QStringLiteral("ALTER TABLE units ADD COLUMN firmware TEXT NOT NULL DEFAULT ''")}});
         OpenOptions o;

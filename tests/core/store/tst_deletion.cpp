@@ -85,7 +85,7 @@ class TestDeletion : public QObject
     qint64 addResult(qint64 unit, std::optional<qint64> sessionId, std::vector<qint64> inputs)
     {
         Result r;
-        r.kind = QStringLiteral("allan");
+        r.kind = ResultKind::Allan;
         r.unitId = unit;
         r.sessionId = sessionId;
         r.coefficients = {{QStringLiteral("gyro_x.N"), 1.2e-4}};

@@ -71,7 +71,7 @@ private Q_SLOTS:
         QVERIFY(std::memcmp(back->acc[2].data(), earlierSamples.acc[2].data(), back->size() * 8) == 0);
         // The one cut short: interrupted, with what it managed to store, all of it readable.
         const auto cut = repo.byId(id);
-        QCOMPARE(cut->status, QStringLiteral("interrupted"));
+        QCOMPARE(cut->status, RecordingStatus::Interrupted);
         QVERIFY(cut->sampleCount > 0);
         QVERIFY2(RecordingReader(c->db()).verify(id, &error), qPrintable(error));
         QCOMPARE(qint64(RecordingReader(c->db()).readAll(id, &error)->size()), cut->sampleCount);

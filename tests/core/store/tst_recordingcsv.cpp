@@ -74,7 +74,7 @@ private Q_SLOTS:
         const qint64 id = recorded(QStringLiteral("consumer"), 2);
         const QString csv = m_dir.filePath(QStringLiteral("out.csv"));
         QString error;
-        QVERIFY2(exportRecordingCsv(m_c->db(), id, csv, &error), qPrintable(error));
+        QVERIFY2(exportRecordingCsv(*m_c, id, csv, &error), qPrintable(error));
         QFile f(csv);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QByteArray all = f.readAll();
@@ -93,8 +93,8 @@ private Q_SLOTS:
         const qint64 id = recorded(QStringLiteral("consumer"), 5);
         const QString csv = m_dir.filePath(QStringLiteral("round.csv"));
         QString error;
-        QVERIFY(exportRecordingCsv(m_c->db(), id, csv, &error));
-        const auto back = importRecordingCsv(m_c->db(), m_path, m_unit, csv, {}, &error);
+        QVERIFY(exportRecordingCsv(*m_c, id, csv, &error));
+        const auto back = importRecordingCsv(*m_c, m_unit, csv, {}, &error);
         QVERIFY2(back, qPrintable(error));
         const auto a = RecordingReader(m_c->db()).readAll(id, &error);
         const auto b = RecordingReader(m_c->db()).readAll(*back, &error);
@@ -106,13 +106,13 @@ private Q_SLOTS:
         QVERIFY(sameBits(a->temp, b->temp));
         QCOMPARE(a->counter, b->counter);
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(*back);
-        QCOMPARE(r->sourceKind, QStringLiteral("import"));
+        QCOMPARE(r->sourceKind, SourceKind::Import);
         QCOMPARE(r->sampleRate, 200.0);
-        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->status, RecordingStatus::Complete);
         QCOMPARE(r->source.value(QStringLiteral("sha256")).toString().size(), 64);
         // Exporting the import gives the same file, byte for byte.
         const QString again = m_dir.filePath(QStringLiteral("again.csv"));
-        QVERIFY(exportRecordingCsv(m_c->db(), *back, again, &error));
+        QVERIFY(exportRecordingCsv(*m_c, *back, again, &error));
         QFile f1(csv), f2(again);
         QVERIFY(f1.open(QIODevice::ReadOnly) && f2.open(QIODevice::ReadOnly));
         QCOMPARE(f1.readAll(), f2.readAll());
@@ -124,7 +124,7 @@ private Q_SLOTS:
         writeFile(csv, "time (ms),ax (g),ay (g),az (g),gx (deg/s),gy (deg/s),gz (deg/s)\n"
                        "0,0,0,1,0,0,90\n10,0,0,1,0,0,90\n20,0,0,1,0,0,90\n");
         QString error;
-        const auto id = importRecordingCsv(m_c->db(), m_path, m_unit, csv, {}, &error);
+        const auto id = importRecordingCsv(*m_c, m_unit, csv, {}, &error);
         QVERIFY2(id, qPrintable(error));
         const auto s = RecordingReader(m_c->db()).readAll(*id, &error);
         QCOMPARE(s->t[2], 0.02);
@@ -141,7 +141,7 @@ private Q_SLOTS:
         o.sampleRate = 50;
         o.accelUnit = QStringLiteral("mg");
         QString error;
-        const auto id = importRecordingCsv(m_c->db(), m_path, m_unit, csv, o, &error);
+        const auto id = importRecordingCsv(*m_c, m_unit, csv, o, &error);
         QVERIFY2(id, qPrintable(error));
         const auto s = RecordingReader(m_c->db()).readAll(*id, &error);
         QCOMPARE(s->t[1], 0.02);
@@ -174,7 +174,7 @@ private Q_SLOTS:
         const QString csv = m_dir.filePath(QStringLiteral("subset.csv"));
         writeFile(csv, text);
         QString error;
-        const auto id = importRecordingCsv(m_c->db(), m_path, m_unit, csv, {}, &error);
+        const auto id = importRecordingCsv(*m_c, m_unit, csv, {}, &error);
         QVERIFY2(id, qPrintable(error));
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(*id);
         QCOMPARE(r->channelList(), channels);
@@ -184,14 +184,14 @@ private Q_SLOTS:
             QCOMPARE(s->values(c).size(), (r->valueChannels() & valueChannelBit(c)) ? std::size_t(300) : std::size_t(0));
         // Out again with exactly its own columns, and the same numbers.
         const QString out = m_dir.filePath(QStringLiteral("subset-out.csv"));
-        QVERIFY2(exportRecordingCsv(m_c->db(), *id, out, &error), qPrintable(error));
+        QVERIFY2(exportRecordingCsv(*m_c, *id, out, &error), qPrintable(error));
         QFile f(out);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QByteArray head = f.readLine().trimmed();
         QCOMPARE(head.count(','), columns + 1); // t, the channels, counter
         for (const QString &name : channels.split(QStringLiteral(", ")))
             QVERIFY2(head.contains(name.toLatin1()), head.constData());
-        const auto back = importRecordingCsv(m_c->db(), m_path, m_unit, out, {}, &error);
+        const auto back = importRecordingCsv(*m_c, m_unit, out, {}, &error);
         QVERIFY2(back, qPrintable(error));
         const auto s2 = RecordingReader(m_c->db()).readAll(*back, &error);
         for (int c = 0; c < kValueChannels; ++c)
@@ -221,7 +221,7 @@ private Q_SLOTS:
         const QString csv = m_dir.filePath(QStringLiteral("bad.csv"));
         writeFile(csv, text);
         QString error;
-        QVERIFY(!importRecordingCsv(m_c->db(), m_path, m_unit, csv, {}, &error));
+        QVERIFY(!importRecordingCsv(*m_c, m_unit, csv, {}, &error));
         QVERIFY2(error.contains(expected), qPrintable(error));
         QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).list({}).size(), std::size_t(0)); // nothing half-made
     }
@@ -231,7 +231,7 @@ private Q_SLOTS:
         const qint64 id = recorded(QStringLiteral("paper"), 1);
         QString error;
         const QString path = m_dir.filePath(QStringLiteral("no/such/dir/out.csv"));
-        QVERIFY(!exportRecordingCsv(m_c->db(), id, path, &error));
+        QVERIFY(!exportRecordingCsv(*m_c, id, path, &error));
         QVERIFY2(error.contains(path), qPrintable(error));
         QVERIFY(!QFile::exists(path));
     }

@@ -124,7 +124,7 @@ private Q_SLOTS:
         QVERIFY(back->hasTemperature());
         QVERIFY(sameBits(*back, written));
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
-        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->status, RecordingStatus::Complete);
         QCOMPARE(r->sampleCount, qint64(written.size()));
         QCOMPARE(r->chunkCount, qint64(11)); // 1 s chunks; the last holds the 0.3 s left
         QCOMPARE(*r->tFirst, written.t.front());
@@ -244,7 +244,7 @@ private Q_SLOTS:
         const auto o = RecordingReader(m_c->db()).overview(id, 0, 4, 4, &error);
         QVERIFY(o);
         QCOMPARE(o->count[0] + o->count[1] + o->count[2] + o->count[3], qint64(live->size()));
-        QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id)->status, QStringLiteral("recording"));
+        QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id)->status, RecordingStatus::Recording);
         // Someone opening the database meanwhile must not take the live recording for a crashed one.
         OpenReport report;
         auto other = Connection::open(m_path, {}, &error, &report);
@@ -300,7 +300,7 @@ private Q_SLOTS:
         QVERIFY2(m_c, qPrintable(error));
         QCOMPARE(report.recovered, std::vector<qint64>{id});
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
-        QCOMPARE(r->status, QStringLiteral("interrupted"));
+        QCOMPARE(r->status, RecordingStatus::Interrupted);
         QCOMPARE(r->sampleCount, qint64(written.size()));
         QVERIFY(!r->contentHash.isEmpty());
         QVERIFY(!r->error.isEmpty());
@@ -318,17 +318,17 @@ private Q_SLOTS:
         auto other = Connection::open(m_path, {}, &error, &report);
         QVERIFY2(other, qPrintable(error));
         QVERIFY(report.recovered.empty());
-        QCOMPARE(RecordingRepository(other->db(), QStringLiteral("t")).byId(id)->status, QStringLiteral("recording"));
+        QCOMPARE(RecordingRepository(other->db(), QStringLiteral("t")).byId(id)->status, RecordingStatus::Recording);
         const SampleBlock written = record(id, QStringLiteral("paper"), 100, 2);
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
-        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->status, RecordingStatus::Complete);
         QCOMPARE(r->sampleCount, qint64(written.size()));
 
         // One closed without ever getting a writer lets go of its lock.
         const qint64 abandoned = newRecording(100, false);
         QVERIFY(QFile::exists(recordingLockPath(m_path, abandoned)));
         QVERIFY(RecordingRepository(m_c->db(), QStringLiteral("t"))
-                    .seal(abandoned, QStringLiteral("interrupted"), QStringLiteral("no device"), QStringLiteral("interrupt"), &error));
+                    .seal(abandoned, RecordingStatus::Interrupted, QStringLiteral("no device"), QStringLiteral("interrupt"), &error));
         QVERIFY(!QFile::exists(recordingLockPath(m_path, abandoned)));
     }
 
@@ -362,7 +362,7 @@ private Q_SLOTS:
         }
         QVERIFY2(w.finish(&error), qPrintable(error));
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
-        QCOMPARE(r->status, QStringLiteral("complete"));
+        QCOMPARE(r->status, RecordingStatus::Complete);
         QCOMPARE(r->sampleCount, qint64(400));
         QVERIFY(sameBits(*RecordingReader(m_c->db()).readAll(id, &error), all));
     }
@@ -396,7 +396,7 @@ private Q_SLOTS:
         QVERIFY2(error.contains(QLatin1String("200 samples already stored are kept")), qPrintable(error));
         // Closed once the lock was free, with what it had.
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
-        QCOMPARE(r->status, QStringLiteral("interrupted"));
+        QCOMPARE(r->status, RecordingStatus::Interrupted);
         QCOMPARE(r->sampleCount, qint64(200));
         QVERIFY(RecordingReader(m_c->db()).verify(id, &error));
         QVERIFY(sameBits(*RecordingReader(m_c->db()).readAll(id, &error), committed));
@@ -460,7 +460,7 @@ private Q_SLOTS:
         w.append(imu.generate(10));
         QVERIFY(!w.finish(&error));
         QVERIFY2(error.contains(QLatin1String("temp")), qPrintable(error));
-        QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id)->status, QStringLiteral("interrupted"));
+        QCOMPARE(RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id)->status, RecordingStatus::Interrupted);
     }
 
     void storesOnlyTheRecordingsChannels()

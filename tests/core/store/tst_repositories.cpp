@@ -2,6 +2,7 @@
 // results are corrected by new rows and never edited.
 #include "store/AuditLog.h"
 #include "store/Database.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
@@ -48,7 +49,7 @@ class TestRepositories : public QObject
         QString error;
         if (!repo.create(r, &error))
             qFatal("%s", qPrintable(error));
-        if (!repo.seal(r.id, QStringLiteral("complete"), {}, QStringLiteral("complete"), &error))
+        if (!repo.seal(r.id, RecordingStatus::Complete, {}, QStringLiteral("complete"), &error))
             qFatal("%s", qPrintable(error));
         return r.id;
     }
@@ -125,12 +126,12 @@ private Q_SLOTS:
         QVERIFY(back);
         QCOMPARE(back->operatorName, s.operatorName);
         QCOMPARE(back->procedure, QStringLiteral("de-pasquale-soma-2010"));
-        QCOMPARE(back->status, QStringLiteral("planned"));
+        QCOMPARE(back->status, SessionStatus::Planned);
         QCOMPARE(back->notes, s.notes);
         QCOMPARE(back->steps.size(), std::size_t(8));
         QStringList kinds;
         for (const auto &st : back->steps)
-            kinds << st.kind;
+            kinds << keyword(st.kind);
         QCOMPARE(kinds, (QStringList{"six_position", "static_allan", "signal_tests", "vibration", "six_position_after",
                                      "static_allan_after", "signal_tests_after", "comparison"}));
         QCOMPARE(back->steps[3].position, 4);
@@ -144,24 +145,23 @@ private Q_SLOTS:
         s.unitId = u.id;
         QString error;
         QVERIFY(repo.add(s, &error));
-        QVERIFY(repo.setStatus(s.id, QStringLiteral("running"), &error));
-        QVERIFY(repo.setStepStatus(s.steps[0].id, QStringLiteral("running"), &error));
-        QVERIFY(repo.setStepStatus(s.steps[0].id, QStringLiteral("done"), &error));
+        QVERIFY(repo.setStatus(s.id, SessionStatus::Running, &error));
+        QVERIFY(repo.setStepStatus(s.steps[0].id, StepStatus::Running, &error));
+        QVERIFY(repo.setStepStatus(s.steps[0].id, StepStatus::Done, &error));
         auto back = repo.byId(s.id);
         QVERIFY(!back->startedAt.isEmpty());
         QVERIFY(back->endedAt.isEmpty());
-        QCOMPARE(back->steps[0].status, QStringLiteral("done"));
+        QCOMPARE(back->steps[0].status, StepStatus::Done);
         QVERIFY(!back->steps[0].startedAt.isEmpty());
         QVERIFY(!back->steps[0].endedAt.isEmpty());
-        QVERIFY(repo.setStatus(s.id, QStringLiteral("complete"), &error));
+        QVERIFY(repo.setStatus(s.id, SessionStatus::Complete, &error));
         QVERIFY(!repo.byId(s.id)->endedAt.isEmpty());
-        QVERIFY(!repo.setStatus(s.id, QStringLiteral("finished-ish"), &error)); // not a status
-        QVERIFY(!repo.setStatus(9999, QStringLiteral("running"), &error));
+        QVERIFY(!repo.setStatus(9999, SessionStatus::Running, &error));
         QCOMPARE(error, QStringLiteral("no session with id 9999"));
         QCOMPARE(AuditLog(m_c->db(), m_actor).entries(QStringLiteral("session"), s.id).size(), std::size_t(3));
         QCOMPARE(AuditLog(m_c->db(), m_actor).entries(QStringLiteral("step"), s.steps[0].id).size(), std::size_t(2));
-        QCOMPARE(repo.list({u.id, QStringLiteral("complete")}).size(), std::size_t(1));
-        QCOMPARE(repo.list({u.id, QStringLiteral("running")}).size(), std::size_t(0));
+        QCOMPARE(repo.list({u.id, SessionStatus::Complete}).size(), std::size_t(1));
+        QCOMPARE(repo.list({u.id, SessionStatus::Running}).size(), std::size_t(0));
     }
 
     void sessionAndStepNotesAreAuditedWithBeforeAndAfter()
@@ -211,6 +211,38 @@ private Q_SLOTS:
         QVERIFY(AuditLog(m_c->db(), {}).entries().empty());
     }
 
+    void aKindThisBuildDoesNotKnowIsAnErrorNamingItNotADefault()
+    {
+        // steps.kind and segments.kind have no CHECK list: a newer imulab may write kinds this one lacks.
+        const Unit u = addUnit(QStringLiteral("SN-KIND"));
+        SessionRepository sessions(*m_c, m_actor);
+        Session s;
+        s.unitId = u.id;
+        QString error;
+        QVERIFY(sessions.add(s, &error));
+        const qint64 rec = closedRecording(u.id);
+        RecordingRepository recordings(*m_c, m_actor);
+        Segment seg;
+        seg.recordingId = rec;
+        seg.label = QStringLiteral("+x");
+        QVERIFY(recordings.addSegment(seg, &error));
+        Statement step(m_c->db(), QStringLiteral("UPDATE steps SET kind = 'shaker_sweep' WHERE id = ?"));
+        QVERIFY(step.exec({s.steps[2].id}));
+        Statement segment(m_c->db(), QStringLiteral("UPDATE segments SET kind = 'wobble' WHERE id = ?"));
+        QVERIFY(segment.exec({seg.id}));
+
+        QVERIFY(!sessions.byId(s.id, &error));
+        QCOMPARE(error, QStringLiteral("the kind of step %1 is 'shaker_sweep', which this imulab does not know (it knows "
+                                       "six_position, static_allan, signal_tests, vibration, six_position_after, "
+                                       "static_allan_after, signal_tests_after, comparison)").arg(s.steps[2].id));
+        error.clear();
+        QVERIFY(sessions.list({u.id, {}}, &error).empty());
+        QVERIFY2(error.contains(QLatin1String("'shaker_sweep'")), qPrintable(error));
+        error.clear();
+        QVERIFY(recordings.segments(rec, &error).empty());
+        QVERIFY2(error.startsWith(QStringLiteral("the kind of segment %1 is 'wobble'").arg(seg.id)), qPrintable(error));
+    }
+
     void aSessionForAMissingUnitIsRefused()
     {
         Session s;
@@ -232,7 +264,7 @@ private Q_SLOTS:
         r.unitId = u.id;
         r.sessionId = s.id;
         r.stepId = s.steps[0].id;
-        r.sourceKind = QStringLiteral("serial");
+        r.sourceKind = SourceKind::Serial;
         r.source = {{QStringLiteral("port"), QStringLiteral("/dev/ttyUSB0")},
                     {QStringLiteral("protocol"), QStringLiteral("vectornav")},
                     {QStringLiteral("baud"), 921600}};
@@ -248,7 +280,7 @@ private Q_SLOTS:
         QCOMPARE(back->source, r.source);
         QCOMPARE(back->sampleRate, 400.0);
         QVERIFY(back->hasTemperature);
-        QCOMPARE(back->status, QStringLiteral("recording"));
+        QCOMPARE(back->status, RecordingStatus::Recording);
         QCOMPARE(back->notes, r.notes);
         QCOMPARE(back->channels.size(), std::size_t(8));
         QCOMPARE(back->channels[4].name, QStringLiteral("gyro_x"));
@@ -268,14 +300,14 @@ private Q_SLOTS:
         QCOMPARE(segs[1].label, QStringLiteral("-x"));
         QCOMPARE(segs[1].tStart, 10.0);
         QCOMPARE(segs[1].tEnd, 19.5);
-        QCOMPARE(segs[1].kind, QStringLiteral("position"));
+        QCOMPARE(segs[1].kind, SegmentKind::Position);
 
-        QVERIFY(repo.seal(r.id, QStringLiteral("complete"), {}, QStringLiteral("complete"), &error));
+        QVERIFY(repo.seal(r.id, RecordingStatus::Complete, {}, QStringLiteral("complete"), &error));
         const auto sealed = repo.byId(r.id);
-        QCOMPARE(sealed->status, QStringLiteral("complete"));
+        QCOMPARE(sealed->status, RecordingStatus::Complete);
         QCOMPARE(sealed->contentHash.size(), 64); // SHA-256 of no chunks, still a hash
-        QCOMPARE(repo.list({u.id, {}, QStringLiteral("complete")}).size(), std::size_t(1));
-        QCOMPARE(repo.list({u.id, {}, QStringLiteral("interrupted")}).size(), std::size_t(0));
+        QCOMPARE(repo.list({u.id, {}, RecordingStatus::Complete}).size(), std::size_t(1));
+        QCOMPARE(repo.list({u.id, {}, RecordingStatus::Interrupted}).size(), std::size_t(0));
     }
 
     void aResultRoundTripsWithParametersInputsAndItsAllanCurve()
@@ -284,7 +316,7 @@ private Q_SLOTS:
         const qint64 rec = closedRecording(u.id);
         ResultRepository repo(m_c->db(), m_actor);
         Result r;
-        r.kind = QStringLiteral("allan");
+        r.kind = ResultKind::Allan;
         r.unitId = u.id;
         r.parameters = {{QStringLiteral("taus_per_decade"), 10}, {QStringLiteral("overlap"), true}};
         r.coefficients = {{QStringLiteral("gyro_x.N"), 1.25e-4}, {QStringLiteral("gyro_x.B"), 3.0e-6}};
@@ -315,7 +347,7 @@ private Q_SLOTS:
         const qint64 rec = closedRecording(u.id);
         ResultRepository repo(m_c->db(), m_actor);
         Result first;
-        first.kind = QStringLiteral("calibration");
+        first.kind = ResultKind::Calibration;
         first.unitId = u.id;
         first.coefficients = {{QStringLiteral("acc_x.bias"), 0.012}};
         first.inputs = {{rec, {}}};
@@ -353,7 +385,7 @@ private Q_SLOTS:
         QString error;
         QVERIFY(RecordingRepository(m_c->db(), m_actor).create(r, &error));
         Result res;
-        res.kind = QStringLiteral("allan");
+        res.kind = ResultKind::Allan;
         res.unitId = u.id;
         res.inputs = {{r.id, {}}};
         QVERIFY(!ResultRepository(m_c->db(), m_actor).add(res, &error));

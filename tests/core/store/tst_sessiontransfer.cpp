@@ -58,11 +58,11 @@ private Q_SLOTS:
             samples = imu.generate(2345);
             w.append(samples);
             QVERIFY(w.finish(&error));
-            Segment seg{0, r.id, 0, 10, QStringLiteral("+x"), QStringLiteral("position")};
+            Segment seg{0, r.id, 0, 10, QStringLiteral("+x"), SegmentKind::Position};
             QVERIFY(RecordingRepository(a->db(), QStringLiteral("t")).addSegment(seg, &error));
             hash = RecordingRepository(a->db(), QStringLiteral("t")).byId(r.id)->contentHash;
             Result res;
-            res.kind = QStringLiteral("allan");
+            res.kind = ResultKind::Allan;
             res.unitId = u.id;
             res.sessionId = s.id;
             res.stepId = s.steps[1].id;
@@ -75,10 +75,10 @@ private Q_SLOTS:
             QVERIFY(ResultRepository(a->db(), QStringLiteral("t")).correct(res.id, fix, QStringLiteral("tau grid"), &error));
             resultId = fix.id;
         }
-        const auto exported = SessionTransfer::exportSession(a->db(), sessionId, carrier, &error);
+        const auto exported = SessionTransfer::exportSession(*a, sessionId, carrier, &error);
         QVERIFY2(exported, qPrintable(error));
         QVERIFY(!QFile::exists(carrier + QStringLiteral("-wal")) || QFile(carrier + QStringLiteral("-wal")).size() == 0);
-        QVERIFY(!SessionTransfer::exportSession(a->db(), sessionId, carrier, &error)); // never overwrites
+        QVERIFY(!SessionTransfer::exportSession(*a, sessionId, carrier, &error)); // never overwrites
         QVERIFY(error.contains(QLatin1String("already exists")));
 
         auto b = Connection::open(labB, {}, &error);
@@ -86,7 +86,7 @@ private Q_SLOTS:
         Unit other;
         other.serial = QStringLiteral("OTHER");
         QVERIFY(UnitRepository(b->db(), QStringLiteral("t")).add(other, &error)); // so ids differ between labs
-        const auto imported = SessionTransfer::importSessions(b->db(), carrier, &error);
+        const auto imported = SessionTransfer::importSessions(*b, carrier, &error);
         QVERIFY2(imported, qPrintable(error));
         QCOMPARE(imported->size(), std::size_t(1));
         const TransferReport &rep = imported->front();
@@ -118,7 +118,7 @@ private Q_SLOTS:
                  QStringLiteral("import"));
 
         // Importing the same file again is refused, naming the recording already there; nothing is added.
-        QVERIFY(!SessionTransfer::importSessions(b->db(), carrier, &error));
+        QVERIFY(!SessionTransfer::importSessions(*b, carrier, &error));
         QVERIFY2(error.contains(QStringLiteral("already there as recording %1").arg(r->id)), qPrintable(error));
         QCOMPARE(SessionRepository(b->db(), QStringLiteral("t")).list({}).size(), std::size_t(1));
 
@@ -127,8 +127,8 @@ private Q_SLOTS:
         next.unitId = UnitRepository(a->db(), QStringLiteral("t")).bySerial(QStringLiteral("AIS-7"))->id;
         QVERIFY(SessionRepository(a->db(), QStringLiteral("t")).add(next, &error));
         const QString second = dir.filePath(QStringLiteral("next.imulab"));
-        QVERIFY2(SessionTransfer::exportSession(a->db(), next.id, second, &error), qPrintable(error));
-        QVERIFY2(SessionTransfer::importSessions(b->db(), second, &error), qPrintable(error));
+        QVERIFY2(SessionTransfer::exportSession(*a, next.id, second, &error), qPrintable(error));
+        QVERIFY2(SessionTransfer::importSessions(*b, second, &error), qPrintable(error));
         QCOMPARE(UnitRepository(b->db(), QStringLiteral("t")).all().size(), std::size_t(2));
         QCOMPARE(SessionRepository(b->db(), QStringLiteral("t")).list({}).size(), std::size_t(2));
     }
@@ -148,7 +148,7 @@ private Q_SLOTS:
         r.sampleRate = 10;
         QVERIFY(RecordingRepository(a->db(), QStringLiteral("t")).create(r, &error));
         const QString carrier = dir.filePath(QStringLiteral("s.imulab"));
-        QVERIFY(!SessionTransfer::exportSession(a->db(), s.id, carrier, &error));
+        QVERIFY(!SessionTransfer::exportSession(*a, s.id, carrier, &error));
         QVERIFY2(error.contains(QLatin1String("still being written")), qPrintable(error));
         QVERIFY(!QFile::exists(carrier));
     }

@@ -52,7 +52,7 @@ private Q_SLOTS:
         QVERIFY(SessionRepository(m_c->db(), defaultActor()).add(s, &error));
         m_session = s.id;
         m_step = s.steps.front().id;
-        QCOMPARE(s.steps.front().kind, QStringLiteral("six_position"));
+        QCOMPARE(s.steps.front().kind, StepKind::SixPosition);
     }
 
     void excludedSpansStayOutAndRedoWithdraws()
@@ -64,7 +64,7 @@ private Q_SLOTS:
         calibration::AcquiredPose zUp;
         {
             SixPositionStepStore s(m_c->db(), m_c->path(), m_unit, m_session, m_step);
-            QVERIFY2(s.beginRecording(m.sampleRate, false, QStringLiteral("virtual"), {}, false, &error), qPrintable(error));
+            QVERIFY2(s.beginRecording(m.sampleRate, false, SourceKind::Virtual, {}, false, &error), qPrintable(error));
             const SampleBlock b = record(s, imu, sim::Face::ZUp);
             zUp.tStart = b.t.front();
             zUp.tEnd = b.t.back();
@@ -97,7 +97,7 @@ private Q_SLOTS:
         std::vector<calibration::PositionStats> stats(6);
         for (int run = 0; run < 2; ++run) {
             SixPositionStepStore s(m_c->db(), m_c->path(), m_unit, m_session, m_step);
-            QVERIFY(s.beginRecording(m.sampleRate, false, QStringLiteral("virtual"), {}, false, &error));
+            QVERIFY(s.beginRecording(m.sampleRate, false, SourceKind::Virtual, {}, false, &error));
             for (int i = run * 3; i < run * 3 + 3; ++i) {
                 const SampleBlock b = record(s, imu, sim::kAllFaces[std::size_t(i)]);
                 QVERIFY(s.markPose(i, {{}, b.t.front(), b.t.back(), {}}, &error));
@@ -119,7 +119,7 @@ private Q_SLOTS:
         QCOMPARE(back->inputs.size(), std::size_t(2));
         QCOMPARE(back->coefficients, SixPositionStepStore::coefficients(*r));
         const auto session = SessionRepository(m_c->db(), defaultActor()).byId(m_session);
-        QCOMPARE(session->steps.front().status, QStringLiteral("done"));
+        QCOMPARE(session->steps.front().status, StepStatus::Done);
         // Another step of the unit sees it as the previous calibration.
         SixPositionStepStore after(m_c->db(), m_c->path(), m_unit, m_session, session->steps[4].id);
         QCOMPARE(after.previousCalibration()->id, *id);
