@@ -2,6 +2,7 @@
 imulab_add_test(tst_database core/store/tst_database.cpp)
 target_compile_definitions(tst_database PRIVATE IMULAB_STORE_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures")
 imulab_add_test(tst_repositories core/store/tst_repositories.cpp)
+imulab_add_test(tst_keywords core/store/tst_keywords.cpp)
 imulab_add_test(tst_deletion core/store/tst_deletion.cpp)
 imulab_add_test(tst_recordingwriter core/store/tst_recordingwriter.cpp)
 imulab_add_test(tst_recordingcsv core/store/tst_recordingcsv.cpp)
