@@ -57,6 +57,7 @@ include(core/analysis/allan/tests.cmake OPTIONAL)
 include(core/analysis/calibration/tests.cmake OPTIONAL)
 include(core/store/tests.cmake OPTIONAL)
 include(core/io/tests.cmake OPTIONAL)
+include(tools/tests.cmake)
 
 add_subdirectory(bench)
 add_subdirectory(screenshots)
