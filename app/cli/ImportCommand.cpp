@@ -125,7 +125,8 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         store::Transaction tx(*c);
         if (!tx.active()) {
             error = tx.error();
-        } else if (const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
+        } else if (const auto unit =
+                       store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
             id = store::importRecordingCsv(*c, unit->id, file, options, &error);
             ok = id && tx.commit(&error);
         }

@@ -65,12 +65,13 @@ int SessionsCommand::run(const QCommandLineParser &p, QTextStream &err) const
     for (const auto &s : sessions) {
         const auto u = units.byId(s.unitId);
         QJsonObject o{{"id", s.id}, {"unit", u ? u->serial : QString()}, {"operator", s.operatorName},
-                      {"procedure", s.procedure}, {"status", store::keyword(s.status)}, {"start", s.startedAt}, {"end", s.endedAt}};
+                      {"procedure", s.procedure}, {"status", store::keyword(s.status)}, {"start", s.startedAt},
+                      {"end", s.endedAt}};
         QJsonArray steps;
         QStringList compact;
         for (const auto &st : s.steps) {
-            steps.append(QJsonObject{{"id", st.id}, {"position", st.position}, {"kind", store::keyword(st.kind)}, {"status", store::keyword(st.status)},
-                                     {"start", st.startedAt}, {"end", st.endedAt}});
+            steps.append(QJsonObject{{"id", st.id}, {"position", st.position}, {"kind", store::keyword(st.kind)},
+                                     {"status", store::keyword(st.status)}, {"start", st.startedAt}, {"end", st.endedAt}});
             compact << store::keyword(st.kind) + QLatin1Char(':') + store::keyword(st.status);
         }
         o.insert(QStringLiteral("steps"), format == QLatin1String("json") ? QJsonValue(steps) : QJsonValue(compact.join(QLatin1Char(';'))));

@@ -118,7 +118,8 @@ void RecordingSink::gap(const GapEvent &g)
     if (!m_connection)
         return;
     // Written at once, not at the end, so a crash later keeps where the link was lost.
-    store::Segment s{0, m_recordingId, g.start, std::max(g.start, g.end), QString::number(g.missingSamples), store::SegmentKind::Gap};
+    store::Segment s{0, m_recordingId, g.start, std::max(g.start, g.end), QString::number(g.missingSamples),
+                     store::SegmentKind::Gap};
     QString e;
     if (!store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
         qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the gap at" << g.start << "s was not stored:" << e;

@@ -66,7 +66,8 @@ bool execFiltered(Statement &q, const RecordingFilter &f)
 
 } // namespace
 
-RecordingRepository::RecordingRepository(const Connection &connection, QString actor) : RecordingRepository(connection.db(), std::move(actor))
+RecordingRepository::RecordingRepository(const Connection &connection, QString actor)
+    : RecordingRepository(connection.db(), std::move(actor))
 {
 }
 

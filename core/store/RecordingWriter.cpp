@@ -451,7 +451,8 @@ void RecordingWriter::run()
         Statement gap(connection->db(), QStringLiteral("UPDATE recordings SET gaps = gaps + 1, missing_samples = missing_samples + ? "
                                                        "WHERE id = ?"));
         if (!worker.flushPyramid(&sealError) || !gap.exec({trailingMissing, m_recordingId}) ||
-            !recordings.seal(m_recordingId, RecordingStatus::Interrupted, trailingReason, QStringLiteral("interrupt"), &sealError))
+            !recordings.seal(m_recordingId, RecordingStatus::Interrupted, trailingReason, QStringLiteral("interrupt"),
+                             &sealError))
             failWith(sealError.isEmpty() ? gap.error() : sealError);
     } else if (!m_failed.load()) {
         if (!worker.flushPyramid(&sealError) ||

@@ -21,7 +21,8 @@ const QString kColumns = QStringLiteral("id, kind, unit_id, session_id, step_id,
 
 } // namespace
 
-ResultRepository::ResultRepository(const Connection &connection, QString actor) : ResultRepository(connection.db(), std::move(actor))
+ResultRepository::ResultRepository(const Connection &connection, QString actor)
+    : ResultRepository(connection.db(), std::move(actor))
 {
 }
 
@@ -54,7 +55,8 @@ std::optional<qint64> ResultRepository::add(Result &r, QString *error) const
     Statement q(m_db, QStringLiteral("INSERT INTO results(kind, unit_id, session_id, step_id, parameters, coefficients, "
                                      "inputs_hash, software_version, created_at, created_by, supersedes, reason) "
                                      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
-    if (!q.exec({keyword(r.kind), r.unitId, nullable(r.sessionId), nullable(r.stepId), toJson(r.parameters), toJson(r.coefficients),
+    if (!q.exec({keyword(r.kind), r.unitId, nullable(r.sessionId), nullable(r.stepId), toJson(r.parameters),
+                 toJson(r.coefficients),
                  r.inputsHash, r.softwareVersion, r.createdAt, r.createdBy, nullable(r.supersedes), r.reason})) {
         fail(error, q.error());
         return std::nullopt;

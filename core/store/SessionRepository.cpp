@@ -24,7 +24,8 @@ std::optional<Session> fromRow(const Statement &q, QString *error)
     s.unitId = q.value(1).toLongLong();
     s.operatorName = q.value(2).toString();
     s.procedure = q.value(3).toString();
-    const auto status = keywordFromDatabase<SessionStatus>(q.value(4).toString(), tr("the status of session %1").arg(s.id), error);
+    const auto status =
+        keywordFromDatabase<SessionStatus>(q.value(4).toString(), tr("the status of session %1").arg(s.id), error);
     if (!status)
         return std::nullopt;
     s.status = *status;
@@ -40,7 +41,8 @@ bool isEnd(StepStatus s) { return s == StepStatus::Done || s == StepStatus::Fail
 
 } // namespace
 
-SessionRepository::SessionRepository(const Connection &connection, QString actor) : SessionRepository(connection.db(), std::move(actor))
+SessionRepository::SessionRepository(const Connection &connection, QString actor)
+    : SessionRepository(connection.db(), std::move(actor))
 {
 }
 
@@ -67,7 +69,8 @@ std::optional<qint64> SessionRepository::add(Session &session, QString *error) c
                                         "VALUES(?, ?, ?, ?, ?, ?, ?)"));
     for (auto &s : session.steps) {
         s.sessionId = session.id;
-        if (!step.exec({s.sessionId, s.position, keyword(s.kind), keyword(s.status), nullableText(s.startedAt), nullableText(s.endedAt),
+        if (!step.exec({s.sessionId, s.position, keyword(s.kind), keyword(s.status), nullableText(s.startedAt),
+                        nullableText(s.endedAt),
                         s.notes})) {
             fail(error, step.error());
             return std::nullopt;
@@ -96,9 +99,11 @@ bool SessionRepository::loadSteps(Session &s, QString *error) const
         st.id = q.value(0).toLongLong();
         st.sessionId = q.value(1).toLongLong();
         st.position = q.value(2).toInt();
-        const auto kind = keywordFromDatabase<StepKind>(q.value(3).toString(), tr("the kind of step %1").arg(st.id), error);
-        const auto status = kind ? keywordFromDatabase<StepStatus>(q.value(4).toString(), tr("the status of step %1").arg(st.id), error)
-                                 : std::nullopt;
+        const QString what = QString::number(st.id);
+        const auto kind = keywordFromDatabase<StepKind>(q.value(3).toString(), tr("the kind of step %1").arg(what), error);
+        const auto status =
+            kind ? keywordFromDatabase<StepStatus>(q.value(4).toString(), tr("the status of step %1").arg(what), error)
+                 : std::nullopt;
         if (!status)
             return false;
         st.kind = *kind;

@@ -45,7 +45,8 @@ QJsonObject describe(const Unit &u)
 
 } // namespace
 
-UnitRepository::UnitRepository(const Connection &connection, QString actor) : UnitRepository(connection.db(), std::move(actor))
+UnitRepository::UnitRepository(const Connection &connection, QString actor)
+    : UnitRepository(connection.db(), std::move(actor))
 {
 }
 

@@ -120,10 +120,11 @@ void RecordPanel::reloadSessions()
     m_session->clear();
     m_session->addItem(tr("New session"), 0);
     if (m_database && m_database->isOpen()) {
-        if (const auto u = store::UnitRepository(*m_database->connection(), QString()).bySerial(m_unit->currentText().trimmed())) {
+        const store::Connection &db = *m_database->connection();
+        if (const auto u = store::UnitRepository(db, QString()).bySerial(m_unit->currentText().trimmed())) {
             store::SessionFilter f;
             f.unitId = u->id;
-            for (const auto &s : store::SessionRepository(*m_database->connection(), QString()).list(f))
+            for (const auto &s : store::SessionRepository(db, QString()).list(f))
                 m_session->addItem(tr("#%1 %2, %3").arg(s.id).arg(statusName(s.status), s.createdAt.left(10)), s.id);
         }
     }

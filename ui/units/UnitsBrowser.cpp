@@ -134,7 +134,8 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
         refuse(tr("The notes of step %1 were not saved: %2").arg(m_steps->step(row).position).arg(error));
     });
     m_recordings->setNotesStore([this](qint64 recordingId, const QString &notes, QString *error) {
-        return connection() && store::RecordingRepository(*connection(), store::defaultActor()).setNotes(recordingId, notes, error);
+        return connection() &&
+               store::RecordingRepository(*connection(), store::defaultActor()).setNotes(recordingId, notes, error);
     });
     connect(m_recordings, &RecordingsModel::notesSaved, this, [this](int row) {
         const qint64 id = m_recordings->recording(row).id;
@@ -384,7 +385,8 @@ void UnitsBrowser::updateActions()
     const bool canWrite = writable();
     m_deleteUnit->setEnabled(canWrite && currentUnit() > 0);
     m_deleteSession->setEnabled(canWrite && sid > 0);
-    m_abortSession->setEnabled(canWrite && sid > 0 && status != store::SessionStatus::Complete && status != store::SessionStatus::Aborted);
+    m_abortSession->setEnabled(canWrite && sid > 0 && status != store::SessionStatus::Complete &&
+                               status != store::SessionStatus::Aborted);
     m_review->setEnabled(currentRecording() > 0);
     m_delete->setEnabled(canWrite && currentRecording() > 0);
 }
@@ -403,7 +405,8 @@ void UnitsBrowser::fillResults()
         QStringList inputs;
         for (const auto &in : r.inputs)
             inputs << QStringLiteral("#%1").arg(in.recordingId);
-        const QStringList cells{QString::number(r.id), store::keyword(r.kind), r.createdAt.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')),
+        const QStringList cells{QString::number(r.id), store::keyword(r.kind),
+                                r.createdAt.left(16).replace(QLatin1Char('T'), QLatin1Char(' ')),
                                 inputs.join(QLatin1Char(' ')), r.softwareVersion};
         for (int c = 0; c < cells.size(); ++c)
             m_results->setItem(row, c, new QTableWidgetItem(cells[c]));
