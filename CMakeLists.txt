@@ -15,9 +15,46 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto) # SHA-256 at SHA-NI speed: ev
 qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Qt deprecation macros: refuse APIs newer than the 6.4 we ship against. Our own code uses
-# Q_SIGNALS/Q_EMIT (QT_NO_KEYWORDS on our targets); QCustomPlot's header needs the keywords.
+# Qt deprecation macros: a call to an API that Qt deprecated in 6.4 or earlier is a compile error.
 add_compile_definitions(QT_DISABLE_DEPRECATED_UP_TO=0x060400)
+
+# imulab_module(NAME [RECURSE] [KEYWORDS] [ROOT DIR] [DEPENDS module...] [LIBS target...])
+# One static library, imulab_NAME, of the .h/.cpp files of the calling folder (and its subfolders with
+# RECURSE). DEPENDS names the modules it may include and links (`core`: all of core/);
+# tests/layers/check_layers.py reads these declarations and fails on any include outside them.
+# Our code uses Q_SIGNALS/Q_EMIT (QT_NO_KEYWORDS); KEYWORDS is for code that includes QCustomPlot.
+function(imulab_module name)
+  cmake_parse_arguments(M "RECURSE;KEYWORDS" "ROOT" "DEPENDS;LIBS" ${ARGN})
+  if(M_RECURSE)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS *.h *.cpp)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS *.h *.cpp)
+  endif()
+  qt_add_library(imulab_${name} STATIC ${sources})
+  if(NOT M_ROOT)
+    set(M_ROOT ${IMULAB_CORE_INCLUDES})
+  endif()
+  target_include_directories(imulab_${name} PUBLIC ${M_ROOT})
+  list(TRANSFORM M_DEPENDS PREPEND imulab_)
+  target_link_libraries(imulab_${name} PUBLIC Qt6::Core ${M_DEPENDS} ${M_LIBS})
+  if(NOT M_KEYWORDS)
+    target_compile_definitions(imulab_${name} PRIVATE QT_NO_KEYWORDS)
+  endif()
+  # `#pragma omp simd` on the analysis kernels: vectorised reductions, no OpenMP runtime.
+  target_compile_options(imulab_${name} PRIVATE -fopenmp-simd)
+  if(CMAKE_CURRENT_SOURCE_DIR MATCHES "^${PROJECT_SOURCE_DIR}/core/")
+    target_link_libraries(imulab_core INTERFACE imulab_${name})
+  endif()
+endfunction()
+
+# imulab_program(NAME FOLDER DIR [DEPENDS module...] [LIBS target...]): an executable of DIR's sources.
+function(imulab_program name)
+  cmake_parse_arguments(M "" "FOLDER" "DEPENDS;LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${M_FOLDER}/*.h ${M_FOLDER}/*.cpp)
+  qt_add_executable(${name} ${sources})
+  list(TRANSFORM M_DEPENDS PREPEND imulab_)
+  target_link_libraries(${name} PRIVATE ${M_DEPENDS} ${M_LIBS})
+endfunction()
 
 enable_testing()
 add_subdirectory(core)

@@ -1,20 +1,13 @@
-# imulab_core: everything that is not a widget. QtCore, QtSql, QtSerialPort, Eigen, and libcrypto for SHA-256.
+# The core: one static library per folder (imulab_<module>), each linking only the modules it
+# declares in DEPENDS; imulab_core is all of them. tests/layers/check_layers.py holds every
+# #include to the same declarations.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/imulab/version.h @ONLY)
+set(IMULAB_CORE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 
-qt_add_library(imulab_core STATIC)
-target_include_directories(imulab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(imulab_core PUBLIC Qt6::Core Qt6::Sql Qt6::SerialPort Eigen3::Eigen PRIVATE OpenSSL::Crypto)
-# `#pragma omp simd` on the analysis kernels: vectorised reductions, no OpenMP runtime.
-target_compile_options(imulab_core PRIVATE -fopenmp-simd)
-target_compile_definitions(imulab_core PRIVATE QT_NO_KEYWORDS)
-
-# Each folder lists its own sources, so capabilities grow without touching this file's neighbours.
-include(model/sources.cmake)
-include(units/sources.cmake)
-include(sim/sources.cmake)
-include(io/sources.cmake)
-include(platform/sources.cmake)
-include(live/sources.cmake)
-include(analysis/allan/sources.cmake OPTIONAL)
-include(analysis/calibration/sources.cmake OPTIONAL)
-include(store/sources.cmake OPTIONAL)
+# Lowest first; a folder is added after the ones it depends on.
+set(IMULAB_CORE_FOLDERS platform model units text sim io/protocol io live analysis/allan analysis/calibration store
+                        acquisition procedure)
+add_library(imulab_core INTERFACE)
+foreach(folder IN LISTS IMULAB_CORE_FOLDERS)
+  add_subdirectory(${folder})
+endforeach()

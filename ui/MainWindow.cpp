@@ -8,14 +8,14 @@
 #include "devices/BenchPage.h"
 #include "devices/DevicePanel.h"
 #include "devices/RecordPanel.h"
-#include "devices/Recorder.h"
+#include "acquisition/Recorder.h"
 #include "calibration/SixPositionSetupPage.h"
 #include "calibration/SixPositionWizard.h"
 #include "devices/SerialPortsDialog.h"
 #include "imulab/version.h"
 #include "review/ReviewView.h"
 #include "units/UnitsBrowser.h"
-#include "lab/DemoBuilder.h"
+#include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 
 #include <QActionGroup>
@@ -46,7 +46,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     setObjectName(QStringLiteral("MainWindow"));
     setWindowTitle(tr("IMU Reliability Lab"));
     m_database = new LabDatabase(this);
-    m_demo = new DemoBuilder(this);
+    m_demo = new procedure::DemoBuilder(this);
     auto *central = new QWidget(this);
     auto *column = new QVBoxLayout(central);
     column->setContentsMargins(0, 0, 0, 0);
@@ -94,9 +94,9 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         if (key == QLatin1String("demo")) // asked once per database file
             QSettings().setValue(QStringLiteral("database/demoDeclined/") + QString::number(qHash(m_database->path())), true);
     });
-    connect(m_demo, &DemoBuilder::progress, this,
+    connect(m_demo, &procedure::DemoBuilder::progress, this,
             [this](int percent) { statusBar()->showMessage(tr("Creating the demo: %1 %").arg(percent)); });
-    connect(m_demo, &DemoBuilder::finished, this, [this](bool ok, const QString &message) {
+    connect(m_demo, &procedure::DemoBuilder::finished, this, [this](bool ok, const QString &message) {
         statusBar()->clearMessage();
         if (ok) {
             m_notices->post(QStringLiteral("demo-done"), NoticeBar::Level::Info,

@@ -5,12 +5,15 @@
 class QLabel;
 class QTabWidget;
 
+namespace imulab::procedure {
+class DemoBuilder;
+} // namespace imulab::procedure
+
 namespace imulab::ui {
 
 class AcquisitionStatus;
 class AllanView;
 class BenchPage;
-class DemoBuilder;
 class LabDatabase;
 class NoticeBar;
 class ReviewView;
@@ -32,7 +35,7 @@ public:
     [[nodiscard]] NoticeBar *notices() const { return m_notices; }
     /// Fills the open database with the demo unit and its recordings, in the background.
     void createDemo();
-    [[nodiscard]] DemoBuilder *demoBuilder() const { return m_demo; }
+    [[nodiscard]] procedure::DemoBuilder *demoBuilder() const { return m_demo; }
     [[nodiscard]] BenchPage *benchPage() const { return m_bench; }
     [[nodiscard]] AcquisitionStatus *acquisitionStatus() const { return m_acquisition; }
     [[nodiscard]] UnitsBrowser *unitsBrowser() const { return m_units; }
@@ -56,7 +59,7 @@ private:
     QTabWidget *m_tabs = nullptr;
     LabDatabase *m_database = nullptr;
     NoticeBar *m_notices = nullptr;
-    DemoBuilder *m_demo = nullptr;
+    procedure::DemoBuilder *m_demo = nullptr;
     BenchPage *m_bench = nullptr;
     AcquisitionStatus *m_acquisition = nullptr;
     UnitsBrowser *m_units = nullptr;

@@ -5,10 +5,12 @@
 #include "analysis/allan/AllanAnalysis.h"
 #include "analysis/allan/Coefficients.h"
 #include "analysis/allan/NoiseFit.h"
-#include "analysis/allan/PhaseData.h"
+#include "analysis/allan/AllanJson.h"
+#include "analysis/allan/ChannelAnalysis.h"
+#include "analysis/allan/TimeBase.h"
 #include "imulab/version.h"
 #include "cli/StoredRecording.h"
-#include "io/TextTable.h"
+#include "text/TextTable.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -42,7 +44,6 @@ QString number(double v)
     return QString::fromLatin1(buf, int(r.ptr - buf));
 }
 
-QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
 
 QString alphaSourceName(AlphaSource s)
 {
@@ -69,15 +70,8 @@ struct Settings
     QString output;
 };
 
-/// One analysed column, ready to print.
-struct ColumnResult
-{
-    QString name;
-    Quantity quantity;
-    AllanResult result;
-    std::optional<NoiseFit> fit;
-    std::optional<BiasInstabilityRegion> region;
-};
+/// One analysed column, ready to print: the computation the GUI's curves come from.
+using ColumnResult = ChannelResult;
 
 Settings parseSettings(const QCommandLineParser &p)
 {
@@ -172,20 +166,33 @@ struct InputError
     QString message;
 };
 
-io::TextTable read(const QString &path, const QStringList &keep, std::size_t maxRows = 0)
+/// τ0 and the gap check by the one rule the GUI follows too (allan::timeBase); a gap is a warning.
+double checkedTau0(const QString &source, const std::vector<TimeRun> &runs, double nominalPeriod, QTextStream &err)
+{
+    QString why;
+    const auto base = timeBase(runs, nominalPeriod, &why);
+    if (!base)
+        throw InputError{QStringLiteral("%1: %2").arg(source, why)};
+    if (const QString warning = gapWarning(source, *base); !warning.isEmpty())
+        err << tr("imulab-cli allan: warning: %1").arg(warning) << '\n';
+    return base->tau0;
+}
+
+text::TextTable read(const QString &path, const QStringList &keep, std::size_t maxRows = 0)
 {
     QString error;
-    io::TextTableOptions o;
+    text::TextTableOptions o;
     o.keep = keep;
     o.maxRows = maxRows;
-    auto t = io::readTextTable(path, o, &error);
+    auto t = text::readTextTable(path, o, &error);
     if (!t)
         throw InputError{error};
     return std::move(*t);
 }
 
-/// τ0 from the time column: strictly increasing, mean step; gaps are reported, not hidden.
-double tau0FromTime(const io::TextTable &t, int timeColumn, QTextStream &err)
+/// τ0 from the time column by the one rule (allan::timeBase); the time must increase, and where
+/// it does not is named by line. Gaps are reported, not hidden.
+double tau0FromTime(const text::TextTable &t, int timeColumn, QTextStream &err)
 {
     const auto &c = t.columns[std::size_t(timeColumn)];
     if (!c.numeric)
@@ -193,108 +200,25 @@ double tau0FromTime(const io::TextTable &t, int timeColumn, QTextStream &err)
     const auto &v = c.values;
     if (v.size() < 2)
         throw InputError{tr("%1: too few rows to tell the sample rate").arg(t.path)};
-    std::vector<double> steps;
-    for (std::size_t i = 1; i < v.size(); ++i) {
+    for (std::size_t i = 1; i < v.size(); ++i)
         if (!(v[i] > v[i - 1]))
             throw InputError{tr("%1:%2: time does not increase (%3 after %4)")
                                  .arg(t.path).arg(t.lineOfRow[i]).arg(number(v[i]), number(v[i - 1]))};
-        steps.push_back(v[i] - v[i - 1]);
-    }
-    const double tau0 = (v.back() - v.front()) / double(v.size() - 1);
-    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-    const double median = steps[steps.size() / 2];
-    const auto gaps = std::count_if(steps.begin(), steps.end(), [&](double s) { return s > 1.5 * median; });
-    if (gaps > 0)
-        err << tr("imulab-cli allan: warning: %1: %2 gap(s) in the time column; the analysis assumes "
-                  "evenly spaced samples at τ0 = %3 s")
-                   .arg(t.path).arg(gaps).arg(number(tau0))
-            << '\n';
-    return tau0;
+    return checkedTau0(t.path, runsOfTimes(v), 0, err);
 }
 
 ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<double> values, double tau0)
 {
-    ColumnResult c{name, quantityForColumn(name), {}, {}, {}};
-    if (!s.phase) {
-        // Counted in the rows the user gave, not in the phase points they become (one more).
-        for (Estimator e : s.analysis.estimators)
-            if (values.size() + 1 < std::size_t(stopRatio(e)))
-                throw InputError{tr("%1: column '%2': %3 too few for %4 (it needs at least %5)")
-                                     .arg(s.input, name,
-                                          values.size() == 1 ? tr("1 sample is") : tr("%1 samples are").arg(values.size()),
-                                          estimatorName(e))
-                                     .arg(stopRatio(e) - 1)};
-        values.reserve(values.size() + 1);
-        rateToPhaseInPlace(values, tau0);
-    }
-    c.result = analyzePhase(values, tau0, s.analysis);
-    if (!c.result.error.isEmpty())
-        throw InputError{tr("%1: column '%2': %3").arg(s.input, name, c.result.error)};
-    for (const auto &r : c.result.rows)
-        if (!std::isfinite(r.dev)) // never print nan as a result
-            throw InputError{tr("%1: column '%2': the deviation at τ = %3 s is not finite (values or τ0 out of range)")
-                                 .arg(s.input, name, number(r.tau))};
-    std::vector<AllanRow> oadev;
-    for (const auto &r : c.result.rows)
-        if (r.estimator == Estimator::OADEV)
-            oadev.push_back(r);
-    if (oadev.empty())
-        for (const auto &r : c.result.rows)
-            if (r.estimator == c.result.rows.front().estimator)
-                oadev.push_back(r);
-    c.region = biasInstabilityRegion(oadev, s.c);
-    if (s.fit) {
-        QString error;
-        c.fit = fitNoiseModel(oadev, &error);
-        if (!c.fit)
-            throw InputError{tr("%1: column '%2': %3").arg(s.input, name, error)};
-    }
-    return c;
-}
-
-QJsonObject coefficientJson(const Coefficient &k)
-{
-    QJsonObject o{{QStringLiteral("value"), jsonNumber(k.value)}, {QStringLiteral("sigma"), jsonNumber(k.sigma)}};
-    o[QStringLiteral("resolved")] = k.resolved();
-    if (k.atZero) {
-        o[QStringLiteral("at_zero")] = true; // kept for scripts written before "resolved"
-        o[QStringLiteral("upper_bound")] = jsonNumber(k.upperBound);
-    }
-    if (k.fewPoints)
-        o[QStringLiteral("few_points")] = true;
-    return o;
-}
-
-QJsonObject fitJson(const NoiseFit &f, Quantity q)
-{
-    QJsonObject o{{QStringLiteral("Q"), coefficientJson(f.Q)},
-                  {QStringLiteral("N"), coefficientJson(f.N)},
-                  {QStringLiteral("B"), coefficientJson(f.B)},
-                  {QStringLiteral("tau_B"), QJsonObject{{QStringLiteral("value"), f.tauMin}, {QStringLiteral("sigma"), QJsonValue()}}},
-                  {QStringLiteral("K"), coefficientJson(f.K)},
-                  {QStringLiteral("R"), coefficientJson(f.R)}};
-    QJsonObject units;
-    for (char t : {'Q', 'N', 'B', 'K', 'R'})
-        units[QString(QLatin1Char(t))] = coefficientUnit(t, q);
-    units[QStringLiteral("tau_B")] = QStringLiteral("s");
-    o[QStringLiteral("units")] = units;
-    QJsonObject sheet;
-    for (const auto &d : datasheetValues(f, q))
-        sheet[d.key] = QJsonObject{{QStringLiteral("value"), jsonNumber(d.value)}, {QStringLiteral("sigma"), jsonNumber(d.sigma)},
-                                   {QStringLiteral("unit"), d.unit}, {QStringLiteral("name"), d.name}};
-    o[QStringLiteral("datasheet")] = sheet;
-    QJsonObject readings;
-    if (f.readingN)
-        readings[QStringLiteral("N_at_1s")] = *f.readingN;
-    if (f.readingB)
-        readings[QStringLiteral("B_from_min")] = *f.readingB;
-    readings[QStringLiteral("sigma_min")] = f.sigmaMin;
-    readings[QStringLiteral("tau_at_min")] = f.tauMin;
-    if (f.readingK)
-        readings[QStringLiteral("K_at_3s")] = *f.readingK;
-    o[QStringLiteral("readings")] = readings;
-    o[QStringLiteral("warnings")] = QJsonArray::fromStringList(f.warnings);
-    return o;
+    ChannelSettings settings;
+    settings.analysis = s.analysis;
+    settings.phase = s.phase;
+    settings.fit = s.fit ? ChannelSettings::Fit::Required : ChannelSettings::Fit::No;
+    settings.c = s.c;
+    QString error;
+    auto c = analyseChannel(s.input, name, std::move(values), tau0, settings, &error);
+    if (!c)
+        throw InputError{error};
+    return std::move(*c);
 }
 
 QByteArray renderJson(const Settings &s, const std::vector<ColumnResult> &columns, double tau0)
@@ -317,13 +241,9 @@ QByteArray renderJson(const Settings &s, const std::vector<ColumnResult> &column
         QJsonObject o{{QStringLiteral("name"), c.name}, {QStringLiteral("quantity"), quantityName(c.quantity)},
                       {QStringLiteral("unit"), signalUnit(c.quantity)}, {QStringLiteral("rows"), rows}};
         if (c.fit)
-            o[QStringLiteral("fit")] = fitJson(*c.fit, c.quantity);
+            o[QStringLiteral("fit")] = noiseFitToJson(*c.fit, c.quantity);
         if (c.region)
-            o[QStringLiteral("bias_instability_region")] =
-                QJsonObject{{QStringLiteral("c"), c.region->c}, {QStringLiteral("level"), c.region->level},
-                            {QStringLiteral("tau_lo"), c.region->tauLo}, {QStringLiteral("tau_hi"), c.region->tauHi},
-                            {QStringLiteral("width"), c.region->width}, {QStringLiteral("open_lo"), c.region->openLo},
-                            {QStringLiteral("open_hi"), c.region->openHi}};
+            o[QStringLiteral("bias_instability_region")] = regionToJson(*c.region);
         cols.append(o);
     }
     const QJsonObject root{{QStringLiteral("input"), s.input},
@@ -485,7 +405,10 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
             if (!stored)
                 throw InputError{error};
             s.input = stored->description;
-            const double tau0 = s.tau0 ? *s.tau0 : 1.0 / stored->sampleRate;
+            std::vector<TimeRun> runs;
+            for (const auto &span : stored->spans)
+                runs.push_back({span.t0, span.t1, span.n});
+            const double tau0 = checkedTau0(s.input, runs, s.tau0 ? *s.tau0 : 1.0 / stored->sampleRate, err);
             if (s.columns.isEmpty())
                 for (int c = 0; c < 6; ++c)
                     if (!stored->samples.values(c).empty())
@@ -500,7 +423,7 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
             return writeOutput(s, results, tau0, err);
         }
         // Look at the header first; huge files are then read one column at a time.
-        const io::TextTable head = read(s.input, {}, 2);
+        const text::TextTable head = read(s.input, {}, 2);
         const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
         QStringList names;
         if (s.columns.isEmpty()) {
@@ -533,7 +456,7 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
         QStringList keep = names;
         if (timeAt >= 0 && !s.tau0)
             keep.prepend(head.columns[std::size_t(timeAt)].name);
-        std::optional<io::TextTable> whole;
+        std::optional<text::TextTable> whole;
         if (!byColumn)
             whole = read(s.input, keep);
 
@@ -542,7 +465,7 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
             tau0 = *s.tau0;
         } else if (timeAt >= 0) {
             const QString timeName = head.columns[std::size_t(timeAt)].name;
-            const io::TextTable t = byColumn ? read(s.input, {timeName}) : *whole;
+            const text::TextTable t = byColumn ? read(s.input, {timeName}) : *whole;
             tau0 = tau0FromTime(t, t.find(timeName), err);
         } else {
             throw UsageError{tr("%1 has no t or time column: give --rate or --tau0").arg(s.input)};
@@ -551,7 +474,7 @@ int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
         std::vector<ColumnResult> results;
         for (const auto &name : names) {
             if (byColumn) {
-                io::TextTable one = read(s.input, {name});
+                text::TextTable one = read(s.input, {name});
                 results.push_back(analyseColumn(s, name, std::move(one.columns[0].values), tau0));
             } else {
                 auto &col = whole->columns[std::size_t(whole->find(name))];

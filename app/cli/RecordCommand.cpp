@@ -4,7 +4,8 @@
 #include "cli/SimOptions.h"
 #include "cli/StoreCli.h"
 
-#include "io/RecordingSink.h"
+#include "acquisition/Recorder.h"
+#include "acquisition/SourceHost.h"
 #include "io/SerialSource.h"
 #include "io/SimulatedSource.h"
 #include "store/RecordingRepository.h"
@@ -120,19 +121,19 @@ Acquisition simulatedAcquisition(const QCommandLineParser &p, double duration)
     return a;
 }
 
-QString progressLine(double elapsed, const io::RecordingSink &sink, io::ImuSource::State state)
+QString progressLine(double elapsed, const acquisition::Recorder::Progress &p, io::ImuSource::State state)
 {
-    const auto &c = sink.lastCounters();
+    const auto &c = p.counters;
     return tr("record: %1 s, %2 samples (%3 stored), %4 Hz, %5 frames, %6 checksum errors, %7 missing, %8 gaps, "
               "%9 reconnects (%10)")
         .arg(elapsed, 0, 'f', 0)
-        .arg(sink.samplesReceived())
-        .arg(sink.samplesCommitted())
+        .arg(p.received)
+        .arg(p.committed)
         .arg(c.rateHz, 0, 'f', 1)
         .arg(c.frames)
         .arg(c.checksumErrors)
         .arg(c.missingSamples)
-        .arg(sink.gaps().size())
+        .arg(p.gaps)
         .arg(c.reconnections)
         .arg(io::ImuSource::stateName(state));
 }
@@ -228,29 +229,35 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
     const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     a.recording.unitId = unit ? unit->id : 0;
     store::RecordingRepository recordings(c->db(), store::defaultActor());
-    if (!unit || !recordings.create(a.recording, &error)) {
+    if (!unit) {
         err << QStringLiteral("imulab-cli record: %1").arg(error) << '\n';
         return Failed;
     }
-    const qint64 id = a.recording.id;
-
-    // Durable writes (the default): a live acquisition cannot be re-created.
-    io::RecordingSink sink(c->path(), id, {}, a.measureRate ? io::RecordingSink::Rate::Measured : io::RecordingSink::Rate::AsRecorded);
-    if (!sink.start(&error)) {
+    // The recording path the GUI's device panel uses: the row, a recording thread, durable writes.
+    acquisition::Recorder recorder;
+    acquisition::SourceHost host;
+    io::ImuSource *source = a.source.get();
+    if (!recorder.start(*c, a.recording, source, &error,
+                        a.measureRate ? acquisition::RecordingSink::Rate::Measured : acquisition::RecordingSink::Rate::AsRecorded)) {
         err << QStringLiteral("imulab-cli record: %1").arg(error) << '\n';
         return Failed;
     }
+    const qint64 id = recorder.recordingId();
     SignalGuard signals;
     QEventLoop loop;
     QObject context;
-    io::ImuSource *source = a.source.get();
-    io::connectSink(source, &sink, &context);
+    bool ok = true;
+    io::ImuSource::State state = io::ImuSource::State::Stopped;
     QObject::connect(source, &io::ImuSource::errorOccurred, &context,
                      [&err](const QString &m) { err << QStringLiteral("imulab-cli record: %1").arg(m) << '\n' << Qt::flush; });
-    QObject::connect(source, &io::ImuSource::stateChanged, &context, [&](io::ImuSource::State s) {
-        if (sink.finished())
-            loop.quit();
-        (void)s;
+    QObject::connect(source, &io::ImuSource::stateChanged, &context, [&state](io::ImuSource::State s) { state = s; });
+    // The recording ends when the source does (duration, signal, a fatal error) or when writing
+    // fails; then the source is stopped too.
+    QObject::connect(&recorder, &acquisition::Recorder::stopped, &context, [&](bool fine, const QString &message) {
+        ok = fine;
+        error = message;
+        host.stop();
+        loop.quit();
     });
 
     QElapsedTimer clock;
@@ -260,20 +267,20 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
     QObject::connect(&poll, &QTimer::timeout, &context, [&] {
         const double elapsed = clock.nsecsElapsed() * 1e-9;
         const bool timeUp = !sim && duration > 0 && elapsed >= duration;
-        if ((g_interrupted || timeUp || sink.failed()) && !sink.finished())
-            source->stop();
+        if (g_interrupted || timeUp)
+            host.stop();
         if (elapsed - lastProgress >= 1.0) {
             lastProgress = std::floor(elapsed);
-            err << progressLine(elapsed, sink, source->state()) << '\n' << Qt::flush;
+            err << progressLine(elapsed, recorder.progress(), state) << '\n' << Qt::flush;
         }
     });
     clock.start();
     poll.start();
-    QTimer::singleShot(0, source, [source] { source->start(); });
+    host.start(std::move(a.source)); // on a thread of its own, as in the GUI
     loop.exec();
     poll.stop();
+    host.stopAndWait();
 
-    const bool ok = sink.close(&error);
     const auto stored = recordings.byId(id);
     err << tr("imulab-cli record: %1 samples of unit %2 from %3 stored as recording %4 (%5) in %6; %7 missing in %8 gaps, "
               "%9 checksum errors, %10 reconnects")

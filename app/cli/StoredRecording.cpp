@@ -44,7 +44,7 @@ std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, 
     }
     StoredRecording r;
     r.description = tr("recording %1 in %2").arg(id).arg(db);
-    auto samples = store::readRecording(db, id, &why, &r.sampleRate, want);
+    auto samples = store::readRecording(db, id, &why, &r.sampleRate, want, &r.spans);
     if (!samples) {
         if (error)
             *error = QStringLiteral("%1: %2").arg(r.description, why);

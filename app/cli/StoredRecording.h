@@ -21,6 +21,7 @@ struct StoredRecording
     SampleBlock samples;
     double sampleRate = 0;
     std::vector<store::Segment> segments; ///< labelled positions, if any
+    std::vector<store::ReadSpan> spans;   ///< where the samples came from, per chunk (the time base)
 };
 
 /// Declares --db and --recording.

@@ -32,8 +32,9 @@ QString parseSerialOption(const QString &key, const QString &value, SerialSettin
 
 class SerialWorker;
 
-/// A serial IMU. The QSerialPort lives in a worker on its own thread (created there, in a slot run by
-/// QThread::started), so GUI stalls never overflow the port. A hang-up or unplug closes the port once,
+/// A serial IMU. The QSerialPort lives in a worker on a port thread of its own (created there, in a
+/// slot run by QThread::started), so a stalled owner never overflows the port, whether the source
+/// runs standalone (tests) or on an acquisition::SourceHost thread like every other source. A hang-up or unplug closes the port once,
 /// reports once, and reopens it when the device is back; the gap is reported with its duration and the
 /// samples lost, counted from the device's sequence counter/clock when the protocol has one.
 class SerialSource : public ImuSource

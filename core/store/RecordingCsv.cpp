@@ -2,7 +2,7 @@
 
 #include "platform/OutputFile.h"
 
-#include "io/TextTable.h"
+#include "text/TextTable.h"
 #include "store/Database.h"
 #include "store/RecordingReader.h"
 #include "store/RecordingRepository.h"
@@ -145,7 +145,7 @@ std::optional<qint64> importRecordingCsv(const QSqlDatabase &db, const QString &
                                          const QString &csvPath, const CsvImportOptions &options, QString *error)
 {
     QString e;
-    const auto table = io::readTextTable(csvPath, {}, &e);
+    const auto table = text::readTextTable(csvPath, {}, &e);
     if (!table) {
         fail(error, e);
         return std::nullopt;

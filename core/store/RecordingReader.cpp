@@ -8,6 +8,7 @@
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
+#include <QFileInfo>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -185,7 +186,8 @@ void reserveChannels(SampleBlock &b, ChannelMask want, std::size_t n)
 
 } // namespace
 
-std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, double t1, QString *error, ChannelMask want) const
+std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, double t1, QString *error, ChannelMask want,
+                                                 std::vector<ReadSpan> *spans) const
 {
     const auto rec = info(m_db, recordingId, error);
     if (!rec)
@@ -226,7 +228,18 @@ std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, 
         const QByteArray data = q.value(4).toByteArray();
         if (!check.take(q.value(0).toLongLong(), c0, c1, data, q.value(5).toByteArray()))
             return std::nullopt;
-        auto [from, to] = c0 >= t0 && c1 <= t1 ? std::pair<std::size_t, std::size_t>{0, n} : chunk::timeRange(data, n, t0, t1);
+        const bool whole = c0 >= t0 && c1 <= t1;
+        auto [from, to] = whole ? std::pair<std::size_t, std::size_t>{0, n} : chunk::timeRange(data, n, t0, t1);
+        if (spans && to > from) {
+            if (whole) {
+                spans->push_back({c0, c1, qint64(n)});
+            } else { // the two chunks a range cuts: their times at the cut
+                SampleBlock times;
+                chunk::appendRange(data, n, rec->stored, kTimeChannel, from, to, times);
+                if (!times.t.empty())
+                    spans->push_back({times.t.front(), times.t.back(), qint64(times.t.size())});
+            }
+        }
         if (!chunk::appendRange(data, n, rec->stored, want, from, to, out)) {
             fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
                             .arg(recordingId)
@@ -398,11 +411,14 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
 }
 
 std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error, double *sampleRate,
-                                         ChannelMask want)
+                                         ChannelMask want, std::vector<ReadSpan> *spans, double t0, double t1)
 {
     OpenOptions o;
     o.create = false;
     o.migrate = false;
+    // A file this user cannot write (a colleague's, an archive) is still read; one it can write
+    // has a dead writer's recording recovered first, as every open does.
+    o.readOnly = !QFileInfo(databasePath).isWritable();
     auto c = Connection::open(databasePath, o, error);
     if (!c)
         return std::nullopt;
@@ -418,7 +434,7 @@ std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 rec
     }
     if (sampleRate)
         *sampleRate = r->sampleRate;
-    return RecordingReader(c->db()).readAll(recordingId, error, want);
+    return RecordingReader(c->db()).read(recordingId, t0, t1, error, want, spans);
 }
 
 } // namespace imulab::store

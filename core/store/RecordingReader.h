@@ -30,6 +30,14 @@ struct Overview
     [[nodiscard]] double maxAt(int channel, int bucket) const { return max[static_cast<std::size_t>(channel * buckets + bucket)]; }
 };
 
+/// Where a read took its samples from, one per chunk: the first and last time taken from it and how
+/// many. An analysis checks the time base on these without reading the time channel.
+struct ReadSpan
+{
+    double t0 = 0, t1 = 0;
+    qint64 n = 0;
+};
+
 /// Reads a recording's samples on the calling thread's connection; safe while a RecordingWriter
 /// appends to the same recording (WAL readers see the last committed chunk).
 class RecordingReader
@@ -41,12 +49,14 @@ public:
     /// Samples with t in [t0, t1] of the channels `want` names (value channels, kTimeChannel,
     /// kCounterChannel; the others stay empty), each one contiguous array allocated once, from the
     /// recording's sample count, with room for one more value (the phase an Allan analysis makes of
-    /// it), and copied straight from the chunks.
+    /// it), and copied straight from the chunks. `spans`, when given, receives a ReadSpan per chunk.
     std::optional<SampleBlock> read(qint64 recordingId, double t0, double t1, QString *error,
-                                    ChannelMask want = kEverything) const;
-    std::optional<SampleBlock> readAll(qint64 recordingId, QString *error, ChannelMask want = kEverything) const
+                                    ChannelMask want = kEverything, std::vector<ReadSpan> *spans = nullptr) const;
+    std::optional<SampleBlock> readAll(qint64 recordingId, QString *error, ChannelMask want = kEverything,
+                                       std::vector<ReadSpan> *spans = nullptr) const
     {
-        return read(recordingId, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), error, want);
+        return read(recordingId, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), error,
+                    want, spans);
     }
     /// Hands the recording to `sink` one chunk at a time, in order, so an export of a 12-hour 2 kHz
     /// recording never holds it whole. Stops early when `sink` returns false (its own error).
@@ -64,7 +74,12 @@ private:
 /// A whole recording from the lab database at `databasePath`, read on a connection of its own: what
 /// a command given `--db FILE --recording ID` instead of a CSV file needs. The recording must not be
 /// `recording` (still being written), so an analysis never sees half of one.
+/// A file the user cannot write is opened read-only, so a read-only lab database works too. [t0, t1]
+/// as read() takes it.
 std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error,
-                                         double *sampleRate = nullptr, ChannelMask want = RecordingReader::kEverything);
+                                         double *sampleRate = nullptr, ChannelMask want = RecordingReader::kEverything,
+                                         std::vector<ReadSpan> *spans = nullptr,
+                                         double t0 = -std::numeric_limits<double>::infinity(),
+                                         double t1 = std::numeric_limits<double>::infinity());
 
 } // namespace imulab::store

@@ -5,7 +5,7 @@
 // Run: build/tests/bench/bench_record [seconds] [protocol]
 #include "PacedDevice.h"
 
-#include "io/RecordingSink.h"
+#include "acquisition/RecordingSink.h"
 #include "io/SerialSource.h"
 #include "io/protocol/Encoders.h"
 #include "sim/Presets.h"
@@ -57,7 +57,7 @@ int main(int argc, char **argv)
     s.portPath = pty.linkPath();
     s.baudRate = 2000000;
     SerialSource source(s, protocol::makeDecoder(protocol));
-    RecordingSink sink(db, r.id);
+    acquisition::RecordingSink sink(db, r.id);
     if (!sink.start(&e))
         return std::fprintf(stderr, "%s\n", qPrintable(e)), 1;
     connectSink(&source, &sink, &app);

@@ -10,7 +10,7 @@
 //   5. numpy: cumsum-form OADEV of the same 3 channels in memory, no intervals.
 // Run: build/tests/bench/bench_stored_allan [hours (default 12)]   (numpy needs python3-numpy)
 #include "BenchRecording.h"
-#include "allan/AllanJob.h"
+#include "procedure/AllanJob.h"
 #include "analysis/allan/AllanAnalysis.h"
 #include "analysis/allan/NoiseFit.h"
 #include "analysis/allan/PhaseData.h"
@@ -123,13 +123,14 @@ int main(int argc, char **argv)
             std::fprintf(stderr, "imulab-cli failed: %s\n", p.readAllStandardError().constData());
     });
 
-    ui::AllanJob::Request request;
+    procedure::AllanJob::Request request;
     request.databasePath = path;
     request.recordingId = id;
     request.columns = {QStringLiteral("acc_x"), QStringLiteral("acc_y"), QStringLiteral("acc_z")};
     const double gui = bestOf(3, [&] {
         QString e;
-        if (ui::computeAllanCurves(request, {}, &e).size() != 3)
+        const auto r = procedure::computeAllanCurves(request, {}, &e);
+        if (!r || r->curves.size() != 3)
             std::fprintf(stderr, "GUI computation failed: %s\n", qPrintable(e));
     });
 

@@ -12,8 +12,8 @@
 #include "devices/BenchPage.h"
 #include "devices/DevicePanel.h"
 #include "devices/RecordPanel.h"
-#include "devices/Recorder.h"
-#include "lab/DemoBuilder.h"
+#include "acquisition/Recorder.h"
+#include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "review/ReviewView.h"
 #include "store/RecordingRepository.h"
@@ -72,7 +72,7 @@ int main(int argc, char **argv)
     window.openDatabase(data.filePath(QStringLiteral("lab.sqlite")));
     shoot(&window, out, QStringLiteral("01-first-start-demo-offer.png"));
 
-    QSignalSpy demo(window.demoBuilder(), &ui::DemoBuilder::finished);
+    QSignalSpy demo(window.demoBuilder(), &procedure::DemoBuilder::finished);
     window.createDemo();
     demo.wait(600000);
 
@@ -92,7 +92,7 @@ int main(int argc, char **argv)
     record->startRecording();
     pause(3000);
     shoot(&window, out, QStringLiteral("03-live-recording.png"));
-    QSignalSpy stopped(record->recorder(), &ui::Recorder::stopped);
+    QSignalSpy stopped(record->recorder(), &acquisition::Recorder::stopped);
     record->stopRecording();
     stopped.wait(10000);
     device->disconnectDevice();

@@ -6,7 +6,7 @@
 #include "AppLog.h"
 #include "calibration/FixtureControl.h"
 #include "calibration/SixPositionPositionsPage.h"
-#include "calibration/DeviceProbe.h"
+#include "acquisition/DeviceProbe.h"
 #include "calibration/SixPositionSetupPage.h"
 #include "calibration/SixPositionWizard.h"
 #include "devices/DevicePanel.h"

@@ -6,8 +6,8 @@
 #include "devices/BenchPage.h"
 #include "devices/DevicePanel.h"
 #include "devices/RecordPanel.h"
-#include "devices/Recorder.h"
-#include "lab/DemoBuilder.h"
+#include "acquisition/Recorder.h"
+#include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "live/LiveBuffer.h"
 #include "io/protocol/Encoders.h"
@@ -143,7 +143,7 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(device->state(), State::Running, 5000);
         record->setUnitSerial(QStringLiteral("AIS-TEST-7"));
         record->setSession(0, QStringLiteral("static_allan"));
-        QSignalSpy stopped(record->recorder(), &ui::Recorder::stopped);
+        QSignalSpy stopped(record->recorder(), &acquisition::Recorder::stopped);
         QVERIFY(record->startRecording());
         QVERIFY(record->recorder()->isRecording());
         QVERIFY(w.acquisitionStatus()->text().contains(QStringLiteral("REC")));
@@ -180,12 +180,12 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
-        ui::DemoContents small;
+        procedure::DemoContents small;
         small.dwellSeconds = 2;
         small.transitionSeconds = 1;
         small.staticSeconds = 3;
         QString error;
-        QVERIFY2(ui::buildDemo(path, small, {}, &error), qPrintable(error));
+        QVERIFY2(procedure::buildDemo(path, small, {}, &error), qPrintable(error));
         ui::LabDatabase db;
         QVERIFY(db.open(path));
         const auto recs = store::RecordingRepository(db.db(), {}).list({});
@@ -314,7 +314,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(panel.counters().rateHz > 0, 10000);
         QVERIFY2(std::abs(panel.counters().rateHz - 100) < 0.5, qPrintable(QString::number(panel.counters().rateHz)));
         record.setUnitSerial(QStringLiteral("CAP-1"));
-        QSignalSpy stopped(record.recorder(), &ui::Recorder::stopped);
+        QSignalSpy stopped(record.recorder(), &acquisition::Recorder::stopped);
         QVERIFY(record.startRecording());
         QVERIFY(stopped.wait(30000)); // by itself, at the end of the file
         QVERIFY2(stopped.first().at(0).toBool(), qPrintable(stopped.first().at(1).toString()));

@@ -2,7 +2,7 @@
 // the Units tab's recordings table shows the demo session's recordings, not a row and a half.
 // The offscreen platform is given a 1920×1080 screen (its configfile option) before the application starts.
 #include "MainWindow.h"
-#include "lab/DemoBuilder.h"
+#include "procedure/DemoBuilder.h"
 #include "units/UnitsBrowser.h"
 
 #include <QApplication>
@@ -27,12 +27,12 @@ private Q_SLOTS:
         QSettings().clear(); // a first start: no saved geometry
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
-        ui::DemoContents small;
+        procedure::DemoContents small;
         small.dwellSeconds = 1;
         small.transitionSeconds = 1;
         small.staticSeconds = 2;
         QString error;
-        QVERIFY2(ui::buildDemo(path, small, {}, &error), qPrintable(error));
+        QVERIFY2(procedure::buildDemo(path, small, {}, &error), qPrintable(error));
 
         ui::MainWindow w;
         QVERIFY(w.openDatabase(path));

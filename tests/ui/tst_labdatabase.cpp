@@ -4,7 +4,7 @@
 #include "NoticeBar.h"
 #include "devices/BenchPage.h"
 #include "devices/DevicePanel.h"
-#include "lab/DemoBuilder.h"
+#include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "review/ReviewView.h"
 #include "units/BrowserModels.h"
@@ -63,12 +63,12 @@ private:
 /// A small demo lab database at `path`, closed (WAL folded back), in a folder others may enter.
 bool makeDemo(const QString &path, QString *error)
 {
-    ui::DemoContents small;
+    procedure::DemoContents small;
     small.dwellSeconds = 1;
     small.transitionSeconds = 1;
     small.staticSeconds = 3;
     ::chmod(QFile::encodeName(QFileInfo(path).absolutePath()).constData(), 0755);
-    return ui::buildDemo(path, small, {}, error);
+    return procedure::buildDemo(path, small, {}, error);
 }
 
 QByteArray contents(const QString &path)
@@ -117,7 +117,7 @@ private Q_SLOTS:
         ui::MainWindow w;
         QVERIFY(w.openDatabase(path));
         QSignalSpy changed(w.database(), &ui::LabDatabase::changed);
-        QSignalSpy done(w.demoBuilder(), &ui::DemoBuilder::finished);
+        QSignalSpy done(w.demoBuilder(), &procedure::DemoBuilder::finished);
         w.createDemo();
         QVERIFY(done.wait(120000));
         QVERIFY2(done.first().at(0).toBool(), qPrintable(done.first().at(1).toString()));
@@ -273,7 +273,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         QString error;
         int calls = 0;
-        QVERIFY(!ui::buildDemo(dir.filePath(QStringLiteral("c.sqlite")), {}, [&](double) { return ++calls < 3; }, &error));
+        QVERIFY(!procedure::buildDemo(dir.filePath(QStringLiteral("c.sqlite")), {}, [&](double) { return ++calls < 3; }, &error));
         QCOMPARE(error, QStringLiteral("cancelled"));
     }
 };

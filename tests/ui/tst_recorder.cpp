@@ -3,7 +3,7 @@
 // stored as a gap segment of the recording, with the link counters in its row.
 #include "devices/DevicePanel.h"
 #include "devices/RecordPanel.h"
-#include "devices/Recorder.h"
+#include "acquisition/Recorder.h"
 #include "lab/LabDatabase.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
@@ -106,7 +106,7 @@ private Q_SLOTS:
         QVERIFY(panel.connectDevice());
         record.setUnitSerial(QStringLiteral("AIS-12H"));
         record.setSession(0, QStringLiteral("static_allan"));
-        QSignalSpy stopped(record.recorder(), &Recorder::stopped);
+        QSignalSpy stopped(record.recorder(), &acquisition::Recorder::stopped);
         QVERIFY(record.startRecording());
         qint64 peak = baseline;
         QElapsedTimer clock;
@@ -176,7 +176,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(panel.state() == State::Running && panel.counters().rateHz > 0, kWait);
         record.setUnitSerial(QStringLiteral("HW-GAP"));
         record.setSession(0, QStringLiteral("static_allan"));
-        QSignalSpy stopped(record.recorder(), &Recorder::stopped);
+        QSignalSpy stopped(record.recorder(), &acquisition::Recorder::stopped);
         QVERIFY(record.startRecording());
 
         QTRY_VERIFY_WITH_TIMEOUT(record.recorder()->samplesCommitted() >= 200, kWait);

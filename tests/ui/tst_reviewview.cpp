@@ -4,7 +4,7 @@
 #include "MainWindow.h"
 #include "allan/AllanPlot.h"
 #include "allan/AllanView.h"
-#include "lab/DemoBuilder.h"
+#include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "review/ReviewView.h"
 #include "sim/Presets.h"
@@ -47,12 +47,12 @@ private Q_SLOTS:
     {
         QSettings().clear();
         m_path = m_dir.filePath(QStringLiteral("lab.sqlite"));
-        ui::DemoContents small;
+        procedure::DemoContents small;
         small.dwellSeconds = 5;
         small.transitionSeconds = 2;
         small.staticSeconds = 600; // 60 000 samples at 100 Hz
         QString error;
-        QVERIFY2(ui::buildDemo(m_path, small, {}, &error), qPrintable(error));
+        QVERIFY2(procedure::buildDemo(m_path, small, {}, &error), qPrintable(error));
         ui::LabDatabase db;
         QVERIFY(db.open(m_path));
         for (const auto &r : store::RecordingRepository(db.db(), {}).list({}))

@@ -3,7 +3,7 @@
 // port, turned by the test. Its rate and noise are measured from the samples; a disconnect during a
 // dwell restarts that dwell and loses nothing acquired; the saved result equals the truth within the
 // noise bound and links the serial recordings.
-#include "calibration/DeviceProbe.h"
+#include "acquisition/DeviceProbe.h"
 #include "calibration/PoseTile.h"
 #include "calibration/SixPositionPositionsPage.h"
 #include "calibration/SixPositionResultPage.h"

@@ -1,7 +1,7 @@
 // The Units tab: the units/sessions/steps/recordings models on the GUI connection, searching, the notes
 // of units, sessions and steps edited through the widgets, and confirmed, audited deletions that the
 // store refuses when results refer to what would go.
-#include "lab/DemoBuilder.h"
+#include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 #include "store/AuditLog.h"
 #include "store/RecordingRepository.h"
@@ -69,12 +69,12 @@ private Q_SLOTS:
     void initTestCase()
     {
         m_path = m_dir.filePath(QStringLiteral("lab.sqlite"));
-        ui::DemoContents small;
+        procedure::DemoContents small;
         small.dwellSeconds = 2;
         small.transitionSeconds = 1;
         small.staticSeconds = 5;
         QString error;
-        QVERIFY2(ui::buildDemo(m_path, small, {}, &error), qPrintable(error));
+        QVERIFY2(procedure::buildDemo(m_path, small, {}, &error), qPrintable(error));
         {
             // a second unit to search for
             ui::LabDatabase db;

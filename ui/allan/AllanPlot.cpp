@@ -61,7 +61,7 @@ AllanPlot::AllanPlot(QWidget *parent) : QWidget(parent), m_plot(new QCustomPlot(
     connect(&Theme::instance(), &Theme::changed, this, [this] { Theme::instance().style(m_plot); });
 }
 
-void AllanPlot::setCurves(const QVector<AllanCurve> &curves)
+void AllanPlot::setCurves(const QVector<allan::AllanCurve> &curves)
 {
     m_curves = curves;
     if (m_highlight >= int(m_curves.size()))
@@ -88,7 +88,7 @@ void AllanPlot::rebuild()
     m_plot->yAxis->setLabel(deviationAxisTitle(m_curves.front().quantity));
     double xmin = 1e300, xmax = 0, ymin = 1e300, ymax = 0;
     for (int i = 0; i < m_curves.size(); ++i) {
-        const AllanCurve &c = m_curves[i];
+        const allan::AllanCurve &c = m_curves[i];
         const QColor color = curveColor(i);
         QVector<double> tau, dev, lo, hi;
         for (const auto &r : c.rows) {
@@ -148,7 +148,7 @@ void AllanPlot::rebuild()
 
     // Slope guides through the highlighted curve's minimum, one decade either side, labelled at the
     // end with more room, inside the axes.
-    const AllanCurve &first = m_curves[std::clamp(m_highlight, 0, int(m_curves.size()) - 1)];
+    const allan::AllanCurve &first = m_curves[std::clamp(m_highlight, 0, int(m_curves.size()) - 1)];
     if (first.fit && first.fit->sigmaMin > 0) {
         const double t0 = first.fit->tauMin, s0 = first.fit->sigmaMin;
         const double ta = std::max(t0 / 10, xlo), tb = std::min(t0 * 10, xhi);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "allan/AllanCurve.h"
+#include "analysis/allan/AllanCurve.h"
 
 #include <QWidget>
 
@@ -18,8 +18,8 @@ class AllanPlot : public QWidget
 public:
     explicit AllanPlot(QWidget *parent = nullptr);
 
-    void setCurves(const QVector<AllanCurve> &curves);
-    [[nodiscard]] const QVector<AllanCurve> &curves() const { return m_curves; }
+    void setCurves(const QVector<allan::AllanCurve> &curves);
+    [[nodiscard]] const QVector<allan::AllanCurve> &curves() const { return m_curves; }
     [[nodiscard]] QCustomPlot *plot() const { return m_plot; }
     /// The curve whose region is shaded and whose minimum the slope guides pass through.
     void setHighlighted(int index);
@@ -32,7 +32,7 @@ private:
     void rebuild();
 
     QCustomPlot *m_plot;
-    QVector<AllanCurve> m_curves;
+    QVector<allan::AllanCurve> m_curves;
     int m_highlight = 0;
 };
 

@@ -1,9 +1,9 @@
 #include "allan/AllanView.h"
 
-#include "allan/AllanJob.h"
+#include "procedure/AllanJob.h"
 #include "allan/AllanPlot.h"
-#include "allan/AllanResults.h"
-#include "io/TextTable.h"
+#include "procedure/AllanResults.h"
+#include "text/TextTable.h"
 
 #include <QCheckBox>
 #include <QFileDialog>
@@ -49,7 +49,7 @@ QString formatWithUnit(double value, double sigma, const QString &asciiUnit)
 
 AllanView::AllanView(QWidget *parent)
     : QWidget(parent),
-      m_job(new AllanJob(this)),
+      m_job(new procedure::AllanJob(this)),
       m_plot(new AllanPlot(this)),
       m_table(new QTableWidget(this)),
       m_file(new QLabel(tr("No recording open"), this)),
@@ -117,12 +117,13 @@ AllanView::AllanView(QWidget *parent)
     connect(m_clear, &QPushButton::clicked, this, &AllanView::clearCurves);
     connect(m_export, &QPushButton::clicked, this, &AllanView::exportPlot);
     connect(m_stored, &QPushButton::clicked, this, &AllanView::showStoredResultsMenu);
-    connect(m_job, &AllanJob::progress, this, [this](int percent, const QString &channel) {
+    connect(m_job, &procedure::AllanJob::progress, this, [this](int percent, const QString &channel) {
         m_progress->setValue(percent);
         m_status->setText(tr("Computing %1…").arg(channel));
     });
-    connect(m_job, &AllanJob::finished, this, [this](const QVector<AllanCurve> &curves) {
+    connect(m_job, &procedure::AllanJob::finished, this, [this](const procedure::AllanCurves &result) {
         setBusy(false);
+        const auto &curves = result.curves;
         showCurves(curves);
         QString status = tr("%n curve(s) computed", nullptr, int(curves.size()));
         if (!m_computing.databasePath.isEmpty() && !m_storesResults) {
@@ -130,23 +131,25 @@ AllanView::AllanView(QWidget *parent)
         } else if (!m_computing.databasePath.isEmpty()) {
             // Results from the lab's data are kept with what produced them.
             QString error;
-            if (const auto id = saveAllanResult(m_computing.databasePath, m_computing.recordingId, m_computing.t0,
-                                                m_computing.t1, curves, &error)) {
+            if (const auto id = procedure::saveAllanResult(m_computing.databasePath, m_computing.recordingId, m_computing.t0,
+                                                m_computing.t1, result, &error)) {
                 m_lastSaved = *id;
                 status += tr(", saved as result %1").arg(*id);
             } else {
                 status += tr(", NOT saved: %1").arg(error);
             }
         }
+        if (!result.warning.isEmpty()) // the same note imulab-cli allan prints
+            status += QStringLiteral(". ") + tr("Warning: %1").arg(result.warning);
         m_status->setText(status);
         Q_EMIT computed();
     });
-    connect(m_job, &AllanJob::failed, this, [this](const QString &reason) {
+    connect(m_job, &procedure::AllanJob::failed, this, [this](const QString &reason) {
         setBusy(false);
         m_status->setText(reason);
         Q_EMIT computeFailed(reason);
     });
-    connect(m_job, &AllanJob::cancelled, this, [this] {
+    connect(m_job, &procedure::AllanJob::cancelled, this, [this] {
         setBusy(false);
         m_status->setText(tr("Cancelled"));
     });
@@ -166,10 +169,10 @@ void AllanView::browse()
 
 bool AllanView::openRecording(const QString &path)
 {
-    io::TextTableOptions probe;
+    text::TextTableOptions probe;
     probe.maxRows = 2;
     QString error;
-    const auto head = io::readTextTable(path, probe, &error);
+    const auto head = text::readTextTable(path, probe, &error);
     if (!head) {
         m_status->setText(error);
         return false;
@@ -240,7 +243,7 @@ void AllanView::compute()
         m_status->setText(tr("Open a recording and choose at least one channel"));
         return;
     }
-    AllanJob::Request r;
+    procedure::AllanJob::Request r;
     r.path = m_path;
     r.databasePath = m_databasePath;
     r.recordingId = m_recordingId;
@@ -266,9 +269,9 @@ void AllanView::clearCurves()
     m_status->setText(tr("Cleared"));
 }
 
-void AllanView::showCurves(const QVector<AllanCurve> &curves)
+void AllanView::showCurves(const QVector<allan::AllanCurve> &curves)
 {
-    QVector<AllanCurve> all = m_plot->curves();
+    QVector<allan::AllanCurve> all = m_plot->curves();
     // One physical quantity per plot: a different one starts a new overlay instead of mixing units.
     if (!all.isEmpty() && !curves.isEmpty() && all.front().quantity != curves.front().quantity)
         all.clear();
@@ -287,7 +290,7 @@ void AllanView::fillTable()
     const auto &curves = m_plot->curves();
     m_table->setRowCount(int(curves.size()));
     for (int row = 0; row < curves.size(); ++row) {
-        const AllanCurve &c = curves[row];
+        const allan::AllanCurve &c = curves[row];
         QStringList cells{c.label};
         QStringList tips{c.label};
         if (c.fit) {
@@ -373,7 +376,7 @@ bool AllanView::openStoredResult(qint64 resultId)
         return false;
     }
     QString error;
-    const auto curves = loadAllanResult(m_databasePath, resultId, &error);
+    const auto curves = procedure::loadAllanResult(m_databasePath, resultId, &error);
     if (!curves) {
         m_status->setText(error);
         return false;
@@ -387,8 +390,8 @@ void AllanView::showStoredResultsMenu()
 {
     QMenu menu(this);
     QString error;
-    const auto results = m_databasePath.isEmpty() ? std::vector<StoredAllanResult>{}
-                                                  : allanResultsForRecording(m_databasePath, m_recordingId, &error);
+    const auto results = m_databasePath.isEmpty() ? std::vector<procedure::StoredAllanResult>{}
+                                                  : procedure::allanResultsForRecording(m_databasePath, m_recordingId, &error);
     for (const auto &r : results)
         menu.addAction(tr("Result %1 · %2 · %3").arg(r.id).arg(r.createdAt, r.summary), this,
                        [this, id = r.id] { openStoredResult(id); });

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "allan/AllanCurve.h"
+#include "analysis/allan/AllanCurve.h"
 
 #include <QWidget>
 
@@ -12,9 +12,12 @@ class QTableWidget;
 class QCheckBox;
 class QHBoxLayout;
 
+namespace imulab::procedure {
+class AllanJob;
+} // namespace imulab::procedure
+
 namespace imulab::ui {
 
-class AllanJob;
 class AllanPlot;
 
 /// The Allan deviation screen: pick a recording and its channels, compute in the background (progress,
@@ -55,11 +58,11 @@ Q_SIGNALS:
 private:
     void browse();
     void exportPlot();
-    void showCurves(const QVector<AllanCurve> &curves);
+    void showCurves(const QVector<allan::AllanCurve> &curves);
     void fillTable();
     void setBusy(bool busy);
 
-    AllanJob *m_job;
+    procedure::AllanJob *m_job;
     AllanPlot *m_plot;
     QTableWidget *m_table;
     QLabel *m_file;

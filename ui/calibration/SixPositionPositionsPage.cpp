@@ -135,26 +135,26 @@ SixPositionPositionsPage::SixPositionPositionsPage(SixPositionWizard *wizard) : 
 
 void SixPositionPositionsPage::initializePage()
 {
-    SixPositionRun *run = m_wizard->run();
+    procedure::SixPositionRun *run = m_wizard->run();
     auto *p = run->procedure();
     if (!p)
         return;
     connect(p, &SixPositionProcedure::changed, this, &SixPositionPositionsPage::onChanged, Qt::UniqueConnection);
     connect(p, &SixPositionProcedure::disturbanceDetected, this, &SixPositionPositionsPage::onDisturbance,
             Qt::UniqueConnection);
-    connect(run, &SixPositionRun::message, m_message, &QLabel::setText, Qt::UniqueConnection);
+    connect(run, &procedure::SixPositionRun::message, m_message, &QLabel::setText, Qt::UniqueConnection);
     QString error;
     if (!run->start(&error))
         m_message->setText(tr("Cannot start the acquisition: %1").arg(error));
     // The fixture turns the virtual unit only; a real unit is turned by hand.
     m_fixture->setSource(run->source());
-    m_fixture->setVisible(run->settings().source == SixPositionSettings::Source::Virtual);
+    m_fixture->setVisible(run->settings().source == procedure::SixPositionSettings::Source::Virtual);
     const auto &c = p->config();
     m_demo->setVisible(c.demo());
     m_demo->setText(tr("DEMO time factor ×%1: each position dwells %2 instead of %3 — not for qualification")
                         .arg(c.timeFactor, 0, 'f', 0)
                         .arg(formatRemaining(c.effectiveDwell()), formatRemaining(c.dwellSeconds)));
-    connect(run, &SixPositionRun::storedPosesLoaded, this, &SixPositionPositionsPage::onStoredPosesLoaded,
+    connect(run, &procedure::SixPositionRun::storedPosesLoaded, this, &SixPositionPositionsPage::onStoredPosesLoaded,
             Qt::UniqueConnection);
     if (run->isLoading())
         m_message->setText(tr("Reading the positions acquired earlier from the store…"));

@@ -56,7 +56,7 @@ SixPositionResultPage::SixPositionResultPage(SixPositionWizard *wizard) : QWizar
 
 void SixPositionResultPage::initializePage()
 {
-    SixPositionRun *run = m_wizard->run();
+    procedure::SixPositionRun *run = m_wizard->run();
     const auto &c = run->settings().procedure;
     // A demo result is never mistaken for a qualification: the banner here, the factor in the table
     // and in the stored parameters.

@@ -1,7 +1,7 @@
 #include "calibration/SixPositionSetupPage.h"
 #include "lab/DisplayNames.h"
 
-#include "calibration/DeviceProbe.h"
+#include "acquisition/DeviceProbe.h"
 #include "calibration/PoseTile.h"
 #include "calibration/SixPositionWizard.h"
 #include "devices/DevicePanel.h"
@@ -123,8 +123,8 @@ SixPositionSetupPage::SixPositionSetupPage(SixPositionWizard *wizard) : QWizardP
     tf0->addRow(m_demoLabel);
     sv->addLayout(tf0);
     left->addWidget(srcBox);
-    m_probe = new DeviceProbe(this);
-    connect(m_probe, &DeviceProbe::updated, this, &SixPositionSetupPage::updateSource);
+    m_probe = new acquisition::DeviceProbe(this);
+    connect(m_probe, &acquisition::DeviceProbe::updated, this, &SixPositionSetupPage::updateSource);
     connect(m_useDevice, &QRadioButton::toggled, this, [this] {
         updateSource();
         applySensorDefaults();
@@ -346,9 +346,9 @@ void SixPositionSetupPage::refreshSessions()
     m_session->setCurrentIndex(i > 0 ? i : m_session->count() - 1);
 }
 
-SixPositionSettings SixPositionSetupPage::settings() const
+procedure::SixPositionSettings SixPositionSetupPage::settings() const
 {
-    SixPositionSettings s;
+    procedure::SixPositionSettings s;
     s.databasePath = m_database->text();
     s.unitSerial = m_serial->text().trimmed();
     s.sessionId = m_session->currentData().toLongLong();
@@ -358,7 +358,7 @@ SixPositionSettings SixPositionSetupPage::settings() const
     s.sourceSpeed = m_wizard->sourceSpeed();
     auto &c = s.procedure;
     if (usesDevice()) {
-        s.source = SixPositionSettings::Source::Device;
+        s.source = procedure::SixPositionSettings::Source::Device;
         s.deviceDescription = m_devicePanel ? m_devicePanel->description() : QJsonObject();
         s.deviceRate = m_probe->rate();
         c = calibration::ProcedureConfig::forSensor(m_probe->accelNoise(), 0, s.deviceRate, gravity());

@@ -14,12 +14,18 @@ class QPushButton;
 class QSpinBox;
 class QTimer;
 
+namespace imulab::acquisition {
+class DeviceProbe;
+} // namespace imulab::acquisition
+
+namespace imulab::procedure {
+struct SixPositionSettings;
+} // namespace imulab::procedure
+
 namespace imulab::ui {
 
-class DeviceProbe;
 class DevicePanel;
 class SixPositionWizard;
-struct SixPositionSettings;
 
 /// Set-up: the unit, session and step; dwell; local gravity from latitude and height, or entered;
 /// the warm-up reminder with an optional countdown; the thresholds (defaults from the sensor's noise);
@@ -34,7 +40,7 @@ public:
     bool validatePage() override;
     /// Thresholds from the noise of the unit's model.
     void applySensorDefaults();
-    [[nodiscard]] SixPositionSettings settings() const;
+    [[nodiscard]] procedure::SixPositionSettings settings() const;
     [[nodiscard]] double gravity() const; ///< m/s², as used
     [[nodiscard]] sim::ImuModel model() const;
     /// The lab database the step lives in (the main window's open one).
@@ -45,7 +51,7 @@ public:
     void setDevicePanel(DevicePanel *panel);
     void setUseDevice(bool on);
     [[nodiscard]] bool usesDevice() const;
-    [[nodiscard]] DeviceProbe *probe() const { return m_probe; }
+    [[nodiscard]] acquisition::DeviceProbe *probe() const { return m_probe; }
 
 private:
     void refreshSessions();
@@ -69,7 +75,7 @@ private:
     QPushButton *m_deviceConnect;
     QWidget *m_virtualBox;
     DevicePanel *m_devicePanel = nullptr;
-    DeviceProbe *m_probe;
+    acquisition::DeviceProbe *m_probe;
     qint64 m_warmupEnd = 0;
 };
 

@@ -7,7 +7,7 @@
 
 namespace imulab::ui {
 
-SixPositionWizard::SixPositionWizard(QWidget *parent) : QWizard(parent), m_run(new SixPositionRun(this))
+SixPositionWizard::SixPositionWizard(QWidget *parent) : QWizard(parent), m_run(new procedure::SixPositionRun(this))
 {
     setObjectName(QStringLiteral("sixPositionWizard"));
     setWindowTitle(tr("Six-position calibration"));
@@ -41,7 +41,7 @@ void SixPositionWizard::setDevicePanel(DevicePanel *panel)
     if (!panel)
         return;
     connect(panel, &DevicePanel::sourceStarted, this, [this](io::ImuSource *src, const QJsonObject &description) {
-        if (m_run->isOpen() && m_run->settings().source == SixPositionSettings::Source::Device)
+        if (m_run->isOpen() && m_run->settings().source == procedure::SixPositionSettings::Source::Device)
             m_run->attachDevice(src, description);
     });
     connect(panel, &DevicePanel::sourceStopped, this, [this] { m_run->attachDevice(nullptr, {}); });

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "calibration/SixPositionRun.h"
+#include "procedure/SixPositionRun.h"
 
 #include <QPointer>
 #include <QWizard>
@@ -26,7 +26,7 @@ public:
     explicit SixPositionWizard(QWidget *parent = nullptr);
     ~SixPositionWizard() override;
 
-    [[nodiscard]] SixPositionRun *run() const { return m_run; }
+    [[nodiscard]] procedure::SixPositionRun *run() const { return m_run; }
     [[nodiscard]] SixPositionSetupPage *setupPage() const { return m_setup; }
     [[nodiscard]] SixPositionPositionsPage *positionsPage() const { return m_positions; }
     [[nodiscard]] SixPositionResultPage *resultPage() const { return m_result; }
@@ -46,7 +46,7 @@ public:
     void done(int result) override;
 
 private:
-    SixPositionRun *m_run;
+    procedure::SixPositionRun *m_run;
     SixPositionSetupPage *m_setup;
     SixPositionPositionsPage *m_positions;
     SixPositionResultPage *m_result;

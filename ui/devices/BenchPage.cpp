@@ -2,7 +2,7 @@
 
 #include "devices/DevicePanel.h"
 #include "devices/RecordPanel.h"
-#include "devices/Recorder.h"
+#include "acquisition/Recorder.h"
 #include "live/LiveView.h"
 
 #include <QHBoxLayout>

@@ -1,6 +1,7 @@
 #include "devices/DevicePanel.h"
 
-#include "devices/StoredReplaySource.h"
+#include "acquisition/SourceHost.h"
+#include "acquisition/StoredReplaySource.h"
 #include "io/ReplaySource.h"
 #include "io/SerialSource.h"
 #include "io/SimulatedSource.h"
@@ -27,7 +28,6 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QStackedWidget>
-#include <QThread>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -53,7 +53,8 @@ QJsonArray channelNames(ChannelMask m)
 using State = io::ImuSource::State;
 
 DevicePanel::DevicePanel(LabDatabase *database, QWidget *parent)
-    : QWidget(parent), m_database(database), m_buffer(std::make_shared<live::LiveBuffer>(600, 2000))
+    : QWidget(parent), m_database(database), m_buffer(std::make_shared<live::LiveBuffer>(600, 2000)),
+      m_host(new acquisition::SourceHost(this))
 {
     setObjectName(QStringLiteral("devicePanel"));
     auto *box = new QGroupBox(tr("Device"), this);
@@ -215,15 +216,7 @@ DevicePanel::~DevicePanel()
 {
     saveSettings();
     // A bounded join: the source stops on its own thread, the thread ends, nothing is left behind.
-    if (m_source && m_thread) {
-        QThread *t = m_thread;
-        io::ImuSource *s = m_source;
-        QMetaObject::invokeMethod(s, [s, t] { s->stop(); t->quit(); }, Qt::QueuedConnection);
-        t->wait(3000);
-    } else if (m_source) {
-        m_source->stop();
-        delete m_source;
-    }
+    m_host->stopAndWait(3000);
 }
 
 void DevicePanel::buildProtocolOptions(QWidget *parent)
@@ -448,7 +441,7 @@ io::ImuSource *DevicePanel::createSource(const DeviceSettings &s, QString *error
                         {QStringLiteral("rate"), r->sampleRate},
                         {QStringLiteral("temperature"), r->hasTemperature},
                         {QStringLiteral("channels"), channelNames(r->valueChannels())}};
-        return new StoredReplaySource(m_database->path(), s.recordingId, s.speed);
+        return new acquisition::StoredReplaySource(m_database->path(), s.recordingId, s.speed);
     }
     case DeviceSettings::Kind::Capture: {
         if (s.capturePath.isEmpty() || !QFileInfo::exists(s.capturePath)) {
@@ -492,9 +485,6 @@ bool DevicePanel::connectDevice()
     m_buffer->clear();
     m_source = src;
     m_description = description;
-    auto buffer = m_buffer;
-    connect(src, &io::ImuSource::samplesReady, src, [buffer](const SampleBlock &b) { buffer->append(b); },
-            Qt::DirectConnection);
     connect(src, &io::ImuSource::countersChanged, this, [this](const io::AcquisitionCounters &c) {
         m_counters = c;
         Q_EMIT countersChanged(c);
@@ -505,20 +495,8 @@ bool DevicePanel::connectDevice()
         Q_EMIT problem(tr("Link lost for %1 s, %2 samples missing").arg(g.duration(), 0, 'f', 1).arg(g.missingSamples));
     });
     Q_EMIT sourceStarted(src, description);
-    if (s.kind == DeviceSettings::Kind::Serial) {
-        // SerialSource runs its port on a worker thread of its own.
-        src->setParent(this);
-        src->start();
-    } else {
-        auto *thread = new QThread(this);
-        thread->setObjectName(QStringLiteral("imulab-source"));
-        src->moveToThread(thread);
-        connect(thread, &QThread::finished, src, &QObject::deleteLater);
-        connect(thread, &QThread::finished, thread, &QObject::deleteLater);
-        m_thread = thread;
-        thread->start();
-        QMetaObject::invokeMethod(src, &io::ImuSource::start, Qt::QueuedConnection);
-    }
+    // Every kind of source runs on a thread of its own and fills the live buffer there.
+    m_host->start(std::unique_ptr<io::ImuSource>(src), m_buffer);
     qCDebug(lcDevice) << "connecting" << DeviceSettings::kindKey(s.kind);
     setStateInternal(State::Starting);
     return true;
@@ -531,15 +509,8 @@ void DevicePanel::disconnectDevice()
     io::ImuSource *s = m_source;
     // Disconnect first: once stopped on its thread, the source may be deleted at any moment.
     disconnect(s, nullptr, this, nullptr);
-    if (m_thread) {
-        QThread *t = m_thread;
-        QMetaObject::invokeMethod(s, [s, t] { s->stop(); t->quit(); }, Qt::QueuedConnection);
-    } else {
-        s->stop();
-        s->deleteLater();
-    }
+    m_host->stop();
     m_source = nullptr;
-    m_thread = nullptr;
     m_description = {};
     setStateInternal(State::Stopped);
     Q_EMIT sourceStopped();

@@ -21,10 +21,13 @@ class QSpinBox;
 class QLabel;
 class QPushButton;
 class QStackedWidget;
-class QThread;
 
 namespace imulab::live {
 class LiveBuffer;
+}
+
+namespace imulab::acquisition {
+class SourceHost;
 }
 
 namespace imulab::ui {
@@ -33,8 +36,8 @@ class LabDatabase;
 
 /// Where the samples come from: a virtual IMU preset, a serial port (enumerated or typed path, protocol,
 /// baud) or the replay of a stored recording. Remembered between runs; Connect / Disconnect; the state
-/// always visible. The source runs on an acquisition thread of its own (a serial source has its worker
-/// thread) and fills a LiveBuffer there; the GUI only gets counters and state changes, queued.
+/// always visible. The source runs on a thread of its own (acquisition::SourceHost) and fills a
+/// LiveBuffer there; the GUI only gets counters and state changes, queued.
 class DevicePanel : public QWidget
 {
     Q_OBJECT
@@ -84,8 +87,8 @@ private:
 
     LabDatabase *m_database;
     std::shared_ptr<live::LiveBuffer> m_buffer;
-    QPointer<io::ImuSource> m_source;
-    QPointer<QThread> m_thread;
+    acquisition::SourceHost *m_host;       ///< runs m_source on its thread
+    io::ImuSource *m_source = nullptr;     ///< while connected; deleted by m_host on its thread
     io::ImuSource::State m_state = io::ImuSource::State::Stopped;
     io::AcquisitionCounters m_counters;
     double m_nominalRate = 0;

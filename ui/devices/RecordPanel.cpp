@@ -4,7 +4,7 @@
 #include "lab/DisplayNames.h"
 
 #include "devices/DevicePanel.h"
-#include "devices/Recorder.h"
+#include "acquisition/Recorder.h"
 #include "io/TimeMapper.h"
 #include "lab/LabDatabase.h"
 #include "store/Database.h"
@@ -25,7 +25,7 @@
 namespace imulab::ui {
 
 RecordPanel::RecordPanel(LabDatabase *database, DevicePanel *device, QWidget *parent)
-    : QWidget(parent), m_database(database), m_device(device), m_recorder(new Recorder(database, this))
+    : QWidget(parent), m_database(database), m_device(device), m_recorder(new acquisition::Recorder(this))
 {
     setObjectName(QStringLiteral("recordPanel"));
     auto *box = new QGroupBox(tr("Record"), this);
@@ -85,9 +85,11 @@ RecordPanel::RecordPanel(LabDatabase *database, DevicePanel *device, QWidget *pa
         updateControls();
     });
     connect(m_device, &DevicePanel::stateChanged, this, &RecordPanel::updateControls);
-    connect(m_recorder, &Recorder::stopped, this, [this](bool ok, const QString &message, qint64 id) {
+    connect(m_recorder, &acquisition::Recorder::stopped, this, [this](bool ok, const QString &message, qint64 id) {
         m_timer->stop();
         tick();
+        if (m_database)
+            m_database->notifyChanged();
         if (!ok)
             Q_EMIT problem(tr("Recording %1 stopped with an error: %2").arg(id).arg(message));
         updateControls();
@@ -230,10 +232,11 @@ bool RecordPanel::startRecording()
         r.channels = store::Recording::channelsFor(channels);
     }
     r.notes = m_notes->text();
-    if (!m_recorder->start(r, m_device->source(), &error)) {
+    if (!m_recorder->start(*m_database->connection(), r, m_device->source(), &error)) {
         Q_EMIT problem(error);
         return false;
     }
+    m_database->notifyChanged();
     if (r.stepId)
         sessions.setStepStatus(*r.stepId, QStringLiteral("running"), &error);
     m_timer->start();

@@ -9,11 +9,14 @@ class QLineEdit;
 class QPushButton;
 class QTimer;
 
+namespace imulab::acquisition {
+class Recorder;
+} // namespace imulab::acquisition
+
 namespace imulab::ui {
 
 class DevicePanel;
 class LabDatabase;
-class Recorder;
 
 /// Record what the connected device delivers: the unit (by serial number, created when new), the test
 /// session (an existing one or a new one with the paper's steps) and step; Start / Stop (Ctrl+R);
@@ -24,7 +27,7 @@ class RecordPanel : public QWidget
 public:
     RecordPanel(LabDatabase *database, DevicePanel *device, QWidget *parent = nullptr);
 
-    [[nodiscard]] Recorder *recorder() const { return m_recorder; }
+    [[nodiscard]] acquisition::Recorder *recorder() const { return m_recorder; }
     void setUnitSerial(const QString &serial);
     [[nodiscard]] QString unitSerial() const;
     /// Chooses a session by id (0: a new one) and a step by kind (empty: none).
@@ -49,7 +52,7 @@ private:
 
     LabDatabase *m_database;
     DevicePanel *m_device;
-    Recorder *m_recorder;
+    acquisition::Recorder *m_recorder;
     QJsonObject m_source;
     QComboBox *m_unit, *m_session, *m_step;
     QLineEdit *m_notes;

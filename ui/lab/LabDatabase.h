@@ -38,6 +38,8 @@ public:
     static bool mustOpenReadOnly(const QString &path);
     [[nodiscard]] QString path() const;
     [[nodiscard]] QSqlDatabase db() const;
+    /// The GUI thread's connection; null when no database is open.
+    [[nodiscard]] store::Connection *connection() const { return m_connection.get(); }
     [[nodiscard]] QString lastError() const { return m_error; }
     /// True when the file holds no unit yet (the first start: offer the demo).
     [[nodiscard]] bool isEmpty() const;

@@ -1,6 +1,6 @@
 #include "analysis/calibration/Session.h"
 
-#include "io/TextTable.h"
+#include "text/TextTable.h"
 #include "units/Units.h"
 
 #include <QCoreApplication>
@@ -109,7 +109,7 @@ std::optional<std::vector<Section>> parseSections(const QByteArray &json, std::s
 std::optional<Session> readSession(const QString &path, const SessionOptions &options, QString *error)
 {
     QString e;
-    const auto table = io::readTextTable(path, {}, &e);
+    const auto table = text::readTextTable(path, {}, &e);
     if (!table) {
         *error = e;
         return std::nullopt;

@@ -8,7 +8,7 @@
 #include "analysis/allan/Estimator.h"
 #include "analysis/allan/NoiseId.h"
 #include "analysis/allan/PhaseData.h"
-#include "io/TextTable.h"
+#include "text/TextTable.h"
 #include "RefDataTestMain.h"
 
 #include <QDir>
@@ -34,7 +34,7 @@ struct TableRow
 /// The rows of a Stable32 table; empty, with the reason naming the file in `error`, when it cannot be read.
 std::vector<TableRow> readTable(const QString &path, QString *error)
 {
-    const auto t = io::readTextTable(path, {}, error);
+    const auto t = text::readTextTable(path, {}, error);
     if (!t) {
         *error = QStringLiteral("cannot read the reference file: %1").arg(*error); // it names the file
         return {};
@@ -50,7 +50,7 @@ std::vector<TableRow> readTable(const QString &path, QString *error)
 /// The first column of `path` into `out`; false with the reason (which names the file) in `error`.
 bool readColumn(const QString &path, std::vector<double> &out, QString *error)
 {
-    const auto t = io::readTextTable(path, {}, error);
+    const auto t = text::readTextTable(path, {}, error);
     if (!t || t->columns.empty()) {
         *error = QStringLiteral("cannot read the reference file: %1").arg(*error); // it names the file
         return false;
@@ -155,7 +155,7 @@ private Q_SLOTS:
     void nbs14FrequencyInputMatchesPublishedValues()
     {
         QString error;
-        const auto t = io::readTextTable(m_dir + QStringLiteral("nbs14/nbs14_1000_expected.txt"), {}, &error);
+        const auto t = text::readTextTable(m_dir + QStringLiteral("nbs14/nbs14_1000_expected.txt"), {}, &error);
         QVERIFY2(t, qPrintable(error));
         int checked = 0;
         for (std::size_t i = 0; i < t->rowCount(); ++i) {

@@ -5,7 +5,7 @@
 #include "analysis/calibration/SixPosition.h"
 #include "RefDataTestMain.h"
 #include "TestSupport.h"
-#include "io/TextTable.h"
+#include "text/TextTable.h"
 #include "units/Units.h"
 
 #include <QDir>
@@ -150,7 +150,7 @@ private Q_SLOTS:
         QVERIFY(relDiff(r->gyro->bias, vector(ref.value(QLatin1String("b_g"))) * units::kDegreePerSecond) < 1e-9);
 
         // Apply to the raw rows: imucal's calibrated head(50), acc columns.
-        const auto expected = io::readTextTable(file("imucal_expected_example_session_calibrated_head50.csv"), {}, &error);
+        const auto expected = text::readTextTable(file("imucal_expected_example_session_calibrated_head50.csv"), {}, &error);
         QVERIFY2(expected, qPrintable(error));
         Channels head;
         for (int a = 0; a < 3; ++a)
@@ -182,7 +182,7 @@ private Q_SLOTS:
         for (const auto &iv : varianceNormIntervals(s->acc, 101, threshold))
             if (iv.size() > 100)
                 found.push_back(iv);
-        const auto ref = io::readTextTable(file("imu_tk_generated_static_intervals_thmult6.csv"), {}, &error);
+        const auto ref = text::readTextTable(file("imu_tk_generated_static_intervals_thmult6.csv"), {}, &error);
         QVERIFY2(ref, qPrintable(error));
         QCOMPARE(found.size(), std::size_t(38));
         QCOMPARE(ref->rowCount(), std::size_t(38));

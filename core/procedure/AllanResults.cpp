@@ -1,0 +1,104 @@
+#include "procedure/AllanResults.h"
+
+#include "analysis/allan/AllanJson.h"
+#include "store/Database.h"
+#include "store/RecordingRepository.h"
+#include "store/ResultRepository.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <cmath>
+
+namespace imulab::procedure {
+
+namespace {
+
+QString tr(const char *s) { return QCoreApplication::translate("imulab::procedure::AllanResults", s); }
+
+std::unique_ptr<store::Connection> open(const QString &path, QString *error)
+{
+    store::OpenOptions o;
+    o.create = false;
+    return store::Connection::open(path, o, error);
+}
+
+} // namespace
+
+std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 recordingId, double t0, double t1,
+                                      const AllanCurves &computed, QString *error)
+{
+    auto c = open(databasePath, error);
+    if (!c)
+        return std::nullopt;
+    const auto recording = store::RecordingRepository(c->db(), store::defaultActor()).byId(recordingId, error);
+    if (!recording)
+        return std::nullopt;
+    store::Result r;
+    r.kind = QStringLiteral("allan");
+    r.unitId = recording->unitId;
+    r.sessionId = recording->sessionId;
+    r.stepId = recording->stepId;
+    r.parameters = {{QStringLiteral("estimator"), QStringLiteral("oadev")},
+                    {QStringLiteral("taus"), QStringLiteral("20 per decade")},
+                    {QStringLiteral("confidence_level"), 0.683},
+                    {QStringLiteral("noise_id"), QStringLiteral("lag-1 autocorrelation")},
+                    {QStringLiteral("t0"), allan::jsonNumber(t0)},
+                    {QStringLiteral("t1"), allan::jsonNumber(t1)},
+                    {QStringLiteral("tau0"), computed.tau0},
+                    {QStringLiteral("time_base_gaps"), computed.gaps}};
+    QJsonArray list;
+    for (const auto &curve : computed.curves) {
+        list.append(allan::curveToJson(curve));
+        for (const auto &row : curve.rows)
+            r.allanCurve.push_back({curve.channel, row.tau, row.dev,
+                                    std::isfinite(row.hi - row.lo) ? std::optional<double>(0.5 * (row.hi - row.lo)) : std::nullopt,
+                                    qint64(row.n)});
+    }
+    r.coefficients = {{QStringLiteral("curves"), list}};
+    r.inputs.push_back({recordingId, {}});
+    return store::ResultRepository(c->db(), store::defaultActor()).add(r, error);
+}
+
+std::vector<StoredAllanResult> allanResultsForRecording(const QString &databasePath, qint64 recordingId, QString *error)
+{
+    std::vector<StoredAllanResult> out;
+    auto c = open(databasePath, error);
+    if (!c)
+        return out;
+    const auto recording = store::RecordingRepository(c->db(), store::defaultActor()).byId(recordingId, error);
+    if (!recording)
+        return out;
+    const auto results = store::ResultRepository(c->db(), store::defaultActor()).forUnit(recording->unitId, true, error);
+    for (auto it = results.rbegin(); it != results.rend(); ++it) {
+        if (it->kind != QLatin1String("allan"))
+            continue;
+        QStringList labels;
+        for (const auto &v : it->coefficients.value(QStringLiteral("curves")).toArray())
+            labels << v.toObject().value(QStringLiteral("label")).toString();
+        out.push_back({it->id, it->createdAt, labels.join(QStringLiteral(", "))});
+    }
+    return out;
+}
+
+std::optional<QVector<allan::AllanCurve>> loadAllanResult(const QString &databasePath, qint64 resultId, QString *error)
+{
+    auto c = open(databasePath, error);
+    if (!c)
+        return std::nullopt;
+    const auto r = store::ResultRepository(c->db(), store::defaultActor()).byId(resultId, error);
+    if (!r)
+        return std::nullopt;
+    if (r->kind != QLatin1String("allan")) {
+        if (error)
+            *error = tr("result %1 is a %2 result, not an Allan deviation").arg(resultId).arg(r->kind);
+        return std::nullopt;
+    }
+    QVector<allan::AllanCurve> curves;
+    for (const auto &v : r->coefficients.value(QStringLiteral("curves")).toArray())
+        curves.push_back(allan::curveFromJson(v.toObject()));
+    return curves;
+}
+
+} // namespace imulab::procedure

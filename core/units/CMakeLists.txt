@@ -1,0 +1,2 @@
+# Quantities, their spellings and conversions; durations; local gravity.
+imulab_module(units)

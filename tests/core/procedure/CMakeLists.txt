@@ -1,0 +1,1 @@
+imulab_add_test(tst_sixpositionstepstore tst_sixpositionstepstore.cpp)

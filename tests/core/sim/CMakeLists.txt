@@ -1,0 +1,3 @@
+imulab_add_test(tst_virtualimu tst_virtualimu.cpp)
+imulab_add_test(tst_channelnoise tst_channelnoise.cpp)
+imulab_add_test(tst_modeloverrides tst_modeloverrides.cpp)

@@ -1,0 +1,1 @@
+imulab_add_test(tst_texttable tst_texttable.cpp)

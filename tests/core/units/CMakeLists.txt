@@ -1,0 +1,2 @@
+imulab_add_test(tst_duration tst_duration.cpp)
+imulab_add_test(tst_gravity tst_gravity.cpp)
