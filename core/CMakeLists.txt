@@ -18,3 +18,5 @@ include(live/sources.cmake)
 include(analysis/allan/sources.cmake OPTIONAL)
 include(analysis/calibration/sources.cmake OPTIONAL)
 include(store/sources.cmake OPTIONAL)
+# text/: formats of numbers and tables, below io and store.
+target_sources(imulab_core PRIVATE text/Numbers.h text/Numbers.cpp)

@@ -1,9 +1,10 @@
 #include "io/CsvSampleWriter.h"
 
+#include "text/Numbers.h"
+
 #include <QCoreApplication>
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 
 namespace imulab::io {
@@ -35,13 +36,6 @@ std::string CsvSampleWriter::header(ChannelMask channels)
     return h;
 }
 
-void CsvSampleWriter::appendNumber(double v)
-{
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v); // shortest round-trip form
-    m_buffer.append(buf, r.ptr);
-}
-
 bool CsvSampleWriter::write(const SampleBlock &b)
 {
     if (!ok())
@@ -54,11 +48,11 @@ bool CsvSampleWriter::write(const SampleBlock &b)
             return false;
         }
     for (std::size_t i = 0; i < b.size(); ++i) {
-        appendNumber(b.t[i]);
+        text::appendShortest(m_buffer, b.t[i]);
         for (int c = 0; c < kValueChannels; ++c)
             if (m_channels & valueChannelBit(c)) {
                 m_buffer += ',';
-                appendNumber(b.values(c)[i]);
+                text::appendShortest(m_buffer, b.values(c)[i]);
             }
         m_buffer += '\n';
         ++m_rows;

@@ -33,7 +33,6 @@ public:
     static std::string header(ChannelMask channels);
 
 private:
-    void appendNumber(double v);
     bool drain();
 
     std::FILE *m_stream;

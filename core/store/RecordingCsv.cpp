@@ -8,6 +8,7 @@
 #include "store/RecordingRepository.h"
 #include "store/RecordingWriter.h"
 #include "store/Sql.h"
+#include "text/Numbers.h"
 #include "units/Units.h"
 
 #include <QCoreApplication>
@@ -17,7 +18,6 @@
 #include <QRegularExpression>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -26,13 +26,6 @@ namespace imulab::store {
 namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::store::RecordingCsv", s); }
-
-void appendNumber(std::string &out, double v)
-{
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v); // shortest text that reads back exactly
-    out.append(buf, r.ptr);
-}
 
 /// "acc_x [m/s^2]", "acc_x (g)" or plain "acc_x" → name and unit (lower case).
 std::pair<QString, QString> splitHeader(const QString &header)
@@ -112,11 +105,11 @@ bool exportRecordingCsv(const QSqlDatabase &db, qint64 recordingId, const QStrin
     out += ",counter\r\n";
     auto sink = [&](const SampleBlock &b) {
         for (std::size_t i = 0; i < b.size(); ++i) {
-            appendNumber(out, b.t[i]);
+            text::appendShortest(out, b.t[i]);
             for (int c = 0; c < kValueChannels; ++c)
                 if (channels & valueChannelBit(c)) {
                     out += ',';
-                    appendNumber(out, b.values(c)[i]);
+                    text::appendShortest(out, b.values(c)[i]);
                 }
             out += ',';
             out += std::to_string(b.counter[i]);
