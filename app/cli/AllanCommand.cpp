@@ -1,5 +1,5 @@
-#include "cli/AllanCommand.h"
-
+#include "cli/Commands.h"
+#include "cli/Options.h"
 #include "cli/StoreCli.h"
 
 #include "analysis/allan/AllanAnalysis.h"
@@ -9,6 +9,7 @@
 #include "imulab/version.h"
 #include "cli/StoredRecording.h"
 #include "io/TextTable.h"
+#include "text/Numbers.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -18,7 +19,6 @@
 #include <QJsonObject>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -33,14 +33,8 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::All
 /// Files beyond this are read one column at a time, so a 24-hour 1 kHz log never sits in memory whole.
 constexpr qint64 kWholeFileLimit = 512ll << 20;
 
-QString number(double v)
-{
-    if (!std::isfinite(v))
-        return QStringLiteral("nan");
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return QString::fromLatin1(buf, int(r.ptr - buf));
-}
+/// Every result not finite ("-nan", "inf") reads as "nan".
+QString number(double v) { return std::isfinite(v) ? text::shortest(v) : QStringLiteral("nan"); }
 
 QJsonValue jsonNumber(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
 
@@ -82,29 +76,21 @@ struct ColumnResult
 Settings parseSettings(const QCommandLineParser &p)
 {
     Settings s;
-    const QStringList pos = p.positionalArguments();
-    if (wantsStoredRecording(p)) {
-        if (!pos.isEmpty())
-            throw UsageError{tr("give an INPUT file or --recording, not both")};
-    } else if (pos.size() != 1) {
-        throw UsageError{pos.isEmpty() ? tr("missing INPUT file (or --db FILE --recording ID)")
-                                       : tr("one INPUT file only, got %1").arg(pos.size())};
-    } else {
-        s.input = pos.first();
-    }
+    if (!wantsStoredRecording(p))
+        s.input = p.positionalArguments().first();
     if (p.isSet(QStringLiteral("columns")))
         s.columns = p.value(QStringLiteral("columns")).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (p.isSet(QStringLiteral("rate")) && p.isSet(QStringLiteral("tau0")))
-        throw UsageError{tr("give --rate or --tau0, not both")};
+        throw Failure::usage(tr("give --rate or --tau0, not both"));
     // 1 ns … 31 years: beyond, τ² and the phase sums under- or overflow into nan.
     constexpr double kLow = 1e-9, kHigh = 1e9;
     auto positive = [&](const QString &opt) {
         bool ok = false;
         const double v = p.value(opt).toDouble(&ok);
         if (!ok || !std::isfinite(v) || v <= 0)
-            throw UsageError{tr("--%1: '%2' is not a positive number").arg(opt, p.value(opt))};
+            throw Failure::usage(tr("--%1: '%2' is not a positive number").arg(opt, p.value(opt)));
         if (v < kLow || v > kHigh)
-            throw UsageError{tr("--%1: '%2' is outside %3 … %4").arg(opt, p.value(opt)).arg(kLow).arg(kHigh)};
+            throw Failure::usage(tr("--%1: '%2' is outside %3 … %4").arg(opt, p.value(opt)).arg(kLow).arg(kHigh));
         return v;
     };
     if (p.isSet(QStringLiteral("rate")))
@@ -113,19 +99,19 @@ Settings parseSettings(const QCommandLineParser &p)
         s.tau0 = positive(QStringLiteral("tau0"));
     const QString data = p.value(QStringLiteral("data"));
     if (data != QLatin1String("rate") && data != QLatin1String("phase"))
-        throw UsageError{tr("--data must be rate or phase, got '%1'").arg(data)};
+        throw Failure::usage(tr("--data must be rate or phase, got '%1'").arg(data));
     s.phase = data == QLatin1String("phase");
 
     s.analysis.estimators.clear();
     for (const auto &name : p.value(QStringLiteral("estimators")).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
         const auto e = parseEstimator(name);
         if (!e)
-            throw UsageError{tr("--estimators: unknown estimator '%1' (adev, oadev, mdev, tdev, hdev, ohdev, totdev)").arg(name)};
+            throw Failure::usage(tr("--estimators: unknown estimator '%1' (adev, oadev, mdev, tdev, hdev, ohdev, totdev)").arg(name));
         if (std::find(s.analysis.estimators.begin(), s.analysis.estimators.end(), *e) == s.analysis.estimators.end())
             s.analysis.estimators.push_back(*e);
     }
     if (s.analysis.estimators.empty())
-        throw UsageError{tr("--estimators: none given")};
+        throw Failure::usage(tr("--estimators: none given"));
 
     s.fit = p.isSet(QStringLiteral("fit"));
     const QString taus = p.isSet(QStringLiteral("taus")) ? p.value(QStringLiteral("taus"))
@@ -133,7 +119,7 @@ Settings parseSettings(const QCommandLineParser &p)
     QString error;
     const auto grid = TauGrid::parse(taus, &error);
     if (!grid)
-        throw UsageError{QStringLiteral("--taus: ") + error};
+        throw Failure::usage(QStringLiteral("--taus: ") + error);
     s.analysis.grid = *grid;
 
     s.ci = p.isSet(QStringLiteral("ci")) || p.isSet(QStringLiteral("ci-level"));
@@ -143,7 +129,7 @@ Settings parseSettings(const QCommandLineParser &p)
         if (ok && level > 1 && level < 100)
             level /= 100; // "--ci 95" means 95 %
         if (!ok || !(level > 0 && level < 1))
-            throw UsageError{tr("--ci: '%1' is not a confidence level such as 0.683 or 95").arg(p.value(QStringLiteral("ci-level")))};
+            throw Failure::usage(tr("--ci: '%1' is not a confidence level such as 0.683 or 95").arg(p.value(QStringLiteral("ci-level"))));
         s.analysis.confidenceLevel = level;
     }
     // The fit weights every τ by its EDF, so it needs the noise identification and intervals too.
@@ -156,21 +142,15 @@ Settings parseSettings(const QCommandLineParser &p)
         bool ok = false;
         s.c = p.value(QStringLiteral("c")).toDouble(&ok);
         if (!ok || !(s.c > 1))
-            throw UsageError{tr("--c: '%1' must be a number greater than 1").arg(p.value(QStringLiteral("c")))};
+            throw Failure::usage(tr("--c: '%1' must be a number greater than 1").arg(p.value(QStringLiteral("c"))));
     }
     const QString format = p.value(QStringLiteral("format"));
     if (format != QLatin1String("csv") && format != QLatin1String("json"))
-        throw UsageError{tr("--format must be csv or json, got '%1'").arg(format)};
+        throw Failure::usage(tr("--format must be csv or json, got '%1'").arg(format));
     s.json = format == QLatin1String("json");
     s.output = p.value(QStringLiteral("output"));
     return s;
 }
-
-/// The failure of an input file: "FILE[:LINE]: what", exit 1.
-struct InputError
-{
-    QString message;
-};
 
 io::TextTable read(const QString &path, const QStringList &keep, std::size_t maxRows = 0)
 {
@@ -180,23 +160,23 @@ io::TextTable read(const QString &path, const QStringList &keep, std::size_t max
     o.maxRows = maxRows;
     auto t = io::readTextTable(path, o, &error);
     if (!t)
-        throw InputError{error};
+        throw Failure{error};
     return std::move(*t);
 }
 
 /// τ0 from the time column: strictly increasing, mean step; gaps are reported, not hidden.
-double tau0FromTime(const io::TextTable &t, int timeColumn, QTextStream &err)
+double tau0FromTime(const io::TextTable &t, int timeColumn, const Messages &messages)
 {
     const auto &c = t.columns[std::size_t(timeColumn)];
     if (!c.numeric)
-        throw InputError{tr("%1: the time column '%2' is not numeric").arg(t.path, c.name)};
+        throw Failure{tr("%1: the time column '%2' is not numeric").arg(t.path, c.name)};
     const auto &v = c.values;
     if (v.size() < 2)
-        throw InputError{tr("%1: too few rows to tell the sample rate").arg(t.path)};
+        throw Failure{tr("%1: too few rows to tell the sample rate").arg(t.path)};
     std::vector<double> steps;
     for (std::size_t i = 1; i < v.size(); ++i) {
         if (!(v[i] > v[i - 1]))
-            throw InputError{tr("%1:%2: time does not increase (%3 after %4)")
+            throw Failure{tr("%1:%2: time does not increase (%3 after %4)")
                                  .arg(t.path).arg(t.lineOfRow[i]).arg(number(v[i]), number(v[i - 1]))};
         steps.push_back(v[i] - v[i - 1]);
     }
@@ -205,10 +185,9 @@ double tau0FromTime(const io::TextTable &t, int timeColumn, QTextStream &err)
     const double median = steps[steps.size() / 2];
     const auto gaps = std::count_if(steps.begin(), steps.end(), [&](double s) { return s > 1.5 * median; });
     if (gaps > 0)
-        err << tr("imulab-cli allan: warning: %1: %2 gap(s) in the time column; the analysis assumes "
-                  "evenly spaced samples at τ0 = %3 s")
-                   .arg(t.path).arg(gaps).arg(number(tau0))
-            << '\n';
+        messages.say(tr("warning: %1: %2 gap(s) in the time column; the analysis assumes "
+                        "evenly spaced samples at τ0 = %3 s")
+                         .arg(t.path).arg(gaps).arg(number(tau0)));
     return tau0;
 }
 
@@ -219,7 +198,7 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
         // Counted in the rows the user gave, not in the phase points they become (one more).
         for (Estimator e : s.analysis.estimators)
             if (values.size() + 1 < std::size_t(stopRatio(e)))
-                throw InputError{tr("%1: column '%2': %3 too few for %4 (it needs at least %5)")
+                throw Failure{tr("%1: column '%2': %3 too few for %4 (it needs at least %5)")
                                      .arg(s.input, name,
                                           values.size() == 1 ? tr("1 sample is") : tr("%1 samples are").arg(values.size()),
                                           estimatorName(e))
@@ -229,10 +208,10 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
     }
     c.result = analyzePhase(values, tau0, s.analysis);
     if (!c.result.error.isEmpty())
-        throw InputError{tr("%1: column '%2': %3").arg(s.input, name, c.result.error)};
+        throw Failure{tr("%1: column '%2': %3").arg(s.input, name, c.result.error)};
     for (const auto &r : c.result.rows)
         if (!std::isfinite(r.dev)) // never print nan as a result
-            throw InputError{tr("%1: column '%2': the deviation at τ = %3 s is not finite (values or τ0 out of range)")
+            throw Failure{tr("%1: column '%2': the deviation at τ = %3 s is not finite (values or τ0 out of range)")
                                  .arg(s.input, name, number(r.tau))};
     std::vector<AllanRow> oadev;
     for (const auto &r : c.result.rows)
@@ -247,7 +226,7 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
         QString error;
         c.fit = fitNoiseModel(oadev, &error);
         if (!c.fit)
-            throw InputError{tr("%1: column '%2': %3").arg(s.input, name, error)};
+            throw Failure{tr("%1: column '%2': %3").arg(s.input, name, error)};
     }
     return c;
 }
@@ -371,15 +350,13 @@ QByteArray renderCsv(const Settings &s, const std::vector<ColumnResult> &columns
     return out.toUtf8();
 }
 
-int writeOutput(const Settings &s, const std::vector<ColumnResult> &results, double tau0, QTextStream &err)
+int writeOutput(const Settings &s, const std::vector<ColumnResult> &results, double tau0)
 {
-    const QByteArray text = s.json ? renderJson(s, results, tau0) : renderCsv(s, results);
-    return storecli::writeOutput(s.output, text, QStringLiteral("allan"), err) ? Ok : Failed;
+    storecli::writeOutput(s.output, s.json ? renderJson(s, results, tau0) : renderCsv(s, results));
+    return Ok;
 }
 
-} // namespace
-
-QStringList AllanCommand::normalizeArguments(const QStringList &args) const
+QStringList normalizeArguments(const QStringList &args)
 {
     QStringList out;
     for (int i = 0; i < args.size(); ++i) {
@@ -400,18 +377,7 @@ QStringList AllanCommand::normalizeArguments(const QStringList &args) const
     return out;
 }
 
-QString AllanCommand::summary() const
-{
-    return tr("Allan-family deviations with confidence intervals and IEEE 952 noise coefficients");
-}
-
-QString AllanCommand::synopsis() const
-{
-    return tr("(INPUT | --db FILE --recording ID) [--columns a,b|1,2] [--rate HZ | --tau0 S] [--data rate|phase] [--estimators oadev,mdev,...] "
-              "[--taus octave|decade|all|N|t1,t2,...] [--ci [LEVEL]] [--fit] [--c FACTOR] [--format csv|json] [-o FILE]");
-}
-
-QString AllanCommand::details() const
+QString details()
 {
     return tr("INPUT is a text table: comma, semicolon, tab or whitespace separated, '#' comments, an optional "
               "header row. Without a header, columns are numbered from 1. A column named t or time gives the "
@@ -444,9 +410,8 @@ QString AllanCommand::details() const
               "Example: imulab-cli allan static_12h.csv --columns acc_x,acc_y,acc_z --fit --format json");
 }
 
-void AllanCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
-    p.addPositionalArgument(QStringLiteral("INPUT"), tr("Text table to analyse."));
     p.addOptions({
         {QStringLiteral("columns"), tr("Columns to analyse, by name or 1-based position."), tr("LIST")},
         {QStringLiteral("rate"), tr("Sample rate in Hz."), tr("HZ")},
@@ -459,111 +424,119 @@ void AllanCommand::addOptions(QCommandLineParser &p) const
         {QStringLiteral("fit"), tr("Fit the IEEE 952 five-term noise model.")},
         {QStringLiteral("c"), tr("Bias-instability region factor (default √2)."), tr("FACTOR")},
         {QStringLiteral("format"), tr("csv (default) or json."), tr("FORMAT"), QStringLiteral("csv")},
-        {{QStringLiteral("o"), QStringLiteral("output")}, tr("Write to FILE instead of standard output."), tr("FILE")},
+        outputOption(),
     });
     addStoredRecordingOptions(p);
 }
 
-int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
     Settings s = parseSettings(p);
-    try {
-        if (wantsStoredRecording(p)) {
-            // Only the channels asked for are read (by default the motion channels the recording
-            // has), each straight into the array the analysis keeps.
-            std::vector<int> channels;
-            ChannelMask mask = s.columns.isEmpty() ? kMotionChannels : 0;
-            for (const auto &name : s.columns) {
-                const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
-                if (c < 0)
-                    throw UsageError{tr("--columns: no channel '%1' (acc_x … gyro_z, temp)").arg(name)};
-                channels.push_back(c);
-                mask |= valueChannelBit(c);
-            }
-            QString error;
-            auto stored = loadStoredRecording(p, &error, mask);
-            if (!stored)
-                throw InputError{error};
-            s.input = stored->description;
-            const double tau0 = s.tau0 ? *s.tau0 : 1.0 / stored->sampleRate;
-            if (s.columns.isEmpty())
-                for (int c = 0; c < 6; ++c)
-                    if (!stored->samples.values(c).empty())
-                        channels.push_back(c);
-            std::vector<ColumnResult> results;
-            for (int c : channels) {
-                auto &values = stored->samples.values(c);
-                if (values.empty()) // a channel the recording does not have (or named twice)
-                    throw InputError{tr("%1: no samples of channel '%2'").arg(s.input, QLatin1String(valueChannelName(c)))};
-                results.push_back(analyseColumn(s, QLatin1String(valueChannelName(c)), std::move(values), tau0));
-            }
-            return writeOutput(s, results, tau0, err);
+    if (wantsStoredRecording(p)) {
+        // Only the channels asked for are read (by default the motion channels the recording
+        // has), each straight into the array the analysis keeps.
+        std::vector<int> channels;
+        ChannelMask mask = s.columns.isEmpty() ? kMotionChannels : 0;
+        for (const auto &name : s.columns) {
+            const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
+            if (c < 0)
+                throw Failure::usage(tr("--columns: no channel '%1' (acc_x … gyro_z, temp)").arg(name));
+            channels.push_back(c);
+            mask |= valueChannelBit(c);
         }
-        // Look at the header first; huge files are then read one column at a time.
-        const io::TextTable head = read(s.input, {}, 2);
-        const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
-        QStringList names;
-        if (s.columns.isEmpty()) {
-            QStringList text;
-            for (std::size_t i = 0; i < head.columns.size(); ++i)
-                if (int(i) != timeAt)
-                    (head.columns[i].numeric ? names : text) << head.columns[i].name;
-            if (names.isEmpty())
-                throw InputError{text.isEmpty() ? tr("%1: no numeric data column").arg(s.input)
-                                                : tr("%1: no numeric data column (text: %2)").arg(s.input, text.join(QStringLiteral(", ")))};
-            // A label column is left out, but not silently.
-            for (const auto &t : text)
-                err << tr("imulab-cli allan: note: %1: column '%2' holds text, not analysed").arg(s.input, t) << '\n';
-        } else {
-            for (const auto &c : s.columns) {
-                const int at = head.find(c.trimmed());
-                if (at < 0) // the option names what the file does not have: a command-line error
-                    throw UsageError{tr("--columns: %1 has no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
-                        QStringList all;
-                        for (const auto &col : head.columns)
-                            all << col.name;
-                        return all.join(QStringLiteral(", "));
-                    }())};
-                if (!head.columns[std::size_t(at)].numeric)
-                    throw InputError{tr("%1: column '%2' is not numeric").arg(s.input, c.trimmed())};
-                names << head.columns[std::size_t(at)].name;
-            }
-        }
-        const bool byColumn = QFileInfo(s.input).size() > kWholeFileLimit;
-        QStringList keep = names;
-        if (timeAt >= 0 && !s.tau0)
-            keep.prepend(head.columns[std::size_t(timeAt)].name);
-        std::optional<io::TextTable> whole;
-        if (!byColumn)
-            whole = read(s.input, keep);
-
-        double tau0 = 0;
-        if (s.tau0) {
-            tau0 = *s.tau0;
-        } else if (timeAt >= 0) {
-            const QString timeName = head.columns[std::size_t(timeAt)].name;
-            const io::TextTable t = byColumn ? read(s.input, {timeName}) : *whole;
-            tau0 = tau0FromTime(t, t.find(timeName), err);
-        } else {
-            throw UsageError{tr("%1 has no t or time column: give --rate or --tau0").arg(s.input)};
-        }
-
+        auto stored = loadStoredRecording(p, mask);
+        s.input = stored.description;
+        const double tau0 = s.tau0 ? *s.tau0 : 1.0 / stored.sampleRate;
+        if (s.columns.isEmpty())
+            for (int c = 0; c < 6; ++c)
+                if (!stored.samples.values(c).empty())
+                    channels.push_back(c);
         std::vector<ColumnResult> results;
-        for (const auto &name : names) {
-            if (byColumn) {
-                io::TextTable one = read(s.input, {name});
-                results.push_back(analyseColumn(s, name, std::move(one.columns[0].values), tau0));
-            } else {
-                auto &col = whole->columns[std::size_t(whole->find(name))];
-                results.push_back(analyseColumn(s, name, std::move(col.values), tau0));
-            }
+        for (int c : channels) {
+            auto &values = stored.samples.values(c);
+            if (values.empty()) // a channel the recording does not have (or named twice)
+                throw Failure{tr("%1: no samples of channel '%2'").arg(s.input, QLatin1String(valueChannelName(c)))};
+            results.push_back(analyseColumn(s, QLatin1String(valueChannelName(c)), std::move(values), tau0));
         }
-
-        return writeOutput(s, results, tau0, err);
-    } catch (const InputError &e) {
-        err << QStringLiteral("imulab-cli allan: ") << e.message << '\n';
-        return Failed;
+        return writeOutput(s, results, tau0);
     }
+    // Look at the header first; huge files are then read one column at a time.
+    const io::TextTable head = read(s.input, {}, 2);
+    const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
+    QStringList names;
+    if (s.columns.isEmpty()) {
+        QStringList text;
+        for (std::size_t i = 0; i < head.columns.size(); ++i)
+            if (int(i) != timeAt)
+                (head.columns[i].numeric ? names : text) << head.columns[i].name;
+        if (names.isEmpty())
+            throw Failure{text.isEmpty() ? tr("%1: no numeric data column").arg(s.input)
+                                            : tr("%1: no numeric data column (text: %2)").arg(s.input, text.join(QStringLiteral(", ")))};
+        // A label column is left out, but not silently.
+        for (const auto &t : text)
+            messages.say(tr("note: %1: column '%2' holds text, not analysed").arg(s.input, t));
+    } else {
+        for (const auto &c : s.columns) {
+            const int at = head.find(c.trimmed());
+            if (at < 0) // the option names what the file does not have: a command-line error
+                throw Failure::usage(tr("--columns: %1 has no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
+                    QStringList all;
+                    for (const auto &col : head.columns)
+                        all << col.name;
+                    return all.join(QStringLiteral(", "));
+                }()));
+            if (!head.columns[std::size_t(at)].numeric)
+                throw Failure{tr("%1: column '%2' is not numeric").arg(s.input, c.trimmed())};
+            names << head.columns[std::size_t(at)].name;
+        }
+    }
+    const bool byColumn = QFileInfo(s.input).size() > kWholeFileLimit;
+    QStringList keep = names;
+    if (timeAt >= 0 && !s.tau0)
+        keep.prepend(head.columns[std::size_t(timeAt)].name);
+    std::optional<io::TextTable> whole;
+    if (!byColumn)
+        whole = read(s.input, keep);
+
+    double tau0 = 0;
+    if (s.tau0) {
+        tau0 = *s.tau0;
+    } else if (timeAt >= 0) {
+        const QString timeName = head.columns[std::size_t(timeAt)].name;
+        const io::TextTable t = byColumn ? read(s.input, {timeName}) : *whole;
+        tau0 = tau0FromTime(t, t.find(timeName), messages);
+    } else {
+        throw Failure::usage(tr("%1 has no t or time column: give --rate or --tau0").arg(s.input));
+    }
+
+    std::vector<ColumnResult> results;
+    for (const auto &name : names) {
+        if (byColumn) {
+            io::TextTable one = read(s.input, {name});
+            results.push_back(analyseColumn(s, name, std::move(one.columns[0].values), tau0));
+        } else {
+            auto &col = whole->columns[std::size_t(whole->find(name))];
+            results.push_back(analyseColumn(s, name, std::move(col.values), tau0));
+        }
+    }
+
+    return writeOutput(s, results, tau0);
+}
+
+} // namespace
+
+/// `imulab-cli allan`: Allan-family deviations, confidence intervals and IEEE 952 coefficients of
+/// the columns of a text table or of a stored recording.
+std::unique_ptr<Command> allanCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("allan"), tr("Allan-family deviations with confidence intervals and IEEE 952 noise coefficients"),
+                       tr("(INPUT | --db FILE --recording ID) [--columns a,b|1,2] [--rate HZ | --tau0 S] [--data rate|phase] "
+                          "[--estimators oadev,mdev,...] [--taus octave|decade|all|N|t1,t2,...] [--ci [LEVEL]] [--fit] "
+                          "[--c FACTOR] [--format csv|json] [-o FILE]"),
+                       {{QStringLiteral("INPUT"), tr("Text table to analyse."), tr("missing INPUT file (or --db FILE --recording ID)"),
+                         QStringLiteral("recording")}}},
+        Command::Parts{details, addOptions, run, normalizeArguments});
 }
 
 } // namespace imulab::cli

@@ -1,7 +1,6 @@
-#include "cli/CalibrateCommand.h"
-
+#include "cli/Commands.h"
+#include "cli/Options.h"
 #include "cli/StoreCli.h"
-
 #include "cli/StoredRecording.h"
 
 #include "analysis/calibration/AutoPositions.h"
@@ -29,15 +28,6 @@ using namespace calibration;
 namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::CalibrateCommand", s); }
-
-double number(const QCommandLineParser &p, const QString &option, double lo, double hi)
-{
-    bool ok = false;
-    const double v = p.value(option).toDouble(&ok);
-    if (!ok || !std::isfinite(v) || v < lo || v > hi)
-        throw UsageError{tr("--%1: '%2' is not a number in [%3, %4]").arg(option, p.value(option)).arg(lo).arg(hi)};
-    return v;
-}
 
 QJsonArray json(const Eigen::Vector3d &v) { return {v[0], v[1], v[2]}; }
 
@@ -357,21 +347,7 @@ bool addNormFit(QJsonObject &o, const MultiPositionOptions &opt, const MethodCon
     return true;
 }
 
-} // namespace
-
-QString CalibrateCommand::summary() const
-{
-    return tr("Bias, scale factors and cross-coupling from a static calibration recording");
-}
-
-QString CalibrateCommand::synopsis() const
-{
-    return tr("(INPUT | --db FILE --recording ID) [--labels COLUMN] [--sections FILE.json] [--method six|lsq|norm] [--rate HZ] "
-              "[--g VALUE | --latitude DEG --altitude M] [--unit UNIT] [--gyro-unit UNIT] [--init-static D] "
-              "[--interval-samples N] [--format json|text] [-o FILE]");
-}
-
-QString CalibrateCommand::details() const
+QString details()
 {
     return tr(
         "INPUT is a CSV or whitespace table with columns acc_x,acc_y,acc_z (gyro_* or gyr_* and t, temp when "
@@ -405,9 +381,8 @@ QString CalibrateCommand::details() const
         "Example: imulab-cli calibrate six.csv --labels position --latitude 45.06 --altitude 240");
 }
 
-void CalibrateCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
-    p.addPositionalArgument(QStringLiteral("INPUT"), tr("The recording."));
     p.addOptions({
         {QStringLiteral("labels"), tr("Column with each row's position label."), tr("COLUMN")},
         {QStringLiteral("sections"), tr("JSON file mapping labels to row ranges."), tr("FILE")},
@@ -422,7 +397,7 @@ void CalibrateCommand::addOptions(QCommandLineParser &p) const
         {QStringLiteral("interval-samples"), tr("norm: samples per static interval (default 100; 0 = means)."), tr("N"),
          QStringLiteral("100")},
         {QStringLiteral("format"), tr("json (default) or text."), tr("FORMAT"), QStringLiteral("json")},
-        {{QStringLiteral("o"), QStringLiteral("output")}, tr("Write to FILE instead of standard output."), tr("FILE")},
+        outputOption(),
     });
     addStoredRecordingOptions(p);
 }
@@ -430,18 +405,16 @@ void CalibrateCommand::addOptions(QCommandLineParser &p) const
 namespace {
 /// A stored recording as a calibration session: its samples in SI, its labelled position segments
 /// as sections (rows whose time falls inside each segment).
-std::optional<Session> storedSession(const QCommandLineParser &p, QString *description, QString *error)
+Session storedSession(const QCommandLineParser &p, QString *description)
 {
-    auto r = loadStoredRecording(p, error);
-    if (!r)
-        return std::nullopt;
-    *description = r->description;
+    const auto r = loadStoredRecording(p);
+    *description = r.description;
     Session s;
-    s.acc = r->samples.acc;
-    s.gyro = r->samples.gyro;
-    s.t = r->samples.t;
-    s.temperature = r->samples.temp;
-    for (const auto &seg : r->segments) {
+    s.acc = r.samples.acc;
+    s.gyro = r.samples.gyro;
+    s.t = r.samples.t;
+    s.temperature = r.samples.temp;
+    for (const auto &seg : r.segments) {
         const auto b = std::lower_bound(s.t.begin(), s.t.end(), seg.tStart) - s.t.begin();
         const auto e = std::upper_bound(s.t.begin(), s.t.end(), seg.tEnd) - s.t.begin();
         if (e <= b)
@@ -455,70 +428,56 @@ std::optional<Session> storedSession(const QCommandLineParser &p, QString *descr
 }
 } // namespace
 
-int CalibrateCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
-    const QStringList args = p.positionalArguments();
     const bool stored = wantsStoredRecording(p);
-    if (stored && !args.isEmpty())
-        throw UsageError{tr("give an INPUT file or --recording, not both")};
-    if (!stored && args.isEmpty())
-        throw UsageError{tr("missing INPUT (the recording to calibrate, or --db FILE --recording ID)")};
-    if (args.size() > 1)
-        throw UsageError{tr("unexpected argument '%1'").arg(args[1])};
-    const QString method = p.value(QStringLiteral("method"));
-    if (method != QLatin1String("six") && method != QLatin1String("lsq") && method != QLatin1String("norm"))
-        throw UsageError{tr("--method: '%1' is not six, lsq or norm").arg(method)};
-    const QString format = p.value(QStringLiteral("format"));
-    if (format != QLatin1String("json") && format != QLatin1String("text"))
-        throw UsageError{tr("--format: '%1' is not json or text").arg(format)};
+    const QString method = choiceOption(p, QStringLiteral("method"), {"six", "lsq", "norm"});
+    const QString format = choiceOption(p, QStringLiteral("format"), {"json", "text"});
     SessionOptions so;
     const auto accUnit = parseAccelUnit(p.value(QStringLiteral("unit")));
     if (!accUnit)
-        throw UsageError{tr("--unit: '%1' is not m/s^2, g, mg or counts").arg(p.value(QStringLiteral("unit")))};
+        throw Failure::usage(tr("--unit: '%1' is not m/s^2, g, mg or counts").arg(p.value(QStringLiteral("unit"))));
     const auto gyroUnit = parseGyroUnit(p.value(QStringLiteral("gyro-unit")));
     if (!gyroUnit)
-        throw UsageError{tr("--gyro-unit: '%1' is not rad/s, deg/s or counts").arg(p.value(QStringLiteral("gyro-unit")))};
+        throw Failure::usage(tr("--gyro-unit: '%1' is not rad/s, deg/s or counts").arg(p.value(QStringLiteral("gyro-unit"))));
     so.accUnit = *accUnit;
     so.gyroUnit = *gyroUnit;
     so.labelsColumn = p.value(QStringLiteral("labels"));
     so.sectionsFile = p.value(QStringLiteral("sections"));
     if (!so.labelsColumn.isEmpty() && !so.sectionsFile.isEmpty())
-        throw UsageError{tr("--labels and --sections both name the positions: give one")};
+        throw Failure::usage(tr("--labels and --sections both name the positions: give one"));
     if (p.isSet(QStringLiteral("altitude")) && !p.isSet(QStringLiteral("latitude")))
-        throw UsageError{tr("--altitude needs --latitude (normal gravity depends on both)")};
+        throw Failure::usage(tr("--altitude needs --latitude (normal gravity depends on both)"));
 
     std::optional<double> latitude;
     if (p.isSet(QStringLiteral("latitude")))
-        latitude = number(p, QStringLiteral("latitude"), -90, 90) * units::kDegree;
+        latitude = numberOption(p, QStringLiteral("latitude"), -90, 90) * units::kDegree;
     double g = units::kStandardGravity;
     QString gSource = tr("standard gravity (no --g or --latitude given)");
     if (p.isSet(QStringLiteral("g"))) {
-        g = number(p, QStringLiteral("g"), 9.7, 9.9);
+        g = numberOption(p, QStringLiteral("g"), 9.7, 9.9);
         gSource = tr("given");
     } else if (latitude) {
-        const double h = p.isSet(QStringLiteral("altitude")) ? number(p, QStringLiteral("altitude"), -500, 9000) : 0.0;
+        const double h = p.isSet(QStringLiteral("altitude")) ? numberOption(p, QStringLiteral("altitude"), -500, 9000) : 0.0;
         g = units::normalGravity(*latitude, h);
         gSource = tr("WGS-84 normal gravity at %1° latitude, %2 m").arg(*latitude / units::kDegree).arg(h);
     }
     std::optional<double> rate;
     if (p.isSet(QStringLiteral("rate")))
-        rate = number(p, QStringLiteral("rate"), 0.1, 100000);
+        rate = numberOption(p, QStringLiteral("rate"), 0.1, 100000);
     const auto initStatic = units::parseDuration(p.value(QStringLiteral("init-static")));
     if (!initStatic || *initStatic <= 0)
-        throw UsageError{tr("--init-static: '%1' is not a duration such as 30s").arg(p.value(QStringLiteral("init-static")))};
+        throw Failure::usage(tr("--init-static: '%1' is not a duration such as 30s").arg(p.value(QStringLiteral("init-static"))));
     bool nOk = false;
     const int intervalSamples = p.value(QStringLiteral("interval-samples")).toInt(&nOk);
     if (!nOk || intervalSamples < 0)
-        throw UsageError{tr("--interval-samples: '%1' is not a non-negative integer").arg(p.value(QStringLiteral("interval-samples")))};
+        throw Failure::usage(tr("--interval-samples: '%1' is not a non-negative integer").arg(p.value(QStringLiteral("interval-samples"))));
 
-    const QString prefix = QStringLiteral("imulab-cli calibrate: ");
     QString error;
-    QString input = stored ? QString() : args[0];
-    const auto session = stored ? storedSession(p, &input, &error) : readSession(args[0], so, &error);
-    if (!session) {
-        err << prefix << error << '\n';
-        return Failed;
-    }
+    QString input = stored ? QString() : p.positionalArguments().first();
+    const auto session = stored ? std::optional(storedSession(p, &input)) : readSession(input, so, &error);
+    if (!session)
+        throw Failure{error};
     const bool physical = session->accUnit != AccelUnit::Counts;
     std::optional<double> fs = rate;
     if (!fs && session->t.size() > 1 && session->t.back() > session->t.front())
@@ -538,14 +497,10 @@ int CalibrateCommand::run(const QCommandLineParser &p, QTextStream &err) const
                                                                               : QStringLiteral("label column"));
         if (sections.empty()) {
             // No labels: find the still poses and name each by its nearest face (any order).
-            if (!physical || !fs) {
-                err << prefix
-                    << tr("%1 has no position labels: give --labels COLUMN or --sections FILE.json (automatic "
-                          "detection needs m/s², g or mg and a t column or --rate), or use --method norm")
-                           .arg(input)
-                    << '\n';
-                return Failed;
-            }
+            if (!physical || !fs)
+                throw Failure{tr("%1 has no position labels: give --labels COLUMN or --sections FILE.json (automatic "
+                                 "detection needs m/s², g or mg and a t column or --rate), or use --method norm")
+                                  .arg(input)};
             const auto detected = detectPositions(session->acc, *fs, std::size_t(std::lround(2.0 * *fs)));
             sections = detected.sections;
             o.insert(QStringLiteral("detection"),
@@ -571,33 +526,42 @@ int CalibrateCommand::run(const QCommandLineParser &p, QTextStream &err) const
         MultiPositionOptions opt;
         opt.g = g;
         opt.intervalSamples = std::size_t(intervalSamples);
-        if (!session->t.empty() && session->t.back() - session->t.front() <= *initStatic) {
-            err << prefix
-                << tr("the recording (%1) is not longer than the initial static period --init-static %2")
-                       .arg(units::formatDuration(session->t.back() - session->t.front()), units::formatDuration(*initStatic))
-                << '\n';
-            return Failed;
-        }
+        if (!session->t.empty() && session->t.back() - session->t.front() <= *initStatic)
+            throw Failure{tr("the recording (%1) is not longer than the initial static period --init-static %2")
+                              .arg(units::formatDuration(session->t.back() - session->t.front()), units::formatDuration(*initStatic))};
         if (!session->t.empty())
             opt.initialStaticSamples = initialStaticSamples(session->t, *initStatic);
         else if (fs)
             opt.initialStaticSamples = std::size_t(std::lround(*initStatic * *fs)) + 1;
         else
-            throw UsageError{tr("%1 has no t column: give --rate HZ for the initial static period").arg(input)};
+            throw Failure::usage(tr("%1 has no t column: give --rate HZ for the initial static period").arg(input));
         done = addNormFit(o, opt, context, &error);
     }
-    if (!done) {
-        err << prefix << error << '\n';
-        return Failed;
-    }
+    if (!done)
+        throw Failure{error};
     for (const auto &w : o.value(QStringLiteral("warnings")).toArray())
-        err << prefix << tr("warning: %1").arg(w.toString()) << '\n';
+        messages.say(tr("warning: %1").arg(w.toString()));
 
-    const QByteArray bytes = format == QLatin1String("json") ? QJsonDocument(o).toJson(QJsonDocument::Indented)
-                                                               : textReport(o).toUtf8();
-    if (!storecli::writeOutput(p.value(QStringLiteral("output")), bytes, QStringLiteral("calibrate"), err))
-        return Failed;
+    storecli::writeOutput(p.value(QStringLiteral("output")), format == QLatin1String("json")
+                                                                 ? QJsonDocument(o).toJson(QJsonDocument::Indented)
+                                                                 : textReport(o).toUtf8());
     return Ok;
+}
+
+} // namespace
+
+/// `imulab-cli calibrate`: accelerometer (and gyro bias) calibration from static positions, as in
+/// De Pasquale & Somà (2010) and the imu_tk multi-position method.
+std::unique_ptr<Command> calibrateCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("calibrate"), tr("Bias, scale factors and cross-coupling from a static calibration recording"),
+                       tr("(INPUT | --db FILE --recording ID) [--labels COLUMN] [--sections FILE.json] [--method six|lsq|norm] "
+                          "[--rate HZ] [--g VALUE | --latitude DEG --altitude M] [--unit UNIT] [--gyro-unit UNIT] "
+                          "[--init-static D] [--interval-samples N] [--format json|text] [-o FILE]"),
+                       {{QStringLiteral("INPUT"), tr("The recording."),
+                         tr("missing INPUT (the recording to calibrate, or --db FILE --recording ID)"), QStringLiteral("recording")}}},
+        Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

@@ -1,5 +1,4 @@
-#include "cli/DbCommand.h"
-
+#include "cli/Commands.h"
 #include "cli/StoreCli.h"
 #include "store/RecordingReader.h"
 #include "store/Schema.h"
@@ -12,12 +11,10 @@ namespace imulab::cli {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::DbCommand", s); }
-} // namespace
 
-QString DbCommand::summary() const { return tr("Lab database: info, check or migrate"); }
-QString DbCommand::synopsis() const { return tr("info|check|migrate [--db FILE] [--format csv|json]"); }
+QString sayAnAction() { return tr("say info, check or migrate"); }
 
-QString DbCommand::details() const
+QString details()
 {
     return tr("info     schema version, size on disk, rows per table (the file is not changed)\n"
               "check    PRAGMA integrity_check and foreign_key_check, then every recording's chunks against "
@@ -28,19 +25,19 @@ QString DbCommand::details() const
         .arg(store::currentSchemaVersion());
 }
 
-void DbCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
     storecli::addDatabaseOption(p);
     storecli::addFormatOption(p);
 }
 
-int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
-    const QStringList args = p.positionalArguments();
-    if (args.size() != 1 || !QStringList{"info", "check", "migrate"}.contains(args.first()))
-        throw UsageError{tr("say info, check or migrate")};
-    const QString action = args.first();
-    const QString format = storecli::format(p);
+    const QString action = p.positionalArguments().first();
+    if (!QStringList{"info", "check", "migrate"}.contains(action))
+        throw Failure::usage(sayAnAction());
+    const auto format = storecli::format(p);
+    messages.speakAs(QStringLiteral("db ") + action); // what follows is the action's
     store::OpenOptions o;
     o.create = false;
     o.migrate = action == QLatin1String("migrate");
@@ -48,10 +45,8 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
     store::OpenReport report;
     QString error;
     auto c = store::Connection::open(storecli::databasePath(p), o, &error, &report);
-    if (!c) {
-        err << QStringLiteral("imulab-cli db %1: %2").arg(action, error) << '\n';
-        return Failed;
-    }
+    if (!c)
+        throw Failure{error};
     const QString path = c->path();
 
     if (action == QLatin1String("migrate")) {
@@ -61,11 +56,10 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
                                          {"version_after", report.versionAfter},
                                          {"backup", report.backupPath}}});
         // An empty file is refused by Connection::open (only recording and importing create a lab).
-        err << (report.versionBefore == report.versionAfter ? tr("imulab-cli db migrate: %1 is already at schema version %2")
-                                                                  .arg(path).arg(report.versionAfter)
-                                                            : tr("imulab-cli db migrate: %1 migrated from schema version %2 to %3; the old file is kept as %4")
-                                                                  .arg(path).arg(report.versionBefore).arg(report.versionAfter).arg(report.backupPath))
-            << '\n';
+        messages.say(report.versionBefore == report.versionAfter
+                         ? tr("%1 is already at schema version %2").arg(path).arg(report.versionAfter)
+                         : tr("%1 migrated from schema version %2 to %3; the old file is kept as %4")
+                               .arg(path).arg(report.versionBefore).arg(report.versionAfter).arg(report.backupPath));
         return Ok;
     }
 
@@ -82,7 +76,7 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
         store::Statement open(c->db(), QStringLiteral("SELECT count(*) FROM recordings WHERE status = 'recording'"));
         info.insert(QStringLiteral("recordings_open"), open.exec() && open.next() ? open.value(0).toLongLong() : -1);
         std::vector<QJsonObject> rows;
-        if (format == QLatin1String("json")) {
+        if (format == storecli::Format::Json) {
             rows.push_back(info);
             storecli::printRows(format, {}, rows);
         } else {
@@ -120,10 +114,19 @@ int DbCommand::run(const QCommandLineParser &p, QTextStream &err) const
         return Ok;
     }
     storecli::printRows(format, {"what", "detail"}, problems);
-    err << tr("imulab-cli db check: %1: %2 problems, the first: %3")
-               .arg(path).arg(problems.size()).arg(problems.front().value(QStringLiteral("detail")).toString())
-        << '\n';
-    return Failed;
+    throw Failure{tr("%1: %2 problems, the first: %3")
+                      .arg(path).arg(problems.size()).arg(problems.front().value(QStringLiteral("detail")).toString())};
+}
+
+} // namespace
+
+/// `imulab-cli db info|check|migrate`: the lab database's schema version, counts, size and integrity.
+std::unique_ptr<Command> dbCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("db"), tr("Lab database: info, check or migrate"),
+                       tr("info|check|migrate [--db FILE] [--format csv|json]"), {{QStringLiteral("ACTION"), {}, sayAnAction()}}},
+        Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

@@ -41,22 +41,27 @@ QString decoderOptionsDetails()
               "             sets the columns and units, otherwise --columns and the unit options do");
 }
 
-std::unique_ptr<io::protocol::FrameDecoder> decoderFromOptions(const QCommandLineParser &p, io::protocol::Protocol *out)
+io::protocol::Protocol protocolOption(const QCommandLineParser &p)
 {
     using namespace io::protocol;
     if (!p.isSet(QStringLiteral("protocol")))
-        throw UsageError{tr("--protocol is required (%1)").arg(protocolNames().join(QStringLiteral(", ")))};
+        throw Failure::usage(tr("--protocol is required (%1)").arg(protocolNames().join(QStringLiteral(", "))));
     Protocol protocol;
     if (!parseProtocol(p.value(QStringLiteral("protocol")), &protocol))
-        throw UsageError{tr("--protocol: unknown protocol '%1' (%2)")
-                             .arg(p.value(QStringLiteral("protocol")), protocolNames().join(QStringLiteral(", ")))};
-    if (out)
-        *out = protocol;
+        throw Failure::usage(tr("--protocol: unknown protocol '%1' (%2)")
+                                 .arg(p.value(QStringLiteral("protocol")), protocolNames().join(QStringLiteral(", "))));
+    return protocol;
+}
+
+std::unique_ptr<io::protocol::FrameDecoder> decoderFromOptions(const QCommandLineParser &p)
+{
+    using namespace io::protocol;
+    const Protocol protocol = protocolOption(p);
     const auto id = [&](const char *name) {
         bool ok = false;
         const int v = p.value(QLatin1String(name)).toInt(&ok);
         if (!ok || v < 0 || v > 255)
-            throw UsageError{tr("--%1: '%2' is not an id from 0 to 255").arg(QLatin1String(name), p.value(QLatin1String(name)))};
+            throw Failure::usage(tr("--%1: '%2' is not an id from 0 to 255").arg(QLatin1String(name), p.value(QLatin1String(name))));
         return v;
     };
     if (protocol == Protocol::MavLink) {
@@ -75,17 +80,17 @@ std::unique_ptr<io::protocol::FrameDecoder> decoderFromOptions(const QCommandLin
                 bool known = false;
                 TextLineDecoder::roleFromName(c, &known);
                 if (!known)
-                    throw UsageError{tr("--columns: unknown column '%1' (t n ax ay az gx gy gz temp -)").arg(c)};
+                    throw Failure::usage(tr("--columns: unknown column '%1' (t n ax ay az gx gy gz temp -)").arg(c));
             }
         }
         if (p.isSet(QStringLiteral("acc-unit")) && !TextLineDecoder::parseAccUnit(p.value(QStringLiteral("acc-unit")), &o.accUnit))
-            throw UsageError{tr("--acc-unit: '%1' is not g or m/s2").arg(p.value(QStringLiteral("acc-unit")))};
+            throw Failure::usage(tr("--acc-unit: '%1' is not g or m/s2").arg(p.value(QStringLiteral("acc-unit"))));
         if (p.isSet(QStringLiteral("gyro-unit")) && !TextLineDecoder::parseGyroUnit(p.value(QStringLiteral("gyro-unit")), &o.gyroUnit))
-            throw UsageError{tr("--gyro-unit: '%1' is not dps or rad/s").arg(p.value(QStringLiteral("gyro-unit")))};
+            throw Failure::usage(tr("--gyro-unit: '%1' is not dps or rad/s").arg(p.value(QStringLiteral("gyro-unit"))));
         o.accUnitGiven = p.isSet(QStringLiteral("acc-unit"));
         o.gyroUnitGiven = p.isSet(QStringLiteral("gyro-unit"));
         if (p.isSet(QStringLiteral("time-unit")) && !TextLineDecoder::parseTimeUnit(p.value(QStringLiteral("time-unit")), &o.timeUnit))
-            throw UsageError{tr("--time-unit: '%1' is not s, ms or us").arg(p.value(QStringLiteral("time-unit")))};
+            throw Failure::usage(tr("--time-unit: '%1' is not s, ms or us").arg(p.value(QStringLiteral("time-unit"))));
         o.prefix = p.value(QStringLiteral("prefix"));
         for (const auto &[name, target] : {std::pair{"acc-scale", &o.accScale}, std::pair{"gyro-scale", &o.gyroScale}}) {
             if (!p.isSet(QLatin1String(name)))
@@ -93,7 +98,7 @@ std::unique_ptr<io::protocol::FrameDecoder> decoderFromOptions(const QCommandLin
             bool ok = false;
             *target = p.value(QLatin1String(name)).toDouble(&ok);
             if (!ok || !(*target > 0) || !std::isfinite(*target))
-                throw UsageError{tr("--%1: '%2' is not a positive number").arg(QLatin1String(name), p.value(QLatin1String(name)))};
+                throw Failure::usage(tr("--%1: '%2' is not a positive number").arg(QLatin1String(name), p.value(QLatin1String(name))));
         }
         return std::make_unique<TextLineDecoder>(o);
     }

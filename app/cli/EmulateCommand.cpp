@@ -1,5 +1,7 @@
-#include "cli/EmulateCommand.h"
-
+#include "cli/Commands.h"
+#include "cli/DecoderOptions.h"
+#include "cli/Interruption.h"
+#include "cli/Options.h"
 #include "cli/SimOptions.h"
 #include "io/SerialSource.h"
 #include "io/protocol/DeviceResponder.h"
@@ -11,7 +13,6 @@
 #include <QFile>
 #include <QSerialPort>
 
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -29,9 +30,6 @@ namespace imulab::cli {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::EmulateCommand", s); }
-
-std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop = true; }
 
 /// Where the bytes go: the master side of a pty we created, or a serial port.
 class Link
@@ -90,7 +88,7 @@ public:
             }
             // A full buffer (or a reader that closed the port) drops the rest of the frame, as a UART
             // with nobody listening would, unless the caller wants back-pressure.
-            if (!block || g_stop || (n < 0 && errno != EAGAIN && errno != EINTR))
+            if (!block || Interruption::requested() || (n < 0 && errno != EAGAIN && errno != EINTR))
                 return done == bytes.size();
             pollfd p{m_fd, POLLOUT, 0};
             ::poll(&p, 1, 20);
@@ -194,16 +192,8 @@ std::unique_ptr<io::protocol::FrameEncoder> encoderFor(io::protocol::Protocol p,
     }
     return nullptr;
 }
-} // namespace
 
-QString EmulateCommand::summary() const { return tr("Make the virtual IMU speak a device protocol on a serial port or a pty"); }
-
-QString EmulateCommand::synopsis() const
-{
-    return tr("--protocol P (--port PATH [--baud B] | --pty) [--variant V] [--speed X] ") + simOptionsSynopsis();
-}
-
-QString EmulateCommand::details() const
+QString details()
 {
     return tr("With --pty, a pseudo-terminal is created and its path printed on standard output (one line), so any "
               "program (imulab, a terminal, a test) can open it as if it were a serial IMU. With --port, an existing "
@@ -220,7 +210,7 @@ QString EmulateCommand::details() const
            simOptionsDetails() + tr("\n\nExample: imulab-cli emulate --protocol xsens --pty --rate 400 --duration 0");
 }
 
-void EmulateCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
     addSimOptions(p, QStringLiteral("0"));
     p.addOptions({
@@ -233,53 +223,40 @@ void EmulateCommand::addOptions(QCommandLineParser &p) const
     });
 }
 
-int EmulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
     using namespace io::protocol;
-    if (!p.positionalArguments().isEmpty())
-        throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
-    if (!p.isSet(QStringLiteral("protocol")))
-        throw UsageError{tr("--protocol is required (%1)").arg(protocolNames().join(QStringLiteral(", ")))};
-    Protocol protocol;
-    if (!parseProtocol(p.value(QStringLiteral("protocol")), &protocol))
-        throw UsageError{tr("--protocol: unknown protocol '%1' (%2)")
-                             .arg(p.value(QStringLiteral("protocol")), protocolNames().join(QStringLiteral(", ")))};
+    const Protocol protocol = protocolOption(p);
     if (p.isSet(QStringLiteral("port")) == p.isSet(QStringLiteral("pty")))
-        throw UsageError{tr("give exactly one of --port PATH and --pty")};
+        throw Failure::usage(tr("give exactly one of --port PATH and --pty"));
     const double speed = numberOption(p, QStringLiteral("speed"), 0, 1000);
     io::SerialSettings serial;
     if (p.isSet(QStringLiteral("port"))) {
         serial.portPath = p.value(QStringLiteral("port"));
         if (const QString e = io::parseSerialOption(QStringLiteral("baud"), p.value(QStringLiteral("baud")), &serial); !e.isEmpty())
-            throw UsageError{QStringLiteral("--baud: ") + e};
+            throw Failure::usage(QStringLiteral("--baud: ") + e);
     }
     const SimSetup setup = parseSimOptions(p, true);
     auto encoder = encoderFor(protocol, p.value(QStringLiteral("variant")), setup.model.temperature.enabled);
     if (!encoder)
-        throw UsageError{tr("--variant: '%1' is not a variant of %2").arg(p.value(QStringLiteral("variant")), p.value(QStringLiteral("protocol")))};
+        throw Failure::usage(tr("--variant: '%1' is not a variant of %2").arg(p.value(QStringLiteral("variant")), p.value(QStringLiteral("protocol"))));
 
     std::unique_ptr<Link> link;
     if (p.isSet(QStringLiteral("pty"))) {
         auto pty = std::make_unique<PtyLink>();
-        if (!pty->open()) {
-            err << tr("imulab-cli emulate: cannot create a pseudo-terminal: %1").arg(pty->error()) << '\n';
-            return Failed;
-        }
+        if (!pty->open())
+            throw Failure{tr("cannot create a pseudo-terminal: %1").arg(pty->error())};
         std::fprintf(stdout, "%s\n", QFile::encodeName(pty->name()).constData());
         std::fflush(stdout);
         link = std::move(pty);
     } else {
         auto port = std::make_unique<SerialLink>();
-        if (!port->open(serial)) {
-            err << tr("imulab-cli emulate: cannot open '%1': %2").arg(serial.portPath, port->error()) << '\n';
-            return Failed;
-        }
+        if (!port->open(serial))
+            throw Failure{tr("cannot open '%1': %2").arg(serial.portPath, port->error())};
         link = std::move(port);
     }
 
-    g_stop = false;
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+    const Interruption interruption; // Ctrl-C ends --duration 0 with the summary
     std::signal(SIGPIPE, SIG_IGN);
 
     sim::VirtualImu imu(setup.model, setup.env, setup.seed);
@@ -293,8 +270,8 @@ int EmulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
     std::string out;
     link->write(encoder->preamble(), true);
     sim::runSequence(imu, setup.sequence, blockPeriods, [&](const SampleBlock &b) {
-        if (g_stop || b.empty())
-            return !g_stop;
+        if (Interruption::requested() || b.empty())
+            return !Interruption::requested();
         if (speed > 0) {
             const auto due = start + std::chrono::duration<double>(b.t.back() / speed);
             std::this_thread::sleep_until(due);
@@ -308,7 +285,7 @@ int EmulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
                 link->write(replies, true);
             if (!responder->streaming()) {
                 paused += b.size();
-                return !g_stop;
+                return !Interruption::requested();
             }
         }
         for (std::size_t i = 0; i < b.size(); ++i) {
@@ -323,19 +300,30 @@ int EmulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
             else
                 ++dropped;
         }
-        return !g_stop;
+        return !Interruption::requested();
     });
     link->drain();
-    err << tr("imulab-cli emulate: %1 samples sent (%2 bytes), %3 dropped because nobody was reading, %4 lost by the "
-              "simulated link, %5 paused by the host, %6 s of simulated time")
-               .arg(sent)
-               .arg(bytesOut)
-               .arg(dropped)
-               .arg(imu.samplesDropped())
-               .arg(paused)
-               .arg(imu.time(), 0, 'f', 2)
-        << '\n';
+    messages.say(tr("%1 samples sent (%2 bytes), %3 dropped because nobody was reading, %4 lost by the "
+                    "simulated link, %5 paused by the host, %6 s of simulated time")
+                     .arg(sent)
+                     .arg(bytesOut)
+                     .arg(dropped)
+                     .arg(imu.samplesDropped())
+                     .arg(paused)
+                     .arg(imu.time(), 0, 'f', 2));
     return Ok;
+}
+
+} // namespace
+
+/// `imulab-cli emulate`: the virtual IMU speaking a device protocol on a pty or a serial port, so the
+/// app (or any program) can be tested end to end without hardware.
+std::unique_ptr<Command> emulateCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("emulate"), tr("Make the virtual IMU speak a device protocol on a serial port or a pty"),
+                       tr("--protocol P (--port PATH [--baud B] | --pty) [--variant V] [--speed X] ") + simOptionsSynopsis()},
+        Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

@@ -1,5 +1,4 @@
-#include "cli/ImportCommand.h"
-
+#include "cli/Commands.h"
 #include "cli/StoreCli.h"
 #include "store/RecordingCsv.h"
 #include "store/SessionTransfer.h"
@@ -24,14 +23,7 @@ bool isSqliteFile(const QString &path)
     return f.open(QIODevice::ReadOnly) && f.read(16) == QByteArray("SQLite format 3\0", 16);
 }
 
-} // namespace
-
-QString ImportCommand::summary() const { return tr("Import a CSV recording or a session file"); }
-QString ImportCommand::synopsis() const
-{
-    return tr("--unit SERIAL FILE.csv [--rate HZ] [--time-unit U] [--acc-unit U] [--gyro-unit U] [--db FILE] | SESSION-FILE [--db FILE]");
-}
-QString ImportCommand::details() const
+QString details()
 {
     return tr("A CSV file becomes a new recording of the unit (created when the lab does not know the serial). Columns "
               "are found by name: t|time, acc_x|ax, acc_y|ay, acc_z|az, gyro_x|gx, gyro_y|gy, gyro_z|gz, temp, counter; "
@@ -44,7 +36,7 @@ QString ImportCommand::details() const
               "          imulab-cli import AIS-0042-campaign.imulab");
 }
 
-void ImportCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
     storecli::addDatabaseOption(p);
     p.addOptions({{QStringLiteral("unit"), tr("Serial number of the unit a CSV recording belongs to."), tr("SERIAL")},
@@ -54,25 +46,20 @@ void ImportCommand::addOptions(QCommandLineParser &p) const
                   {QStringLiteral("gyro-unit"), tr("Unit of the angular-rate columns: rad/s, deg/s, deg/h."), tr("U")}});
 }
 
-int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
-    const QStringList args = p.positionalArguments();
-    if (args.size() != 1)
-        throw UsageError{tr("give one file to import")};
-    const QString file = args.first();
-    if (!QFile::exists(file)) {
-        err << tr("imulab-cli import: %1: no such file").arg(file) << '\n';
-        return Failed;
-    }
+    const QString file = p.positionalArguments().first();
+    if (!QFile::exists(file))
+        throw Failure{tr("%1: no such file").arg(file)};
     const bool session = isSqliteFile(file);
     if (!session && !p.isSet(QStringLiteral("unit")))
-        throw UsageError{tr("--unit SERIAL is required to import a CSV recording")};
+        throw Failure::usage(tr("--unit SERIAL is required to import a CSV recording"));
     store::CsvImportOptions options;
     if (p.isSet(QStringLiteral("rate"))) {
         bool ok = false;
         const double rate = p.value(QStringLiteral("rate")).toDouble(&ok);
         if (!ok || !(rate > 0) || !std::isfinite(rate))
-            throw UsageError{tr("--rate: '%1' is not a positive number").arg(p.value(QStringLiteral("rate")))};
+            throw Failure::usage(tr("--rate: '%1' is not a positive number").arg(p.value(QStringLiteral("rate"))));
         options.sampleRate = rate;
     }
     options.timeUnit = p.value(QStringLiteral("time-unit"));
@@ -87,39 +74,34 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
                  {"gyro-unit", "gyro", "rad/s, deg/s, deg/h", options.gyroUnit}};
     for (const auto &u : units)
         if (p.isSet(QLatin1String(u.option)) && !store::isKnownCsvUnit(QLatin1String(u.quantity), u.value))
-            throw UsageError{tr("--%1: '%2' is not %3").arg(QLatin1String(u.option), u.value, QLatin1String(u.known))};
+            throw Failure::usage(tr("--%1: '%2' is not %3").arg(QLatin1String(u.option), u.value, QLatin1String(u.known)));
 
     store::OpenOptions creating;
     creating.create = true;
     store::OpenReport opened;
-    auto c = storecli::open(p, name(), err, creating, &opened);
-    if (!c)
-        return Failed;
+    auto c = storecli::open(p, messages, creating, &opened);
     // A failed import leaves nothing: its one transaction rolls back, and a file it created goes.
     auto failed = [&](const QString &error) {
-        err << QStringLiteral("imulab-cli import: %1").arg(error) << '\n';
         if (opened.created) {
             const QString path = c->path();
             c.reset();
             for (const char *suffix : {"", "-wal", "-shm"})
                 QFile::remove(path + QLatin1String(suffix));
         }
-        return Failed;
+        return Failure{error};
     };
     auto created = [&] {
         if (opened.created)
-            err << tr("imulab-cli import: created new lab database %1").arg(c->path()) << '\n';
+            messages.say(tr("created new lab database %1").arg(c->path()));
     };
     QString error;
     if (session) {
         const auto reports = store::SessionTransfer::importSessions(c->db(), file, &error);
         if (!reports)
-            return failed(error);
+            throw failed(error);
         created();
         for (const auto &r : *reports) {
-            err << tr("imulab-cli import: session %1 with %2 recordings and %3 results")
-                       .arg(r.sessionId).arg(r.recordingIds.size()).arg(r.results)
-                << '\n';
+            messages.say(tr("session %1 with %2 recordings and %3 results").arg(r.sessionId).arg(r.recordingIds.size()).arg(r.results));
             for (qint64 id : r.recordingIds)
                 std::printf("%lld\n", static_cast<long long>(id));
         }
@@ -137,10 +119,23 @@ int ImportCommand::run(const QCommandLineParser &p, QTextStream &err) const
         }
     } // rolled back here unless committed
     if (!ok)
-        return failed(error);
+        throw failed(error);
     created();
     std::printf("%lld\n", static_cast<long long>(*id));
     return Ok;
+}
+
+} // namespace
+
+/// `imulab-cli import`: a CSV recording or a session file into the lab database.
+std::unique_ptr<Command> importCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("import"), tr("Import a CSV recording or a session file"),
+                       tr("--unit SERIAL FILE.csv [--rate HZ] [--time-unit U] [--acc-unit U] [--gyro-unit U] [--db FILE] | "
+                          "SESSION-FILE [--db FILE]"),
+                       {{QStringLiteral("FILE"), {}, tr("give one file to import")}}},
+        Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

@@ -1,6 +1,7 @@
-#include "cli/RecordCommand.h"
-
+#include "cli/Commands.h"
 #include "cli/DecoderOptions.h"
+#include "cli/Interruption.h"
+#include "cli/Options.h"
 #include "cli/SimOptions.h"
 #include "cli/StoreCli.h"
 
@@ -17,42 +18,13 @@
 #include <QFileInfo>
 #include <QTimer>
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 
 namespace imulab::cli {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::RecordCommand", s); }
-
-std::atomic<bool> g_interrupted{false};
-void onSignal(int) { g_interrupted = true; }
-
-/// SIGINT/SIGTERM only set a flag, polled by the event loop, so the stop runs as any other stop:
-/// the source's last batch, the writer's last chunk, the recording sealed `complete`.
-class SignalGuard
-{
-public:
-    SignalGuard()
-    {
-        g_interrupted = false;
-        m_int = std::signal(SIGINT, onSignal);
-        m_term = std::signal(SIGTERM, onSignal);
-    }
-    ~SignalGuard()
-    {
-        std::signal(SIGINT, m_int);
-        std::signal(SIGTERM, m_term);
-    }
-    SignalGuard(const SignalGuard &) = delete;
-    SignalGuard &operator=(const SignalGuard &) = delete;
-
-private:
-    void (*m_int)(int) = SIG_DFL;
-    void (*m_term)(int) = SIG_DFL;
-};
 
 const QStringList kSerialKeys{QStringLiteral("baud"), QStringLiteral("data-bits"), QStringLiteral("parity"),
                               QStringLiteral("stop-bits"), QStringLiteral("flow")};
@@ -75,7 +47,7 @@ Acquisition serialAcquisition(const QCommandLineParser &p)
         if (!p.isSet(key) && key != QLatin1String("baud"))
             continue;
         if (const QString e = io::parseSerialOption(key, p.value(key), &s); !e.isEmpty())
-            throw UsageError{QStringLiteral("--%1: %2").arg(key, e)};
+            throw Failure::usage(QStringLiteral("--%1: %2").arg(key, e));
         settings.insert(key, p.value(key));
     }
     s.rawCapturePath = p.value(QStringLiteral("raw"));
@@ -101,7 +73,7 @@ Acquisition simulatedAcquisition(const QCommandLineParser &p, double duration)
 {
     const SimSetup setup = parseSimOptions(p, true);
     if (setup.sequence.dwells.size() > 1)
-        throw UsageError{tr("--sequence: record --sim holds one position; simulate writes sequences")};
+        throw Failure::usage(tr("--sequence: record --sim holds one position; simulate writes sequences"));
     auto sim = std::make_unique<io::SimulatedSource>(setup.model, setup.env, setup.seed);
     if (!setup.sequence.dwells.empty())
         sim->setPose(setup.sequence.dwells.front().pose);
@@ -136,17 +108,8 @@ QString progressLine(double elapsed, const io::RecordingSink &sink, io::ImuSourc
         .arg(c.reconnections)
         .arg(io::ImuSource::stateName(state));
 }
-} // namespace
 
-QString RecordCommand::summary() const { return tr("Acquire a serial IMU (or the virtual one) into the lab database"); }
-
-QString RecordCommand::synopsis() const
-{
-    return tr("(--port PATH --protocol P [--baud B] [--data-bits N] [--parity P] [--stop-bits S] [--flow F] [--rate HZ] "
-              "[--raw FILE] | --sim PRESET [virtual IMU options]) [--duration D] --unit SERIAL [--db FILE]");
-}
-
-QString RecordCommand::details() const
+QString details()
 {
     return tr("Records until --duration has passed (default 0: until Ctrl-C or SIGTERM, which stop cleanly and keep "
               "everything). Progress and the link counters go to standard error once a second; the new recording's id "
@@ -161,7 +124,7 @@ QString RecordCommand::details() const
               "         imulab-cli record --sim paper --duration 30s --unit VIRTUAL-1 --db lab.sqlite");
 }
 
-void RecordCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
     addSimOptions(p, QStringLiteral("0"));
     addDecoderOptions(p);
@@ -179,7 +142,7 @@ void RecordCommand::addOptions(QCommandLineParser &p) const
     });
 }
 
-QStringList RecordCommand::normalizeArguments(const QStringList &args) const
+QStringList normalizeArguments(const QStringList &args)
 {
     QStringList out;
     for (int i = 0; i < args.size(); ++i) {
@@ -195,58 +158,46 @@ QStringList RecordCommand::normalizeArguments(const QStringList &args) const
     return out;
 }
 
-int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
-    if (!p.positionalArguments().isEmpty())
-        throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
     const bool sim = p.isSet(QStringLiteral("sim"));
     if (sim == p.isSet(QStringLiteral("port")))
-        throw UsageError{tr("give exactly one of --port PATH and --sim PRESET")};
+        throw Failure::usage(tr("give exactly one of --port PATH and --sim PRESET"));
     if (!p.isSet(QStringLiteral("unit")) || p.value(QStringLiteral("unit")).trimmed().isEmpty())
-        throw UsageError{tr("--unit SERIAL is required")};
+        throw Failure::usage(tr("--unit SERIAL is required"));
     if (sim && (p.isSet(QStringLiteral("raw")) || p.isSet(QStringLiteral("protocol"))))
-        throw UsageError{tr("--raw and --protocol are for --port")};
+        throw Failure::usage(tr("--raw and --protocol are for --port"));
     const double duration = durationOption(p, QStringLiteral("duration"));
     Acquisition a = sim ? simulatedAcquisition(p, duration) : serialAcquisition(p);
 
     // Later a missing device is waited for; at the start it is almost always a mistyped path.
-    if (!sim && !QFileInfo::exists(a.what)) {
-        err << tr("imulab-cli record: no serial device at '%1'").arg(a.what) << '\n';
-        return Failed;
-    }
-    if (const QString why = sim ? QString() : io::SerialSource::whyNotASerialPort(a.what); !why.isEmpty()) {
-        err << tr("imulab-cli record: %1").arg(why) << '\n';
-        return Failed;
-    }
+    if (!sim && !QFileInfo::exists(a.what))
+        throw Failure{tr("no serial device at '%1'").arg(a.what)};
+    if (const QString why = sim ? QString() : io::SerialSource::whyNotASerialPort(a.what); !why.isEmpty())
+        throw Failure{why};
 
     store::OpenOptions creating;
     creating.create = true;
-    auto c = storecli::open(p, QStringLiteral("record"), err, creating);
-    if (!c)
-        return Failed;
+    auto c = storecli::open(p, messages, creating);
     QString error;
     const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     a.recording.unitId = unit ? unit->id : 0;
     store::RecordingRepository recordings(c->db(), store::defaultActor());
-    if (!unit || !recordings.create(a.recording, &error)) {
-        err << QStringLiteral("imulab-cli record: %1").arg(error) << '\n';
-        return Failed;
-    }
+    if (!unit || !recordings.create(a.recording, &error))
+        throw Failure{error};
     const qint64 id = a.recording.id;
 
     // Durable writes (the default): a live acquisition cannot be re-created.
     io::RecordingSink sink(c->path(), id, {}, a.measureRate ? io::RecordingSink::Rate::Measured : io::RecordingSink::Rate::AsRecorded);
-    if (!sink.start(&error)) {
-        err << QStringLiteral("imulab-cli record: %1").arg(error) << '\n';
-        return Failed;
-    }
-    SignalGuard signals;
+    if (!sink.start(&error))
+        throw Failure{error};
+    const Interruption interruption; // SIGINT and SIGTERM stop cleanly, keeping everything
     QEventLoop loop;
     QObject context;
     io::ImuSource *source = a.source.get();
     io::connectSink(source, &sink, &context);
     QObject::connect(source, &io::ImuSource::errorOccurred, &context,
-                     [&err](const QString &m) { err << QStringLiteral("imulab-cli record: %1").arg(m) << '\n' << Qt::flush; });
+                     [&messages](const QString &m) { messages.say(m); });
     QObject::connect(source, &io::ImuSource::stateChanged, &context, [&](io::ImuSource::State s) {
         if (sink.finished())
             loop.quit();
@@ -260,11 +211,11 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
     QObject::connect(&poll, &QTimer::timeout, &context, [&] {
         const double elapsed = clock.nsecsElapsed() * 1e-9;
         const bool timeUp = !sim && duration > 0 && elapsed >= duration;
-        if ((g_interrupted || timeUp || sink.failed()) && !sink.finished())
+        if ((Interruption::requested() || timeUp || sink.failed()) && !sink.finished())
             source->stop();
         if (elapsed - lastProgress >= 1.0) {
             lastProgress = std::floor(elapsed);
-            err << progressLine(elapsed, sink, source->state()) << '\n' << Qt::flush;
+            messages.stream() << progressLine(elapsed, sink, source->state()) << '\n' << Qt::flush;
         }
     });
     clock.start();
@@ -275,23 +226,34 @@ int RecordCommand::run(const QCommandLineParser &p, QTextStream &err) const
 
     const bool ok = sink.close(&error);
     const auto stored = recordings.byId(id);
-    err << tr("imulab-cli record: %1 samples of unit %2 from %3 stored as recording %4 (%5) in %6; %7 missing in %8 gaps, "
-              "%9 checksum errors, %10 reconnects")
-               .arg(stored ? stored->sampleCount : 0)
-               .arg(unit->serial, a.what)
-               .arg(id)
-               .arg(stored ? stored->status : QString(), c->path())
-               .arg(stored ? stored->counters.missingSamples : 0)
-               .arg(stored ? stored->counters.gaps : 0)
-               .arg(stored ? stored->counters.checksumErrors : 0)
-               .arg(stored ? stored->counters.reconnects : 0)
-        << '\n';
+    messages.say(tr("%1 samples of unit %2 from %3 stored as recording %4 (%5) in %6; %7 missing in %8 gaps, "
+                    "%9 checksum errors, %10 reconnects")
+                     .arg(stored ? stored->sampleCount : 0)
+                     .arg(unit->serial, a.what)
+                     .arg(id)
+                     .arg(stored ? stored->status : QString(), c->path())
+                     .arg(stored ? stored->counters.missingSamples : 0)
+                     .arg(stored ? stored->counters.gaps : 0)
+                     .arg(stored ? stored->counters.checksumErrors : 0)
+                     .arg(stored ? stored->counters.reconnects : 0));
     if (!ok)
-        err << QStringLiteral("imulab-cli record: %1").arg(error) << '\n';
-    err.flush();
+        messages.say(error);
     std::printf("%lld\n", static_cast<long long>(id));
     std::fflush(stdout);
     return ok ? Ok : Failed;
+}
+
+} // namespace
+
+/// `imulab-cli record`: a serial IMU (or the virtual one, in real time) acquired into the lab database
+/// until the duration ends or Ctrl-C; the device may go away and come back meanwhile.
+std::unique_ptr<Command> recordCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("record"), tr("Acquire a serial IMU (or the virtual one) into the lab database"),
+                       tr("(--port PATH --protocol P [--baud B] [--data-bits N] [--parity P] [--stop-bits S] [--flow F] "
+                          "[--rate HZ] [--raw FILE] | --sim PRESET [virtual IMU options]) [--duration D] --unit SERIAL [--db FILE]")},
+        Command::Parts{details, addOptions, run, normalizeArguments});
 }
 
 } // namespace imulab::cli

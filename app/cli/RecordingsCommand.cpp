@@ -1,8 +1,7 @@
-#include "cli/RecordingsCommand.h"
-
-#include "cli/StoreCli.h"
+#include "cli/Commands.h"
+#include "cli/Listing.h"
+#include "cli/Options.h"
 #include "store/RecordingRepository.h"
-#include "store/UnitRepository.h"
 
 #include <QCoreApplication>
 
@@ -12,86 +11,62 @@ namespace imulab::cli {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::RecordingsCommand", s); }
-} // namespace
 
-QString RecordingsCommand::summary() const { return tr("List recordings: unit, start, rate, samples, status"); }
-QString RecordingsCommand::synopsis() const
+using Row = OfUnit<store::Recording>;
+
+QJsonValue duration(const Row &r)
 {
-    return tr("[--db FILE] [--unit SERIAL] [--session ID] [--status S] [--format csv|json]");
-}
-QString RecordingsCommand::details() const
-{
-    return tr("Columns: id, unit, session, step, start, end, rate (Hz), samples, duration (s), status, source, "
-              "missing_samples, gaps, content_hash, channels (the ones stored, space-separated: acc_x acc_y acc_z "
-              "for an accelerometer-only unit).\n"
-              "Statuses: recording (being written), complete, interrupted (cut short; the stored samples are usable).\n\n"
-              "Example: imulab-cli recordings --unit AIS-0042 --format json");
+    if (r.sampleCount <= 0 || !r.tFirst || !r.tLast)
+        return 0.0;
+    // A difference of sample times carries binary noise (2.9699999999999998): to the microsecond.
+    return std::round((*r.tLast - *r.tFirst + 1.0 / r.sampleRate) * 1e6) / 1e6;
 }
 
-void RecordingsCommand::addOptions(QCommandLineParser &p) const
+QJsonValue channels(const Row &r)
 {
-    storecli::addDatabaseOption(p);
-    storecli::addFormatOption(p);
-    p.addOption({QStringLiteral("unit"), tr("Only recordings of the unit with this serial."), tr("SERIAL")});
-    p.addOption({QStringLiteral("session"), tr("Only recordings of this session."), tr("ID")});
-    p.addOption({QStringLiteral("status"), tr("Only recordings in this status."), tr("S")});
+    return r.channelList().remove(QLatin1Char(' ')).replace(QLatin1Char(','), QLatin1Char(' '));
 }
 
-int RecordingsCommand::run(const QCommandLineParser &p, QTextStream &err) const
+std::vector<Row> list(const QCommandLineParser &p, const Messages &messages)
 {
-    if (!p.positionalArguments().isEmpty())
-        throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
-    const QString format = storecli::format(p);
     store::RecordingFilter filter;
-    filter.status = p.value(QStringLiteral("status"));
-    if (!filter.status.isEmpty() && !QStringList{"recording", "complete", "interrupted"}.contains(filter.status))
-        throw UsageError{tr("--status: '%1' is not recording, complete or interrupted").arg(filter.status)};
+    if (!p.value(QStringLiteral("status")).isEmpty())
+        filter.status = choiceOption(p, QStringLiteral("status"), {"recording", "complete", "interrupted"});
     if (p.isSet(QStringLiteral("session")))
         filter.sessionId = storecli::idOption(p, QStringLiteral("session"));
-    auto c = storecli::open(p, name(), err);
-    if (!c)
-        return Failed;
-    store::UnitRepository units(c->db(), store::defaultActor());
-    if (p.isSet(QStringLiteral("unit"))) {
-        const auto u = units.bySerial(p.value(QStringLiteral("unit")));
-        if (!u) {
-            err << tr("imulab-cli recordings: no unit with serial '%1'").arg(p.value(QStringLiteral("unit"))) << '\n';
-            return Failed;
-        }
-        filter.unitId = u->id;
-    }
-    QString error;
-    const auto list = store::RecordingRepository(c->db(), store::defaultActor()).list(filter, &error);
-    if (!error.isEmpty()) {
-        err << QStringLiteral("imulab-cli recordings: %1").arg(error) << '\n';
-        return Failed;
-    }
-    std::vector<QJsonObject> rows;
-    for (const auto &r : list) {
-        const auto u = units.byId(r.unitId);
-        // A difference of sample times carries binary noise (2.9699999999999998): to the microsecond.
-        const double duration =
-            r.tFirst && r.tLast ? std::round((*r.tLast - *r.tFirst + 1.0 / r.sampleRate) * 1e6) / 1e6 : 0.0;
-        rows.push_back({{"id", r.id},
-                        {"unit", u ? u->serial : QString()},
-                        {"session", r.sessionId ? QJsonValue(*r.sessionId) : QJsonValue()},
-                        {"step", r.stepId ? QJsonValue(*r.stepId) : QJsonValue()},
-                        {"start", r.startedAt},
-                        {"end", r.endedAt},
-                        {"rate", r.sampleRate},
-                        {"channels", r.channelList().remove(QLatin1Char(' ')).replace(QLatin1Char(','), QLatin1Char(' '))},
-                        {"samples", r.sampleCount},
-                        {"duration", r.sampleCount > 0 ? duration : 0.0},
-                        {"status", r.status},
-                        {"source", r.sourceKind},
-                        {"missing_samples", r.counters.missingSamples},
-                        {"gaps", r.counters.gaps},
-                        {"content_hash", r.contentHash}});
-    }
-    storecli::printRows(format, {"id", "unit", "session", "step", "start", "end", "rate", "samples", "duration", "status",
-                                 "source", "missing_samples", "gaps", "content_hash", "channels"},
-                        rows);
-    return Ok;
+    return listOfUnits<store::RecordingRepository>(p, messages, filter);
+}
+} // namespace
+
+/// `imulab-cli recordings`: recordings with their rate, samples and status, as CSV or JSON.
+std::unique_ptr<Command> recordingsCommand()
+{
+    return listing<Row>(
+        {QStringLiteral("recordings"), tr("List recordings: unit, start, rate, samples, status"),
+         tr("[--db FILE] [--unit SERIAL] [--session ID] [--status S] [--format csv|json]")},
+        {{{"id", {}, &Row::id},
+          {"unit", {}, &Row::unit},
+          {"session", {}, &Row::sessionId},
+          {"step", {}, &Row::stepId},
+          {"start", {}, &Row::startedAt},
+          {"end", {}, &Row::endedAt},
+          {"rate", QStringLiteral("Hz"), &Row::sampleRate},
+          {"samples", {}, &Row::sampleCount},
+          {"duration", QStringLiteral("s"), duration},
+          {"status", {}, &Row::status},
+          {"source", {}, &Row::sourceKind},
+          {"missing_samples", {}, [](const Row &r) { return QJsonValue(r.counters.missingSamples); }},
+          {"gaps", {}, [](const Row &r) { return QJsonValue(r.counters.gaps); }},
+          {"content_hash", {}, &Row::contentHash},
+          {"channels", tr("the ones stored, space-separated: acc_x acc_y acc_z for an accelerometer-only unit"), channels}},
+         tr("Statuses: recording (being written), complete, interrupted (cut short; the stored samples are usable).\n\n"
+            "Example: imulab-cli recordings --unit AIS-0042 --format json"),
+         [](QCommandLineParser &p) {
+             p.addOption({QStringLiteral("unit"), tr("Only recordings of the unit with this serial."), tr("SERIAL")});
+             p.addOption({QStringLiteral("session"), tr("Only recordings of this session."), tr("ID")});
+             p.addOption({QStringLiteral("status"), tr("Only recordings in this status."), tr("S")});
+         },
+         list});
 }
 
 } // namespace imulab::cli

@@ -1,38 +1,19 @@
 #include "cli/SimOptions.h"
 
 #include "cli/Command.h"
+#include "cli/Options.h"
 #include "sim/ModelOverrides.h"
 #include "sim/Presets.h"
-#include "units/Duration.h"
 #include "units/Gravity.h"
 #include "units/Units.h"
 
 #include <QCoreApplication>
-
-#include <cmath>
 
 namespace imulab::cli {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::SimulateCommand", s); }
 } // namespace
-
-double numberOption(const QCommandLineParser &p, const QString &option, double lo, double hi)
-{
-    bool ok = false;
-    const double v = p.value(option).toDouble(&ok);
-    if (!ok || !std::isfinite(v) || v < lo || v > hi)
-        throw UsageError{tr("--%1: '%2' is not a number in [%3, %4]").arg(option, p.value(option)).arg(lo).arg(hi)};
-    return v;
-}
-
-double durationOption(const QCommandLineParser &p, const QString &option)
-{
-    const auto d = units::parseDuration(p.value(option));
-    if (!d)
-        throw UsageError{tr("--%1: '%2' is not a duration such as 90s, 20min or 12h").arg(option, p.value(option))};
-    return *d;
-}
 
 QString simOptionsSynopsis()
 {
@@ -82,8 +63,8 @@ SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansFore
     SimSetup s;
     auto model = sim::preset(p.value(QStringLiteral("preset")));
     if (!model)
-        throw UsageError{tr("--preset: unknown preset '%1' (%2)")
-                             .arg(p.value(QStringLiteral("preset")), sim::presetNames().join(QStringLiteral(", ")))};
+        throw Failure::usage(tr("--preset: unknown preset '%1' (%2)")
+                                 .arg(p.value(QStringLiteral("preset")), sim::presetNames().join(QStringLiteral(", "))));
     s.damaged = p.isSet(QStringLiteral("damaged"));
     if (s.damaged)
         model = sim::DamageModel::paperVibration().apply(*model);
@@ -91,13 +72,13 @@ SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansFore
         model->sampleRate = numberOption(p, QStringLiteral("rate"), 1, 2000);
     for (const auto &assignment : p.values(QStringLiteral("set")))
         if (const QString e = sim::applyOverride(*model, assignment); !e.isEmpty())
-            throw UsageError{QStringLiteral("--set: ") + e};
+            throw Failure::usage(QStringLiteral("--set: ") + e);
     s.model = *model;
 
     bool seedOk = false;
     s.seed = p.value(QStringLiteral("seed")).toULongLong(&seedOk);
     if (!seedOk)
-        throw UsageError{tr("--seed: '%1' is not a non-negative integer").arg(p.value(QStringLiteral("seed")))};
+        throw Failure::usage(tr("--seed: '%1' is not a non-negative integer").arg(p.value(QStringLiteral("seed"))));
 
     s.env.latitude = numberOption(p, QStringLiteral("latitude"), -90, 90) * units::kDegree;
     s.env.gravity = p.isSet(QStringLiteral("gravity"))
@@ -107,26 +88,26 @@ SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansFore
     if (p.isSet(QStringLiteral("sequence"))) {
         // A sequence has its own faces and dwells: a --position beside it would be ignored.
         if (p.isSet(QStringLiteral("position")))
-            throw UsageError{tr("give --position or --sequence, not both (a sequence names its own faces)")};
+            throw Failure::usage(tr("give --position or --sequence, not both (a sequence names its own faces)"));
         if (p.isSet(QStringLiteral("duration")) && !zeroDurationMeansForever) // record and emulate: how long to run
-            throw UsageError{tr("give --duration or --sequence, not both (a sequence gives each dwell its own duration)")};
+            throw Failure::usage(tr("give --duration or --sequence, not both (a sequence gives each dwell its own duration)"));
         QString error;
         const auto parsed = sim::PoseSequence::parse(p.value(QStringLiteral("sequence")), &error);
         if (!parsed)
-            throw UsageError{QStringLiteral("--sequence: ") + error};
+            throw Failure::usage(QStringLiteral("--sequence: ") + error);
         s.sequence = *parsed;
         s.sequence.transition = durationOption(p, QStringLiteral("transition"));
     } else {
         if (p.isSet(QStringLiteral("transition")))
-            throw UsageError{tr("--transition is the turn between the positions of a --sequence; there is none here")};
+            throw Failure::usage(tr("--transition is the turn between the positions of a --sequence; there is none here"));
         const auto face = sim::parseFace(p.value(QStringLiteral("position")));
         if (!face)
-            throw UsageError{tr("--position: '%1' is not one of +x -x +y -y +z -z").arg(p.value(QStringLiteral("position")))};
+            throw Failure::usage(tr("--position: '%1' is not one of +x -x +y -y +z -z").arg(p.value(QStringLiteral("position"))));
         double d = durationOption(p, QStringLiteral("duration"));
         if (d == 0 && zeroDurationMeansForever)
             d = 1e12; // ~30 000 years: "until stopped"
         if (d <= 0)
-            throw UsageError{tr("--duration must be positive")};
+            throw Failure::usage(tr("--duration must be positive"));
         s.sequence.dwells.push_back({sim::Pose{*face}, d});
     }
     const double tilt = numberOption(p, QStringLiteral("tilt"), -45, 45) * units::kDegree;

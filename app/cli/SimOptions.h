@@ -24,15 +24,11 @@ struct SimSetup
 /// Adds --preset --seed --rate --duration --position --sequence --transition --tilt --latitude
 /// --altitude --gravity --damaged --set, with `defaultDuration` for --duration.
 void addSimOptions(QCommandLineParser &p, const QString &defaultDuration);
-/// Parses them; throws UsageError. With `zeroDurationMeansForever`, --duration 0 gives a single
+/// Parses them; a wrong value is a usage Failure. With `zeroDurationMeansForever`, --duration 0 gives a single
 /// position that lasts until the caller stops.
 SimSetup parseSimOptions(const QCommandLineParser &p, bool zeroDurationMeansForever = false);
 /// The synopsis fragment and the help paragraphs for those options.
 QString simOptionsSynopsis();
 QString simOptionsDetails();
-
-/// Option-value helpers shared by the commands (throw UsageError with the option's name).
-double numberOption(const QCommandLineParser &p, const QString &option, double lo, double hi);
-double durationOption(const QCommandLineParser &p, const QString &option);
 
 } // namespace imulab::cli

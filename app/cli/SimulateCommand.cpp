@@ -1,5 +1,5 @@
-#include "cli/SimulateCommand.h"
-
+#include "cli/Commands.h"
+#include "cli/Options.h"
 #include "cli/SimOptions.h"
 #include "cli/StoreCli.h"
 
@@ -41,13 +41,11 @@ qint64 csvBytesEstimate(const sim::ImuModel &model, double seconds)
 
 /// The same recording into the lab database instead of CSV; prints the new recording's id.
 int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, sim::VirtualImu &imu,
-                      const sim::PoseSequence &seq, std::uint64_t seed, QTextStream &err)
+                      const sim::PoseSequence &seq, std::uint64_t seed, const Messages &messages)
 {
     store::OpenOptions creating;
     creating.create = true;
-    auto c = storecli::open(p, QStringLiteral("simulate"), err, creating);
-    if (!c)
-        return Failed;
+    auto c = storecli::open(p, messages, creating);
     QString error;
     const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     store::Recording r;
@@ -64,23 +62,17 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
                 {QStringLiteral("tilt_deg"), p.value(QStringLiteral("tilt")).toDouble()},
                 {QStringLiteral("overrides"), p.values(QStringLiteral("set")).join(QLatin1Char(' '))}};
     store::RecordingRepository recordings(c->db(), store::defaultActor());
-    if (!unit || !recordings.create(r, &error)) {
-        err << QStringLiteral("imulab-cli simulate: %1").arg(error) << '\n';
-        return Failed;
-    }
+    if (!unit || !recordings.create(r, &error))
+        throw Failure{error};
     store::WriterOptions options;
     options.durable = false; // re-creatable from the seed
     store::RecordingWriter writer(c->path(), r.id, options);
-    if (!writer.start(&error)) {
-        err << QStringLiteral("imulab-cli simulate: %1").arg(error) << '\n';
-        return Failed;
-    }
+    if (!writer.start(&error))
+        throw Failure{error};
     const auto blockPeriods = static_cast<std::size_t>(std::ceil(model.sampleRate));
     sim::runSequence(imu, seq, blockPeriods, [&](const SampleBlock &b) { return writer.append(b); });
-    if (!writer.finish(&error)) {
-        err << QStringLiteral("imulab-cli simulate: %1").arg(error) << '\n';
-        return Failed;
-    }
+    if (!writer.finish(&error))
+        throw Failure{error};
     // Label each position of a sequence, as the six-position analysis will look for them.
     double t = 0;
     for (std::size_t i = 0; i < seq.dwells.size(); ++i) {
@@ -88,30 +80,22 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
             t += std::llround(seq.transition * model.sampleRate) / model.sampleRate;
         const double length = std::llround(seq.dwells[i].duration * model.sampleRate) / model.sampleRate;
         store::Segment s{0, r.id, t, t + length, sim::faceName(seq.dwells[i].pose.up), QStringLiteral("position")};
-        if (seq.dwells.size() > 1 && !recordings.addSegment(s, &error)) {
-            err << QStringLiteral("imulab-cli simulate: %1").arg(error) << '\n';
-            return Failed;
-        }
+        if (seq.dwells.size() > 1 && !recordings.addSegment(s, &error))
+            throw Failure{error};
         t += length;
     }
     const auto stored = recordings.byId(r.id);
-    err << tr("imulab-cli simulate: %1 (%2 dropped) of unit %3 stored as recording %4 in %5")
-               .arg(samplesText(stored ? stored->sampleCount : 0))
-               .arg(imu.samplesDropped())
-               .arg(unit->serial)
-               .arg(r.id)
-               .arg(c->path())
-        << '\n';
+    messages.say(tr("%1 (%2 dropped) of unit %3 stored as recording %4 in %5")
+                     .arg(samplesText(stored ? stored->sampleCount : 0))
+                     .arg(imu.samplesDropped())
+                     .arg(unit->serial)
+                     .arg(r.id)
+                     .arg(c->path()));
     std::printf("%lld\n", static_cast<long long>(r.id));
     return Ok;
 }
-} // namespace
 
-QString SimulateCommand::summary() const { return tr("Write a recording of the virtual IMU as CSV"); }
-
-QString SimulateCommand::synopsis() const { return simOptionsSynopsis() + QStringLiteral(" [-o FILE | --unit SERIAL [--db FILE]]"); }
-
-QString SimulateCommand::details() const
+QString details()
 {
     return tr("Output: CSV with header t,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z (plus temp when the unit "
               "models temperature), in s, m/s², rad/s and °C, one row per sample that reached the host "
@@ -123,19 +107,16 @@ QString SimulateCommand::details() const
               "         imulab-cli simulate --unit AIS-0042 --db lab.sqlite --duration 12h --seed 7");
 }
 
-void SimulateCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
     addSimOptions(p, QStringLiteral("60s"));
-    p.addOption({{QStringLiteral("o"), QStringLiteral("output")}, tr("Write to FILE instead of standard output."), tr("FILE")});
+    p.addOption(outputOption());
     p.addOption({QStringLiteral("unit"), tr("Store the recording in the lab database for the unit with this serial."), tr("SERIAL")});
     storecli::addDatabaseOption(p);
 }
 
-int SimulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
-    if (!p.positionalArguments().isEmpty())
-        throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
-
     const SimSetup setup = parseSimOptions(p);
     const auto *model = &setup.model;
     const auto &env = setup.env;
@@ -143,12 +124,12 @@ int SimulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
     const auto seed = setup.seed;
 
     if (p.isSet(QStringLiteral("db")) && !p.isSet(QStringLiteral("unit")))
-        throw UsageError{tr("--db needs --unit SERIAL")};
+        throw Failure::usage(tr("--db needs --unit SERIAL"));
     if (p.isSet(QStringLiteral("unit"))) {
         if (p.isSet(QStringLiteral("output")))
-            throw UsageError{tr("give -o FILE or --unit SERIAL, not both")};
+            throw Failure::usage(tr("give -o FILE or --unit SERIAL, not both"));
         sim::VirtualImu imu(*model, env, seed);
-        return simulateIntoStore(p, *model, imu, seq, seed, err);
+        return simulateIntoStore(p, *model, imu, seq, seed, messages);
     }
 
     const QString path = p.value(QStringLiteral("output"));
@@ -156,37 +137,46 @@ int SimulateCommand::run(const QCommandLineParser &p, QTextStream &err) const
     target.expectedBytes = csvBytesEstimate(*model, seq.totalDuration());
     QString error;
     const auto output = platform::OutputFile::open(path, target, &error);
-    if (!output) {
-        err << tr("imulab-cli simulate: %1").arg(error) << '\n';
-        return Failed;
-    }
+    if (!output)
+        throw Failure{error};
 
     QElapsedTimer timer;
     timer.start();
     sim::VirtualImu imu(*model, env, seed);
-    io::CsvSampleWriter writer(output->stream(), model->temperature.enabled);
-    const auto blockPeriods = static_cast<std::size_t>(std::ceil(model->sampleRate)); // one second
-    sim::runSequence(imu, seq, blockPeriods, [&](const SampleBlock &b) { return writer.write(b); });
-    writer.flush();
-    if (!writer.ok() || !output->commit(&error)) {
-        err << tr("imulab-cli simulate: %1 after %2 rows%3")
-                   .arg(writer.ok() ? error : tr("cannot write %1: %2").arg(output->displayName(), writer.errorString()))
-                   .arg(writer.rowsWritten())
-                   .arg(output->failureNote())
-            << '\n';
-        return Failed;
-    }
-    err << tr("imulab-cli simulate: %1 (%2 dropped), %3 at %4 Hz, preset %5%6, seed %7, %8 in %9 s")
-               .arg(samplesText(qint64(writer.rowsWritten())))
-               .arg(imu.samplesDropped())
-               .arg(units::formatDuration(seq.totalDuration()))
-               .arg(model->sampleRate)
-               .arg(model->name, p.isSet(QStringLiteral("damaged")) ? tr(" (damaged)") : QString())
-               .arg(seed)
-               .arg(path.isEmpty() ? tr("to standard output") : path)
-               .arg(timer.elapsed() / 1000.0, 0, 'f', 2)
-        << '\n';
+    std::uint64_t rows = 0;
+    QString writeError;
+    {
+        io::CsvSampleWriter writer(output->stream(), model->temperature.enabled);
+        const auto blockPeriods = static_cast<std::size_t>(std::ceil(model->sampleRate)); // one second
+        sim::runSequence(imu, seq, blockPeriods, [&](const SampleBlock &b) { return writer.write(b); });
+        writer.flush();
+        rows = writer.rowsWritten();
+        if (!writer.ok())
+            writeError = tr("cannot write %1: %2").arg(output->displayName(), writer.errorString());
+    } // gone before commit() closes the stream: its destructor flushes
+    if (!writeError.isEmpty() || !output->commit(&error))
+        throw Failure{tr("%1 after %2 rows%3").arg(writeError.isEmpty() ? error : writeError).arg(rows).arg(output->failureNote())};
+    messages.say(tr("%1 (%2 dropped), %3 at %4 Hz, preset %5%6, seed %7, %8 in %9 s")
+                     .arg(samplesText(qint64(rows)))
+                     .arg(imu.samplesDropped())
+                     .arg(units::formatDuration(seq.totalDuration()))
+                     .arg(model->sampleRate)
+                     .arg(model->name, p.isSet(QStringLiteral("damaged")) ? tr(" (damaged)") : QString())
+                     .arg(seed)
+                     .arg(path.isEmpty() ? tr("to standard output") : path)
+                     .arg(timer.elapsed() / 1000.0, 0, 'f', 2));
     return Ok;
+}
+
+} // namespace
+
+/// `imulab-cli simulate`: a recording of the virtual IMU as CSV, or into the lab database.
+std::unique_ptr<Command> simulateCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("simulate"), tr("Write a recording of the virtual IMU as CSV"),
+                       simOptionsSynopsis() + QStringLiteral(" [-o FILE | --unit SERIAL [--db FILE]]")},
+        Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

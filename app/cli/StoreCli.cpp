@@ -1,13 +1,12 @@
 #include "cli/StoreCli.h"
 
+#include "cli/Options.h"
 #include "platform/OutputFile.h"
+#include "text/Numbers.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
-
-#include <charconv>
-#include <cstdio>
 
 namespace imulab::cli::storecli {
 
@@ -19,10 +18,7 @@ QString csvField(const QJsonValue &v)
 {
     QString text;
     if (v.isDouble()) {
-        const double d = v.toDouble();
-        char buf[32];
-        const auto r = std::to_chars(buf, buf + sizeof buf, d);
-        text = QString::fromLatin1(buf, static_cast<int>(r.ptr - buf));
+        text = text::shortest(v.toDouble());
     } else if (v.isBool()) {
         text = v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     } else if (!v.isNull() && !v.isUndefined()) {
@@ -64,7 +60,7 @@ store::OpenOptions existingDatabase()
     return o;
 }
 
-std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const QString &command, QTextStream &err,
+std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const Messages &messages,
                                         const store::OpenOptions &options, store::OpenReport *reportOut)
 {
     QString error;
@@ -72,33 +68,28 @@ std::unique_ptr<store::Connection> open(const QCommandLineParser &parser, const 
     store::OpenReport &report = reportOut ? *reportOut : local;
     auto c = store::Connection::open(databasePath(parser), options, &error, &report);
     if (!c)
-        err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
-    else if (report.created && !reportOut) // a caller that asks for the report says it when it is true
-        err << tr("imulab-cli %1: created new lab database %2").arg(command, c->path()) << '\n';
+        throw Failure{error};
+    if (report.created && !reportOut) // a caller that asks for the report says it when it is true
+        messages.say(tr("created new lab database %1").arg(c->path()));
     return c;
 }
 
-bool writeOutput(const QString &path, const QByteArray &bytes, const QString &command, QTextStream &err)
+void writeOutput(const QString &path, const QByteArray &bytes)
 {
-    QString error;
-    if (platform::OutputFile::writeAll(path, bytes, &error))
-        return true;
-    err << QStringLiteral("imulab-cli %1: %2").arg(command, error) << '\n';
-    return false;
+    if (QString error; !platform::OutputFile::writeAll(path, bytes, &error))
+        throw Failure{error};
 }
 
-QString format(const QCommandLineParser &parser)
+Format format(const QCommandLineParser &parser)
 {
-    const QString f = parser.value(QStringLiteral("format"));
-    if (f != QLatin1String("csv") && f != QLatin1String("json"))
-        throw UsageError{tr("--format: '%1' is not csv or json").arg(f)};
-    return f;
+    const QString f = choiceOption(parser, QStringLiteral("format"), {QStringLiteral("csv"), QStringLiteral("json")});
+    return f == QLatin1String("json") ? Format::Json : Format::Csv;
 }
 
-bool printRows(const QString &format, const QStringList &columns, const std::vector<QJsonObject> &rows)
+bool printRows(Format format, const QStringList &columns, const std::vector<QJsonObject> &rows)
 {
     QByteArray out;
-    if (format == QLatin1String("json")) {
+    if (format == Format::Json) {
         QJsonArray array;
         for (const auto &r : rows)
             array.append(r);
@@ -122,7 +113,7 @@ qint64 idOption(const QCommandLineParser &parser, const QString &option)
     bool ok = false;
     const qint64 id = parser.value(option).toLongLong(&ok);
     if (!ok || id <= 0)
-        throw UsageError{tr("--%1: '%2' is not an id (a positive integer)").arg(option, parser.value(option))};
+        throw Failure::usage(tr("--%1: '%2' is not an id (a positive integer)").arg(option, parser.value(option)));
     return id;
 }
 

@@ -23,40 +23,28 @@ void addStoredRecordingOptions(QCommandLineParser &p)
 
 bool wantsStoredRecording(const QCommandLineParser &p) { return p.isSet(QStringLiteral("recording")); }
 
-std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &p, QString *error, ChannelMask want)
+StoredRecording loadStoredRecording(const QCommandLineParser &p, ChannelMask want)
 {
     const qint64 id = storecli::idOption(p, QStringLiteral("recording"));
     const QString db = storecli::databasePath(p);
-    if (!QFileInfo::exists(db)) {
-        if (error)
-            *error = tr("%1: no such lab database").arg(db);
-        return std::nullopt;
-    }
+    if (!QFileInfo::exists(db))
+        throw Failure{tr("%1: no such lab database").arg(db)};
     // Open the file first: an error about it names it once, not after "recording N in FILE" again.
     QString why;
     store::OpenOptions readOnly;
     readOnly.create = readOnly.migrate = readOnly.recover = false;
     const auto c = store::Connection::open(db, readOnly, &why);
-    if (!c) {
-        if (error)
-            *error = why;
-        return std::nullopt;
-    }
+    if (!c)
+        throw Failure{why};
     StoredRecording r;
     r.description = tr("recording %1 in %2").arg(id).arg(db);
     auto samples = store::readRecording(db, id, &why, &r.sampleRate, want);
-    if (!samples) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(r.description, why);
-        return std::nullopt;
-    }
+    if (!samples)
+        throw Failure{QStringLiteral("%1: %2").arg(r.description, why)};
     r.samples = std::move(*samples);
     r.segments = store::RecordingRepository(c->db(), store::defaultActor()).segments(id, &why);
-    if (!why.isEmpty()) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(r.description, why);
-        return std::nullopt;
-    }
+    if (!why.isEmpty())
+        throw Failure{QStringLiteral("%1: %2").arg(r.description, why)};
     return r;
 }
 

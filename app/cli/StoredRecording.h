@@ -6,7 +6,6 @@
 #include <QCommandLineParser>
 #include <QString>
 
-#include <optional>
 #include "store/RecordingReader.h"
 
 #include <vector>
@@ -27,9 +26,8 @@ struct StoredRecording
 void addStoredRecordingOptions(QCommandLineParser &parser);
 /// True when the command line names a stored recording (then no INPUT file may be given).
 bool wantsStoredRecording(const QCommandLineParser &parser);
-/// Reads it (only the channels `want` names); on failure a one-line reason naming the database and
-/// the recording.
-std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &parser, QString *error,
-                                                   ChannelMask want = store::RecordingReader::kEverything);
+/// Reads it (only the channels `want` names); throws Failure with a one-line reason naming the
+/// database and the recording.
+StoredRecording loadStoredRecording(const QCommandLineParser &parser, ChannelMask want = store::RecordingReader::kEverything);
 
 } // namespace imulab::cli

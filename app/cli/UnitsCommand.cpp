@@ -1,59 +1,53 @@
-#include "cli/UnitsCommand.h"
-
-#include "cli/StoreCli.h"
+#include "cli/Commands.h"
+#include "cli/Listing.h"
 #include "store/UnitRepository.h"
 
 #include <QCoreApplication>
+
+#include <algorithm>
 
 namespace imulab::cli {
 
 namespace {
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::UnitsCommand", s); }
+
+std::vector<store::Unit> list(const QCommandLineParser &p, const Messages &messages)
+{
+    const auto c = storecli::open(p, messages);
+    QString error;
+    auto units = store::UnitRepository(c->db(), store::defaultActor()).all(&error);
+    if (!error.isEmpty())
+        throw Failure{error};
+    if (p.isSet(QStringLiteral("serial"))) {
+        const QString part = p.value(QStringLiteral("serial"));
+        units.erase(std::remove_if(units.begin(), units.end(),
+                                   [&](const store::Unit &u) { return !u.serial.contains(part, Qt::CaseInsensitive); }),
+                    units.end());
+    }
+    return units;
+}
 } // namespace
 
-QString UnitsCommand::summary() const { return tr("List the units under test"); }
-QString UnitsCommand::synopsis() const { return tr("[--db FILE] [--serial TEXT] [--format csv|json]"); }
-QString UnitsCommand::details() const
+/// `imulab-cli units`: the units under test, as CSV or JSON.
+std::unique_ptr<Command> unitsCommand()
 {
-    return tr("Columns: id, serial, model, manufacturer, accel_range (m/s²), gyro_range (rad/s), notes, created, updated.\n"
-              "--serial keeps the units whose serial number contains TEXT.\n\n"
-              "Example: imulab-cli units --format json");
-}
-
-void UnitsCommand::addOptions(QCommandLineParser &p) const
-{
-    storecli::addDatabaseOption(p);
-    storecli::addFormatOption(p);
-    p.addOption({QStringLiteral("serial"), tr("Only units whose serial contains TEXT."), tr("TEXT")});
-}
-
-int UnitsCommand::run(const QCommandLineParser &p, QTextStream &err) const
-{
-    if (!p.positionalArguments().isEmpty())
-        throw UsageError{tr("unexpected argument '%1'").arg(p.positionalArguments().first())};
-    const QString format = storecli::format(p);
-    auto c = storecli::open(p, name(), err);
-    if (!c)
-        return Failed;
-    QString error;
-    const auto units = store::UnitRepository(c->db(), store::defaultActor()).all(&error);
-    if (!error.isEmpty()) {
-        err << QStringLiteral("imulab-cli units: %1").arg(error) << '\n';
-        return Failed;
-    }
-    std::vector<QJsonObject> rows;
-    for (const auto &u : units) {
-        if (p.isSet(QStringLiteral("serial")) && !u.serial.contains(p.value(QStringLiteral("serial")), Qt::CaseInsensitive))
-            continue;
-        QJsonObject o{{"id", u.id}, {"serial", u.serial}, {"model", u.model}, {"manufacturer", u.manufacturer},
-                      {"notes", u.notes}, {"created", u.createdAt}, {"updated", u.updatedAt}};
-        o.insert(QStringLiteral("accel_range"), u.accelRange ? QJsonValue(*u.accelRange) : QJsonValue());
-        o.insert(QStringLiteral("gyro_range"), u.gyroRange ? QJsonValue(*u.gyroRange) : QJsonValue());
-        rows.push_back(o);
-    }
-    storecli::printRows(format, {"id", "serial", "model", "manufacturer", "accel_range", "gyro_range", "notes", "created", "updated"},
-                        rows);
-    return Ok;
+    using U = store::Unit;
+    return listing<U>({QStringLiteral("units"), tr("List the units under test"), tr("[--db FILE] [--serial TEXT] [--format csv|json]")},
+                      {{{"id", {}, &U::id},
+                        {"serial", {}, &U::serial},
+                        {"model", {}, &U::model},
+                        {"manufacturer", {}, &U::manufacturer},
+                        {"accel_range", QStringLiteral("m/s²"), &U::accelRange},
+                        {"gyro_range", QStringLiteral("rad/s"), &U::gyroRange},
+                        {"notes", {}, &U::notes},
+                        {"created", {}, &U::createdAt},
+                        {"updated", {}, &U::updatedAt}},
+                       tr("--serial keeps the units whose serial number contains TEXT.\n\n"
+                          "Example: imulab-cli units --format json"),
+                       [](QCommandLineParser &p) {
+                           p.addOption({QStringLiteral("serial"), tr("Only units whose serial contains TEXT."), tr("TEXT")});
+                       },
+                       list});
 }
 
 } // namespace imulab::cli

@@ -109,11 +109,12 @@ int run(QCoreApplication &app, QTextStream &out, QTextStream &err)
         err << tr("imulab-cli: unknown command '%1'; 'imulab-cli help' lists them").arg(name) << '\n';
         return Usage;
     }
+    Messages messages(err, name);
     try {
-        return command->execute(args, err);
-    } catch (const UsageError &e) {
-        err << QStringLiteral("imulab-cli %1: %2").arg(name, e.message) << '\n';
-        return Usage;
+        return command->execute(args, messages);
+    } catch (const Failure &f) {
+        messages.say(f.message);
+        return f.code;
     }
 }
 

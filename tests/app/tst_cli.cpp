@@ -1,6 +1,7 @@
 // Runs the real imulab-cli executable: exit codes, stdout/stderr contracts, the simulate output.
 #include "TestSupport.h"
 
+#include <QMap>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -55,6 +56,27 @@ private Q_SLOTS:
         QCOMPARE(r.code, 2);
         QCOMPARE(lineCount(r.err), 1);
         QVERIFY(r.out.isEmpty());
+    }
+
+    void everyCommandRefusesAStrayArgumentByName()
+    {
+        // Each command with the positional arguments it takes, then one more.
+        const QMap<QString, QStringList> takes{{"simulate", {}},        {"allan", {"in.csv"}}, {"calibrate", {"in.csv"}},
+                                               {"db", {"info"}},        {"units", {}},         {"sessions", {}},
+                                               {"recordings", {}},      {"export", {}},        {"import", {"in.csv"}},
+                                               {"convert", {"in.bin"}}, {"emulate", {}},       {"record", {}}};
+        QStringList listed;
+        for (const QString &line : cli({QStringLiteral("help")}).out.split(QLatin1Char('\n')))
+            if (line.startsWith(QLatin1String("  ")) && !line.startsWith(QLatin1String("  help ")))
+                listed << line.simplified().section(QLatin1Char(' '), 0, 0);
+        QCOMPARE(listed.size(), takes.size()); // a new command is added to this table
+        for (const QString &command : listed) {
+            QVERIFY2(takes.contains(command), qPrintable(command));
+            const Run r = cli(QStringList{command} + takes[command] + QStringList{QStringLiteral("stray")});
+            QCOMPARE(r.code, 2);
+            QCOMPARE(r.err, QStringLiteral("imulab-cli %1: unexpected argument 'stray'\n").arg(command));
+            QVERIFY(r.out.isEmpty());
+        }
     }
 
     void simulateWritesSiCsvForTheDuration()

@@ -14,6 +14,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QTemporaryDir>
 #include <QTest>
@@ -136,6 +137,37 @@ private Q_SLOTS:
         QCOMPARE(rec.value(QStringLiteral("samples")).toInt(), 200);
         QCOMPARE(rec.value(QStringLiteral("rate")).toDouble(), 100.0);
         QCOMPARE(rec.value(QStringLiteral("source")).toString(), QStringLiteral("import"));
+    }
+
+    void everyListedColumnIsInTheHelpAndTheReverse()
+    {
+        const QString lab = db("columns.sqlite");
+        QCOMPARE(cli({"simulate", "--db", lab, "--unit", "C-1", "--duration", "1s"}).code, 0);
+        {
+            QString error;
+            QVERIFY2(imulab::test::putRecordingsInNewSession(lab, QStringLiteral("C-1"), &error), qPrintable(error));
+        }
+        for (const char *listing : {"units", "sessions", "recordings"}) {
+            // "Columns: id, rate (Hz), steps (CSV: ...; JSON: ...)." names each column once, with notes in brackets.
+            const QString help = cli({"help", listing}).out;
+            const qsizetype at = help.indexOf(QLatin1String("\nColumns: "));
+            QVERIFY2(at >= 0, listing);
+            QString line = help.mid(at + 10, help.indexOf(QLatin1Char('\n'), at + 1) - at - 10);
+            QVERIFY2(line.endsWith(QLatin1Char('.')), qPrintable(line));
+            line.chop(1);
+            line.remove(QRegularExpression(QStringLiteral(R"( \([^)]*\))")));
+            const QStringList named = line.split(QStringLiteral(", "));
+
+            const Run csv = cli({listing, "--db", lab});
+            QCOMPARE(csv.code, 0);
+            QCOMPARE(csv.out.section(QStringLiteral("\r\n"), 0, 0).split(QLatin1Char(',')), named);
+            const Run json = cli({listing, "--db", lab, "--format", "json"});
+            const QJsonArray rows = QJsonDocument::fromJson(json.out.toUtf8()).array();
+            QCOMPARE(rows.size(), 1);
+            QStringList keys = rows[0].toObject().keys(), sorted = named;
+            sorted.sort();
+            QCOMPARE(keys, sorted);
+        }
     }
 
     void aSessionExportedFromOneLabImportsIntoAnother()
