@@ -1,5 +1,5 @@
-#include "cli/AllanCommand.h"
-
+#include "cli/Commands.h"
+#include "cli/Options.h"
 #include "cli/StoreCli.h"
 
 #include "analysis/allan/AllanAnalysis.h"
@@ -10,6 +10,7 @@
 #include "analysis/allan/TimeBase.h"
 #include "imulab/version.h"
 #include "cli/StoredRecording.h"
+#include "text/Numbers.h"
 #include "text/TextTable.h"
 
 #include <QCoreApplication>
@@ -20,7 +21,6 @@
 #include <QJsonObject>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -35,14 +35,8 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::All
 /// Files beyond this are read one column at a time, so a 24-hour 1 kHz log never sits in memory whole.
 constexpr qint64 kWholeFileLimit = 512ll << 20;
 
-QString number(double v)
-{
-    if (!std::isfinite(v))
-        return QStringLiteral("nan");
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return QString::fromLatin1(buf, int(r.ptr - buf));
-}
+/// Every result not finite ("-nan", "inf") reads as "nan".
+QString number(double v) { return std::isfinite(v) ? text::shortest(v) : QStringLiteral("nan"); }
 
 
 QString alphaSourceName(AlphaSource s)
@@ -76,29 +70,21 @@ using ColumnResult = ChannelResult;
 Settings parseSettings(const QCommandLineParser &p)
 {
     Settings s;
-    const QStringList pos = p.positionalArguments();
-    if (wantsStoredRecording(p)) {
-        if (!pos.isEmpty())
-            throw UsageError{tr("give an INPUT file or --recording, not both")};
-    } else if (pos.size() != 1) {
-        throw UsageError{pos.isEmpty() ? tr("missing INPUT file (or --db FILE --recording ID)")
-                                       : tr("one INPUT file only, got %1").arg(pos.size())};
-    } else {
-        s.input = pos.first();
-    }
+    if (!wantsStoredRecording(p))
+        s.input = p.positionalArguments().first();
     if (p.isSet(QStringLiteral("columns")))
         s.columns = p.value(QStringLiteral("columns")).split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (p.isSet(QStringLiteral("rate")) && p.isSet(QStringLiteral("tau0")))
-        throw UsageError{tr("give --rate or --tau0, not both")};
+        throw Failure::usage(tr("give --rate or --tau0, not both"));
     // 1 ns … 31 years: beyond, τ² and the phase sums under- or overflow into nan.
     constexpr double kLow = 1e-9, kHigh = 1e9;
     auto positive = [&](const QString &opt) {
         bool ok = false;
         const double v = p.value(opt).toDouble(&ok);
         if (!ok || !std::isfinite(v) || v <= 0)
-            throw UsageError{tr("--%1: '%2' is not a positive number").arg(opt, p.value(opt))};
+            throw Failure::usage(tr("--%1: '%2' is not a positive number").arg(opt, p.value(opt)));
         if (v < kLow || v > kHigh)
-            throw UsageError{tr("--%1: '%2' is outside %3 … %4").arg(opt, p.value(opt)).arg(kLow).arg(kHigh)};
+            throw Failure::usage(tr("--%1: '%2' is outside %3 … %4").arg(opt, p.value(opt)).arg(kLow).arg(kHigh));
         return v;
     };
     if (p.isSet(QStringLiteral("rate")))
@@ -107,19 +93,19 @@ Settings parseSettings(const QCommandLineParser &p)
         s.tau0 = positive(QStringLiteral("tau0"));
     const QString data = p.value(QStringLiteral("data"));
     if (data != QLatin1String("rate") && data != QLatin1String("phase"))
-        throw UsageError{tr("--data must be rate or phase, got '%1'").arg(data)};
+        throw Failure::usage(tr("--data must be rate or phase, got '%1'").arg(data));
     s.phase = data == QLatin1String("phase");
 
     s.analysis.estimators.clear();
     for (const auto &name : p.value(QStringLiteral("estimators")).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
         const auto e = parseEstimator(name);
         if (!e)
-            throw UsageError{tr("--estimators: unknown estimator '%1' (adev, oadev, mdev, tdev, hdev, ohdev, totdev)").arg(name)};
+            throw Failure::usage(tr("--estimators: unknown estimator '%1' (adev, oadev, mdev, tdev, hdev, ohdev, totdev)").arg(name));
         if (std::find(s.analysis.estimators.begin(), s.analysis.estimators.end(), *e) == s.analysis.estimators.end())
             s.analysis.estimators.push_back(*e);
     }
     if (s.analysis.estimators.empty())
-        throw UsageError{tr("--estimators: none given")};
+        throw Failure::usage(tr("--estimators: none given"));
 
     s.fit = p.isSet(QStringLiteral("fit"));
     const QString taus = p.isSet(QStringLiteral("taus")) ? p.value(QStringLiteral("taus"))
@@ -127,7 +113,7 @@ Settings parseSettings(const QCommandLineParser &p)
     QString error;
     const auto grid = TauGrid::parse(taus, &error);
     if (!grid)
-        throw UsageError{QStringLiteral("--taus: ") + error};
+        throw Failure::usage(QStringLiteral("--taus: ") + error);
     s.analysis.grid = *grid;
 
     s.ci = p.isSet(QStringLiteral("ci")) || p.isSet(QStringLiteral("ci-level"));
@@ -137,7 +123,7 @@ Settings parseSettings(const QCommandLineParser &p)
         if (ok && level > 1 && level < 100)
             level /= 100; // "--ci 95" means 95 %
         if (!ok || !(level > 0 && level < 1))
-            throw UsageError{tr("--ci: '%1' is not a confidence level such as 0.683 or 95").arg(p.value(QStringLiteral("ci-level")))};
+            throw Failure::usage(tr("--ci: '%1' is not a confidence level such as 0.683 or 95").arg(p.value(QStringLiteral("ci-level"))));
         s.analysis.confidenceLevel = level;
     }
     // The fit weights every τ by its EDF, so it needs the noise identification and intervals too.
@@ -150,31 +136,25 @@ Settings parseSettings(const QCommandLineParser &p)
         bool ok = false;
         s.c = p.value(QStringLiteral("c")).toDouble(&ok);
         if (!ok || !(s.c > 1))
-            throw UsageError{tr("--c: '%1' must be a number greater than 1").arg(p.value(QStringLiteral("c")))};
+            throw Failure::usage(tr("--c: '%1' must be a number greater than 1").arg(p.value(QStringLiteral("c"))));
     }
     const QString format = p.value(QStringLiteral("format"));
     if (format != QLatin1String("csv") && format != QLatin1String("json"))
-        throw UsageError{tr("--format must be csv or json, got '%1'").arg(format)};
+        throw Failure::usage(tr("--format must be csv or json, got '%1'").arg(format));
     s.json = format == QLatin1String("json");
     s.output = p.value(QStringLiteral("output"));
     return s;
 }
 
-/// The failure of an input file: "FILE[:LINE]: what", exit 1.
-struct InputError
-{
-    QString message;
-};
-
 /// τ0 and the gap check by the one rule the GUI follows too (allan::timeBase); a gap is a warning.
-double checkedTau0(const QString &source, const std::vector<TimeRun> &runs, double nominalPeriod, QTextStream &err)
+double checkedTau0(const QString &source, const std::vector<TimeRun> &runs, double nominalPeriod, const Messages &messages)
 {
     QString why;
     const auto base = timeBase(runs, nominalPeriod, &why);
     if (!base)
-        throw InputError{QStringLiteral("%1: %2").arg(source, why)};
+        throw Failure{QStringLiteral("%1: %2").arg(source, why)};
     if (const QString warning = gapWarning(source, *base); !warning.isEmpty())
-        err << tr("imulab-cli allan: warning: %1").arg(warning) << '\n';
+        messages.say(tr("warning: %1").arg(warning));
     return base->tau0;
 }
 
@@ -186,25 +166,25 @@ text::TextTable read(const QString &path, const QStringList &keep, std::size_t m
     o.maxRows = maxRows;
     auto t = text::readTextTable(path, o, &error);
     if (!t)
-        throw InputError{error};
+        throw Failure{error};
     return std::move(*t);
 }
 
 /// τ0 from the time column by the one rule (allan::timeBase); the time must increase, and where
 /// it does not is named by line. Gaps are reported, not hidden.
-double tau0FromTime(const text::TextTable &t, int timeColumn, QTextStream &err)
+double tau0FromTime(const text::TextTable &t, int timeColumn, const Messages &messages)
 {
     const auto &c = t.columns[std::size_t(timeColumn)];
     if (!c.numeric)
-        throw InputError{tr("%1: the time column '%2' is not numeric").arg(t.path, c.name)};
+        throw Failure{tr("%1: the time column '%2' is not numeric").arg(t.path, c.name)};
     const auto &v = c.values;
     if (v.size() < 2)
-        throw InputError{tr("%1: too few rows to tell the sample rate").arg(t.path)};
+        throw Failure{tr("%1: too few rows to tell the sample rate").arg(t.path)};
     for (std::size_t i = 1; i < v.size(); ++i)
         if (!(v[i] > v[i - 1]))
-            throw InputError{tr("%1:%2: time does not increase (%3 after %4)")
+            throw Failure{tr("%1:%2: time does not increase (%3 after %4)")
                                  .arg(t.path).arg(t.lineOfRow[i]).arg(number(v[i]), number(v[i - 1]))};
-    return checkedTau0(t.path, runsOfTimes(v), 0, err);
+    return checkedTau0(t.path, runsOfTimes(v), 0, messages);
 }
 
 ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<double> values, double tau0)
@@ -217,7 +197,7 @@ ColumnResult analyseColumn(const Settings &s, const QString &name, std::vector<d
     QString error;
     auto c = analyseChannel(s.input, name, std::move(values), tau0, settings, &error);
     if (!c)
-        throw InputError{error};
+        throw Failure{error};
     return std::move(*c);
 }
 
@@ -291,15 +271,13 @@ QByteArray renderCsv(const Settings &s, const std::vector<ColumnResult> &columns
     return out.toUtf8();
 }
 
-int writeOutput(const Settings &s, const std::vector<ColumnResult> &results, double tau0, QTextStream &err)
+int writeOutput(const Settings &s, const std::vector<ColumnResult> &results, double tau0)
 {
-    const QByteArray text = s.json ? renderJson(s, results, tau0) : renderCsv(s, results);
-    return storecli::writeOutput(s.output, text, QStringLiteral("allan"), err) ? Ok : Failed;
+    storecli::writeOutput(s.output, s.json ? renderJson(s, results, tau0) : renderCsv(s, results));
+    return Ok;
 }
 
-} // namespace
-
-QStringList AllanCommand::normalizeArguments(const QStringList &args) const
+QStringList normalizeArguments(const QStringList &args)
 {
     QStringList out;
     for (int i = 0; i < args.size(); ++i) {
@@ -320,18 +298,7 @@ QStringList AllanCommand::normalizeArguments(const QStringList &args) const
     return out;
 }
 
-QString AllanCommand::summary() const
-{
-    return tr("Allan-family deviations with confidence intervals and IEEE 952 noise coefficients");
-}
-
-QString AllanCommand::synopsis() const
-{
-    return tr("(INPUT | --db FILE --recording ID) [--columns a,b|1,2] [--rate HZ | --tau0 S] [--data rate|phase] [--estimators oadev,mdev,...] "
-              "[--taus octave|decade|all|N|t1,t2,...] [--ci [LEVEL]] [--fit] [--c FACTOR] [--format csv|json] [-o FILE]");
-}
-
-QString AllanCommand::details() const
+QString details()
 {
     return tr("INPUT is a text table: comma, semicolon, tab or whitespace separated, '#' comments, an optional "
               "header row. Without a header, columns are numbered from 1. A column named t or time gives the "
@@ -364,9 +331,8 @@ QString AllanCommand::details() const
               "Example: imulab-cli allan static_12h.csv --columns acc_x,acc_y,acc_z --fit --format json");
 }
 
-void AllanCommand::addOptions(QCommandLineParser &p) const
+void addOptions(QCommandLineParser &p)
 {
-    p.addPositionalArgument(QStringLiteral("INPUT"), tr("Text table to analyse."));
     p.addOptions({
         {QStringLiteral("columns"), tr("Columns to analyse, by name or 1-based position."), tr("LIST")},
         {QStringLiteral("rate"), tr("Sample rate in Hz."), tr("HZ")},
@@ -379,114 +345,122 @@ void AllanCommand::addOptions(QCommandLineParser &p) const
         {QStringLiteral("fit"), tr("Fit the IEEE 952 five-term noise model.")},
         {QStringLiteral("c"), tr("Bias-instability region factor (default √2)."), tr("FACTOR")},
         {QStringLiteral("format"), tr("csv (default) or json."), tr("FORMAT"), QStringLiteral("csv")},
-        {{QStringLiteral("o"), QStringLiteral("output")}, tr("Write to FILE instead of standard output."), tr("FILE")},
+        outputOption(),
     });
     addStoredRecordingOptions(p);
 }
 
-int AllanCommand::run(const QCommandLineParser &p, QTextStream &err) const
+int run(const QCommandLineParser &p, Messages &messages)
 {
     Settings s = parseSettings(p);
-    try {
-        if (wantsStoredRecording(p)) {
-            // Only the channels asked for are read (by default the motion channels the recording
-            // has), each straight into the array the analysis keeps.
-            std::vector<int> channels;
-            ChannelMask mask = s.columns.isEmpty() ? kMotionChannels : 0;
-            for (const auto &name : s.columns) {
-                const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
-                if (c < 0)
-                    throw UsageError{tr("--columns: no channel '%1' (acc_x … gyro_z, temp)").arg(name)};
-                channels.push_back(c);
-                mask |= valueChannelBit(c);
-            }
-            QString error;
-            auto stored = loadStoredRecording(p, &error, mask);
-            if (!stored)
-                throw InputError{error};
-            s.input = stored->description;
-            std::vector<TimeRun> runs;
-            for (const auto &span : stored->spans)
-                runs.push_back({span.t0, span.t1, span.n});
-            const double tau0 = checkedTau0(s.input, runs, s.tau0 ? *s.tau0 : 1.0 / stored->sampleRate, err);
-            if (s.columns.isEmpty())
-                for (int c = 0; c < 6; ++c)
-                    if (!stored->samples.values(c).empty())
-                        channels.push_back(c);
-            std::vector<ColumnResult> results;
-            for (int c : channels) {
-                auto &values = stored->samples.values(c);
-                if (values.empty()) // a channel the recording does not have (or named twice)
-                    throw InputError{tr("%1: no samples of channel '%2'").arg(s.input, QLatin1String(valueChannelName(c)))};
-                results.push_back(analyseColumn(s, QLatin1String(valueChannelName(c)), std::move(values), tau0));
-            }
-            return writeOutput(s, results, tau0, err);
+    if (wantsStoredRecording(p)) {
+        // Only the channels asked for are read (by default the motion channels the recording
+        // has), each straight into the array the analysis keeps.
+        std::vector<int> channels;
+        ChannelMask mask = s.columns.isEmpty() ? kMotionChannels : 0;
+        for (const auto &name : s.columns) {
+            const int c = valueChannelIndex(name.trimmed().toLatin1().constData());
+            if (c < 0)
+                throw Failure::usage(tr("--columns: no channel '%1' (acc_x … gyro_z, temp)").arg(name));
+            channels.push_back(c);
+            mask |= valueChannelBit(c);
         }
-        // Look at the header first; huge files are then read one column at a time.
-        const text::TextTable head = read(s.input, {}, 2);
-        const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
-        QStringList names;
-        if (s.columns.isEmpty()) {
-            QStringList text;
-            for (std::size_t i = 0; i < head.columns.size(); ++i)
-                if (int(i) != timeAt)
-                    (head.columns[i].numeric ? names : text) << head.columns[i].name;
-            if (names.isEmpty())
-                throw InputError{text.isEmpty() ? tr("%1: no numeric data column").arg(s.input)
-                                                : tr("%1: no numeric data column (text: %2)").arg(s.input, text.join(QStringLiteral(", ")))};
-            // A label column is left out, but not silently.
-            for (const auto &t : text)
-                err << tr("imulab-cli allan: note: %1: column '%2' holds text, not analysed").arg(s.input, t) << '\n';
-        } else {
-            for (const auto &c : s.columns) {
-                const int at = head.find(c.trimmed());
-                if (at < 0) // the option names what the file does not have: a command-line error
-                    throw UsageError{tr("--columns: %1 has no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
-                        QStringList all;
-                        for (const auto &col : head.columns)
-                            all << col.name;
-                        return all.join(QStringLiteral(", "));
-                    }())};
-                if (!head.columns[std::size_t(at)].numeric)
-                    throw InputError{tr("%1: column '%2' is not numeric").arg(s.input, c.trimmed())};
-                names << head.columns[std::size_t(at)].name;
-            }
-        }
-        const bool byColumn = QFileInfo(s.input).size() > kWholeFileLimit;
-        QStringList keep = names;
-        if (timeAt >= 0 && !s.tau0)
-            keep.prepend(head.columns[std::size_t(timeAt)].name);
-        std::optional<text::TextTable> whole;
-        if (!byColumn)
-            whole = read(s.input, keep);
-
-        double tau0 = 0;
-        if (s.tau0) {
-            tau0 = *s.tau0;
-        } else if (timeAt >= 0) {
-            const QString timeName = head.columns[std::size_t(timeAt)].name;
-            const text::TextTable t = byColumn ? read(s.input, {timeName}) : *whole;
-            tau0 = tau0FromTime(t, t.find(timeName), err);
-        } else {
-            throw UsageError{tr("%1 has no t or time column: give --rate or --tau0").arg(s.input)};
-        }
-
+        auto stored = loadStoredRecording(p, mask);
+        s.input = stored.description;
+        std::vector<TimeRun> runs;
+        for (const auto &span : stored.spans)
+            runs.push_back({span.t0, span.t1, span.n});
+        const double tau0 = checkedTau0(s.input, runs, s.tau0 ? *s.tau0 : 1.0 / stored.sampleRate, messages);
+        if (s.columns.isEmpty())
+            for (int c = 0; c < 6; ++c)
+                if (!stored.samples.values(c).empty())
+                    channels.push_back(c);
         std::vector<ColumnResult> results;
-        for (const auto &name : names) {
-            if (byColumn) {
-                text::TextTable one = read(s.input, {name});
-                results.push_back(analyseColumn(s, name, std::move(one.columns[0].values), tau0));
-            } else {
-                auto &col = whole->columns[std::size_t(whole->find(name))];
-                results.push_back(analyseColumn(s, name, std::move(col.values), tau0));
-            }
+        for (int c : channels) {
+            auto &values = stored.samples.values(c);
+            if (values.empty()) // a channel the recording does not have (or named twice)
+                throw Failure{tr("%1: no samples of channel '%2'").arg(s.input, QLatin1String(valueChannelName(c)))};
+            results.push_back(analyseColumn(s, QLatin1String(valueChannelName(c)), std::move(values), tau0));
         }
-
-        return writeOutput(s, results, tau0, err);
-    } catch (const InputError &e) {
-        err << QStringLiteral("imulab-cli allan: ") << e.message << '\n';
-        return Failed;
+        return writeOutput(s, results, tau0);
     }
+    // Look at the header first; huge files are then read one column at a time.
+    const text::TextTable head = read(s.input, {}, 2);
+    const int timeAt = head.findAny({QStringLiteral("t"), QStringLiteral("time")});
+    QStringList names;
+    if (s.columns.isEmpty()) {
+        QStringList text;
+        for (std::size_t i = 0; i < head.columns.size(); ++i)
+            if (int(i) != timeAt)
+                (head.columns[i].numeric ? names : text) << head.columns[i].name;
+        if (names.isEmpty())
+            throw Failure{text.isEmpty() ? tr("%1: no numeric data column").arg(s.input)
+                                            : tr("%1: no numeric data column (text: %2)").arg(s.input, text.join(QStringLiteral(", ")))};
+        // A label column is left out, but not silently.
+        for (const auto &t : text)
+            messages.say(tr("note: %1: column '%2' holds text, not analysed").arg(s.input, t));
+    } else {
+        for (const auto &c : s.columns) {
+            const int at = head.find(c.trimmed());
+            if (at < 0) // the option names what the file does not have: a command-line error
+                throw Failure::usage(tr("--columns: %1 has no column '%2' (columns: %3)").arg(s.input, c.trimmed(), [&] {
+                    QStringList all;
+                    for (const auto &col : head.columns)
+                        all << col.name;
+                    return all.join(QStringLiteral(", "));
+                }()));
+            if (!head.columns[std::size_t(at)].numeric)
+                throw Failure{tr("%1: column '%2' is not numeric").arg(s.input, c.trimmed())};
+            names << head.columns[std::size_t(at)].name;
+        }
+    }
+    const bool byColumn = QFileInfo(s.input).size() > kWholeFileLimit;
+    QStringList keep = names;
+    if (timeAt >= 0 && !s.tau0)
+        keep.prepend(head.columns[std::size_t(timeAt)].name);
+    std::optional<text::TextTable> whole;
+    if (!byColumn)
+        whole = read(s.input, keep);
+
+    double tau0 = 0;
+    if (s.tau0) {
+        tau0 = *s.tau0;
+    } else if (timeAt >= 0) {
+        const QString timeName = head.columns[std::size_t(timeAt)].name;
+        const text::TextTable t = byColumn ? read(s.input, {timeName}) : *whole;
+        tau0 = tau0FromTime(t, t.find(timeName), messages);
+    } else {
+        throw Failure::usage(tr("%1 has no t or time column: give --rate or --tau0").arg(s.input));
+    }
+
+    std::vector<ColumnResult> results;
+    for (const auto &name : names) {
+        if (byColumn) {
+            text::TextTable one = read(s.input, {name});
+            results.push_back(analyseColumn(s, name, std::move(one.columns[0].values), tau0));
+        } else {
+            auto &col = whole->columns[std::size_t(whole->find(name))];
+            results.push_back(analyseColumn(s, name, std::move(col.values), tau0));
+        }
+    }
+
+    return writeOutput(s, results, tau0);
+}
+
+} // namespace
+
+/// `imulab-cli allan`: Allan-family deviations, confidence intervals and IEEE 952 coefficients of
+/// the columns of a text table or of a stored recording.
+std::unique_ptr<Command> allanCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("allan"), tr("Allan-family deviations with confidence intervals and IEEE 952 noise coefficients"),
+                       tr("(INPUT | --db FILE --recording ID) [--columns a,b|1,2] [--rate HZ | --tau0 S] [--data rate|phase] "
+                          "[--estimators oadev,mdev,...] [--taus octave|decade|all|N|t1,t2,...] [--ci [LEVEL]] [--fit] "
+                          "[--c FACTOR] [--format csv|json] [-o FILE]"),
+                       {{QStringLiteral("INPUT"), tr("Text table to analyse."), tr("missing INPUT file (or --db FILE --recording ID)"),
+                         QStringLiteral("recording")}}},
+        Command::Parts{details, addOptions, run, normalizeArguments});
 }
 
 } // namespace imulab::cli

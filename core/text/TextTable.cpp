@@ -12,7 +12,7 @@ namespace imulab::text {
 
 namespace {
 
-QString tr(const char *s) { return QCoreApplication::translate("imulab::io::TextTable", s); }
+QString tr(const char *s) { return QCoreApplication::translate("imulab::text::TextTable", s); }
 
 struct Field
 {
