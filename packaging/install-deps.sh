@@ -9,7 +9,7 @@ packages=(
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libqcustomplot-dev libeigen3-dev libgl-dev libssl-dev
   xvfb xauth
-  python3-numpy
+  python3 python3-numpy
 )
 
 missing=()
