@@ -6,7 +6,6 @@
 #include <QCommandLineParser>
 #include <QString>
 
-#include <optional>
 #include "store/RecordingReader.h"
 
 #include <vector>
@@ -21,15 +20,15 @@ struct StoredRecording
     SampleBlock samples;
     double sampleRate = 0;
     std::vector<store::Segment> segments; ///< labelled positions, if any
+    std::vector<store::ReadSpan> spans;   ///< where the samples came from, per chunk (the time base)
 };
 
 /// Declares --db and --recording.
 void addStoredRecordingOptions(QCommandLineParser &parser);
 /// True when the command line names a stored recording (then no INPUT file may be given).
 bool wantsStoredRecording(const QCommandLineParser &parser);
-/// Reads it (only the channels `want` names); on failure a one-line reason naming the database and
-/// the recording.
-std::optional<StoredRecording> loadStoredRecording(const QCommandLineParser &parser, QString *error,
-                                                   ChannelMask want = store::RecordingReader::kEverything);
+/// Reads it (only the channels `want` names); throws Failure with a one-line reason naming the
+/// database and the recording.
+StoredRecording loadStoredRecording(const QCommandLineParser &parser, ChannelMask want = store::RecordingReader::kEverything);
 
 } // namespace imulab::cli

@@ -37,7 +37,7 @@ public:
     static bool mustOpenReadOnly(const QString &path);
     [[nodiscard]] QString path() const;
     /// The GUI thread's connection, for the store's repositories and readers; null when none is open.
-    [[nodiscard]] const store::Connection *connection() const { return m_connection.get(); }
+    [[nodiscard]] store::Connection *connection() const { return m_connection.get(); }
     [[nodiscard]] QString lastError() const { return m_error; }
     /// True when the file holds no unit yet (the first start: offer the demo).
     [[nodiscard]] bool isEmpty() const;

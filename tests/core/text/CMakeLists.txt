@@ -1,0 +1,2 @@
+imulab_add_test(tst_texttable tst_texttable.cpp)
+imulab_add_test(tst_numbers tst_numbers.cpp)
