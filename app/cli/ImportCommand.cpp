@@ -104,10 +104,10 @@ int run(const QCommandLineParser &p, Messages &messages)
     std::optional<qint64> id;
     bool ok = false;
     {
-        store::Transaction tx(c->db());
+        store::Transaction tx(*c);
         if (!tx.active()) {
             error = tx.error();
-        } else if (const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
+        } else if (const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
             id = store::importRecordingCsv(*c, unit->id, file, options, &error);
             ok = id && tx.commit(&error);
         }

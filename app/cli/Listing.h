@@ -119,10 +119,10 @@ template <typename Repository, typename Filter>
 auto listOfUnits(const QCommandLineParser &p, const Messages &messages, Filter filter)
 {
     const auto c = storecli::open(p, messages);
-    const store::UnitRepository units(c->db(), store::defaultActor());
+    const store::UnitRepository units(*c, store::defaultActor());
     filter.unitId = unitOption(p, units);
     QString error;
-    auto rows = Repository(c->db(), store::defaultActor()).list(filter, &error);
+    auto rows = Repository(*c, store::defaultActor()).list(filter, &error);
     if (!error.isEmpty())
         throw Failure{error};
     std::vector<OfUnit<typename decltype(rows)::value_type>> out;

@@ -182,9 +182,9 @@ int run(const QCommandLineParser &p, Messages &messages)
     creating.create = true;
     auto c = storecli::open(p, messages, creating);
     QString error;
-    const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
+    const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     a.recording.unitId = unit ? unit->id : 0;
-    store::RecordingRepository recordings(c->db(), store::defaultActor());
+    store::RecordingRepository recordings(*c, store::defaultActor());
     if (!unit)
         throw Failure{error};
     // The recording path the GUI's device panel uses: the row, a recording thread, durable writes.

@@ -47,7 +47,7 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
     creating.create = true;
     auto c = storecli::open(p, messages, creating);
     QString error;
-    const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
+    const auto unit = store::UnitRepository(*c, store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error);
     store::Recording r;
     r.unitId = unit ? unit->id : 0;
     r.sourceKind = store::SourceKind::Virtual;
@@ -61,7 +61,7 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
                                                                                        p.value(QStringLiteral("duration"))},
                 {QStringLiteral("tilt_deg"), p.value(QStringLiteral("tilt")).toDouble()},
                 {QStringLiteral("overrides"), p.values(QStringLiteral("set")).join(QLatin1Char(' '))}};
-    store::RecordingRepository recordings(c->db(), store::defaultActor());
+    store::RecordingRepository recordings(*c, store::defaultActor());
     if (!unit || !recordings.create(r, &error))
         throw Failure{error};
     store::WriterOptions options;

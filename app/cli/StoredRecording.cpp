@@ -42,7 +42,7 @@ StoredRecording loadStoredRecording(const QCommandLineParser &p, ChannelMask wan
     if (!samples)
         throw Failure{QStringLiteral("%1: %2").arg(r.description, why)};
     r.samples = std::move(*samples);
-    r.segments = store::RecordingRepository(c->db(), store::defaultActor()).segments(id, &why);
+    r.segments = store::RecordingRepository(*c, store::defaultActor()).segments(id, &why);
     if (!why.isEmpty())
         throw Failure{QStringLiteral("%1: %2").arg(r.description, why)};
     return r;

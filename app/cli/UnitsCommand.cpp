@@ -15,7 +15,7 @@ std::vector<store::Unit> list(const QCommandLineParser &p, const Messages &messa
 {
     const auto c = storecli::open(p, messages);
     QString error;
-    auto units = store::UnitRepository(c->db(), store::defaultActor()).all(&error);
+    auto units = store::UnitRepository(*c, store::defaultActor()).all(&error);
     if (!error.isEmpty())
         throw Failure{error};
     if (p.isSet(QStringLiteral("serial"))) {

@@ -52,7 +52,7 @@ bool Recorder::start(store::Connection &connection, store::Recording r, io::ImuS
     }
     if (r.channels.empty())
         r.channels = store::Recording::standardChannels(r.hasTemperature);
-    store::RecordingRepository repo(connection.db(), store::defaultActor());
+    store::RecordingRepository repo(connection, store::defaultActor());
     if (!repo.create(r, error))
         return false;
 

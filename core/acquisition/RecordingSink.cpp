@@ -34,7 +34,7 @@ bool RecordingSink::start(QString *error)
     m_connection = store::Connection::open(m_path, open, error);
     if (!m_connection)
         return false;
-    const auto r = store::RecordingRepository(m_connection->db(), store::defaultActor()).byId(m_recordingId, error);
+    const auto r = store::RecordingRepository(*m_connection, store::defaultActor()).byId(m_recordingId, error);
     if (!r)
         return error && !error->isEmpty() ? false : store::fail(error, tr("no recording with id %1").arg(m_recordingId));
     m_period = r->sampleRate > 0 && m_rate == Rate::AsRecorded ? 1.0 / r->sampleRate : 0.0;
@@ -48,7 +48,7 @@ bool RecordingSink::start(QString *error)
 bool RecordingSink::startWriter(double rate)
 {
     QString e;
-    if (rate > 0 && !store::RecordingRepository(m_connection->db(), store::defaultActor()).setNominalRate(m_recordingId, rate, &e)) {
+    if (rate > 0 && !store::RecordingRepository(*m_connection, store::defaultActor()).setNominalRate(m_recordingId, rate, &e)) {
         setError(e);
         return false;
     }
@@ -105,7 +105,7 @@ void RecordingSink::spreadStacked(SampleBlock &b)
                      tr("%1 samples the port held came stamped with one instant; spread at %2 Hz").arg(n).arg(1.0 / m_period, 0, 'g', 6),
                      store::SegmentKind::Burst};
     QString e;
-    if (m_connection && !store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
+    if (m_connection && !store::RecordingRepository(*m_connection, store::defaultActor()).addSegment(s, &e))
         qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the burst was not noted:" << e;
     qCInfo(lcRecordingSink).noquote() << s.label;
 }
@@ -123,7 +123,7 @@ void RecordingSink::gap(const io::GapEvent &g)
     store::Segment s{0, m_recordingId, g.start, std::max(g.start, g.end), QString::number(g.missingSamples),
                      store::SegmentKind::Gap};
     QString e;
-    if (!store::RecordingRepository(m_connection->db(), store::defaultActor()).addSegment(s, &e))
+    if (!store::RecordingRepository(*m_connection, store::defaultActor()).addSegment(s, &e))
         qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the gap at" << g.start << "s was not stored:" << e;
 }
 

@@ -32,7 +32,7 @@ void StoredReplaySource::start()
     m_connection = store::Connection::open(m_path, o, &error);
     std::optional<store::Recording> r;
     if (m_connection)
-        r = store::RecordingRepository(m_connection->db(), store::defaultActor()).byId(m_recording, &error);
+        r = store::RecordingRepository(*m_connection, store::defaultActor()).byId(m_recording, &error);
     if (!r || !r->tFirst || !r->tLast) {
         Q_EMIT errorOccurred(QCoreApplication::translate("imulab::acquisition::StoredReplaySource", "Cannot replay recording %1: %2")
                                  .arg(m_recording)
@@ -67,7 +67,7 @@ void StoredReplaySource::tick()
         return;
     QString error;
     const double to = std::min(due, m_t1);
-    auto block = store::RecordingReader(m_connection->db()).read(m_recording, m_next, to, &error);
+    auto block = store::RecordingReader(*m_connection).read(m_recording, m_next, to, &error);
     if (!block) {
         Q_EMIT errorOccurred(error);
         m_timer.stop();

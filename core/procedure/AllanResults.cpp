@@ -33,7 +33,7 @@ std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 record
     auto c = open(databasePath, error);
     if (!c)
         return std::nullopt;
-    const auto recording = store::RecordingRepository(c->db(), store::defaultActor()).byId(recordingId, error);
+    const auto recording = store::RecordingRepository(*c, store::defaultActor()).byId(recordingId, error);
     if (!recording)
         return std::nullopt;
     store::Result r;
@@ -59,7 +59,7 @@ std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 record
     }
     r.coefficients = {{QStringLiteral("curves"), list}};
     r.inputs.push_back({recordingId, {}});
-    return store::ResultRepository(c->db(), store::defaultActor()).add(r, error);
+    return store::ResultRepository(*c, store::defaultActor()).add(r, error);
 }
 
 std::vector<StoredAllanResult> allanResultsForRecording(const QString &databasePath, qint64 recordingId, QString *error)
@@ -68,10 +68,10 @@ std::vector<StoredAllanResult> allanResultsForRecording(const QString &databaseP
     auto c = open(databasePath, error);
     if (!c)
         return out;
-    const auto recording = store::RecordingRepository(c->db(), store::defaultActor()).byId(recordingId, error);
+    const auto recording = store::RecordingRepository(*c, store::defaultActor()).byId(recordingId, error);
     if (!recording)
         return out;
-    const auto results = store::ResultRepository(c->db(), store::defaultActor()).forUnit(recording->unitId, true, error);
+    const auto results = store::ResultRepository(*c, store::defaultActor()).forUnit(recording->unitId, true, error);
     for (auto it = results.rbegin(); it != results.rend(); ++it) {
         if (it->kind != store::ResultKind::Allan)
             continue;
@@ -88,7 +88,7 @@ std::optional<QVector<allan::AllanCurve>> loadAllanResult(const QString &databas
     auto c = open(databasePath, error);
     if (!c)
         return std::nullopt;
-    const auto r = store::ResultRepository(c->db(), store::defaultActor()).byId(resultId, error);
+    const auto r = store::ResultRepository(*c, store::defaultActor()).byId(resultId, error);
     if (!r)
         return std::nullopt;
     if (r->kind != store::ResultKind::Allan) {

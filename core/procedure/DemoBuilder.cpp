@@ -57,13 +57,13 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
     unit.accelRange = model->accel.range;
     unit.gyroRange = model->gyro.range;
     unit.notes = tr("Demo unit made by the virtual IMU: its recordings show every screen of the bench application.");
-    if (!store::UnitRepository(c->db(), actor).add(unit, error))
+    if (!store::UnitRepository(*c, actor).add(unit, error))
         return false;
     store::Session session;
     session.unitId = unit.id;
     session.operatorName = actor;
     session.notes = tr("Demo session: the paper's procedure on a virtual unit, before and after vibration.");
-    store::SessionRepository sessions(c->db(), actor);
+    store::SessionRepository sessions(*c, actor);
     if (!sessions.add(session, error))
         return false;
     const auto full = sessions.byId(session.id, error);
@@ -88,7 +88,7 @@ bool buildDemo(const QString &databasePath, const DemoContents &contents,
         total += sim::PoseSequence::parse(r.sequence, error)->totalDuration();
     double done = 0;
 
-    store::RecordingRepository recordings(c->db(), actor);
+    store::RecordingRepository recordings(*c, actor);
     for (const auto &r : plan) {
         auto seq = sim::PoseSequence::parse(r.sequence, error);
         if (!seq)

@@ -35,7 +35,7 @@ bool SixPositionRun::open(const SixPositionSettings &settings, QString *error)
     m_db = store::Connection::open(settings.databasePath, options, error);
     if (!m_db)
         return false;
-    const QSqlDatabase db = m_db->db();
+    const store::Connection &db = *m_db;
     const QString actor = store::defaultActor();
     const auto unit = store::UnitRepository(db, actor).findOrAdd(settings.unitSerial, error);
     if (!unit)
@@ -71,7 +71,7 @@ bool SixPositionRun::open(const SixPositionSettings &settings, QString *error)
             *error = tr("Session %1 has no step \"%2\"").arg(m_sessionId).arg(store::keyword(settings.stepKind));
         return false;
     }
-    m_store = std::make_unique<SixPositionStepStore>(db, m_db->path(), m_unitId, m_sessionId, m_stepId);
+    m_store = std::make_unique<SixPositionStepStore>(db, m_unitId, m_sessionId, m_stepId);
     m_procedure = std::make_unique<calibration::SixPositionProcedure>(settings.procedure);
     m_resumed = 0;
     loadStoredPoses();
@@ -104,7 +104,7 @@ void SixPositionRun::loadStoredPoses()
         o.recover = false;
         auto c = store::Connection::open(path, o, why.get());
         if (c)
-            *found = SixPositionStepStore::loadFrom(c->db(), session, step, why.get());
+            *found = SixPositionStepStore::loadFrom(*c, session, step, why.get());
     });
     worker->setObjectName(QStringLiteral("imulab-resume"));
     connect(worker, &QThread::finished, worker, &QObject::deleteLater);
@@ -298,7 +298,7 @@ std::optional<qint64> SixPositionRun::save(const calibration::SixPositionResult 
     if (!id)
         return std::nullopt;
     // Read it back: a result the store cannot return was not saved (QGC #4126).
-    const auto back = store::ResultRepository(m_db->db(), store::defaultActor()).byId(*id, error);
+    const auto back = store::ResultRepository(*m_db, store::defaultActor()).byId(*id, error);
     if (!back || back->coefficients != calibration::sixPositionResultToJson(r)) {
         if (error && error->isEmpty())
             *error = tr("The stored result does not read back as saved");

@@ -29,9 +29,8 @@ void fail(QString *error, const QString &why)
 }
 } // namespace
 
-SixPositionStepStore::SixPositionStepStore(QSqlDatabase db, QString databasePath, qint64 unitId, qint64 sessionId,
-                                           qint64 stepId)
-    : m_db(std::move(db)), m_path(std::move(databasePath)), m_unitId(unitId), m_sessionId(sessionId), m_stepId(stepId)
+SixPositionStepStore::SixPositionStepStore(const Connection &connection, qint64 unitId, qint64 sessionId, qint64 stepId)
+    : m_db(connection), m_unitId(unitId), m_sessionId(sessionId), m_stepId(stepId)
 {
 }
 
@@ -62,7 +61,7 @@ void SixPositionStepStore::adopt(const StoredPoses &stored)
             m_poseRecording[i] = stored.recordings[i];
 }
 
-SixPositionStepStore::StoredPoses SixPositionStepStore::loadFrom(const QSqlDatabase &db, qint64 sessionId,
+SixPositionStepStore::StoredPoses SixPositionStepStore::loadFrom(const Connection &db, qint64 sessionId,
                                                                  qint64 stepId, QString *error)
 {
     StoredPoses stored;
@@ -147,7 +146,7 @@ bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature
     m_recordingId = r.id;
     WriterOptions options;
     options.durable = durable;
-    m_writer = std::make_unique<RecordingWriter>(m_path, r.id, options);
+    m_writer = std::make_unique<RecordingWriter>(m_db.path(), r.id, options);
     if (!m_writer->start(error)) {
         m_writer.reset();
         return false;

@@ -6,11 +6,14 @@
 #include "store/RecordingWriter.h"
 
 #include <QJsonObject>
-#include <QSqlDatabase>
 
 #include <array>
 #include <memory>
 #include <optional>
+
+namespace imulab::store {
+class Connection;
+}
 
 namespace imulab::procedure {
 
@@ -21,7 +24,8 @@ namespace imulab::procedure {
 class SixPositionStepStore
 {
 public:
-    SixPositionStepStore(QSqlDatabase db, QString databasePath, qint64 unitId, qint64 sessionId, qint64 stepId);
+    /// On `connection`, which outlives the store (its recording writer opens one of its own).
+    SixPositionStepStore(const store::Connection &connection, qint64 unitId, qint64 sessionId, qint64 stepId);
     ~SixPositionStepStore();
 
     /// What earlier runs of a step left: each position's statistics and the recording it lies in.
@@ -34,7 +38,7 @@ public:
     /// The positions acquired in earlier runs of the step, newest first wins, withdrawn ones left out;
     /// their statistics recomputed from the stored samples without the excluded spans. Reads only, on
     /// any connection: a worker thread with its own keeps a long step from pausing the GUI.
-    static StoredPoses loadFrom(const QSqlDatabase &db, qint64 sessionId, qint64 stepId, QString *error);
+    static StoredPoses loadFrom(const store::Connection &connection, qint64 sessionId, qint64 stepId, QString *error);
     /// Takes over what loadFrom() found (the result links those recordings).
     void adopt(const StoredPoses &stored);
     /// loadFrom() on this store's connection, adopted.
@@ -62,8 +66,7 @@ public:
     [[nodiscard]] std::optional<store::Result> previousCalibration(QString *error = nullptr) const;
 
 private:
-    QSqlDatabase m_db;
-    QString m_path;
+    const store::Connection &m_db;
     qint64 m_unitId, m_sessionId, m_stepId;
     qint64 m_recordingId = 0;
     std::unique_ptr<store::RecordingWriter> m_writer;

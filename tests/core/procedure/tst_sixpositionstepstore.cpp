@@ -64,7 +64,7 @@ private Q_SLOTS:
         QString error;
         calibration::AcquiredPose zUp;
         {
-            procedure::SixPositionStepStore s(m_c->db(), m_c->path(), m_unit, m_session, m_step);
+            procedure::SixPositionStepStore s(*m_c, m_unit, m_session, m_step);
             QVERIFY2(s.beginRecording(m.sampleRate, false, SourceKind::Virtual, {}, false, &error), qPrintable(error));
             const SampleBlock b = record(s, imu, sim::Face::ZUp);
             zUp.tStart = b.t.front();
@@ -76,7 +76,7 @@ private Q_SLOTS:
             QVERIFY(s.markWithdrawn(0, x.t.back() + 0.01, &error)); // redo +x
             QVERIFY2(s.finishRecording(&error), qPrintable(error));
         }
-        procedure::SixPositionStepStore again(m_c->db(), m_c->path(), m_unit, m_session, m_step);
+        procedure::SixPositionStepStore again(*m_c, m_unit, m_session, m_step);
         const auto loaded = again.load(&error);
         QVERIFY(!loaded[0].has_value()); // withdrawn
         QVERIFY(loaded[4].has_value());
@@ -97,7 +97,7 @@ private Q_SLOTS:
         QString error;
         std::vector<calibration::PositionStats> stats(6);
         for (int run = 0; run < 2; ++run) {
-            procedure::SixPositionStepStore s(m_c->db(), m_c->path(), m_unit, m_session, m_step);
+            procedure::SixPositionStepStore s(*m_c, m_unit, m_session, m_step);
             QVERIFY(s.beginRecording(m.sampleRate, false, SourceKind::Virtual, {}, false, &error));
             for (int i = run * 3; i < run * 3 + 3; ++i) {
                 const SampleBlock b = record(s, imu, sim::kAllFaces[std::size_t(i)]);
@@ -105,7 +105,7 @@ private Q_SLOTS:
             }
             QVERIFY(s.finishRecording(&error));
         }
-        procedure::SixPositionStepStore s(m_c->db(), m_c->path(), m_unit, m_session, m_step);
+        procedure::SixPositionStepStore s(*m_c, m_unit, m_session, m_step);
         const auto loaded = s.load(&error);
         for (int i = 0; i < 6; ++i) {
             QVERIFY(loaded[std::size_t(i)].has_value());
@@ -122,7 +122,7 @@ private Q_SLOTS:
         const auto session = SessionRepository(m_c->db(), defaultActor()).byId(m_session);
         QCOMPARE(session->steps.front().status, StepStatus::Done);
         // Another step of the unit sees it as the previous calibration.
-        procedure::SixPositionStepStore after(m_c->db(), m_c->path(), m_unit, m_session, session->steps[4].id);
+        procedure::SixPositionStepStore after(*m_c, m_unit, m_session, session->steps[4].id);
         QCOMPARE(after.previousCalibration()->id, *id);
     }
 };
