@@ -3,6 +3,7 @@
 #include "cli/StoreCli.h"
 #include "cli/StoredRecording.h"
 
+#include "analysis/calibration/CalibrationJson.h"
 #include "analysis/calibration/AutoPositions.h"
 #include "analysis/calibration/LeastSquaresFit.h"
 #include "analysis/calibration/LevelCheck.h"
@@ -29,23 +30,14 @@ namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::CalibrateCommand", s); }
 
-QJsonArray json(const Eigen::Vector3d &v) { return {v[0], v[1], v[2]}; }
-
-QJsonArray json(const Eigen::Matrix3d &m)
-{
-    QJsonArray rows;
-    for (int r = 0; r < 3; ++r)
-        rows.append(QJsonArray{m(r, 0), m(r, 1), m(r, 2)});
-    return rows;
-}
 
 QJsonObject misalignmentJson(const Misalignment &m)
 {
     return QJsonObject{
         {QStringLiteral("convention"), misalignmentConvention()},
-        {QStringLiteral("gains"), json(m.gains)},
-        {QStringLiteral("directions"), json(m.directions)},
-        {QStringLiteral("axis_deg"), json(m.axisDeg)},
+        {QStringLiteral("gains"), toJson(m.gains)},
+        {QStringLiteral("directions"), toJson(m.directions)},
+        {QStringLiteral("axis_deg"), toJson(m.axisDeg)},
         {QStringLiteral("non_orthogonality_deg"),
          QJsonObject{{QStringLiteral("xy"), m.nonOrthogonalityDeg[0]},
                      {QStringLiteral("xz"), m.nonOrthogonalityDeg[1]},
@@ -61,11 +53,11 @@ QJsonObject positionsJson(const std::vector<PositionStats> &positions, const Acc
         const auto &p = positions[k];
         QJsonObject o{{QStringLiteral("rows"), QJsonArray{double(p.begin), double(p.end)}},
                       {QStringLiteral("n"), double(p.n)},
-                      {QStringLiteral("mean"), json(p.mean)},
-                      {QStringLiteral("std"), json(p.std)},
+                      {QStringLiteral("mean"), toJson(p.mean)},
+                      {QStringLiteral("std"), toJson(p.std)},
                       {QStringLiteral("norm_error_after"), rb[k].normError}};
         if (p.up) {
-            o.insert(QStringLiteral("up"), json(*p.up));
+            o.insert(QStringLiteral("up"), toJson(*p.up));
             o.insert(QStringLiteral("tilt_deg"), p.tiltDeg);
             // After removing the fitted bias: closer to the placement tilt (still includes misalignment).
             o.insert(QStringLiteral("tilt_deg_bias_removed"), levelOf(p.mean - cal.bias, *p.up).tiltDeg);
@@ -80,7 +72,7 @@ QJsonObject positionsJson(const std::vector<PositionStats> &positions, const Acc
             o.insert(QStringLiteral("tilt_deg"), levelOf(c, up).tiltDeg);
         }
         if (p.gyroMean)
-            o.insert(QStringLiteral("gyro_mean"), json(*p.gyroMean));
+            o.insert(QStringLiteral("gyro_mean"), toJson(*p.gyroMean));
         if (p.temperature)
             o.insert(QStringLiteral("temperature_c"), *p.temperature);
         // A tumble may visit a label twice; keep every pose.
@@ -187,8 +179,8 @@ struct MethodContext
 void insertGyroStatic(QJsonObject &o, const GyroStatic &gyro, const MethodContext &c)
 {
     o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
-    o.insert(QStringLiteral("gyro_bias"), json(gyro.bias));
-    o.insert(QStringLiteral("gyro_g_sensitivity"), json(gyro.gSensitivity));
+    o.insert(QStringLiteral("gyro_bias"), toJson(gyro.bias));
+    o.insert(QStringLiteral("gyro_g_sensitivity"), toJson(gyro.gSensitivity));
     o.insert(QStringLiteral("gyro_g_sensitivity_unit"), gyroUnitName(c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
     o.insert(QStringLiteral("earth_rate_removed"), gyro.earthRateRemoved);
     if (gyro.earthRateRemoved)
@@ -204,12 +196,12 @@ bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, con
     const auto r = sixPosition(stats, opt, error);
     if (!r)
         return false;
-    o.insert(QStringLiteral("bias"), json(r->calibration.bias));
+    o.insert(QStringLiteral("bias"), toJson(r->calibration.bias));
     o.insert(QStringLiteral("bias_rule"), tr("on-axis pair mean b_i = (l+i,i + l-i,i)/2 (De Pasquale eq. 3), used to correct"));
-    o.insert(QStringLiteral("bias_all_six"), json(r->biasAllSix));
-    o.insert(QStringLiteral("scale_factor"), r->scaleFactor ? QJsonValue(json(*r->scaleFactor)) : QJsonValue());
-    o.insert(QStringLiteral("M"), json(r->calibration.M));
-    o.insert(QStringLiteral("cross_coupling"), json(r->crossCoupling));
+    o.insert(QStringLiteral("bias_all_six"), toJson(r->biasAllSix));
+    o.insert(QStringLiteral("scale_factor"), r->scaleFactor ? QJsonValue(toJson(*r->scaleFactor)) : QJsonValue());
+    o.insert(QStringLiteral("M"), toJson(r->calibration.M));
+    o.insert(QStringLiteral("cross_coupling"), toJson(r->crossCoupling));
     o.insert(QStringLiteral("misalignment"), misalignmentJson(r->misalignment));
     o.insert(QStringLiteral("residual"),
              QJsonObject{{QStringLiteral("value"), r->residual},
@@ -219,8 +211,8 @@ bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, con
                          {QStringLiteral("readback_unit"), QStringLiteral("m/s^2")}});
     o.insert(QStringLiteral("uncertainty"),
              QJsonObject{{QStringLiteral("definition"), tr("1 sigma from the position noise (std/sqrt(n), white noise): a lower bound")},
-                         {QStringLiteral("M"), json(r->sigmaM)},
-                         {QStringLiteral("bias"), json(r->sigmaBias)}});
+                         {QStringLiteral("M"), toJson(r->sigmaM)},
+                         {QStringLiteral("bias"), toJson(r->sigmaBias)}});
     o.insert(QStringLiteral("positions"), positionsJson(r->positions, r->calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(r->calibration, r->positions, c.physical));
     if (r->gyro)
@@ -237,14 +229,14 @@ bool addLeastSquares(QJsonObject &o, const std::vector<PositionStats> &stats, co
     for (const auto &s : stats)
         if (s.up)
             used.push_back(s);
-    o.insert(QStringLiteral("bias"), json(r->calibration.bias));
+    o.insert(QStringLiteral("bias"), toJson(r->calibration.bias));
     o.insert(QStringLiteral("bias_rule"), tr("least-squares bias"));
     o.insert(QStringLiteral("scale_factor"),
-             c.physical ? QJsonValue(json(Eigen::Vector3d(r->calibration.M.diagonal().array() - 1.0))) : QJsonValue());
-    o.insert(QStringLiteral("M"), json(r->calibration.M));
+             c.physical ? QJsonValue(toJson(Eigen::Vector3d(r->calibration.M.diagonal().array() - 1.0))) : QJsonValue());
+    o.insert(QStringLiteral("M"), toJson(r->calibration.M));
     Eigen::Matrix3d cc = r->calibration.M;
     cc.diagonal().setZero();
-    o.insert(QStringLiteral("cross_coupling"), json(cc));
+    o.insert(QStringLiteral("cross_coupling"), toJson(cc));
     o.insert(QStringLiteral("misalignment"), misalignmentJson(decomposeSensitivity(r->calibration.M)));
     o.insert(QStringLiteral("residual"),
              QJsonObject{{QStringLiteral("value"), r->residual},
@@ -253,9 +245,9 @@ bool addLeastSquares(QJsonObject &o, const std::vector<PositionStats> &stats, co
                          {QStringLiteral("degrees_of_freedom"), r->degreesOfFreedom}});
     o.insert(QStringLiteral("uncertainty"),
              QJsonObject{{QStringLiteral("definition"), tr("1 sigma = sigma-hat sqrt(diag((A^T A)^-1))")},
-                         {QStringLiteral("M"), json(r->sigmaM)},
-                         {QStringLiteral("bias"), json(r->sigmaBias)},
-                         {QStringLiteral("scale_factor"), json(Eigen::Vector3d(r->sigmaM.diagonal()))}});
+                         {QStringLiteral("M"), toJson(r->sigmaM)},
+                         {QStringLiteral("bias"), toJson(r->sigmaBias)},
+                         {QStringLiteral("scale_factor"), toJson(Eigen::Vector3d(r->sigmaM.diagonal()))}});
     o.insert(QStringLiteral("positions"), positionsJson(used, r->calibration, c.g));
     o.insert(QStringLiteral("gravity_check"), gravityCheckJson(r->calibration, used, c.physical));
     if (const auto gyro = gyroLeastSquares(used, c.g, c.latitude))
@@ -269,19 +261,19 @@ bool addNormFit(QJsonObject &o, const MultiPositionOptions &opt, const MethodCon
     if (!r)
         return false;
     const auto &f = r->fit;
-    o.insert(QStringLiteral("bias"), json(f.bias));
+    o.insert(QStringLiteral("bias"), toJson(f.bias));
     o.insert(QStringLiteral("bias_rule"), tr("fitted bias"));
     o.insert(QStringLiteral("scale_factor"),
-             c.physical ? QJsonValue(json(Eigen::Vector3d(f.calibration.M.diagonal().array() - 1.0))) : QJsonValue());
-    o.insert(QStringLiteral("M"), json(f.calibration.M));
+             c.physical ? QJsonValue(toJson(Eigen::Vector3d(f.calibration.M.diagonal().array() - 1.0))) : QJsonValue());
+    o.insert(QStringLiteral("M"), toJson(f.calibration.M));
     Eigen::Matrix3d cc = f.calibration.M;
     cc.diagonal().setZero();
-    o.insert(QStringLiteral("cross_coupling"), json(cc));
+    o.insert(QStringLiteral("cross_coupling"), toJson(cc));
     QJsonObject mis = misalignmentJson(decomposeSensitivity(f.calibration.M));
     mis.insert(QStringLiteral("fit_model"), tr("corrected = T K (raw - b), T unit upper-triangular (imu_tk: body frame = accelerometer frame)"));
-    mis.insert(QStringLiteral("T"), json(f.T));
-    mis.insert(QStringLiteral("K"), json(f.scale));
-    mis.insert(QStringLiteral("inverse_scale"), json(f.inverseScale()));
+    mis.insert(QStringLiteral("T"), toJson(f.T));
+    mis.insert(QStringLiteral("K"), toJson(f.scale));
+    mis.insert(QStringLiteral("inverse_scale"), toJson(f.inverseScale()));
     o.insert(QStringLiteral("misalignment"), mis);
     o.insert(QStringLiteral("residual"),
              QJsonObject{{QStringLiteral("value"), f.rms},
@@ -340,7 +332,7 @@ bool addNormFit(QJsonObject &o, const MultiPositionOptions &opt, const MethodCon
         meanAndStd(c.session.acc, 0, opt.initialStaticSamples, accMean, sd);
         meanAndStd(c.session.gyro, 0, opt.initialStaticSamples, gyroMean, sd);
         o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
-        o.insert(QStringLiteral("gyro_bias"), json(staticGyroBias(gyroMean, f.calibration.apply(accMean), c.latitude)));
+        o.insert(QStringLiteral("gyro_bias"), toJson(staticGyroBias(gyroMean, f.calibration.apply(accMean), c.latitude)));
         o.insert(QStringLiteral("gyro_bias_rule"), tr("mean of the initial static period"));
         o.insert(QStringLiteral("earth_rate_removed"), c.latitude.has_value());
     }
