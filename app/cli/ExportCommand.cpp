@@ -43,12 +43,12 @@ int run(const QCommandLineParser &p, Messages &messages)
     auto c = storecli::open(p, messages);
     QString error;
     if (recording) {
-        if (!store::exportRecordingCsv(c->db(), id, out, &error))
+        if (!store::exportRecordingCsv(*c, id, out, &error))
             throw Failure{error};
         messages.say(tr("recording %1 written to %2").arg(id).arg(out == QLatin1String("-") ? tr("standard output") : out));
         return Ok;
     }
-    const auto report = store::SessionTransfer::exportSession(c->db(), id, out, &error);
+    const auto report = store::SessionTransfer::exportSession(*c, id, out, &error);
     if (!report)
         throw Failure{error};
     messages.say(tr("session %1 with %2 recordings and %3 results written to %4")

@@ -1,5 +1,6 @@
 #include "cli/Commands.h"
 #include "cli/StoreCli.h"
+#include "store/Database.h"
 #include "store/RecordingCsv.h"
 #include "store/SessionTransfer.h"
 #include "store/Sql.h"
@@ -16,12 +17,6 @@ namespace imulab::cli {
 namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::ImportCommand", s); }
-
-bool isSqliteFile(const QString &path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) && f.read(16) == QByteArray("SQLite format 3\0", 16);
-}
 
 QString details()
 {
@@ -51,7 +46,7 @@ int run(const QCommandLineParser &p, Messages &messages)
     const QString file = p.positionalArguments().first();
     if (!QFile::exists(file))
         throw Failure{tr("%1: no such file").arg(file)};
-    const bool session = isSqliteFile(file);
+    const bool session = store::SessionTransfer::isSessionFile(file);
     if (!session && !p.isSet(QStringLiteral("unit")))
         throw Failure::usage(tr("--unit SERIAL is required to import a CSV recording"));
     store::CsvImportOptions options;
@@ -85,8 +80,7 @@ int run(const QCommandLineParser &p, Messages &messages)
         if (opened.created) {
             const QString path = c->path();
             c.reset();
-            for (const char *suffix : {"", "-wal", "-shm"})
-                QFile::remove(path + QLatin1String(suffix));
+            store::removeDatabase(path);
         }
         return Failure{error};
     };
@@ -96,7 +90,7 @@ int run(const QCommandLineParser &p, Messages &messages)
     };
     QString error;
     if (session) {
-        const auto reports = store::SessionTransfer::importSessions(c->db(), file, &error);
+        const auto reports = store::SessionTransfer::importSessions(*c, file, &error);
         if (!reports)
             throw failed(error);
         created();
@@ -114,7 +108,7 @@ int run(const QCommandLineParser &p, Messages &messages)
         if (!tx.active()) {
             error = tx.error();
         } else if (const auto unit = store::UnitRepository(c->db(), store::defaultActor()).findOrAdd(p.value(QStringLiteral("unit")), &error)) {
-            id = store::importRecordingCsv(c->db(), c->path(), unit->id, file, options, &error);
+            id = store::importRecordingCsv(*c, unit->id, file, options, &error);
             ok = id && tx.commit(&error);
         }
     } // rolled back here unless committed

@@ -2,6 +2,7 @@
 
 #include "cli/Command.h"
 #include "cli/StoreCli.h"
+#include "store/Keywords.h"
 #include "store/UnitRepository.h"
 
 #include <QJsonObject>
@@ -42,7 +43,13 @@ struct Column
 
 private:
     template <typename T>
-    static QJsonValue json(const T &v) { return QJsonValue(v); }
+    static QJsonValue json(const T &v)
+    {
+        if constexpr (std::is_enum_v<T>)
+            return store::keyword(v); // a status or kind: its keyword, as the database spells it
+        else
+            return QJsonValue(v);
+    }
     template <typename T>
     static QJsonValue json(const std::optional<T> &v) { return v ? QJsonValue(*v) : QJsonValue(); }
 };

@@ -9,6 +9,7 @@
 #include "acquisition/SourceHost.h"
 #include "io/SerialSource.h"
 #include "io/SimulatedSource.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
 #include "units/Duration.h"
@@ -56,7 +57,7 @@ Acquisition serialAcquisition(const QCommandLineParser &p)
         settings.insert(QStringLiteral("raw"), QFileInfo(s.rawCapturePath).absoluteFilePath());
     auto decoder = decoderFromOptions(p);
     Acquisition a;
-    a.recording.sourceKind = QStringLiteral("serial");
+    a.recording.sourceKind = store::SourceKind::Serial;
     a.recording.source = settings;
     // The device's rate is what it streams, not what we ask: without --rate the sink measures it and
     // replaces this provisional 1 Hz before the first sample is stored.
@@ -81,7 +82,7 @@ Acquisition simulatedAcquisition(const QCommandLineParser &p, double duration)
     sim->setSpeed(1); // a live device: real time
     sim->setDuration(duration);
     Acquisition a;
-    a.recording.sourceKind = QStringLiteral("virtual");
+    a.recording.sourceKind = store::SourceKind::Virtual;
     a.recording.sampleRate = setup.model.sampleRate;
     a.recording.hasTemperature = setup.model.temperature.enabled;
     a.recording.source = {{QStringLiteral("preset"), setup.model.name},
@@ -238,7 +239,7 @@ int run(const QCommandLineParser &p, Messages &messages)
                      .arg(stored ? stored->sampleCount : 0)
                      .arg(unit->serial, a.what)
                      .arg(id)
-                     .arg(stored ? stored->status : QString(), c->path())
+                     .arg(stored ? store::keyword(stored->status) : QString(), c->path())
                      .arg(stored ? stored->counters.missingSamples : 0)
                      .arg(stored ? stored->counters.gaps : 0)
                      .arg(stored ? stored->counters.checksumErrors : 0)

@@ -1,6 +1,7 @@
 #include "cli/Commands.h"
 #include "cli/Listing.h"
 #include "cli/Options.h"
+#include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 
 #include <QCoreApplication>
@@ -31,7 +32,8 @@ std::vector<Row> list(const QCommandLineParser &p, const Messages &messages)
 {
     store::RecordingFilter filter;
     if (!p.value(QStringLiteral("status")).isEmpty())
-        filter.status = choiceOption(p, QStringLiteral("status"), {"recording", "complete", "interrupted"});
+        filter.status = store::fromKeyword<store::RecordingStatus>(
+            choiceOption(p, QStringLiteral("status"), store::keywords<store::RecordingStatus>()));
     if (p.isSet(QStringLiteral("session")))
         filter.sessionId = storecli::idOption(p, QStringLiteral("session"));
     return listOfUnits<store::RecordingRepository>(p, messages, filter);

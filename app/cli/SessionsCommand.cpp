@@ -1,6 +1,7 @@
 #include "cli/Commands.h"
 #include "cli/Listing.h"
 #include "cli/Options.h"
+#include "store/Keywords.h"
 #include "store/SessionRepository.h"
 
 #include <QCoreApplication>
@@ -19,9 +20,9 @@ QJsonValue steps(const Row &s, storecli::Format format)
     QJsonArray steps;
     QStringList compact;
     for (const auto &st : s.steps) {
-        steps.append(QJsonObject{{"id", st.id}, {"position", st.position}, {"kind", st.kind}, {"status", st.status},
-                                 {"start", st.startedAt}, {"end", st.endedAt}});
-        compact << st.kind + QLatin1Char(':') + st.status;
+        steps.append(QJsonObject{{"id", st.id}, {"position", st.position}, {"kind", store::keyword(st.kind)},
+                                 {"status", store::keyword(st.status)}, {"start", st.startedAt}, {"end", st.endedAt}});
+        compact << store::keyword(st.kind) + QLatin1Char(':') + store::keyword(st.status);
     }
     return format == storecli::Format::Json ? QJsonValue(steps) : QJsonValue(compact.join(QLatin1Char(';')));
 }
@@ -30,7 +31,8 @@ std::vector<Row> list(const QCommandLineParser &p, const Messages &messages)
 {
     store::SessionFilter filter;
     if (!p.value(QStringLiteral("status")).isEmpty())
-        filter.status = choiceOption(p, QStringLiteral("status"), {"planned", "running", "complete", "aborted"});
+        filter.status = store::fromKeyword<store::SessionStatus>(
+            choiceOption(p, QStringLiteral("status"), store::keywords<store::SessionStatus>()));
     return listOfUnits<store::SessionRepository>(p, messages, filter);
 }
 } // namespace

@@ -89,7 +89,7 @@ bool Recorder::start(store::Connection &connection, store::Recording r, io::ImuS
     if (!link) {
         *error = why;
         QString ignored;
-        repo.seal(r.id, QStringLiteral("interrupted"), why, QStringLiteral("interrupt"), &ignored);
+        repo.seal(r.id, store::RecordingStatus::Interrupted, why, QStringLiteral("interrupt"), &ignored);
         return false;
     }
     m_sink = sink;

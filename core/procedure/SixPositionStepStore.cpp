@@ -17,10 +17,10 @@ namespace imulab::procedure {
 using namespace store; // the repositories this step store is made of
 
 namespace {
-const QString kPosition = QStringLiteral("position");
-const QString kExcluded = QStringLiteral("excluded");
-const QString kDisturbed = QStringLiteral("disturbed");
-const QString kWithdrawn = QStringLiteral("withdrawn");
+constexpr SegmentKind kPosition = SegmentKind::Position;
+constexpr SegmentKind kExcluded = SegmentKind::Excluded;
+constexpr SegmentKind kDisturbed = SegmentKind::Disturbed;
+constexpr SegmentKind kWithdrawn = SegmentKind::Withdrawn;
 
 void fail(QString *error, const QString &why)
 {
@@ -127,7 +127,7 @@ SixPositionStepStore::StoredPoses SixPositionStepStore::loadFrom(const QSqlDatab
     return stored;
 }
 
-bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature, const QString &sourceKind,
+bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature, SourceKind sourceKind,
                                           const QJsonObject &source, bool durable, QString *error)
 {
     if (m_writer)
@@ -152,7 +152,7 @@ bool SixPositionStepStore::beginRecording(double sampleRate, bool hasTemperature
         m_writer.reset();
         return false;
     }
-    SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, QStringLiteral("running"), nullptr);
+    SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, StepStatus::Running, nullptr);
     return true;
 }
 
@@ -204,7 +204,7 @@ std::optional<qint64> SixPositionStepStore::saveResult(const calibration::SixPos
     if (!finishRecording(error))
         return std::nullopt;
     Result res;
-    res.kind = QStringLiteral("calibration");
+    res.kind = ResultKind::Calibration;
     res.unitId = m_unitId;
     res.sessionId = m_sessionId;
     res.stepId = m_stepId;
@@ -216,7 +216,7 @@ std::optional<qint64> SixPositionStepStore::saveResult(const calibration::SixPos
         res.inputs.push_back({id, {}});
     const auto id = ResultRepository(m_db, defaultActor()).add(res, error);
     if (id)
-        SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, QStringLiteral("done"), nullptr);
+        SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, StepStatus::Done, nullptr);
     return id;
 }
 
@@ -224,7 +224,7 @@ std::optional<Result> SixPositionStepStore::previousCalibration(QString *error) 
 {
     const auto all = ResultRepository(m_db, defaultActor()).forUnit(m_unitId, true, error);
     for (auto it = all.rbegin(); it != all.rend(); ++it)
-        if (it->kind == QLatin1String("calibration") && it->stepId != m_stepId)
+        if (it->kind == ResultKind::Calibration && it->stepId != m_stepId)
             return *it;
     return std::nullopt;
 }

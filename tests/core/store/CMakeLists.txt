@@ -2,6 +2,7 @@
 imulab_add_test(tst_database tst_database.cpp)
 target_compile_definitions(tst_database PRIVATE IMULAB_STORE_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 imulab_add_test(tst_repositories tst_repositories.cpp)
+imulab_add_test(tst_keywords tst_keywords.cpp)
 imulab_add_test(tst_deletion tst_deletion.cpp)
 imulab_add_test(tst_recordingwriter tst_recordingwriter.cpp)
 imulab_add_test(tst_recordingcsv tst_recordingcsv.cpp)
