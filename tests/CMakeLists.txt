@@ -35,6 +35,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME check_layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${PROJECT_SOURCE_DIR})
 # ... and the check itself, on small trees with an upward include, an undeclared neighbour, a cycle.
 add_test(NAME check_layers_selftest COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers/test_check_layers.py)
+# No Qt SQL, db() handle or SQL text outside core/store (tools/check-no-sql-outside-store; tst_checknosql tests it).
+add_test(NAME check_no_sql COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-no-sql-outside-store ${PROJECT_SOURCE_DIR})
 
 # A tst_*.cpp that no folder registers would never run: refuse to configure instead.
 file(GLOB_RECURSE _sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS tst_*.cpp)
