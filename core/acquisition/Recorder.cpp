@@ -142,7 +142,6 @@ void Recorder::updateProgress(const RecordingSink &sink)
 {
     QMutexLocker lock(&m_progressLock);
     m_progress.received = sink.samplesReceived();
-    m_progress.committed = sink.samplesCommitted();
     m_progress.counters = sink.lastCounters();
     m_progress.gaps = qint64(sink.gaps().size());
 }

@@ -85,7 +85,7 @@ private:
     double m_elapsedAtStop = 0;
     qint64 m_committedAtStop = 0;
     mutable QMutex m_progressLock;
-    Progress m_progress; ///< written on m_thread, read anywhere under m_progressLock
+    Progress m_progress; ///< written on m_thread, read anywhere under m_progressLock (committed: live)
 };
 
 } // namespace imulab::acquisition

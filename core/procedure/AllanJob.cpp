@@ -5,7 +5,6 @@
 #include "text/TextTable.h"
 #include "store/RecordingReader.h"
 
-#include <QFileInfo>
 #include <QMetaObject>
 
 #include <cmath>

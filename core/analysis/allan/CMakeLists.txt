@@ -1,2 +1,2 @@
 # Allan deviation: estimators, tau grids, EDF and intervals, noise identification, the IEEE 952 fit.
-imulab_module(allan DEPENDS platform model units LIBS Eigen3::Eigen)
+imulab_module(allan DEPENDS platform model units text LIBS Eigen3::Eigen)

@@ -1,6 +1,7 @@
 #include "analysis/allan/ChannelAnalysis.h"
 
 #include "analysis/allan/PhaseData.h"
+#include "text/Numbers.h"
 
 #include <QCoreApplication>
 
@@ -45,7 +46,7 @@ std::optional<ChannelResult> analyseChannel(const QString &source, const QString
         return fail(c.result.error);
     for (const auto &r : c.result.rows)
         if (!std::isfinite(r.dev)) // never a nan as a result
-            return fail(tr("the deviation at τ = %1 s is not finite (values or τ0 out of range)").arg(r.tau, 0, 'g', 17));
+            return fail(tr("the deviation at τ = %1 s is not finite (values or τ0 out of range)").arg(text::shortest(r.tau)));
     const Estimator fitted = [&] {
         for (const auto &r : c.result.rows)
             if (r.estimator == Estimator::OADEV)

@@ -1,5 +1,7 @@
 #include "analysis/allan/TimeBase.h"
 
+#include "text/Numbers.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -34,9 +36,9 @@ std::optional<TimeBase> timeBase(const std::vector<TimeRun> &runs, double nomina
         if (r.n < 1)
             continue;
         if (r.t1 < r.t0 || (r.n > 1 && !(r.t1 > r.t0)))
-            return fail(tr("the time does not increase from %1 s to %2 s").arg(r.t0, 0, 'g', 17).arg(r.t1, 0, 'g', 17));
+            return fail(tr("the time does not increase from %1 s to %2 s").arg(text::shortest(r.t0)).arg(text::shortest(r.t1)));
         if (k > 0 && !(r.t0 > runs[k - 1].t1))
-            return fail(tr("the time does not increase (%1 s after %2 s)").arg(r.t0, 0, 'g', 17).arg(runs[k - 1].t1, 0, 'g', 17));
+            return fail(tr("the time does not increase (%1 s after %2 s)").arg(text::shortest(r.t0)).arg(text::shortest(runs[k - 1].t1)));
         if (k > 0)
             steps.push_back(r.t0 - runs[k - 1].t1);
         if (r.n > 1)
