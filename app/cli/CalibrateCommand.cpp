@@ -8,7 +8,7 @@
 #include "analysis/calibration/LeastSquaresFit.h"
 #include "analysis/calibration/LevelCheck.h"
 #include "analysis/calibration/NormFit.h"
-#include "analysis/calibration/Session.h"
+#include "analysis/calibration/PositionRecording.h"
 #include "analysis/calibration/SixPosition.h"
 #include "units/Duration.h"
 #include "units/Gravity.h"
@@ -169,7 +169,7 @@ QString textReport(const QJsonObject &o)
 /// What every method needs besides its own input.
 struct MethodContext
 {
-    const Session &session;
+    const PositionRecording &session;
     double g;
     std::optional<double> latitude;
     bool physical;
@@ -178,10 +178,10 @@ struct MethodContext
 /// The gyroscope keys of six and lsq (the same meaning and units).
 void insertGyroStatic(QJsonObject &o, const GyroStatic &gyro, const MethodContext &c)
 {
-    o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
+    o.insert(QStringLiteral("gyro_unit"), inputUnitName(units::Quantity::AngularRate, c.session.gyroUnit));
     o.insert(QStringLiteral("gyro_bias"), toJson(gyro.bias));
     o.insert(QStringLiteral("gyro_g_sensitivity"), toJson(gyro.gSensitivity));
-    o.insert(QStringLiteral("gyro_g_sensitivity_unit"), gyroUnitName(c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
+    o.insert(QStringLiteral("gyro_g_sensitivity_unit"), inputUnitName(units::Quantity::AngularRate, c.session.gyroUnit) + QStringLiteral(" per m/s^2"));
     o.insert(QStringLiteral("earth_rate_removed"), gyro.earthRateRemoved);
     if (gyro.earthRateRemoved)
         o.insert(QStringLiteral("earth_rate_vertical_rad_s"), gyro.earthRateVertical);
@@ -205,7 +205,7 @@ bool addSixPosition(QJsonObject &o, const std::vector<PositionStats> &stats, con
     o.insert(QStringLiteral("misalignment"), misalignmentJson(r->misalignment));
     o.insert(QStringLiteral("residual"),
              QJsonObject{{QStringLiteral("value"), r->residual},
-                         {QStringLiteral("unit"), accelUnitName(c.session.accUnit)},
+                         {QStringLiteral("unit"), inputUnitName(units::Quantity::Acceleration, c.session.accUnit)},
                          {QStringLiteral("definition"), tr("rms of l_k - (M u_k + bias_all_six) over the 18 equations")},
                          {QStringLiteral("readback_rms_norm_error"), rmsNormError(readBack(r->calibration, r->positions, c.g))},
                          {QStringLiteral("readback_unit"), QStringLiteral("m/s^2")}});
@@ -240,7 +240,7 @@ bool addLeastSquares(QJsonObject &o, const std::vector<PositionStats> &stats, co
     o.insert(QStringLiteral("misalignment"), misalignmentJson(decomposeSensitivity(r->calibration.M)));
     o.insert(QStringLiteral("residual"),
              QJsonObject{{QStringLiteral("value"), r->residual},
-                         {QStringLiteral("unit"), accelUnitName(c.session.accUnit)},
+                         {QStringLiteral("unit"), inputUnitName(units::Quantity::Acceleration, c.session.accUnit)},
                          {QStringLiteral("definition"), tr("sigma-hat = sqrt(|Y - A X|^2 / (3N - 12))")},
                          {QStringLiteral("degrees_of_freedom"), r->degreesOfFreedom}});
     o.insert(QStringLiteral("uncertainty"),
@@ -331,7 +331,7 @@ bool addNormFit(QJsonObject &o, const MultiPositionOptions &opt, const MethodCon
         Eigen::Vector3d accMean, gyroMean, sd;
         meanAndStd(c.session.acc, 0, opt.initialStaticSamples, accMean, sd);
         meanAndStd(c.session.gyro, 0, opt.initialStaticSamples, gyroMean, sd);
-        o.insert(QStringLiteral("gyro_unit"), gyroUnitName(c.session.gyroUnit));
+        o.insert(QStringLiteral("gyro_unit"), inputUnitName(units::Quantity::AngularRate, c.session.gyroUnit));
         o.insert(QStringLiteral("gyro_bias"), toJson(staticGyroBias(gyroMean, f.calibration.apply(accMean), c.latitude)));
         o.insert(QStringLiteral("gyro_bias_rule"), tr("mean of the initial static period"));
         o.insert(QStringLiteral("earth_rate_removed"), c.latitude.has_value());
@@ -395,13 +395,13 @@ void addOptions(QCommandLineParser &p)
 }
 
 namespace {
-/// A stored recording as a calibration session: its samples in SI, its labelled position segments
+/// A stored recording as a position recording: its samples in SI, its labelled position segments
 /// as sections (rows whose time falls inside each segment).
-Session storedSession(const QCommandLineParser &p, QString *description)
+PositionRecording storedPositionRecording(const QCommandLineParser &p, QString *description)
 {
     const auto r = loadStoredRecording(p);
     *description = r.description;
-    Session s;
+    PositionRecording s;
     s.acc = r.samples.acc;
     s.gyro = r.samples.gyro;
     s.t = r.samples.t;
@@ -425,11 +425,11 @@ int run(const QCommandLineParser &p, Messages &messages)
     const bool stored = wantsStoredRecording(p);
     const QString method = choiceOption(p, QStringLiteral("method"), {"six", "lsq", "norm"});
     const QString format = choiceOption(p, QStringLiteral("format"), {"json", "text"});
-    SessionOptions so;
-    const auto accUnit = parseAccelUnit(p.value(QStringLiteral("unit")));
+    PositionRecordingOptions so;
+    const auto accUnit = parseInputUnit(units::Quantity::Acceleration, p.value(QStringLiteral("unit")));
     if (!accUnit)
         throw Failure::usage(tr("--unit: '%1' is not m/s^2, g, mg or counts").arg(p.value(QStringLiteral("unit"))));
-    const auto gyroUnit = parseGyroUnit(p.value(QStringLiteral("gyro-unit")));
+    const auto gyroUnit = parseInputUnit(units::Quantity::AngularRate, p.value(QStringLiteral("gyro-unit")));
     if (!gyroUnit)
         throw Failure::usage(tr("--gyro-unit: '%1' is not rad/s, deg/s or counts").arg(p.value(QStringLiteral("gyro-unit"))));
     so.accUnit = *accUnit;
@@ -467,10 +467,10 @@ int run(const QCommandLineParser &p, Messages &messages)
 
     QString error;
     QString input = stored ? QString() : p.positionalArguments().first();
-    const auto session = stored ? std::optional(storedSession(p, &input)) : readSession(input, so, &error);
+    const auto session = stored ? std::optional(storedPositionRecording(p, &input)) : readPositionRecording(input, so, &error);
     if (!session)
         throw Failure{error};
-    const bool physical = session->accUnit != AccelUnit::Counts;
+    const bool physical = !session->accUnit.counts();
     std::optional<double> fs = rate;
     if (!fs && session->t.size() > 1 && session->t.back() > session->t.front())
         fs = double(session->t.size() - 1) / (session->t.back() - session->t.front());
@@ -478,7 +478,7 @@ int run(const QCommandLineParser &p, Messages &messages)
     QJsonObject o{{QStringLiteral("method"), method},
                   {QStringLiteral("g"), g},
                   {QStringLiteral("g_source"), gSource},
-                  {QStringLiteral("unit"), accelUnitName(session->accUnit)},
+                  {QStringLiteral("unit"), inputUnitName(units::Quantity::Acceleration, session->accUnit)},
                   {QStringLiteral("input"), input},
                   {QStringLiteral("rows"), double(session->rows())}};
 

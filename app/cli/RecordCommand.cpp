@@ -243,7 +243,7 @@ int run(const QCommandLineParser &p, Messages &messages)
                      .arg(stored ? stored->counters.missingSamples : 0)
                      .arg(stored ? stored->counters.gaps : 0)
                      .arg(stored ? stored->counters.checksumErrors : 0)
-                     .arg(stored ? stored->counters.reconnects : 0));
+                     .arg(stored ? stored->counters.reconnections : 0));
     if (!ok)
         messages.say(error);
     std::printf("%lld\n", static_cast<long long>(id));

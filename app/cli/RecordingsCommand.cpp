@@ -57,8 +57,8 @@ std::unique_ptr<Command> recordingsCommand()
           {"duration", QStringLiteral("s"), duration},
           {"status", {}, &Row::status},
           {"source", {}, &Row::sourceKind},
-          {"missing_samples", {}, [](const Row &r) { return QJsonValue(r.counters.missingSamples); }},
-          {"gaps", {}, [](const Row &r) { return QJsonValue(r.counters.gaps); }},
+          {"missing_samples", {}, [](const Row &r) { return QJsonValue(qint64(r.counters.missingSamples)); }},
+          {"gaps", {}, [](const Row &r) { return QJsonValue(qint64(r.counters.gaps)); }},
           {"content_hash", {}, &Row::contentHash},
           {"channels", tr("the ones stored, space-separated: acc_x acc_y acc_z for an accelerometer-only unit"), channels}},
          tr("Statuses: recording (being written), complete, interrupted (cut short; the stored samples are usable).\n\n"

@@ -37,7 +37,7 @@ public:
     {
         qint64 received = 0;  ///< samples the sink was given
         qint64 committed = 0; ///< samples in the database
-        io::AcquisitionCounters counters; ///< the link's, as the source last sent them
+        AcquisitionCounters counters; ///< the link's, as the source last sent them
         qint64 gaps = 0;      ///< link gaps so far
     };
 

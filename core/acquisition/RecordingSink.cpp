@@ -127,16 +127,15 @@ void RecordingSink::gap(const io::GapEvent &g)
         qCWarning(lcRecordingSink) << "recording" << m_recordingId << ": the gap at" << g.start << "s was not stored:" << e;
 }
 
-void RecordingSink::counters(const io::AcquisitionCounters &c)
+void RecordingSink::counters(const AcquisitionCounters &c)
 {
     if (m_finished)
         return;
     m_counters = c;
-    if (!m_writer && m_error.isEmpty() && !m_finished && c.rateHz > 0)
+    if (!m_writer && m_error.isEmpty() && !m_finished && c.rateSettled && c.rateHz > 0)
         startWriter(io::nominalRate(c.rateHz));
     if (m_writer)
-        m_writer->setSourceCounters(static_cast<qint64>(c.frames), static_cast<qint64>(c.checksumErrors),
-                                    static_cast<qint64>(c.reconnections));
+        m_writer->setSourceCounters(c);
 }
 
 void RecordingSink::finish()
@@ -160,8 +159,7 @@ void RecordingSink::finish()
         if (n > 1 && t1 > t0)
             rate = io::nominalRate(double(n - 1) / (t1 - t0));
         if (startWriter(rate))
-            m_writer->setSourceCounters(static_cast<qint64>(m_counters.frames), static_cast<qint64>(m_counters.checksumErrors),
-                                        static_cast<qint64>(m_counters.reconnections));
+            m_writer->setSourceCounters(m_counters);
     }
     if (m_writer && m_endsInGap) {
         const io::GapEvent &g = m_gaps.back();

@@ -40,7 +40,7 @@ public:
 
     void consume(const SampleBlock &block) override;
     void gap(const io::GapEvent &g) override;
-    void counters(const io::AcquisitionCounters &c) override;
+    void counters(const AcquisitionCounters &c) override;
     void finish() override;
 
     /// Finishes the writer if finish() has not, and returns its verdict: false with one message when
@@ -54,7 +54,7 @@ public:
     [[nodiscard]] qint64 recordingId() const { return m_recordingId; }
     [[nodiscard]] qint64 samplesCommitted() const { return m_writer ? m_writer->samplesCommitted() : 0; }
     [[nodiscard]] qint64 samplesReceived() const { return m_received; }
-    [[nodiscard]] const io::AcquisitionCounters &lastCounters() const { return m_counters; }
+    [[nodiscard]] const AcquisitionCounters &lastCounters() const { return m_counters; }
     [[nodiscard]] const std::vector<io::GapEvent> &gaps() const { return m_gaps; }
 
 private:
@@ -73,7 +73,7 @@ private:
     std::vector<SampleBlock> m_held; ///< before the rate is known (about a second)
     std::vector<io::GapEvent> m_gaps;
     bool m_endsInGap = false; ///< the link was lost when the source stopped
-    io::AcquisitionCounters m_counters;
+    AcquisitionCounters m_counters;
     qint64 m_received = 0;
     double m_period = 0;           ///< 1 / the nominal rate, once known
     double m_lastT = -std::numeric_limits<double>::infinity();

@@ -36,7 +36,7 @@ private:
     QTimer m_timer;
     QElapsedTimer m_clock;
     double m_t0 = 0, m_t1 = 0, m_next = 0;
-    io::AcquisitionCounters m_counters;
+    AcquisitionCounters m_counters;
     qint64 m_lastPublish = 0;
 };
 

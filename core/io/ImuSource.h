@@ -27,7 +27,7 @@ public Q_SLOTS:
 Q_SIGNALS:
     void samplesReady(const imulab::SampleBlock &block);
     void gapDetected(const imulab::io::GapEvent &gap);
-    void countersChanged(const imulab::io::AcquisitionCounters &counters);
+    void countersChanged(const imulab::AcquisitionCounters &counters);
     void stateChanged(imulab::io::ImuSource::State state);
     /// A problem worth telling the user, once per incident (the source keeps going unless it is Failed).
     void errorOccurred(const QString &message);

@@ -12,6 +12,7 @@ namespace imulab::io {
 
 namespace {
 constexpr qint64 kChunk = 64 * 1024;
+constexpr std::size_t kSettledIntervals = 50; // intervals before the capture's rate is named
 
 /// Moves samples [0, n) of `from` to the end of `to`.
 void takeFront(SampleBlock &from, std::size_t n, SampleBlock &to)
@@ -39,8 +40,8 @@ ReplaySource::ReplaySource(const QString &path, std::unique_ptr<protocol::FrameD
 std::unique_ptr<ReplaySource> ReplaySource::csv(const QString &path, QObject *parent)
 {
     protocol::TextLineDecoder::Options o;
-    o.accUnit = protocol::TextLineDecoder::AccUnit::MetrePerSecond2;
-    o.gyroUnit = protocol::TextLineDecoder::GyroUnit::RadianPerSecond;
+    o.accUnit = 1.0;
+    o.gyroUnit = 1.0;
     // Columns come from the header line (t,acc_x,...); the simulate format is SI throughout.
     return std::make_unique<ReplaySource>(path, std::make_unique<protocol::TextLineDecoder>(o), parent);
 }
@@ -127,6 +128,7 @@ void ReplaySource::noteIntervals(const SampleBlock &b)
     // The rate the capture was recorded at, from its own sample times (not the replay's pace): the
     // median of the first intervals, which a gap in the capture does not move.
     constexpr std::size_t kEnough = 1000;
+    static_assert(kSettledIntervals <= kEnough);
     for (std::size_t i = 0; i < b.size() && m_intervals.size() < kEnough; ++i) {
         if (m_lastT && b.t[i] > *m_lastT)
             m_intervals.push_back(b.t[i] - *m_lastT);
@@ -138,18 +140,9 @@ void ReplaySource::noteIntervals(const SampleBlock &b)
 
 void ReplaySource::publishCounters()
 {
-    const auto &d = m_decoder->counters();
-    AcquisitionCounters c;
-    c.bytes = d.bytes;
-    c.frames = d.frames;
-    c.samples = d.samples;
-    c.checksumErrors = d.checksumErrors;
-    c.unknownMessages = d.unknownMessages;
-    c.malformed = d.malformed;
-    c.missingSamples = d.missingSamples;
-    c.discardedBytes = d.discardedBytes;
-    c.clippedSamples = d.clippedSamples;
+    AcquisitionCounters c = m_decoder->counters();
     c.rateHz = m_rateHz;
+    c.rateSettled = m_intervals.size() >= kSettledIntervals;
     Q_EMIT countersChanged(c);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/AcquisitionCounters.h"
 #include "model/SampleBlock.h"
 
 #include <QMetaType>
@@ -25,26 +26,8 @@ struct GapEvent
     [[nodiscard]] double duration() const { return end - start; }
 };
 
-/// Running totals of an acquisition, sent by a source about once a second and at the end.
-struct AcquisitionCounters
-{
-    std::uint64_t bytes = 0;
-    std::uint64_t frames = 0;
-    std::uint64_t samples = 0;
-    std::uint64_t checksumErrors = 0;
-    std::uint64_t unknownMessages = 0;
-    std::uint64_t malformed = 0;
-    std::uint64_t missingSamples = 0;   ///< inside the stream (counter gaps) plus in link gaps
-    std::uint64_t discardedBytes = 0;
-    std::uint64_t clippedSamples = 0;
-    std::uint64_t linkLosses = 0;
-    std::uint64_t reconnections = 0;
-    double rateHz = 0;   ///< measured sample rate
-    double jitterS = 0;  ///< standard deviation of the sample interval
-};
-
 /// The consumer end of an acquisition: the store's recording writer, the live view, a test's memory
-/// buffer. Sources never call it directly; connectSink() (SinkConnection.h) delivers a source's
+/// buffer. Sources never call it directly; connectSink() (ImuSource.h) delivers a source's
 /// signals to it on the sink's thread, in order.
 class SampleSink
 {
@@ -60,4 +43,3 @@ public:
 } // namespace imulab::io
 
 Q_DECLARE_METATYPE(imulab::io::GapEvent)
-Q_DECLARE_METATYPE(imulab::io::AcquisitionCounters)

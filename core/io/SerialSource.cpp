@@ -431,18 +431,11 @@ void SerialWorker::flush()
 void SerialWorker::publishCounters()
 {
     m_lastPublish = now();
-    const auto &d = m_decoder->counters();
     AcquisitionCounters c = m_totals;
-    c.bytes = d.bytes;
-    c.frames = d.frames;
-    c.samples = d.samples;
-    c.checksumErrors = d.checksumErrors;
-    c.unknownMessages = d.unknownMessages;
-    c.malformed = d.malformed;
-    c.missingSamples = d.missingSamples + m_gapMissing;
-    c.discardedBytes = d.discardedBytes;
-    c.clippedSamples = d.clippedSamples;
+    c += m_decoder->counters();
+    c.missingSamples += m_gapMissing;
     c.rateHz = m_time.rateHz();
+    c.rateSettled = m_time.rateSettled();
     c.jitterS = m_time.jitter();
     Q_EMIT countersChanged(c);
 }

@@ -29,7 +29,7 @@ public Q_SLOTS:
 Q_SIGNALS:
     void samplesReady(const imulab::SampleBlock &block);
     void gapDetected(const imulab::io::GapEvent &gap);
-    void countersChanged(const imulab::io::AcquisitionCounters &counters);
+    void countersChanged(const imulab::AcquisitionCounters &counters);
     void stateChanged(imulab::io::ImuSource::State state);
     void errorOccurred(const QString &message);
 

@@ -78,6 +78,7 @@ void SimulatedSource::publishCounters()
     c.frames = c.samples;
     c.missingSamples = m_imu.samplesDropped();
     c.rateHz = m_imu.sampleRate();
+    c.rateSettled = true; // the generator's own rate
     Q_EMIT countersChanged(c);
 }
 

@@ -32,11 +32,16 @@ double median(std::vector<double> values)
 
 void TimeMapper::reset() { *this = TimeMapper(); }
 
+namespace {
+constexpr std::size_t kEnoughIntervals = 50;
+}
+
 double TimeMapper::rateHz() const
 {
-    constexpr std::size_t kEnough = 50;
-    return m_deviceIntervals >= kEnough && m_period > 0 ? 1.0 / m_period : m_rate;
+    return m_deviceIntervals >= kEnoughIntervals && m_period > 0 ? 1.0 / m_period : m_rate;
 }
+
+bool TimeMapper::rateSettled() const { return (m_deviceIntervals >= kEnoughIntervals && m_period > 0) || m_windows >= 2; }
 
 double TimeMapper::jitter() const { return std::sqrt(std::max(0.0, m_var)); }
 
@@ -67,6 +72,7 @@ void TimeMapper::map(SampleBlock &b, std::size_t from, double hostArrival)
         m_rate = double(m_windowCount) / (hostArrival - m_windowStart);
         m_windowStart = hostArrival;
         m_windowCount = 0;
+        ++m_windows;
     }
     // The offset is settled once per read, from its last device-stamped sample (the least delayed:
     // all of them arrived at once). Settling it sample by sample would put every sample of a burst

@@ -37,6 +37,9 @@ public:
     /// the start, whatever burst arrived when the port opened), else samples per host second over
     /// the last window of a second.
     [[nodiscard]] double rateHz() const;
+    /// rateHz() rests on enough to name the device's rate: a few dozen device-clock intervals, or
+    /// two whole host windows. A first host window alone can be short by half on a loaded PC.
+    [[nodiscard]] bool rateSettled() const;
     [[nodiscard]] double jitter() const;
     [[nodiscard]] double period() const { return m_period; } ///< s, smoothed sample interval (0 = unknown)
     [[nodiscard]] double lastHostTime() const { return m_lastHost; }
@@ -66,6 +69,7 @@ private:
     double m_rate = 0;
     double m_windowStart = -1;
     std::size_t m_windowCount = 0;
+    std::size_t m_windows = 0; ///< host windows completed
     std::size_t m_deviceIntervals = 0; ///< intervals of the device clock seen
 };
 

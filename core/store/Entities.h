@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/AcquisitionCounters.h"
 #include "model/SampleBlock.h"
 
 #include <QJsonObject>
@@ -57,6 +58,10 @@ struct Step
     QString startedAt;
     QString endedAt;
     QString notes;
+    QJsonObject parameters; ///< the step's plan (durations, rates, runs), SI; editable until it starts
+    QString operatorName;   ///< who last started or ended it
+    QString reason;         ///< why it was skipped, redone or run out of order (the last one given)
+    QJsonObject state;      ///< what it has done so far (shaker time credited, runs recorded), for resuming
 };
 
 /// One reliability test campaign on one unit.
@@ -66,6 +71,7 @@ struct Session
     qint64 unitId = 0;
     QString operatorName;
     QString procedure = QStringLiteral("de-pasquale-soma-2010");
+    QString templateName; ///< the campaign template it was made from ("paper", "quick", "custom"); empty before campaigns
     SessionStatus status = SessionStatus::Planned;
     QString startedAt;
     QString endedAt;
@@ -75,16 +81,6 @@ struct Session
 
     /// The ordered steps of the paper's procedure: characterise, vibrate, characterise again, compare.
     static std::vector<Step> paperSteps();
-};
-
-/// What the acquisition saw on the link.
-struct AcquisitionCounters
-{
-    qint64 frames = 0;
-    qint64 checksumErrors = 0;
-    qint64 missingSamples = 0; ///< counter values that never arrived
-    qint64 gaps = 0;           ///< runs of missing samples
-    qint64 reconnects = 0;
 };
 
 struct Channel
@@ -109,7 +105,7 @@ struct Recording
     std::optional<double> tLast;
     qint64 sampleCount = 0;
     qint64 chunkCount = 0;
-    AcquisitionCounters counters;
+    AcquisitionCounters counters; ///< the part a recording stores: frames, checksum errors, missing samples, gaps, reconnections
     RecordingStatus status = RecordingStatus::Recording;
     QString error;
     QString contentHash; ///< hex SHA-256 over the chunks' SHA-256 digests, empty while recording

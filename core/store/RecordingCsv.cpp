@@ -9,7 +9,7 @@
 #include "store/RecordingWriter.h"
 #include "store/Sql.h"
 #include "text/Numbers.h"
-#include "units/Units.h"
+#include "units/Unit.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -37,38 +37,20 @@ std::pair<QString, QString> splitHeader(const QString &header)
     return {header.trimmed().toLower(), QString()};
 }
 
-/// SI factor for a unit of `quantity`, or nullopt when the unit is not one we know.
-std::optional<double> factor(const QString &quantity, QString unit)
+/// SI factor for a unit of a column `quantity` (t, acc, gyro, temp), or nullopt when the unit is not
+/// one we know. No unit is the SI one: imulab's own files write it, others may not.
+std::optional<double> factor(const QString &quantity, const QString &unit)
 {
-    unit.remove(QLatin1Char(' '));
-    unit.replace(QStringLiteral("²"), QStringLiteral("^2"));
-    unit.replace(QStringLiteral("°"), QStringLiteral("deg"));
-    if (quantity == QLatin1String("t")) {
-        if (unit.isEmpty() || unit == QLatin1String("s"))
-            return 1.0;
-        if (unit == QLatin1String("ms"))
-            return 1e-3;
-        if (unit == QLatin1String("us") || unit == QLatin1String("µs"))
-            return 1e-6;
-    } else if (quantity == QLatin1String("acc")) {
-        if (unit.isEmpty() || unit == QLatin1String("m/s^2") || unit == QLatin1String("m/s2") || unit == QLatin1String("ms^-2"))
-            return 1.0;
-        if (unit == QLatin1String("g"))
-            return units::kG;
-        if (unit == QLatin1String("mg"))
-            return units::kMilliG;
-    } else if (quantity == QLatin1String("gyro")) {
-        if (unit.isEmpty() || unit == QLatin1String("rad/s"))
-            return 1.0;
-        if (unit == QLatin1String("deg/s") || unit == QLatin1String("dps"))
-            return units::kDegreePerSecond;
-        if (unit == QLatin1String("deg/h"))
-            return units::kDegreePerHour;
-    } else if (quantity == QLatin1String("temp")) {
-        if (unit.isEmpty() || unit == QLatin1String("degc") || unit == QLatin1String("c"))
-            return 1.0;
-    }
-    return std::nullopt;
+    const auto q = quantity == QLatin1String("t")      ? units::Quantity::Time
+                   : quantity == QLatin1String("acc")  ? units::Quantity::Acceleration
+                   : quantity == QLatin1String("gyro") ? units::Quantity::AngularRate
+                   : quantity == QLatin1String("temp") ? std::optional(units::Quantity::Temperature)
+                                                       : std::nullopt;
+    if (!q)
+        return std::nullopt;
+    if (unit.trimmed().isEmpty())
+        return 1.0;
+    return units::parseUnit(*q, unit);
 }
 
 } // namespace

@@ -46,8 +46,11 @@ std::optional<Recording> fromRow(const Statement &q, QString *error)
     r.tLast = optionalReal(q.value(11));
     r.sampleCount = q.value(12).toLongLong();
     r.chunkCount = q.value(13).toLongLong();
-    r.counters = {q.value(14).toLongLong(), q.value(15).toLongLong(), q.value(16).toLongLong(),
-                  q.value(17).toLongLong(), q.value(18).toLongLong()};
+    r.counters.frames = q.value(14).toULongLong();
+    r.counters.checksumErrors = q.value(15).toULongLong();
+    r.counters.missingSamples = q.value(16).toULongLong();
+    r.counters.gaps = q.value(17).toULongLong();
+    r.counters.reconnections = q.value(18).toULongLong();
     r.error = q.value(20).toString();
     r.contentHash = q.value(21).toString();
     r.notes = q.value(22).toString();

@@ -74,8 +74,9 @@ public:
         leaf.mm = chunk::minMax(b, from, n, m_stored);
         if (!insertOverview(0, leaf, error) || !climb(1, leaf, false, error))
             return false;
-        if (!m_updateRecording.exec({static_cast<qint64>(n), m_seq + 1, t0, t1, counters.frames, counters.checksumErrors,
-                                     counters.missingSamples, counters.gaps, counters.reconnects, m_id}))
+        if (!m_updateRecording.exec({static_cast<qint64>(n), m_seq + 1, t0, t1, qint64(counters.frames),
+                                     qint64(counters.checksumErrors), qint64(counters.missingSamples), qint64(counters.gaps),
+                                     qint64(counters.reconnections), m_id}))
             return fail(error, m_updateRecording.error());
         if (!tx.commit(error))
             return false;
@@ -174,12 +175,12 @@ bool RecordingWriter::writeWhole(const QSqlDatabase &db, qint64 recordingId, con
         return fail(error, tx.error());
     Worker worker(db, recordingId, stored);
     AcquisitionCounters counters;
-    counters.frames = static_cast<qint64>(samples.size());
+    counters.frames = samples.size();
     for (std::size_t from = 0; from < samples.size(); from += chunkSamples) {
         const std::size_t n = std::min(chunkSamples, samples.size() - from);
         for (std::size_t i = std::max<std::size_t>(from, 1); i < from + n; ++i)
             if (samples.counter[i] > samples.counter[i - 1] + 1) {
-                counters.missingSamples += static_cast<qint64>(samples.counter[i] - samples.counter[i - 1] - 1);
+                counters.missingSamples += samples.counter[i] - samples.counter[i - 1] - 1;
                 ++counters.gaps;
             }
         if (!worker.writeChunk(samples, n, counters, error, from))
@@ -249,12 +250,10 @@ void RecordingWriter::endInGap(qint64 missing, const QString &reason)
     m_trailingReason = reason;
 }
 
-void RecordingWriter::setSourceCounters(qint64 frames, qint64 checksumErrors, qint64 reconnects)
+void RecordingWriter::setSourceCounters(const AcquisitionCounters &source)
 {
     std::lock_guard lock(m_mutex);
-    m_frames = frames;
-    m_checksumErrors = checksumErrors;
-    m_reconnects = reconnects;
+    m_source = source;
 }
 
 bool RecordingWriter::finish(QString *error)
@@ -330,7 +329,7 @@ void RecordingWriter::run()
     AcquisitionCounters counters;
     std::uint64_t lastCounter = 0;
     bool haveCounter = false;
-    qint64 received = 0;
+    std::uint64_t received = 0;
     QString writeError;
 
     auto failWith = [&](const QString &message) {
@@ -351,9 +350,9 @@ void RecordingWriter::run()
     auto commit = [&](std::size_t n) {
         {
             std::lock_guard lk(m_mutex);
-            counters.frames = m_frames >= 0 ? m_frames : received;
-            counters.checksumErrors = m_checksumErrors;
-            counters.reconnects = m_reconnects;
+            counters.frames = m_source ? m_source->frames : received;
+            counters.checksumErrors = m_source ? m_source->checksumErrors : 0;
+            counters.reconnections = m_source ? m_source->reconnections : 0;
         }
         if (!worker.writeChunk(pending, n, counters, &writeError))
             return false;
@@ -400,13 +399,13 @@ void RecordingWriter::run()
             }
             for (std::uint64_t c : b.counter) {
                 if (haveCounter && c > lastCounter + 1) {
-                    counters.missingSamples += static_cast<qint64>(c - lastCounter - 1);
+                    counters.missingSamples += c - lastCounter - 1;
                     ++counters.gaps;
                 }
                 lastCounter = c;
                 haveCounter = true;
             }
-            received += static_cast<qint64>(b.size());
+            received += b.size();
             if (pending.empty())
                 pendingAge.restart();
             pending.append(b);

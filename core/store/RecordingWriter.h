@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/AcquisitionCounters.h"
 #include "model/SampleBlock.h"
 
 #include <QSqlDatabase>
@@ -10,6 +11,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 class QThread;
 
@@ -53,7 +55,7 @@ public:
     bool append(const SampleBlock &block);
     bool append(SampleBlock &&block);
     /// Link statistics from the source (any thread); missing samples and gaps come from the counters.
-    void setSourceCounters(qint64 frames, qint64 checksumErrors, qint64 reconnects);
+    void setSourceCounters(const AcquisitionCounters &source);
     /// The source stopped while its link was lost: the recording counts one more gap of `missing`
     /// samples and closes `interrupted` with `reason` instead of `complete`.
     void endInGap(qint64 missing, const QString &reason);
@@ -93,7 +95,7 @@ private:
     bool m_startDone = false;
     bool m_finished = false;
     QString m_error;
-    qint64 m_frames = -1, m_checksumErrors = 0, m_reconnects = 0;
+    std::optional<AcquisitionCounters> m_source; ///< frames, checksum errors, reconnections
     qint64 m_trailingMissing = -1; ///< endInGap(): the samples the final gap lost
     QString m_trailingReason;
 

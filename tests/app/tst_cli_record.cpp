@@ -133,7 +133,7 @@ private Q_SLOTS:
         QCOMPARE(qint64(s.samples.size()), s.row.sampleCount);
         QVERIFY(contiguous(s.samples, 0, s.samples.size()));
         QCOMPARE(s.samples.counter.front(), std::uint64_t(0));
-        QCOMPARE(s.row.counters.missingSamples, qint64(0));
+        QCOMPARE(s.row.counters.missingSamples, quint64(0));
         QVERIFY(r.err.contains(QStringLiteral("stored as recording %1").arg(id)));
     }
 
@@ -181,9 +181,9 @@ private Q_SLOTS:
         QCOMPARE(s.row.status, store::RecordingStatus::Complete);
         QCOMPARE(s.row.sourceKind, store::SourceKind::Serial);
         QCOMPARE(s.row.sampleCount, qint64(before + after));
-        QCOMPARE(s.row.counters.missingSamples, qint64(lost));
-        QCOMPARE(s.row.counters.gaps, qint64(1));
-        QCOMPARE(s.row.counters.reconnects, qint64(1));
+        QCOMPARE(s.row.counters.missingSamples, quint64(lost));
+        QCOMPARE(s.row.counters.gaps, quint64(1));
+        QCOMPARE(s.row.counters.reconnections, quint64(1));
         QCOMPARE(s.samples.counter[before], s.samples.counter[before - 1] + lost + 1);
         QCOMPARE(s.segments.size(), std::size_t(1));
         QCOMPARE(s.segments[0].kind, store::SegmentKind::Gap);
@@ -272,7 +272,7 @@ private Q_SLOTS:
         const Stored s = readBack(db, r.lastLine().toLongLong());
         QCOMPARE(s.row.status, store::RecordingStatus::Interrupted);
         QVERIFY2(s.row.error.contains(QLatin1String("lost")), qPrintable(s.row.error));
-        QCOMPARE(s.row.counters.gaps, qint64(1));
+        QCOMPARE(s.row.counters.gaps, quint64(1));
         QVERIFY2(s.row.counters.missingSamples > 500, qPrintable(QString::number(s.row.counters.missingSamples)));
         QCOMPARE(s.segments.size(), std::size_t(1));
         QCOMPARE(s.segments[0].kind, store::SegmentKind::Gap);

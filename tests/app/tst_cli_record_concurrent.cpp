@@ -108,8 +108,8 @@ private Q_SLOTS:
                 QVERIFY(row);
                 QCOMPARE(row->status, store::RecordingStatus::Complete);
                 QCOMPARE(row->sampleCount, qint64(kRateHz) * kSeconds);
-                QCOMPARE(row->counters.missingSamples, qint64(0));
-                QCOMPARE(row->counters.gaps, qint64(0));
+                QCOMPARE(row->counters.missingSamples, quint64(0));
+                QCOMPARE(row->counters.gaps, quint64(0));
                 const auto samples = store::RecordingReader(c->db()).readAll(id, &e);
                 QVERIFY2(samples, qPrintable(e));
                 QCOMPARE(qint64(samples->size()), row->sampleCount);

@@ -128,8 +128,8 @@ private Q_SLOTS:
         const auto r = recordings.byId(id);
         QVERIFY(r);
         QCOMPARE(r->status, store::RecordingStatus::Complete);
-        QCOMPARE(r->counters.missingSamples, qint64(0));
-        QCOMPARE(r->counters.gaps, qint64(0));
+        QCOMPARE(r->counters.missingSamples, quint64(0));
+        QCOMPARE(r->counters.gaps, quint64(0));
         // Contiguous from the first recorded sample to the source's last one.
         double first = -1, last = -1, worstStep = 0;
         qint64 seen = 0;
@@ -200,8 +200,8 @@ private Q_SLOTS:
         QCOMPARE(r->status, store::RecordingStatus::Complete);
         QCOMPARE(r->sourceKind, store::SourceKind::Serial);
         QCOMPARE(r->sampleRate, 100.0); // the configured rate, not the measured 99.9x Hz
-        QCOMPARE(r->counters.gaps, qint64(1));
-        QCOMPARE(r->counters.reconnects, qint64(1));
+        QCOMPARE(r->counters.gaps, quint64(1));
+        QCOMPARE(r->counters.reconnections, quint64(1));
         // What the unit sampled while unheard is missing, at least; nothing else is.
         QVERIFY2(r->counters.missingSamples >= unit.unsent,
                  qPrintable(QStringLiteral("%1 < %2").arg(r->counters.missingSamples).arg(unit.unsent)));

@@ -485,7 +485,7 @@ bool DevicePanel::connectDevice()
     m_buffer->clear();
     m_source = src;
     m_description = description;
-    connect(src, &io::ImuSource::countersChanged, this, [this](const io::AcquisitionCounters &c) {
+    connect(src, &io::ImuSource::countersChanged, this, [this](const AcquisitionCounters &c) {
         m_counters = c;
         Q_EMIT countersChanged(c);
     });

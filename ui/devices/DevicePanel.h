@@ -58,7 +58,7 @@ public:
     /// What the connected source is (kind, port, protocol, preset, rate…), as recordings store it.
     [[nodiscard]] const QJsonObject &description() const { return m_description; }
     [[nodiscard]] io::ImuSource::State state() const { return m_state; }
-    [[nodiscard]] const io::AcquisitionCounters &counters() const { return m_counters; }
+    [[nodiscard]] const AcquisitionCounters &counters() const { return m_counters; }
     /// Nominal sample rate of the connected source, Hz (the preset's, the recording's), 0 when unknown.
     [[nodiscard]] double nominalRate() const { return m_nominalRate; }
     [[nodiscard]] QString stateText() const;
@@ -74,7 +74,7 @@ Q_SIGNALS:
     void sourceStarted(imulab::io::ImuSource *source, const QJsonObject &description);
     void sourceStopped();
     void stateChanged(imulab::io::ImuSource::State state);
-    void countersChanged(const imulab::io::AcquisitionCounters &counters);
+    void countersChanged(const imulab::AcquisitionCounters &counters);
     /// A problem on the link, once per incident (errors of the source, gaps).
     void problem(const QString &message);
 
@@ -90,7 +90,7 @@ private:
     acquisition::SourceHost *m_host;       ///< runs m_source on its thread
     io::ImuSource *m_source = nullptr;     ///< while connected; deleted by m_host on its thread
     io::ImuSource::State m_state = io::ImuSource::State::Stopped;
-    io::AcquisitionCounters m_counters;
+    AcquisitionCounters m_counters;
     double m_nominalRate = 0;
     QJsonObject m_description;
 

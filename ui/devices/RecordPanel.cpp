@@ -214,7 +214,10 @@ bool RecordPanel::startRecording()
     r.sourceKind = store::Recording::sourceKindOf(m_source.value(QStringLiteral("kind")).toString());
     r.source = m_source;
     r.sampleRate = m_source.value(QStringLiteral("rate")).toDouble();
-    if (r.sampleRate <= 0) // a serial device: the rate it was configured to, from the measured one
+    // A serial device streams at the rate it was configured to; the sink names it once the source has
+    // measured enough of it (the row holds the current estimate until then).
+    const auto rate = r.sampleRate > 0 ? acquisition::RecordingSink::Rate::AsRecorded : acquisition::RecordingSink::Rate::Measured;
+    if (r.sampleRate <= 0)
         r.sampleRate = io::nominalRate(m_device->counters().rateHz);
     r.hasTemperature = m_source.contains(QStringLiteral("temperature")) ? m_source.value(QStringLiteral("temperature")).toBool()
                                                                          : m_device->buffer()->hasTemperature();
@@ -230,7 +233,7 @@ bool RecordPanel::startRecording()
         r.channels = store::Recording::channelsFor(channels);
     }
     r.notes = m_notes->text();
-    if (!m_recorder->start(*m_database->connection(), r, m_device->source(), &error)) {
+    if (!m_recorder->start(*m_database->connection(), r, m_device->source(), &error, rate)) {
         Q_EMIT problem(error);
         return false;
     }

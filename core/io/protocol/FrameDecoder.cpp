@@ -13,21 +13,6 @@
 
 namespace imulab::io::protocol {
 
-DecoderCounters &DecoderCounters::operator+=(const DecoderCounters &o)
-{
-    bytes += o.bytes;
-    frames += o.frames;
-    samples += o.samples;
-    checksumErrors += o.checksumErrors;
-    unknownMessages += o.unknownMessages;
-    malformed += o.malformed;
-    missingSamples += o.missingSamples;
-    discardedBytes += o.discardedBytes;
-    filtered += o.filtered;
-    clippedSamples += o.clippedSamples;
-    return *this;
-}
-
 void FrameDecoder::feed(const char *data, std::size_t n, SampleBlock &out)
 {
     platform::clearUpperVectorState();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "model/AcquisitionCounters.h"
 #include "model/SampleBlock.h"
 
 #include <QString>
@@ -10,23 +11,6 @@
 #include <vector>
 
 namespace imulab::io::protocol {
-
-/// What a decoder has seen since it was created (or since resetCounters()).
-struct DecoderCounters
-{
-    std::uint64_t bytes = 0;            ///< bytes fed
-    std::uint64_t frames = 0;           ///< frames/lines with a valid checksum (or, for text, well-formed lines)
-    std::uint64_t samples = 0;          ///< IMU samples emitted
-    std::uint64_t checksumErrors = 0;   ///< candidate frames rejected by their checksum
-    std::uint64_t unknownMessages = 0;  ///< valid frames that carry no IMU sample we decode (or unknown ids)
-    std::uint64_t malformed = 0;        ///< frames/lines whose content did not parse (bad length, bad number)
-    std::uint64_t missingSamples = 0;   ///< from gaps in the device's sequence/packet counter
-    std::uint64_t discardedBytes = 0;   ///< bytes skipped while searching for a frame start
-    std::uint64_t filtered = 0;         ///< valid IMU frames ignored by a filter (other system, other message)
-    std::uint64_t clippedSamples = 0;   ///< samples the device flagged as clipped (Xsens status word)
-
-    DecoderCounters &operator+=(const DecoderCounters &o);
-};
 
 /// Bytes in, SI samples out. Pure: no event loop, no clock, no I/O. A decoder keeps the bytes of an
 /// incomplete frame between feed() calls, so frames may be split at any byte boundary.
@@ -52,7 +36,7 @@ public:
     void finish(SampleBlock &out);
 
     [[nodiscard]] virtual QString protocolName() const = 0;
-    [[nodiscard]] const DecoderCounters &counters() const { return m_counters; }
+    [[nodiscard]] const AcquisitionCounters &counters() const { return m_counters; }
     void resetCounters() { m_counters = {}; }
 
     /// Forgets the partial frame and the sequence history, as after a reconnection: the next counter
@@ -83,7 +67,7 @@ protected:
     std::vector<unsigned char> m_buf; ///< unconsumed input
     std::size_t m_pos = 0;            ///< first unconsumed byte of m_buf
     bool m_atEnd = false;             ///< within finish(): no more bytes will come
-    DecoderCounters m_counters;
+    AcquisitionCounters m_counters;
 
 private:
     std::uint64_t m_nextCounter = 0;

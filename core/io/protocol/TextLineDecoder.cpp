@@ -2,7 +2,7 @@
 
 #include "io/protocol/Checksums.h"
 #include "io/protocol/Numbers.h"
-#include "units/Units.h"
+#include "units/Unit.h"
 
 #include <QRegularExpression>
 
@@ -69,13 +69,8 @@ TextLineDecoder::Role TextLineDecoder::roleFromName(const QString &raw, bool *kn
 {
     QString n = raw.trimmed().toLower();
     // "ax_g", "gyro_x_dps", "t_us", "temp_c": the unit suffix is read separately.
-    static const char *const suffixes[] = {"_g", "_mg", "_ms2", "_mps2", "_m/s2", "_m/s^2", "_dps", "_degs", "_deg/s",
-                                           "_rads", "_rad/s", "_s", "_ms", "_us", "_c", "_degc"};
-    for (const char *suf : suffixes)
-        if (n.endsWith(QLatin1String(suf)) && n.size() > int(std::strlen(suf))) {
-            n.chop(int(std::strlen(suf)));
-            break;
-        }
+    if (const auto split = units::splitUnitSuffix(n))
+        n = split->first;
     n.remove(QLatin1Char('_'));
     struct Alias
     {
@@ -101,44 +96,19 @@ TextLineDecoder::Role TextLineDecoder::roleFromName(const QString &raw, bool *kn
     return Skip;
 }
 
-bool TextLineDecoder::parseAccUnit(const QString &s, AccUnit *u)
+namespace {
+bool parseInto(units::Quantity q, const QString &s, double *factor)
 {
-    const QString v = s.trimmed().toLower();
-    if (v == QLatin1String("g"))
-        *u = AccUnit::G;
-    else if (v == QLatin1String("m/s2") || v == QLatin1String("m/s²") || v == QLatin1String("ms2") ||
-             v == QLatin1String("m/s^2") || v == QLatin1String("mps2"))
-        *u = AccUnit::MetrePerSecond2;
-    else
-        return false;
-    return true;
+    const auto f = units::parseUnit(q, s);
+    if (f)
+        *factor = *f;
+    return f.has_value();
 }
+} // namespace
 
-bool TextLineDecoder::parseGyroUnit(const QString &s, GyroUnit *u)
-{
-    const QString v = s.trimmed().toLower();
-    if (v == QLatin1String("dps") || v == QLatin1String("deg/s") || v == QLatin1String("°/s") || v == QLatin1String("degs"))
-        *u = GyroUnit::DegreePerSecond;
-    else if (v == QLatin1String("rad/s") || v == QLatin1String("rads"))
-        *u = GyroUnit::RadianPerSecond;
-    else
-        return false;
-    return true;
-}
-
-bool TextLineDecoder::parseTimeUnit(const QString &s, TimeUnit *u)
-{
-    const QString v = s.trimmed().toLower();
-    if (v == QLatin1String("s"))
-        *u = TimeUnit::Second;
-    else if (v == QLatin1String("ms"))
-        *u = TimeUnit::Millisecond;
-    else if (v == QLatin1String("us") || v == QLatin1String("µs"))
-        *u = TimeUnit::Microsecond;
-    else
-        return false;
-    return true;
-}
+bool TextLineDecoder::parseAccUnit(const QString &s, double *factor) { return parseInto(units::Quantity::Acceleration, s, factor); }
+bool TextLineDecoder::parseGyroUnit(const QString &s, double *factor) { return parseInto(units::Quantity::AngularRate, s, factor); }
+bool TextLineDecoder::parseTimeUnit(const QString &s, double *factor) { return parseInto(units::Quantity::Time, s, factor); }
 
 ChannelMask TextLineDecoder::valueChannels() const
 {
@@ -157,10 +127,9 @@ void TextLineDecoder::setRoles(const std::vector<Role> &roles)
     m_hasCounter = false;
     for (Role r : roles)
         m_hasCounter = m_hasCounter || r == Counter;
-    const double acc = m_opt.accScale != 0 ? m_opt.accScale : m_opt.accUnit == AccUnit::G ? units::kG : 1.0;
-    const double gyro = m_opt.gyroScale != 0 ? m_opt.gyroScale : m_opt.gyroUnit == GyroUnit::DegreePerSecond ? units::kDegree : 1.0;
-    const double time = m_opt.timeUnit == TimeUnit::Second ? 1.0 : m_opt.timeUnit == TimeUnit::Millisecond ? 1e-3 : 1e-6;
-    m_scale = {time, 1.0, acc, acc, acc, gyro, gyro, gyro, 1.0};
+    const double acc = m_opt.accScale != 0 ? m_opt.accScale : m_opt.accUnit;
+    const double gyro = m_opt.gyroScale != 0 ? m_opt.gyroScale : m_opt.gyroUnit;
+    m_scale = {m_opt.timeUnit, 1.0, acc, acc, acc, gyro, gyro, gyro, 1.0};
 }
 
 void TextLineDecoder::decode(SampleBlock &out)
@@ -206,22 +175,17 @@ void TextLineDecoder::applyHeaderUnit(Role role, const QString &name, const QStr
             parseTimeUnit(unit, &m_opt.timeUnit);
         return;
     }
-    if (name.endsWith(QLatin1String("_g")))
-        m_opt.accUnit = AccUnit::G;
-    else if (name.endsWith(QLatin1String("_ms2")) || name.endsWith(QLatin1String("_mps2")))
-        m_opt.accUnit = AccUnit::MetrePerSecond2;
-    else if (name.endsWith(QLatin1String("_dps")) || name.endsWith(QLatin1String("_degs")))
-        m_opt.gyroUnit = GyroUnit::DegreePerSecond;
-    else if (name.endsWith(QLatin1String("_rads")))
-        m_opt.gyroUnit = GyroUnit::RadianPerSecond;
-    else if (name.endsWith(QLatin1String("_us")))
-        m_opt.timeUnit = TimeUnit::Microsecond;
-    else if (name.endsWith(QLatin1String("_ms")))
-        m_opt.timeUnit = TimeUnit::Millisecond;
+    const auto suffix = units::splitUnitSuffix(name);
+    if (suffix && acc)
+        parseAccUnit(suffix->second, &m_opt.accUnit);
+    else if (suffix && gyro)
+        parseGyroUnit(suffix->second, &m_opt.gyroUnit);
+    else if (suffix && role == Time)
+        parseTimeUnit(suffix->second, &m_opt.timeUnit);
     else if (!m_opt.accUnitGiven && acc && name.startsWith(QLatin1String("acc_")))
-        m_opt.accUnit = AccUnit::MetrePerSecond2; // simulate's and export's own names are SI
+        m_opt.accUnit = 1.0; // simulate's and export's own names are SI
     else if (!m_opt.gyroUnitGiven && gyro && name.startsWith(QLatin1String("gyro_")))
-        m_opt.gyroUnit = GyroUnit::RadianPerSecond;
+        m_opt.gyroUnit = 1.0;
 }
 
 bool TextLineDecoder::tryHeader(const std::vector<Token> &tokens)

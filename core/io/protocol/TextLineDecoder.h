@@ -1,6 +1,7 @@
 #pragma once
 
 #include "io/protocol/FrameDecoder.h"
+#include "units/Units.h"
 
 #include <QStringList>
 
@@ -22,18 +23,16 @@ class TextLineDecoder : public FrameDecoder
 {
 public:
     enum Role { Skip = -1, Time, Counter, AccX, AccY, AccZ, GyroX, GyroY, GyroZ, Temp, RoleCount };
-    enum class AccUnit { G, MetrePerSecond2 };
-    enum class GyroUnit { DegreePerSecond, RadianPerSecond };
-    enum class TimeUnit { Second, Millisecond, Microsecond };
 
     struct Options
     {
         /// Column roles in order: t, n (counter), ax, ay, az, gx, gy, gz, temp, or '-' to skip.
         /// Empty = take them from a header line, else the Arduino IMU_Capture order ax,ay,az,gx,gy,gz.
         QStringList columns;
-        AccUnit accUnit = AccUnit::G;                   ///< Arduino_LSM9DS1 prints g
-        GyroUnit gyroUnit = GyroUnit::DegreePerSecond;  ///< ... and °/s
-        TimeUnit timeUnit = TimeUnit::Second;
+        // Units as SI factors (units::parseUnit): m/s² per unit, rad/s per unit, s per unit.
+        double accUnit = units::kG;                  ///< Arduino_LSM9DS1 prints g
+        double gyroUnit = units::kDegreePerSecond;   ///< ... and °/s
+        double timeUnit = 1.0;
         /// The unit was given (a command-line option), so a header name without a unit does not
         /// change it; otherwise imulab's own names (acc_x … gyro_z, as simulate writes them) are SI.
         bool accUnitGiven = false;
@@ -55,10 +54,11 @@ public:
 
     /// Parses "ax" / "acc_x" / "aX" / "gyro_z" / "t" / "n" / "temp" / "-" to a role; Skip if unknown.
     static Role roleFromName(const QString &name, bool *known = nullptr);
-    /// Parses the option values "g", "m/s2", "dps", "rad/s", "s", "ms", "us"; false when unknown.
-    static bool parseAccUnit(const QString &s, AccUnit *u);
-    static bool parseGyroUnit(const QString &s, GyroUnit *u);
-    static bool parseTimeUnit(const QString &s, TimeUnit *u);
+    /// Parses option values such as "g", "mg", "m/s2", "dps", "rad/s", "s", "ms", "us" into the SI
+    /// factor (units::parseUnit); false, and `factor` untouched, when unknown.
+    static bool parseAccUnit(const QString &s, double *factor);
+    static bool parseGyroUnit(const QString &s, double *factor);
+    static bool parseTimeUnit(const QString &s, double *factor);
     /// Columns as the decoder currently maps them (after a header line).
     [[nodiscard]] const std::vector<Role> &columns() const { return m_roles; }
 

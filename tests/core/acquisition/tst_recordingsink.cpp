@@ -124,12 +124,12 @@ private Q_SLOTS:
         const store::Recording r = lab.row();
         QCOMPARE(r.status, store::RecordingStatus::Complete);
         QCOMPARE(r.sampleCount, qint64(n));
-        QCOMPARE(r.counters.frames, qint64(sink.lastCounters().frames));
+        QCOMPARE(r.counters.frames, quint64(sink.lastCounters().frames));
         QVERIFY(r.counters.frames >= qint64(n));
-        QCOMPARE(r.counters.checksumErrors, qint64(0));
-        QCOMPARE(r.counters.missingSamples, qint64(0));
-        QCOMPARE(r.counters.gaps, qint64(0));
-        QCOMPARE(r.counters.reconnects, qint64(0));
+        QCOMPARE(r.counters.checksumErrors, quint64(0));
+        QCOMPARE(r.counters.missingSamples, quint64(0));
+        QCOMPARE(r.counters.gaps, quint64(0));
+        QCOMPARE(r.counters.reconnections, quint64(0));
         QVERIFY(lab.repository().segments(lab.recordingId).empty());
         const SampleBlock stored = lab.samples();
         QCOMPARE(stored.size(), n);
@@ -176,10 +176,10 @@ private Q_SLOTS:
         const store::Recording r = lab.row();
         QCOMPARE(r.status, store::RecordingStatus::Complete);
         QCOMPARE(r.sampleCount, qint64(before + after));
-        QCOMPARE(r.counters.missingSamples, qint64(lost));
-        QCOMPARE(r.counters.gaps, qint64(1));
-        QCOMPARE(r.counters.reconnects, qint64(1));
-        QCOMPARE(r.counters.checksumErrors, qint64(0));
+        QCOMPARE(r.counters.missingSamples, quint64(lost));
+        QCOMPARE(r.counters.gaps, quint64(1));
+        QCOMPARE(r.counters.reconnections, quint64(1));
+        QCOMPARE(r.counters.checksumErrors, quint64(0));
 
         const SampleBlock stored = lab.samples();
         QCOMPARE(stored.size(), before + after);
@@ -233,8 +233,8 @@ private Q_SLOTS:
         const store::Recording r = lab.row();
         QCOMPARE(r.status, store::RecordingStatus::Complete);
         QCOMPARE(r.sampleCount, qint64(n));
-        QCOMPARE(r.counters.missingSamples, qint64(0));
-        QCOMPARE(r.counters.checksumErrors, qint64(0));
+        QCOMPARE(r.counters.missingSamples, quint64(0));
+        QCOMPARE(r.counters.checksumErrors, quint64(0));
         QVERIFY(r.chunkCount >= 60); // about one chunk per second of data, not one per batch
         const SampleBlock stored = lab.samples();
         QCOMPARE(stored.size(), n);

@@ -80,7 +80,7 @@ using Factory = std::function<std::unique_ptr<imulab::io::protocol::FrameDecoder
 struct Result
 {
     imulab::SampleBlock block;
-    imulab::io::protocol::DecoderCounters counters;
+    imulab::AcquisitionCounters counters;
 };
 
 inline Result decodeAll(const Factory &make, const QByteArray &data)

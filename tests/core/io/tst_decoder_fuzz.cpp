@@ -48,7 +48,7 @@ void addProtocolRows()
     QTest::newRow("text") << Protocol::Text;
 }
 
-bool sane(const DecoderCounters &c, std::uint64_t fed, std::size_t emitted)
+bool sane(const AcquisitionCounters &c, std::uint64_t fed, std::size_t emitted)
 {
     return c.bytes == fed && c.samples == emitted && c.frames >= c.samples && c.discardedBytes <= c.bytes;
 }

@@ -77,8 +77,8 @@ private Q_SLOTS:
     {
         TextLineDecoder::Options o;
         o.columns = QStringList{"ax", "ay", "az", "gx", "gy", "gz", "-", "-", "-"};
-        o.accUnit = TextLineDecoder::AccUnit::MetrePerSecond2;
-        o.gyroUnit = TextLineDecoder::GyroUnit::RadianPerSecond;
+        o.accUnit = 1.0;
+        o.gyroUnit = 1.0;
         o.prefix = QStringLiteral("Uni");
         const Vector v = vector(QStringLiteral("adafruit_uni"));
         const Result r = decode(vector(QStringLiteral("adafruit_raw")).bytes() + v.bytes(), o);
@@ -120,7 +120,7 @@ private Q_SLOTS:
         const QByteArray b = "n,t_us,ax_g,ay_g,az_g,gx_dps,gy_dps,gz_dps,temp_c\n"
                              "7,1500000,0,0,1,90,0,0,25.5\n";
         TextLineDecoder::Options o;
-        o.accUnit = TextLineDecoder::AccUnit::MetrePerSecond2; // overridden by the _g suffix
+        o.accUnit = 1.0; // overridden by the _g suffix
         const Result r = decode(b, o);
         QCOMPARE(r.block.size(), std::size_t(1));
         QCOMPARE(r.block.t[0], 1.5);
@@ -133,9 +133,9 @@ private Q_SLOTS:
     {
         TextLineDecoder::Options o;
         o.columns = QStringList{"t", "gx", "gy", "gz", "ax", "ay", "az"};
-        o.accUnit = TextLineDecoder::AccUnit::MetrePerSecond2;
-        o.gyroUnit = TextLineDecoder::GyroUnit::RadianPerSecond;
-        o.timeUnit = TextLineDecoder::TimeUnit::Millisecond;
+        o.accUnit = 1.0;
+        o.gyroUnit = 1.0;
+        o.timeUnit = 1e-3;
         const Result r = decode("250\t0.1  0.2 0.3 1 2 9.8\r\n", o);
         QCOMPARE(r.block.size(), std::size_t(1));
         QCOMPARE(r.block.t[0], 0.25);

@@ -268,7 +268,7 @@ private Q_SLOTS:
         const auto r = RecordingRepository(m_c->db(), QStringLiteral("t")).byId(id);
         QCOMPARE(r->counters.missingSamples, missing);
         QCOMPARE(r->counters.gaps, gaps);
-        QCOMPARE(r->counters.frames, qint64(written.size()));
+        QCOMPARE(r->counters.frames, quint64(written.size()));
     }
 
     void aSecondWriterForTheSameRecordingIsRefused()

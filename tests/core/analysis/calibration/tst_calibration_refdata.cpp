@@ -1,7 +1,7 @@
 // The calibration engine against published and generated results of imucal and imu_tk
 // (refdata/calib, README there). Needs IMULAB_REFDATA; without it CTest reports it Skipped (exit 77).
 #include "analysis/calibration/NormFit.h"
-#include "analysis/calibration/Session.h"
+#include "analysis/calibration/PositionRecording.h"
 #include "analysis/calibration/SixPosition.h"
 #include "RefDataTestMain.h"
 #include "TestSupport.h"
@@ -48,7 +48,7 @@ Eigen::Vector3d vector(const QJsonValue &v)
 /// Largest element-wise relative difference (every element, including the small cross terms).
 double relDiff(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b) { return ((a - b).cwiseAbs().array() / b.cwiseAbs().array()).maxCoeff(); }
 
-std::vector<PositionStats> statsOf(const Session &s)
+std::vector<PositionStats> statsOf(const PositionRecording &s)
 {
     std::vector<PositionStats> out;
     for (const auto &sec : s.sections)
@@ -83,10 +83,10 @@ private Q_SLOTS:
     void annotatedSessionReproducesImucalBiasAndKR()
     {
         QString error;
-        SessionOptions so;
-        so.accUnit = AccelUnit::Counts;
-        so.gyroUnit = GyroUnit::Counts;
-        const auto s = readSession(file("imucal_annotated_session.csv"), so, &error);
+        PositionRecordingOptions so;
+        so.accUnit = InputUnit::rawCounts();
+        so.gyroUnit = InputUnit::rawCounts();
+        const auto s = readPositionRecording(file("imucal_annotated_session.csv"), so, &error);
         QVERIFY2(s, qPrintable(error));
         SixPositionOptions o;
         o.g = 9.81; // imucal's default
@@ -129,10 +129,10 @@ private Q_SLOTS:
     void exampleSessionWithSectionListReproducesCalibratedRows()
     {
         QString error;
-        SessionOptions so;
+        PositionRecordingOptions so;
         so.sectionsFile = file("imucal_example_ferraris_session_list.json");
-        so.gyroUnit = GyroUnit::DegPerSecond;
-        auto s = readSession(file("imucal_example_ferraris_session.csv"), so, &error);
+        so.gyroUnit = InputUnit{units::kDegreePerSecond};
+        auto s = readPositionRecording(file("imucal_example_ferraris_session.csv"), so, &error);
         QVERIFY2(s, qPrintable(error));
         SixPositionOptions o;
         o.g = 9.81;
@@ -170,9 +170,9 @@ private Q_SLOTS:
     void imuTkRecordingGivesItsStaticIntervals()
     {
         QString error;
-        SessionOptions so;
-        so.accUnit = AccelUnit::Counts;
-        const auto s = readSession(file("imu_tk_xsens_acc.csv"), so, &error);
+        PositionRecordingOptions so;
+        so.accUnit = InputUnit::rawCounts();
+        const auto s = readPositionRecording(file("imu_tk_xsens_acc.csv"), so, &error);
         QVERIFY2(s, qPrintable(error));
         const std::size_t init = initialStaticSamples(s->t, 50.0);
         const double threshold = 6 * varianceNorm(s->acc, 0, init);
@@ -199,9 +199,9 @@ private Q_SLOTS:
     void imuTkRecordingNormFitMatchesTheReferenceRun()
     {
         QString error;
-        SessionOptions so;
-        so.accUnit = AccelUnit::Counts;
-        const auto s = readSession(file("imu_tk_xsens_acc.csv"), so, &error);
+        PositionRecordingOptions so;
+        so.accUnit = InputUnit::rawCounts();
+        const auto s = readPositionRecording(file("imu_tk_xsens_acc.csv"), so, &error);
         QVERIFY2(s, qPrintable(error));
         MultiPositionOptions o;
         o.g = 9.81744; // apps/test_imu_calib.cpp

@@ -1,7 +1,6 @@
-#include "analysis/calibration/Session.h"
+#include "analysis/calibration/PositionRecording.h"
 
 #include "text/TextTable.h"
-#include "units/Units.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -31,35 +30,22 @@ QStringList names(const QString &prefix, QChar axis)
 }
 } // namespace
 
-std::optional<AccelUnit> parseAccelUnit(const QString &text)
+std::optional<InputUnit> parseInputUnit(units::Quantity quantity, const QString &text)
 {
     const QString t = text.trimmed().toLower();
-    if (t == QLatin1String("m/s^2") || t == QLatin1String("m/s2") || t == QString::fromUtf8("m/s²"))
-        return AccelUnit::MetresPerSecond2;
-    if (t == QLatin1String("g"))
-        return AccelUnit::G;
-    if (t == QLatin1String("mg"))
-        return AccelUnit::MilliG;
     if (t == QLatin1String("counts") || t == QLatin1String("a.u.") || t == QLatin1String("raw"))
-        return AccelUnit::Counts;
+        return InputUnit::rawCounts();
+    if (const auto f = units::parseUnit(quantity, t))
+        return InputUnit{*f};
     return std::nullopt;
 }
 
-QString accelUnitName(AccelUnit u) { return u == AccelUnit::Counts ? QStringLiteral("counts") : QStringLiteral("m/s^2"); }
-
-std::optional<GyroUnit> parseGyroUnit(const QString &text)
+QString inputUnitName(units::Quantity quantity, InputUnit unit)
 {
-    const QString t = text.trimmed().toLower();
-    if (t == QLatin1String("rad/s"))
-        return GyroUnit::RadPerSecond;
-    if (t == QLatin1String("deg/s") || t == QString::fromUtf8("°/s") || t == QLatin1String("dps"))
-        return GyroUnit::DegPerSecond;
-    if (t == QLatin1String("counts") || t == QLatin1String("a.u.") || t == QLatin1String("raw"))
-        return GyroUnit::Counts;
-    return std::nullopt;
+    if (unit.counts())
+        return QStringLiteral("counts");
+    return quantity == units::Quantity::Acceleration ? QStringLiteral("m/s^2") : QStringLiteral("rad/s");
 }
-
-QString gyroUnitName(GyroUnit u) { return u == GyroUnit::Counts ? QStringLiteral("counts") : QStringLiteral("rad/s"); }
 
 std::optional<std::vector<Section>> parseSections(const QByteArray &json, std::size_t rows, QString *error)
 {
@@ -106,7 +92,7 @@ std::optional<std::vector<Section>> parseSections(const QByteArray &json, std::s
     return out;
 }
 
-std::optional<Session> readSession(const QString &path, const SessionOptions &options, QString *error)
+std::optional<PositionRecording> readPositionRecording(const QString &path, const PositionRecordingOptions &options, QString *error)
 {
     QString e;
     const auto table = text::readTextTable(path, {}, &e);
@@ -114,13 +100,11 @@ std::optional<Session> readSession(const QString &path, const SessionOptions &op
         *error = e;
         return std::nullopt;
     }
-    Session s;
+    PositionRecording s;
     s.accUnit = options.accUnit;
     s.gyroUnit = options.gyroUnit;
-    const double accFactor = options.accUnit == AccelUnit::G        ? units::kG
-                             : options.accUnit == AccelUnit::MilliG ? units::kMilliG
-                                                                    : 1.0;
-    const double gyroFactor = options.gyroUnit == GyroUnit::DegPerSecond ? units::kDegreePerSecond : 1.0;
+    const double accFactor = options.accUnit.toSi.value_or(1.0); // counts stay counts
+    const double gyroFactor = options.gyroUnit.toSi.value_or(1.0);
     for (int a = 0; a < 3; ++a) {
         const QChar axis = QLatin1Char("xyz"[a]);
         const int ci = table->findAny(names(QStringLiteral("acc"), axis));

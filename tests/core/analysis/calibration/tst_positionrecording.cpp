@@ -1,5 +1,5 @@
 // Reading calibration recordings: label runs, section files, units, and clear errors.
-#include "analysis/calibration/Session.h"
+#include "analysis/calibration/PositionRecording.h"
 #include "units/Units.h"
 
 #include <QFile>
@@ -20,7 +20,7 @@ QString write(const QTemporaryDir &dir, const char *name, const QByteArray &text
 }
 } // namespace
 
-class TestSession : public QObject
+class TestPositionRecording : public QObject
 {
     Q_OBJECT
     QTemporaryDir m_dir;
@@ -30,10 +30,10 @@ private Q_SLOTS:
     {
         const QString path = write(m_dir, "l.csv",
                                    "acc_x,acc_y,acc_z,position\n1,0,0,+x\n1,0,0,+x\n0,0,0,turn\n-1,0,0,x_a\n-1,0,0,x_a\n-1,0,0,x_a\n");
-        SessionOptions o;
-        o.accUnit = AccelUnit::G;
+        PositionRecordingOptions o;
+        o.accUnit = InputUnit{units::kG};
         QString error;
-        const auto s = readSession(path, o, &error);
+        const auto s = readPositionRecording(path, o, &error);
         QVERIFY2(s, qPrintable(error));
         QCOMPARE(s->sections.size(), std::size_t(3));
         QCOMPARE(s->sections[0].label, QStringLiteral("+x"));
@@ -59,7 +59,7 @@ private Q_SLOTS:
     {
         QFETCH(QString, text);
         QFETCH(bool, ok);
-        QCOMPARE(parseAccelUnit(text).has_value(), ok);
+        QCOMPARE(parseInputUnit(units::Quantity::Acceleration, text).has_value(), ok);
     }
 
     void badSectionFilesAreExplained_data()
@@ -96,16 +96,16 @@ private Q_SLOTS:
     void missingColumnsAndFilesNameTheProblem()
     {
         QString error;
-        QVERIFY(!readSession(write(m_dir, "n.csv", "x,y,z\n1,2,3\n"), {}, &error));
+        QVERIFY(!readPositionRecording(write(m_dir, "n.csv", "x,y,z\n1,2,3\n"), {}, &error));
         QVERIFY2(error.contains(QLatin1String("acc_x")) && error.contains(QLatin1String("n.csv")), qPrintable(error));
-        QVERIFY(!readSession(m_dir.filePath(QStringLiteral("absent.csv")), {}, &error));
+        QVERIFY(!readPositionRecording(m_dir.filePath(QStringLiteral("absent.csv")), {}, &error));
         QVERIFY(error.contains(QLatin1String("absent.csv")));
-        SessionOptions o;
+        PositionRecordingOptions o;
         o.labelsColumn = QStringLiteral("acc_x"); // numeric, not labels
-        QVERIFY(!readSession(write(m_dir, "m.csv", "acc_x,acc_y,acc_z\n1,2,3\n"), o, &error));
+        QVERIFY(!readPositionRecording(write(m_dir, "m.csv", "acc_x,acc_y,acc_z\n1,2,3\n"), o, &error));
         QVERIFY2(error.contains(QLatin1String("--labels")), qPrintable(error));
     }
 };
 
-QTEST_GUILESS_MAIN(TestSession)
-#include "tst_session.moc"
+QTEST_GUILESS_MAIN(TestPositionRecording)
+#include "tst_positionrecording.moc"
