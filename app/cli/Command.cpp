@@ -69,7 +69,8 @@ std::vector<std::unique_ptr<Command>> allCommands()
 {
     std::vector<std::unique_ptr<Command>> list;
     for (auto make : {simulateCommand, allanCommand, calibrateCommand, dbCommand, unitsCommand, sessionsCommand,
-                      recordingsCommand, exportCommand, importCommand, convertCommand, emulateCommand, recordCommand})
+                      recordingsCommand, exportCommand, importCommand, convertCommand, emulateCommand, recordCommand,
+                      campaignCommand})
         list.push_back(make());
     return list;
 }

@@ -19,5 +19,6 @@ std::unique_ptr<Command> importCommand();
 std::unique_ptr<Command> convertCommand();
 std::unique_ptr<Command> emulateCommand();
 std::unique_ptr<Command> recordCommand();
+std::unique_ptr<Command> campaignCommand();
 
 } // namespace imulab::cli

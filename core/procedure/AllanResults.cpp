@@ -28,7 +28,7 @@ std::unique_ptr<store::Connection> open(const QString &path, QString *error)
 } // namespace
 
 std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 recordingId, double t0, double t1,
-                                      const AllanCurves &computed, QString *error)
+                                      const AllanCurves &computed, QString *error, const std::optional<Supersedes> &supersedes)
 {
     auto c = open(databasePath, error);
     if (!c)
@@ -59,7 +59,7 @@ std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 record
     }
     r.coefficients = {{QStringLiteral("curves"), list}};
     r.inputs.push_back({recordingId, {}});
-    return store::ResultRepository(*c, store::defaultActor()).add(r, error);
+    return storeStepResult(*c, r, supersedes, error);
 }
 
 std::vector<StoredAllanResult> allanResultsForRecording(const QString &databasePath, qint64 recordingId, QString *error)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "procedure/AllanJob.h"
+#include "procedure/StepResult.h"
 
 #include <QString>
 #include <QVector>
@@ -21,8 +22,10 @@ struct StoredAllanResult
     QString summary; ///< channels and label, for a list
 };
 
+/// A redo's result supersedes the step's earlier one (`supersedes`).
 std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 recordingId, double t0, double t1,
-                                      const AllanCurves &computed, QString *error);
+                                      const AllanCurves &computed, QString *error,
+                                      const std::optional<Supersedes> &supersedes = std::nullopt);
 /// The current Allan results of the unit a recording belongs to, newest first.
 std::vector<StoredAllanResult> allanResultsForRecording(const QString &databasePath, qint64 recordingId, QString *error);
 std::optional<QVector<allan::AllanCurve>> loadAllanResult(const QString &databasePath, qint64 resultId, QString *error);

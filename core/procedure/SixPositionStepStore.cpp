@@ -198,7 +198,8 @@ bool SixPositionStepStore::finishRecording(QString *error)
 }
 
 std::optional<qint64> SixPositionStepStore::saveResult(const calibration::SixPositionResult &r,
-                                                       const QJsonObject &parameters, QString *error)
+                                                       const QJsonObject &parameters, QString *error,
+                                                       const std::optional<Supersedes> &supersedes)
 {
     if (!finishRecording(error))
         return std::nullopt;
@@ -213,7 +214,7 @@ std::optional<qint64> SixPositionStepStore::saveResult(const calibration::SixPos
     ids.erase(0);
     for (qint64 id : ids)
         res.inputs.push_back({id, {}});
-    const auto id = ResultRepository(m_db, defaultActor()).add(res, error);
+    const auto id = storeStepResult(m_db, res, supersedes, error);
     if (id)
         SessionRepository(m_db, defaultActor()).setStepStatus(m_stepId, StepStatus::Done, nullptr);
     return id;

@@ -2,6 +2,7 @@
 
 #include "analysis/calibration/SixPosition.h"
 #include "analysis/calibration/SixPositionProcedure.h"
+#include "procedure/StepResult.h"
 #include "store/Entities.h"
 #include "store/RecordingWriter.h"
 
@@ -60,8 +61,9 @@ public:
 
     /// Stores the calibration result of the step with every recording its positions came from, and
     /// marks the step done. Closes the run's recording first.
+    /// A redo's result supersedes the step's earlier one (`supersedes`).
     std::optional<qint64> saveResult(const calibration::SixPositionResult &r, const QJsonObject &parameters,
-                                     QString *error);
+                                     QString *error, const std::optional<Supersedes> &supersedes = std::nullopt);
     /// The unit's latest current calibration result from another step, if any.
     [[nodiscard]] std::optional<store::Result> previousCalibration(QString *error = nullptr) const;
 

@@ -34,6 +34,20 @@ ImuModel DamageModel::apply(const ImuModel &before) const
     return after;
 }
 
+DamageModel DamageModel::scaled(double fraction) const
+{
+    DamageModel d;
+    d.accelBiasShift = accelBiasShift * fraction;
+    d.gyroBiasShift = gyroBiasShift * fraction;
+    d.accelScaleChange = accelScaleChange * fraction;
+    d.gyroScaleChange = gyroScaleChange * fraction;
+    d.accelCrossChange = accelCrossChange * fraction;
+    d.gyroCrossChange = gyroCrossChange * fraction;
+    d.biasInstabilityFactor = 1.0 + (biasInstabilityFactor - 1.0) * fraction;
+    d.randomWalkFactor = 1.0 + (randomWalkFactor - 1.0) * fraction;
+    return d;
+}
+
 DamageModel DamageModel::paperVibration()
 {
     using namespace units;

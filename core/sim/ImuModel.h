@@ -80,6 +80,9 @@ struct DamageModel
     /// The changes the paper measured on its unit (Table 6, accelerometers): bias −4.9→−6.8, −4.4→−8.3,
     /// −4.7→−2.6 mg; S −0.02→−0.14, −0.07→+0.01, −0.05→−0.14 %; a wider bias-instability region.
     static DamageModel paperVibration();
+    /// The damage of a fraction (0…1) of the exposure: shifts scaled, factors interpolated from 1. A
+    /// campaign whose vibration credited half its endurance time damages its virtual unit half as much.
+    [[nodiscard]] DamageModel scaled(double fraction) const;
 };
 
 } // namespace imulab::sim

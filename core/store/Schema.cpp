@@ -189,7 +189,28 @@ QStringList version1(const Engine &engine)
     return out;
 }
 
-constexpr int kCurrentVersion = 1;
+// Version 2: the session as a campaign. A session names the template it was made from (empty: made
+// before campaigns); a step holds its parameters (JSON, SI, editable until it starts), the operator who
+// last moved it and the reason given for a skip, a redo or an order exception (the audit log keeps
+// every one of them) and what it has done so far (JSON: shaker time credited per section, signal-test
+// runs recorded), written as it runs, so a reopened campaign resumes there. A redone step's old results stay, superseded by the new ones (results.supersedes).
+const char *const kVersion2[] = {
+    "ALTER TABLE sessions ADD COLUMN template TEXT NOT NULL DEFAULT ''",
+    "ALTER TABLE steps ADD COLUMN parameters TEXT NOT NULL DEFAULT '{}'",
+    "ALTER TABLE steps ADD COLUMN operator TEXT NOT NULL DEFAULT ''",
+    "ALTER TABLE steps ADD COLUMN reason TEXT NOT NULL DEFAULT ''",
+    "ALTER TABLE steps ADD COLUMN state TEXT NOT NULL DEFAULT '{}'",
+};
+
+QStringList version2()
+{
+    QStringList out;
+    for (const char *statement : kVersion2)
+        out << QString::fromUtf8(statement);
+    return out;
+}
+
+constexpr int kCurrentVersion = 2;
 
 } // namespace
 
@@ -198,6 +219,7 @@ std::vector<Migration> migrations(const Engine &engine)
     std::vector<Migration> steps = {
         {1, QStringLiteral("units, sessions and steps, chunked recordings with an overview pyramid, results, audit log"),
          version1(engine)},
+        {2, QStringLiteral("campaigns: the session's template, each step's parameters, operator, reason and state"), version2()},
     };
     Q_ASSERT(steps.back().version == kCurrentVersion);
     return steps;
