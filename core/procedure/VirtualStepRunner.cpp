@@ -10,6 +10,7 @@
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/RecordingWriter.h"
+#include "units/Duration.h"
 #include "units/Units.h"
 
 #include <QCoreApplication>
@@ -244,6 +245,7 @@ public:
         return m_writer->start(error);
     }
     bool append(const SampleBlock &b) { return m_writer->append(b); }
+    void interrupt(const QString &why) { m_writer->endInterrupted(why); }
     bool finish(QString *error) { return m_writer->finish(error); }
     [[nodiscard]] qint64 id() const { return m_row.id; }
 
@@ -298,6 +300,8 @@ bool VirtualStepRunner::runStatic(const store::Step &step, const Progress &progr
     if (!rec.start(error))
         return false;
     const bool recorded = run(duration, &rec, tr("static recording"));
+    if (!recorded)
+        rec.interrupt(tr("the step was stopped after %1 of %2").arg(units::formatDuration(bench - warmup), units::formatDuration(duration)));
     QString finishError;
     if (!rec.finish(&finishError))
         return failWith(error, finishError);
@@ -372,6 +376,7 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
             bench += double(periodsPerStep) / model->sampleRate;
             pace(bench);
             if (progress && !progress(bench / total, r.value(QStringLiteral("name")).toString())) {
+                rec.interrupt(tr("the step was stopped during this run"));
                 rec.finish(nullptr);
                 return failWith(error, tr("cancelled"));
             }

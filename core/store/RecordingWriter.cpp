@@ -248,6 +248,15 @@ void RecordingWriter::endInGap(qint64 missing, const QString &reason)
     std::lock_guard lock(m_mutex);
     m_trailingMissing = missing;
     m_trailingReason = reason;
+    m_trailingGap = true;
+}
+
+void RecordingWriter::endInterrupted(const QString &reason)
+{
+    std::lock_guard lock(m_mutex);
+    m_trailingMissing = 0;
+    m_trailingReason = reason;
+    m_trailingGap = false;
 }
 
 void RecordingWriter::setSourceCounters(const AcquisitionCounters &source)
@@ -441,15 +450,17 @@ void RecordingWriter::run()
     QString sealError;
     qint64 trailingMissing;
     QString trailingReason;
+    bool trailingGap;
     {
         std::lock_guard lk(m_mutex);
         trailingMissing = m_trailingMissing;
         trailingReason = m_trailingReason;
+        trailingGap = m_trailingGap;
     }
     if (!m_failed.load() && trailingMissing >= 0) {
         Statement gap(connection->db(), QStringLiteral("UPDATE recordings SET gaps = gaps + 1, missing_samples = missing_samples + ? "
                                                        "WHERE id = ?"));
-        if (!worker.flushPyramid(&sealError) || !gap.exec({trailingMissing, m_recordingId}) ||
+        if (!worker.flushPyramid(&sealError) || (trailingGap && !gap.exec({trailingMissing, m_recordingId})) ||
             !recordings.seal(m_recordingId, RecordingStatus::Interrupted, trailingReason, QStringLiteral("interrupt"),
                              &sealError))
             failWith(sealError.isEmpty() ? gap.error() : sealError);

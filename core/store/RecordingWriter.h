@@ -59,6 +59,9 @@ public:
     /// The source stopped while its link was lost: the recording counts one more gap of `missing`
     /// samples and closes `interrupted` with `reason` instead of `complete`.
     void endInGap(qint64 missing, const QString &reason);
+    /// The recording was cut short on purpose (a cancelled step): it closes `interrupted` with `reason`,
+    /// its samples kept, no gap counted.
+    void endInterrupted(const QString &reason);
     /// Writes what is queued, closes the recording (`complete`, or `interrupted` after an error),
     /// and joins the thread. False with the reason when anything failed.
     bool finish(QString *error);
@@ -96,7 +99,8 @@ private:
     bool m_finished = false;
     QString m_error;
     std::optional<AcquisitionCounters> m_source; ///< frames, checksum errors, reconnections
-    qint64 m_trailingMissing = -1; ///< endInGap(): the samples the final gap lost
+    qint64 m_trailingMissing = -1; ///< endInGap(): the samples the final gap lost; endInterrupted(): 0
+    bool m_trailingGap = false;    ///< the interruption is a lost link, counted as a gap
     QString m_trailingReason;
 
     std::atomic<bool> m_failed{false};

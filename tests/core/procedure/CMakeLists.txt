@@ -1,1 +1,2 @@
 imulab_add_test(tst_sixpositionstepstore tst_sixpositionstepstore.cpp)
+imulab_add_test(tst_campaign tst_campaign.cpp)

@@ -1,0 +1,220 @@
+// The campaign as a state machine on the lab database: the paper's order (an after step before the
+// vibration needs a reason), skips and failures with reasons, redo with superseded results, resume
+// from another connection, and a cancelled recording that stays visible as interrupted.
+#include "procedure/Campaign.h"
+#include "procedure/VirtualStepRunner.h"
+#include "store/AuditLog.h"
+#include "store/Database.h"
+#include "store/Keywords.h"
+#include "store/RecordingRepository.h"
+#include "store/UnitRepository.h"
+
+#include <QJsonArray>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace imulab;
+using namespace imulab::procedure;
+using store::StepStatus;
+
+class TestCampaign : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<store::Connection> m_c;
+    QString m_path;
+
+    Campaign make(const QString &templateName)
+    {
+        QString error;
+        const auto id = Campaign::create(*m_c, QStringLiteral("U1"), *campaignTemplate(templateName), QStringLiteral("tech"), &error);
+        if (!id)
+            qFatal("%s", qPrintable(error));
+        return *Campaign::open(*m_c, *id, QStringLiteral("tech"), &error);
+    }
+    static VirtualRunOptions unpaced()
+    {
+        VirtualRunOptions o;
+        o.timeFactor = 0;
+        return o;
+    }
+
+private Q_SLOTS:
+    void init()
+    {
+        QString error;
+        m_path = m_dir.filePath(QStringLiteral("%1.sqlite").arg(QTest::currentTestFunction()));
+        m_c = store::Connection::open(m_path, {}, &error);
+        QVERIFY2(m_c, qPrintable(error));
+        store::Unit u;
+        u.serial = QStringLiteral("U1");
+        QVERIFY(store::UnitRepository(*m_c, QStringLiteral("tech")).add(u, &error));
+    }
+
+    void thePaperTemplateHoldsThePapersDurations()
+    {
+        const auto t = campaignTemplate(QStringLiteral("paper"));
+        QVERIFY(t);
+        QCOMPARE(t->steps.size(), std::size_t(8));
+        QCOMPARE(plannedSeconds(t->steps[0].kind, t->steps[0].parameters), 6 * 1200.0 + 5 * 30.0); // 20 min per face
+        QCOMPARE(plannedSeconds(t->steps[1].kind, t->steps[1].parameters), 3600.0 + 12 * 3600.0); // 1 h warm-up, 12 h
+        QCOMPARE(t->steps[1].parameters.value(QStringLiteral("rate_hz")).toDouble(), 100.0);
+        QCOMPARE(t->steps[3].kind, store::StepKind::Vibration);
+        QCOMPARE(plannedSeconds(t->steps[3].kind, t->steps[3].parameters), 18 * 3600.0); // 9 runs, 18 h
+        QCOMPARE(t->steps[3].parameters.value(QStringLiteral("sections")).toArray().size(), 9);
+        // §5.3 per axis: stability at 0.3 and 0.6 g, 6 and 8 Hz; 0.02 g at 1.5 and 2 Hz; two sweeps.
+        QCOMPARE(t->steps[2].parameters.value(QStringLiteral("runs")).toArray().size(), 3 * 8);
+        QCOMPARE(t->steps.back().kind, store::StepKind::Comparison);
+        QVERIFY(!campaignTemplate(QStringLiteral("nonsense")));
+    }
+
+    void stepsStartInOrderOrWithAReason()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        QCOMPARE(c.nextStep(), std::optional<int>(1));
+        QString error;
+        // The six-position test after vibration, before any vibration: the paper's warning.
+        const auto check = c.checkStart(5);
+        QCOMPARE(check.verdict, Campaign::StartCheck::Verdict::NeedsReason);
+        QVERIFY2(check.why.contains(QStringLiteral("vibration")), qPrintable(check.why));
+        QVERIFY(!c.start(5, {}, &error));
+        QVERIFY2(error.contains(QStringLiteral("reason")), qPrintable(error));
+        QCOMPARE(c.step(5)->status, StepStatus::Pending);
+        QVERIFY2(c.start(5, QStringLiteral("fixture check before the shaker slot"), &error), qPrintable(error));
+        QCOMPARE(c.step(5)->status, StepStatus::Running);
+        QCOMPARE(c.step(5)->reason, QStringLiteral("fixture check before the shaker slot"));
+        QCOMPARE(c.session().status, store::SessionStatus::Running);
+        // One step at a time.
+        QCOMPARE(c.checkStart(1).verdict, Campaign::StartCheck::Verdict::Refused);
+        QVERIFY(!c.start(1, QStringLiteral("any"), &error));
+        // The reason is in the audit log.
+        const auto entries = store::AuditLog(m_c->db(), {}).entries(QStringLiteral("step"), c.step(5)->id);
+        QVERIFY(std::any_of(entries.begin(), entries.end(), [](const store::AuditEntry &e) {
+            return e.details.value(QStringLiteral("reason")).toString() == QLatin1String("fixture check before the shaker slot");
+        }));
+        // In order, no reason is asked.
+        QVERIFY(c.fail(5, QStringLiteral("wrong fixture"), &error));
+        QCOMPARE(c.checkStart(1).verdict, Campaign::StartCheck::Verdict::Allowed);
+        QCOMPARE(c.checkStart(2).verdict, Campaign::StartCheck::Verdict::NeedsReason); // step 1 is not done
+    }
+
+    void skipsAndFailuresNeedAReason()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        QString error;
+        QVERIFY(!c.skip(3, QStringLiteral("  "), &error));
+        QCOMPARE(c.step(3)->status, StepStatus::Pending);
+        QVERIFY(c.skip(3, QStringLiteral("no shaker for signal tests this week"), &error));
+        QCOMPARE(c.step(3)->status, StepStatus::Skipped);
+        QVERIFY(!c.skip(3, QStringLiteral("again"), &error));
+        QVERIFY(!c.finish(1, &error)); // not running
+        QVERIFY(c.start(1, {}, &error));
+        QVERIFY(!c.fail(1, {}, &error));
+        QVERIFY(c.finish(1, &error));
+        QVERIFY(!c.skip(1, QStringLiteral("changed my mind"), &error)); // a done step is redone, not skipped
+        QVERIFY2(error.contains(QStringLiteral("redo")), qPrintable(error));
+        QCOMPARE(c.progress().done, 2);
+    }
+
+    void aRedoKeepsTheOldResultSuperseded()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        VirtualStepRunner runner(*m_c, c, unpaced());
+        QString error;
+        QVERIFY(c.start(1, {}, &error));
+        QVERIFY2(runner.run(1, {}, &error), qPrintable(error));
+        QCOMPARE(c.step(1)->status, StepStatus::Done);
+        const auto first = c.currentResult(1, store::ResultKind::Calibration);
+        QVERIFY(first);
+        QCOMPARE(c.checkStart(1).verdict, Campaign::StartCheck::Verdict::NeedsReason);
+        QVERIFY(!c.start(1, {}, &error));
+        QVERIFY(c.start(1, QStringLiteral("the unit was remounted"), &error));
+        QVERIFY(c.step(1)->endedAt.isEmpty()); // a new run: no end yet
+        QVERIFY2(runner.run(1, {}, &error), qPrintable(error));
+        const auto results = c.results(1);
+        QCOMPARE(results.size(), std::size_t(2));
+        QCOMPARE(results[1].supersedes, std::optional<qint64>(first->id));
+        QCOMPARE(results[1].reason, QStringLiteral("the unit was remounted"));
+        QCOMPARE(c.currentResult(1, store::ResultKind::Calibration)->id, results[1].id);
+        QCOMPARE(c.recordings(1).size(), std::size_t(2)); // both runs' samples stay
+    }
+
+    void aReopenedCampaignResumesTheVibrationWhereItStood()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        QString error;
+        for (int p = 1; p <= 3; ++p)
+            QVERIFY(c.skip(p, QStringLiteral("not this test"), &error));
+        QVERIFY(c.start(4, {}, &error));
+        VirtualStepRunner runner(*m_c, c, unpaced());
+        // Stopped during the fourth section (y functional): three are credited.
+        int calls = 0;
+        QVERIFY(!runner.run(4, [&](double, const QString &what) { return !(what.startsWith(QStringLiteral("y")) && ++calls > 5); }, &error));
+        QCOMPARE(c.step(4)->status, StepStatus::Running);
+        QCOMPARE(currentVibrationSection(*c.step(4)), QStringLiteral("y functional"));
+        QVERIFY2(c.summary().contains(QStringLiteral("vibration y functional")), qPrintable(c.summary()));
+        // Another connection (the app restarted) finds it there and goes on.
+        auto other = store::Connection::open(m_path, {}, &error);
+        QVERIFY(other);
+        auto reopened = Campaign::open(*other, c.session().id, QStringLiteral("tech"), &error);
+        QVERIFY(reopened);
+        QCOMPARE(reopened->runningStep(), std::optional<int>(4));
+        QCOMPARE(reopened->step(4)->state.value(QStringLiteral("sections")).toArray().size(), 3);
+        QVERIFY(reopened->enduranceCredited() > 0.3 && reopened->enduranceCredited() < 0.4); // x endurance of three
+        VirtualStepRunner again(*other, *reopened, unpaced());
+        QVERIFY2(again.run(4, {}, &error), qPrintable(error));
+        QCOMPARE(reopened->step(4)->status, StepStatus::Done);
+        QCOMPARE(reopened->step(4)->state.value(QStringLiteral("credited_s")).toDouble(), 3 * (60.0 + 300.0 + 60.0));
+        QCOMPARE(reopened->enduranceCredited(), 1.0);
+    }
+
+    void aStoppedRecordingIsInterruptedAndARerunAddsANewOne()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        QString error;
+        QVERIFY(c.skip(1, QStringLiteral("done last week"), &error));
+        QVERIFY(c.start(2, {}, &error));
+        VirtualStepRunner runner(*m_c, c, unpaced());
+        QVERIFY(!runner.run(2, [](double f, const QString &) { return f < 0.5; }, &error));
+        QCOMPARE(c.step(2)->status, StepStatus::Running);
+        auto recordings = c.recordings(2);
+        QCOMPARE(recordings.size(), std::size_t(1));
+        QCOMPARE(recordings[0].status, store::RecordingStatus::Interrupted);
+        QVERIFY(recordings[0].sampleCount > 0);
+        QVERIFY(!c.currentResult(2, store::ResultKind::Allan));
+        QVERIFY2(runner.run(2, {}, &error), qPrintable(error));
+        recordings = c.recordings(2);
+        QCOMPARE(recordings.size(), std::size_t(2));
+        QCOMPARE(recordings[1].status, store::RecordingStatus::Complete);
+        const auto result = c.currentResult(2, store::ResultKind::Allan);
+        QVERIFY(result);
+        QCOMPARE(result->inputs.size(), std::size_t(1));
+        QCOMPARE(result->inputs[0].recordingId, recordings[1].id); // the complete one, not the cut one
+    }
+
+    void theVirtualUnitIsDamagedByTheCreditedEndurance()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        VirtualStepRunner runner(*m_c, c, unpaced());
+        QString error;
+        for (int p : {1, 4, 5}) {
+            if (p == 4)
+                QVERIFY(c.skip(2, QStringLiteral("later"), &error) && c.skip(3, QStringLiteral("later"), &error));
+            QVERIFY2(c.start(p, {}, &error), qPrintable(error));
+            QVERIFY2(runner.run(p, {}, &error), qPrintable(error));
+        }
+        const auto before = c.currentResult(1, store::ResultKind::Calibration);
+        const auto after = c.currentResult(5, store::ResultKind::Calibration);
+        QVERIFY(before && after);
+        // The paper's damage moves the y bias by −3.9 mg: far above a 20 s dwell's noise.
+        const auto bias = [](const store::Result &r, int axis) {
+            return r.coefficients.value(QStringLiteral("bias")).toArray().at(axis).toDouble();
+        };
+        const double shift = bias(*after, 1) - bias(*before, 1);
+        QVERIFY2(std::abs(shift + 3.9e-3 * 9.80665) < 0.5e-3 * 9.80665, qPrintable(QString::number(shift / 9.80665 * 1e3) + " mg"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCampaign)
+#include "tst_campaign.moc"
