@@ -7,8 +7,10 @@
 #include "store/Database.h"
 #include "store/Keywords.h"
 #include "store/RecordingRepository.h"
+#include "store/SessionRepository.h"
 #include "store/UnitRepository.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
@@ -191,6 +193,74 @@ private Q_SLOTS:
         QVERIFY(result);
         QCOMPARE(result->inputs.size(), std::size_t(1));
         QCOMPARE(result->inputs[0].recordingId, recordings[1].id); // the complete one, not the cut one
+    }
+
+    void aCustomCampaignChangesOnlyStepsThatHaveNotStarted()
+    {
+        Campaign c = make(QStringLiteral("quick"));
+        store::SessionRepository sessions(*m_c, QStringLiteral("tech"));
+        QString error;
+        const qint64 id = c.session().id;
+        // A second static recording after the vibration, then the signal tests moved before it.
+        QVERIFY2(sessions.insertStep(id, 7, store::StepKind::StaticAllanAfter, defaultParameters(store::StepKind::StaticAllanAfter, QStringLiteral("quick")), &error),
+                 qPrintable(error));
+        QVERIFY2(sessions.moveStep(id, 8, 6, &error), qPrintable(error));
+        QVERIFY2(sessions.removeStep(id, 3, &error), qPrintable(error)); // no signal tests before
+        QVERIFY(c.reload(&error));
+        QStringList kinds;
+        for (const auto &st : c.steps())
+            kinds << store::keyword(st.kind) + QLatin1Char('@') + QString::number(st.position);
+        QCOMPARE(kinds, (QStringList{"six_position@1", "static_allan@2", "vibration@3", "six_position_after@4",
+                                     "signal_tests_after@5", "static_allan_after@6", "static_allan_after@7", "comparison@8"}));
+        // Parameters are editable until the step starts, then they are what it ran with.
+        QJsonObject longer = c.step(2)->parameters;
+        longer.insert(QStringLiteral("duration_s"), 3600.0);
+        QVERIFY2(c.setParameters(2, longer, &error), qPrintable(error));
+        QCOMPARE(c.step(2)->parameters.value(QStringLiteral("duration_s")).toDouble(), 3600.0);
+        QVERIFY(c.start(1, {}, &error));
+        QVERIFY(!c.setParameters(1, {}, &error));
+        QVERIFY2(error.contains(QStringLiteral("started")), qPrintable(error));
+        // A started step neither moves nor goes.
+        QVERIFY(!sessions.removeStep(id, 1, &error));
+        QVERIFY(!sessions.moveStep(id, 1, 3, &error));
+        QVERIFY(!sessions.insertStep(id, 1, store::StepKind::SixPosition, {}, &error));
+        QVERIFY(sessions.insertStep(id, 2, store::StepKind::SixPosition, {}, &error)); // after it: fine
+        QVERIFY(c.reload(&error));
+        QCOMPARE(c.steps().size(), std::size_t(9));
+        QCOMPARE(c.step(1)->status, StepStatus::Running);
+    }
+
+    void aSessionOfASchemaVersionOneFileOpensAsACampaign()
+    {
+        // The first release's lab file: its session was made before campaigns existed.
+        const QString path = m_dir.filePath(QStringLiteral("v1.sqlite"));
+        QVERIFY(QFile::copy(QStringLiteral(IMULAB_STORE_FIXTURES "/v1.sqlite"), path));
+        QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
+        QString error;
+        store::OpenReport report;
+        auto db = store::Connection::open(path, {}, &error, &report);
+        QVERIFY2(db, qPrintable(error));
+        QCOMPARE(report.versionBefore, 1);
+        QCOMPARE(db->schemaVersion(), store::currentSchemaVersion());
+        auto c = Campaign::open(*db, 1, QStringLiteral("tech"), &error);
+        QVERIFY2(c, qPrintable(error));
+        QVERIFY(c->session().templateName.isEmpty()); // made before templates
+        QVERIFY(!c->steps().empty());
+        for (const auto &s : c->steps()) {
+            QVERIFY(s.parameters.isEmpty());
+            QVERIFY(s.reason.isEmpty());
+            QVERIFY(s.state.isEmpty());
+        }
+        QVERIFY2(c->summary().contains(QStringLiteral("/%1 steps").arg(c->steps().size())), qPrintable(c->summary()));
+        // Its recordings are still its steps' recordings, and it goes on as a campaign.
+        std::size_t recordings = 0;
+        for (const auto &s : c->steps())
+            recordings += c->recordings(s.position).size();
+        QVERIFY(recordings > 0);
+        const auto next = c->nextStep();
+        QVERIFY(next);
+        QVERIFY2(c->start(*next, QStringLiteral("resumed after the upgrade"), &error), qPrintable(error));
+        QCOMPARE(c->step(*next)->status, StepStatus::Running);
     }
 
     void theVirtualUnitIsDamagedByTheCreditedEndurance()
