@@ -1,0 +1,122 @@
+// imulab-cli campaign, as the real binary: new prints the session id last, show lists the steps in
+// CSV and JSON, step moves them with the rules (reasons), run takes a quick campaign through every
+// step on the virtual IMU and leaves the comparison pending.
+#include "TestSupport.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+#include <QTest>
+
+using Run = imulab::test::CliRun;
+
+class TestCliCampaign : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+    Run cli(QStringList args, const char *db = "lab.sqlite")
+    {
+        QProcessEnvironment env;
+        env.insert(QStringLiteral("XDG_DATA_HOME"), m_dir.filePath(QStringLiteral("home")));
+        args << QStringLiteral("--db") << m_dir.filePath(QLatin1String(db));
+        return imulab::test::runCli(args, env);
+    }
+    QJsonObject show(const QString &id, const char *db = "lab.sqlite")
+    {
+        const Run r = cli({"campaign", "show", id, "--format", "json"}, db);
+        if (r.code != 0)
+            qWarning() << r.err;
+        return QJsonDocument::fromJson(r.out.toUtf8()).object();
+    }
+
+private Q_SLOTS:
+    void newMakesTheUnitAndTheCampaignAndPrintsItsId()
+    {
+        const Run r = cli({"campaign", "new", "--unit", "AIS-7", "--template", "paper"}, "new.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(r.lastLine(), QStringLiteral("1"));
+        QVERIFY2(r.err.contains(QStringLiteral("added unit AIS-7")), qPrintable(r.err));
+        const QJsonObject o = show(QStringLiteral("1"), "new.sqlite");
+        QCOMPARE(o.value(QStringLiteral("unit")).toString(), QStringLiteral("AIS-7"));
+        QCOMPARE(o.value(QStringLiteral("template")).toString(), QStringLiteral("paper"));
+        const QJsonArray steps = o.value(QStringLiteral("steps")).toArray();
+        QCOMPARE(steps.size(), 8);
+        QCOMPARE(steps[3].toObject().value(QStringLiteral("kind")).toString(), QStringLiteral("vibration"));
+        QCOMPARE(steps[3].toObject().value(QStringLiteral("planned_s")).toDouble(), 18 * 3600.0);
+        QCOMPARE(o.value(QStringLiteral("next_step")).toInt(), 1);
+        // A second campaign of the same unit does not add it again.
+        const Run again = cli({"campaign", "new", "--unit", "AIS-7", "--template", "quick"}, "new.sqlite");
+        QCOMPARE(again.code, 0);
+        QCOMPARE(again.lastLine(), QStringLiteral("2"));
+        QVERIFY(!again.err.contains(QStringLiteral("added unit")));
+        const Run list = cli({"campaign", "list", "--unit", "AIS-7"}, "new.sqlite");
+        QCOMPARE(list.code, 0);
+        QCOMPARE(list.out.trimmed().split(QLatin1Char('\n')).size(), 3); // header and two campaigns
+        QVERIFY(list.out.contains(QStringLiteral("0/8 steps")));
+    }
+
+    void stepFollowsTheRules()
+    {
+        const QString id = cli({"campaign", "new", "--unit", "U2", "--template", "quick"}, "rules.sqlite").lastLine();
+        Run r = cli({"campaign", "step", id, "3", "skip"}, "rules.sqlite");
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("reason")), qPrintable(r.err));
+        r = cli({"campaign", "step", id, "5", "start"}, "rules.sqlite");
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("vibration")), qPrintable(r.err));
+        r = cli({"campaign", "step", id, "3", "skip", "--reason", "no shaker this week"}, "rules.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = cli({"campaign", "step", id, "1", "start"}, "rules.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = cli({"campaign", "step", id, "1", "done"}, "rules.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("2/8 steps")), qPrintable(r.err));
+        QCOMPARE(cli({"campaign", "step", id, "1", "explode"}, "rules.sqlite").code, 2);
+        QCOMPARE(cli({"campaign", "step", id, "x", "start"}, "rules.sqlite").code, 2);
+        QCOMPARE(cli({"campaign", "fly"}, "rules.sqlite").code, 2);
+        const QJsonArray steps = show(id, "rules.sqlite").value(QStringLiteral("steps")).toArray();
+        QCOMPARE(steps[2].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("skipped"));
+        QCOMPARE(steps[2].toObject().value(QStringLiteral("reason")).toString(), QStringLiteral("no shaker this week"));
+        QCOMPARE(steps[0].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("done"));
+    }
+
+    void runTakesAQuickCampaignThroughEveryStep()
+    {
+        const QString id = cli({"campaign", "new", "--unit", "VIRT-1", "--template", "quick"}).lastLine();
+        const Run r = cli({"campaign", "run", id, "--sim", "paper", "--seed", "3", "--time-factor", "0"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(r.lastLine(), id);
+        QVERIFY2(r.err.contains(QStringLiteral("stays pending")), qPrintable(r.err));
+        const QJsonObject o = show(id);
+        const QJsonArray steps = o.value(QStringLiteral("steps")).toArray();
+        QCOMPARE(steps.size(), 8);
+        for (int i = 0; i < 7; ++i) {
+            const QJsonObject s = steps[i].toObject();
+            QVERIFY2(s.value(QStringLiteral("status")).toString() == QLatin1String("done"), qPrintable(s.value(QStringLiteral("kind")).toString()));
+            const QString kind = s.value(QStringLiteral("kind")).toString();
+            if (kind != QLatin1String("vibration"))
+                QVERIFY2(!s.value(QStringLiteral("recordings")).toArray().isEmpty(), qPrintable(kind));
+            if (kind.startsWith(QLatin1String("six_position")) || kind.startsWith(QLatin1String("static_allan")))
+                QVERIFY2(s.value(QStringLiteral("results")).toArray().size() == 1, qPrintable(kind));
+        }
+        QCOMPARE(steps[2].toObject().value(QStringLiteral("recordings")).toArray().size(), 9); // 3 runs × 3 axes
+        QCOMPARE(steps[3].toObject().value(QStringLiteral("state")).toObject().value(QStringLiteral("credited_s")).toDouble(),
+                 3 * (60.0 + 300.0 + 60.0));
+        QCOMPARE(steps[7].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("pending"));
+        QCOMPARE(o.value(QStringLiteral("next_step")).toInt(), 8);
+        // Run again: nothing left to run, the same answer.
+        const Run again = cli({"campaign", "run", id, "--sim", "paper", "--time-factor", "0"});
+        QCOMPARE(again.code, 0);
+        QCOMPARE(again.lastLine(), id);
+        QVERIFY(!again.err.contains(QStringLiteral("step 1:")));
+        QCOMPARE(cli({"campaign", "run", id}).code, 2); // no --sim
+        QCOMPARE(cli({"campaign", "run", id, "--sim", "paper", "--time-factor", "-1"}).code, 2);
+        QCOMPARE(cli({"campaign", "show", "999"}).code, 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliCampaign)
+#include "tst_cli_campaign.moc"
