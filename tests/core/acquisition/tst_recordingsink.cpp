@@ -280,6 +280,37 @@ private Q_SLOTS:
         QCOMPARE(lab.samples().size(), std::size_t(1500));
     }
 
+    void aRateMeasuredOverTooLittleIsNotTheRecordingsRate()
+    {
+        // A loaded PC: the source's first window counted 50 samples a second from a 100 Hz device.
+        QTemporaryDir dir;
+        Lab lab(dir, 50); // the provisional rate the panel had
+        acquisition::RecordingSink sink(lab.path, lab.recordingId, {}, acquisition::RecordingSink::Rate::Measured);
+        QString e;
+        QVERIFY2(sink.start(&e), qPrintable(e));
+        AcquisitionCounters c;
+        c.rateHz = 50;
+        c.rateSettled = false;
+        SampleBlock b;
+        for (int k = 0; k < 300; ++k) {
+            b.t.push_back(k * 0.01);
+            b.counter.push_back(std::uint64_t(k));
+            for (int a = 0; a < 3; ++a)
+                b.acc[a].push_back(0), b.gyro[a].push_back(0);
+            b.temp.push_back(20);
+        }
+        sink.consume(b);
+        sink.counters(c);
+        QCOMPARE(sink.samplesCommitted(), qint64(0)); // held: no writer on a rate not yet known
+        c.rateHz = 99.97;
+        c.rateSettled = true;
+        sink.counters(c);
+        sink.finish();
+        QVERIFY2(sink.close(&e), qPrintable(e));
+        QCOMPARE(lab.row().sampleRate, 100.0);
+        QCOMPARE(lab.row().sampleCount, qint64(300)); // nothing held was lost
+    }
+
     void aRecordingThatDoesNotExistIsOneMessage()
     {
         QTemporaryDir dir;

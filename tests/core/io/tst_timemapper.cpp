@@ -107,6 +107,38 @@ private Q_SLOTS:
         QVERIFY2(std::abs(m.rateHz() - 100) < 0.01, qPrintable(QString::number(m.rateHz())));
     }
 
+    void oneHostWindowDoesNotNameTheRate()
+    {
+        // No device clock, a loaded PC: the first second delivers half the samples, then 100 Hz. The
+        // first window says 50 Hz; a recording must not take that for the device's rate.
+        TimeMapper m;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        double t = 0;
+        for (int read = 0; read < 26; ++read, t += 0.04) { // 2 samples per 40 ms: 50 Hz
+            SampleBlock b = deviceTimes({nan, nan});
+            m.map(b, 0, t);
+        }
+        QVERIFY2(std::abs(m.rateHz() - 50) < 3, qPrintable(QString::number(m.rateHz())));
+        QVERIFY(!m.rateSettled());
+        for (int read = 0; read < 60; ++read, t += 0.04) { // 4 per 40 ms: 100 Hz
+            SampleBlock b = deviceTimes({nan, nan, nan, nan});
+            m.map(b, 0, t);
+        }
+        QVERIFY(m.rateSettled());
+        QVERIFY2(std::abs(m.rateHz() - 100) < 5, qPrintable(QString::number(m.rateHz())));
+    }
+
+    void aDeviceClockNamesTheRateWithinAFewDozenSamples()
+    {
+        TimeMapper m;
+        for (int k = 0; k < 60; ++k) {
+            SampleBlock b = deviceTimes({k * 0.01});
+            m.map(b, 0, 0.3 + k * 0.02); // arriving at half pace: the device clock still says 100 Hz
+        }
+        QVERIFY(m.rateSettled());
+        QVERIFY2(std::abs(m.rateHz() - 100) < 0.5, qPrintable(QString::number(m.rateHz())));
+    }
+
     void jitterIsTheSpreadOfDeviceIntervals()
     {
         TimeMapper steady, jittery;
