@@ -269,12 +269,31 @@ std::optional<store::Result> Campaign::currentResult(int position, store::Result
     return std::nullopt;
 }
 
-Campaign::Progress Campaign::progress(const QDateTime &now) const
+namespace {
+std::optional<int> firstOpen(const store::Session &session)
 {
-    Progress p;
-    p.total = int(m_session.steps.size());
+    for (const auto &s : session.steps)
+        if (!ended(s.status))
+            return s.position;
+    return std::nullopt;
+}
+const store::Step *stepAt(const store::Session &session, int position)
+{
+    for (const auto &s : session.steps)
+        if (s.position == position)
+            return &s;
+    return nullptr;
+}
+} // namespace
+
+Campaign::Progress campaignProgress(const store::Session &session, const QDateTime &now)
+{
+    Campaign::Progress p;
+    p.total = int(session.steps.size());
+    const bool complete = !session.steps.empty() && !firstOpen(session);
     QDateTime first, last;
-    for (const auto &s : m_session.steps) {
+    const store::Step *running = nullptr;
+    for (const auto &s : session.steps) {
         const double planned = plannedSeconds(s.kind, s.parameters);
         p.plannedSeconds += planned;
         if (ended(s.status))
@@ -287,6 +306,7 @@ Campaign::Progress Campaign::progress(const QDateTime &now) const
         if (ended(s.status))
             continue;
         if (s.status == StepStatus::Running && started.isValid()) {
+            running = &s;
             const double credited = s.kind == StepKind::Vibration ? s.state.value(QStringLiteral("credited_s")).toDouble()
                                                                   : double(started.secsTo(now));
             p.remainingSeconds += std::max(0.0, planned - credited);
@@ -295,27 +315,30 @@ Campaign::Progress Campaign::progress(const QDateTime &now) const
         }
     }
     if (first.isValid())
-        p.spentSeconds = double(first.secsTo(complete() && last.isValid() ? last : now));
-    if (const auto r = runningStep()) {
-        const store::Step *s = step(*r);
-        p.current = s->kind == StepKind::Vibration ? tr("vibration %1").arg(currentVibrationSection(*s)).trimmed()
-                                                   : stepTitle(s->kind).toLower();
-    } else if (const auto n = nextStep()) {
-        p.current = tr("next: %1").arg(stepTitle(step(*n)->kind).toLower());
+        p.spentSeconds = double(first.secsTo(complete && last.isValid() ? last : now));
+    if (running) {
+        p.current = running->kind == StepKind::Vibration ? tr("vibration %1").arg(currentVibrationSection(*running)).trimmed()
+                                                         : stepTitle(running->kind).toLower();
+    } else if (const auto n = firstOpen(session)) {
+        p.current = tr("next: %1").arg(stepTitle(stepAt(session, *n)->kind).toLower());
     }
-    if (!complete())
+    if (!complete)
         p.eta = now.addSecs(qint64(p.remainingSeconds));
     return p;
 }
 
-QString Campaign::summary() const
+QString campaignSummary(const store::Session &session)
 {
-    const Progress p = progress();
+    const Campaign::Progress p = campaignProgress(session);
     const QString steps = tr("%1/%2 steps").arg(p.done).arg(p.total);
-    if (complete())
+    if (p.total > 0 && p.done == p.total)
         return tr("%1, complete").arg(steps);
     return p.current.isEmpty() ? steps : tr("%1, %2").arg(steps, p.current);
 }
+
+Campaign::Progress Campaign::progress(const QDateTime &now) const { return campaignProgress(m_session, now); }
+
+QString Campaign::summary() const { return campaignSummary(m_session); }
 
 double Campaign::enduranceCredited() const
 {

@@ -98,6 +98,11 @@ private:
     QString m_serial;
 };
 
+/// Where a session stands as a campaign, and in one line ("5/8 steps, vibration y endurance"), from
+/// the session alone (a list of sessions needs no Campaign each).
+Campaign::Progress campaignProgress(const store::Session &session, const QDateTime &now = QDateTime::currentDateTimeUtc());
+QString campaignSummary(const store::Session &session);
+
 /// The section of a vibration step that is running or next, from its state ("y endurance"); empty when
 /// all are credited.
 QString currentVibrationSection(const store::Step &step);

@@ -40,7 +40,8 @@ QString uniqueConnectionName()
 bool migrate(const Engine &engine, const QSqlDatabase &db, const QString &path, const std::vector<Migration> &steps,
              int from, OpenReport &report, QString *error)
 {
-    if (from > 0) {
+    const bool existing = from > 0; // a new file is created, not migrated: nothing to say about it
+    if (existing) {
         const auto backup = engine.backup(db, path, from, error);
         if (!backup)
             return false;
@@ -72,7 +73,7 @@ bool migrate(const Engine &engine, const QSqlDatabase &db, const QString &path, 
         }
         if (!engine.setSchemaVersion(db, step.version, &e) || !tx.commit(&e))
             return failed(e);
-        if (from > 0)
+        if (existing)
             qCInfo(lcStore) << path << "migrated to schema version" << step.version;
         from = step.version;
     }

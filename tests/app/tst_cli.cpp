@@ -64,7 +64,8 @@ private Q_SLOTS:
         const QMap<QString, QStringList> takes{{"simulate", {}},        {"allan", {"in.csv"}}, {"calibrate", {"in.csv"}},
                                                {"db", {"info"}},        {"units", {}},         {"sessions", {}},
                                                {"recordings", {}},      {"export", {}},        {"import", {"in.csv"}},
-                                               {"convert", {"in.bin"}}, {"emulate", {}},       {"record", {}}};
+                                               {"convert", {"in.bin"}}, {"emulate", {}},       {"record", {}},
+                                               {"campaign", {"step", "1", "2", "start"}}};
         QStringList listed;
         for (const QString &line : cli({QStringLiteral("help")}).out.split(QLatin1Char('\n')))
             if (line.startsWith(QLatin1String("  ")) && !line.startsWith(QLatin1String("  help ")))

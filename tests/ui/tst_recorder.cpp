@@ -203,14 +203,14 @@ private Q_SLOTS:
         QCOMPARE(r->counters.gaps, quint64(1));
         QCOMPARE(r->counters.reconnections, quint64(1));
         // What the unit sampled while unheard is missing, at least; nothing else is.
-        QVERIFY2(r->counters.missingSamples >= unit.unsent,
+        QVERIFY2(qint64(r->counters.missingSamples) >= unit.unsent,
                  qPrintable(QStringLiteral("%1 < %2").arg(r->counters.missingSamples).arg(unit.unsent)));
         QString error;
         const auto stored = store::RecordingReader(*db.connection()).readAll(id, &error);
         QVERIFY2(stored, qPrintable(error));
         QCOMPARE(qint64(stored->size()), r->sampleCount);
         const auto span = qint64(stored->counter.back() - stored->counter.front()) + 1;
-        QCOMPARE(r->sampleCount + r->counters.missingSamples, span);
+        QCOMPARE(r->sampleCount + qint64(r->counters.missingSamples), span);
         // The gap is a segment of the recording, spanning the silence, labelled with what it cost.
         const auto segments = recordings.segments(id);
         QCOMPARE(segments.size(), std::size_t(1));

@@ -112,7 +112,7 @@ private Q_SLOTS:
         ui::SessionsModel sessions;
         QVERIFY(sessions.reload(db.connection(), demo));
         QCOMPARE(sessions.rowCount(), 1);
-        QCOMPARE(sessions.index(0, ui::SessionsModel::StepsDone).data().toString(), QStringLiteral("4 / 8"));
+        QCOMPARE(sessions.index(0, ui::SessionsModel::StepsDone).data().toString(), QStringLiteral("4/8 steps, next: signal tests, before"));
         ui::RecordingsModel recs;
         QVERIFY(recs.reload(db.connection(), demo, sessions.session(0).id));
         QCOMPARE(recs.rowCount(), 4);

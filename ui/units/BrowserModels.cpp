@@ -1,6 +1,7 @@
 #include "units/BrowserModels.h"
 #include "lab/DisplayNames.h"
 
+#include "procedure/Campaign.h"
 #include "store/RecordingRepository.h"
 #include "store/SessionRepository.h"
 #include "store/UnitRepository.h"
@@ -154,12 +155,7 @@ QVariant SessionsModel::data(const QModelIndex &index, int role) const
     case Operator: return s.operatorName;
     case Started: return when(s.startedAt);
     case Ended: return when(s.endedAt);
-    case StepsDone: {
-        int done = 0;
-        for (const auto &st : s.steps)
-            done += st.status == store::StepStatus::Done;
-        return tr("%1 / %2").arg(done).arg(s.steps.size());
-    }
+    case StepsDone: return procedure::campaignSummary(s);
     case Notes: return s.notes;
     }
     return {};
@@ -170,7 +166,7 @@ QVariant SessionsModel::headerData(int section, Qt::Orientation o, int role) con
     if (o != Qt::Horizontal)
         return {};
     if (role == Qt::ToolTipRole && section == StepsDone)
-        return tr("Steps of the procedure done, of all steps");
+        return tr("Steps done or skipped, of all steps, and the one running or next");
     if (role != Qt::DisplayRole)
         return {};
     switch (section) {
@@ -179,7 +175,7 @@ QVariant SessionsModel::headerData(int section, Qt::Orientation o, int role) con
     case Operator: return tr("Operator");
     case Started: return tr("Started (UTC)");
     case Ended: return tr("Ended (UTC)");
-    case StepsDone: return tr("Steps done");
+    case StepsDone: return tr("Campaign");
     case Notes: return tr("Notes");
     }
     return {};
