@@ -13,6 +13,7 @@
 #include "calibration/SixPositionWizard.h"
 #include "devices/SerialPortsDialog.h"
 #include "imulab/version.h"
+#include "procedure/CampaignPage.h"
 #include "review/ReviewView.h"
 #include "units/UnitsBrowser.h"
 #include "procedure/DemoBuilder.h"
@@ -59,6 +60,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     tabs->addTab(new WelcomePage(tabs), tr("Welcome"));
     m_bench = new BenchPage(m_database, tabs);
     tabs->addTab(m_bench, tr("Live"));
+    m_campaign = new CampaignPage(m_database, tabs);
+    tabs->addTab(m_campaign, tr("Campaign"));
+    connect(m_campaign, &CampaignPage::problem, this,
+            [this](const QString &message) { m_notices->post(QStringLiteral("campaign"), NoticeBar::Level::Warning, message); });
     m_units = new UnitsBrowser(m_database, tabs);
     tabs->addTab(m_units, tr("Units"));
     connect(m_units, &UnitsBrowser::problem, this,
@@ -70,6 +75,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_review, &ReviewView::problem, this,
             [this](const QString &message) { m_notices->post(QStringLiteral("store"), NoticeBar::Level::Error, message); });
     connect(m_units, &UnitsBrowser::reviewRequested, this, [this](qint64 id) {
+        if (m_review->openRecording(id))
+            m_tabs->setCurrentWidget(m_review);
+    });
+    connect(m_campaign, &CampaignPage::reviewRequested, this, [this](qint64 id) {
         if (m_review->openRecording(id))
             m_tabs->setCurrentWidget(m_review);
     });

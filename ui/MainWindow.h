@@ -14,6 +14,7 @@ namespace imulab::ui {
 class AcquisitionStatus;
 class AllanView;
 class BenchPage;
+class CampaignPage;
 class LabDatabase;
 class NoticeBar;
 class ReviewView;
@@ -41,6 +42,7 @@ public:
     [[nodiscard]] UnitsBrowser *unitsBrowser() const { return m_units; }
     [[nodiscard]] ReviewView *reviewView() const { return m_review; }
     [[nodiscard]] AllanView *allanView() const { return m_allan; }
+    [[nodiscard]] CampaignPage *campaignPage() const { return m_campaign; }
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -65,6 +67,7 @@ private:
     UnitsBrowser *m_units = nullptr;
     ReviewView *m_review = nullptr;
     AllanView *m_allan = nullptr;
+    CampaignPage *m_campaign = nullptr;
 };
 
 } // namespace imulab::ui

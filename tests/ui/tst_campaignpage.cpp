@@ -1,0 +1,225 @@
+// The Campaign tab: a quick campaign made on the page runs unpaced on the virtual IMU up to the
+// comparison, its recordings and results listed per step; a new page on the same file resumes it;
+// a skip needs a reason and stores it; an out-of-order start asks for one.
+#include "lab/LabDatabase.h"
+#include "procedure/Campaign.h"
+#include "procedure/CampaignPage.h"
+#include "procedure/CampaignTimeline.h"
+#include "store/Database.h"
+#include "store/Entities.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace imulab;
+
+class TestCampaignPage : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    int m_files = 0;
+
+    QString freshPath() { return m_dir.filePath(QStringLiteral("lab-%1.sqlite").arg(++m_files)); }
+
+    template <typename T> static T *child(const QWidget &w, const char *name)
+    {
+        auto *c = w.findChild<T *>(QLatin1String(name));
+        if (!c)
+            qFatal("no %s", name);
+        return c;
+    }
+
+    /// Makes a campaign the way a technician does: serial, template, the button.
+    static qint64 makeCampaign(ui::CampaignPage &page, const QString &serial, const QString &templateName)
+    {
+        child<QLineEdit>(page, "campaignSerial")->setText(serial);
+        auto *templates = child<QComboBox>(page, "campaignTemplate");
+        templates->setCurrentIndex(templates->findData(templateName));
+        QTest::mouseClick(child<QPushButton>(page, "campaignNew"), Qt::LeftButton);
+        return page.currentSession();
+    }
+
+    static store::StepStatus statusOf(const ui::CampaignPage &page, int position)
+    {
+        return page.campaign()->step(position)->status;
+    }
+
+private Q_SLOTS:
+    void initTestCase() { QSettings().clear(); }
+
+    void runAllRunsTheQuickCampaignUpToTheComparisonAndAReopenedPageResumesIt()
+    {
+        const QString path = freshPath();
+        qint64 session = 0;
+        QString shownBefore;
+        {
+            ui::LabDatabase db;
+            QVERIFY(db.open(path));
+            ui::CampaignPage page(&db);
+            page.resize(1500, 800);
+            page.show();
+            QCOMPARE(page.currentSession(), qint64(0)); // an empty database: nothing to resume
+            session = makeCampaign(page, QStringLiteral("V1"), QStringLiteral("quick"));
+            QVERIFY2(session > 0, qPrintable(page.lastMessage()));
+            QCOMPARE(page.campaign()->unitSerial(), QStringLiteral("V1"));
+            QCOMPARE(page.timeline()->rowCount(), 8);
+            QCOMPARE(child<QComboBox>(page, "campaignChooser")->currentData().toLongLong(), session);
+            // The next step is step 1, highlighted; nothing has run.
+            QVERIFY(page.timeline()->item(0, ui::CampaignTimeline::Position)->text().contains(QStringLiteral("▶")));
+            QVERIFY(page.timeline()->item(0, ui::CampaignTimeline::Position)->font().bold());
+            QVERIFY(!page.timeline()->item(1, ui::CampaignTimeline::Position)->font().bold());
+            QVERIFY(page.timeline()->recordingIds(0).empty());
+
+            auto *factor = child<QDoubleSpinBox>(page, "campaignTimeFactor");
+            QVERIFY(!child<QLabel>(page, "campaignDemoNote")->text().contains(QStringLiteral("DEMO")));
+            factor->setValue(0);
+            QVERIFY(child<QLabel>(page, "campaignDemoNote")->text().contains(QStringLiteral("DEMO")));
+
+            auto *runAll = child<QPushButton>(page, "campaignRunAll");
+            QVERIFY(runAll->isEnabled());
+            QTest::mouseClick(runAll, Qt::LeftButton);
+            QVERIFY(page.isRunning());
+            QVERIFY(!runAll->isEnabled());
+            QVERIFY(child<QPushButton>(page, "campaignCancel")->isEnabled());
+            QTRY_VERIFY_WITH_TIMEOUT(!page.isRunning(), 120000);
+            QVERIFY2(page.lastMessage().contains(QStringLiteral("stays pending")), qPrintable(page.lastMessage()));
+
+            for (int position = 1; position <= 7; ++position)
+                QVERIFY2(statusOf(page, position) == store::StepStatus::Done, qPrintable(QString::number(position)));
+            QCOMPARE(statusOf(page, 8), store::StepStatus::Pending);
+            QVERIFY(!page.campaign()->complete());
+            // The comparison is next, and cannot run here.
+            QVERIFY(page.timeline()->item(7, ui::CampaignTimeline::Position)->text().contains(QStringLiteral("▶")));
+            QVERIFY(!child<QPushButton>(page, "campaignNext")->isEnabled());
+
+            // Every step's recordings and results are in its row, as the store has them.
+            int withRecordings = 0;
+            for (int row = 0; row < 7; ++row) {
+                const int position = page.timeline()->positionAt(row);
+                QCOMPARE(position, row + 1);
+                const store::Step &s = *page.campaign()->step(position);
+                std::vector<qint64> stored;
+                for (const auto &r : page.campaign()->recordings(position))
+                    stored.push_back(r.id);
+                QCOMPARE(page.timeline()->recordingIds(row), stored);
+                for (qint64 id : stored)
+                    QVERIFY(page.timeline()->item(row, ui::CampaignTimeline::Recordings)->text().contains(QString::number(id)));
+                if (s.kind != store::StepKind::Vibration) {
+                    QVERIFY2(!stored.empty(), qPrintable(QString::number(position)));
+                    ++withRecordings;
+                }
+                std::vector<qint64> results;
+                for (const auto &r : page.campaign()->results(position))
+                    results.push_back(r.id);
+                QCOMPARE(page.timeline()->resultIds(row), results);
+                const bool characterises = s.kind == store::StepKind::SixPosition || s.kind == store::StepKind::SixPositionAfter ||
+                                           s.kind == store::StepKind::StaticAllan || s.kind == store::StepKind::StaticAllanAfter;
+                if (characterises) {
+                    QVERIFY2(!results.empty(), qPrintable(QString::number(position)));
+                    for (qint64 id : results)
+                        QVERIFY(page.timeline()->item(row, ui::CampaignTimeline::Results)->text().contains(QString::number(id)));
+                }
+                QVERIFY(!page.timeline()->item(row, ui::CampaignTimeline::Started)->text().isEmpty());
+                QVERIFY(!page.timeline()->item(row, ui::CampaignTimeline::Ended)->text().isEmpty());
+                QVERIFY(!page.timeline()->item(row, ui::CampaignTimeline::Took)->text().isEmpty());
+            }
+            QCOMPARE(withRecordings, 6);
+            QVERIFY(child<QLabel>(page, "campaignSummary")->text().startsWith(QStringLiteral("7/8")));
+
+            // A double-click on a step's recording asks Review for it.
+            QSignalSpy review(&page, &ui::CampaignPage::reviewRequested);
+            const int sixRow = 0;
+            QCOMPARE(page.timeline()->recordingIds(sixRow).size(), std::size_t(1));
+            Q_EMIT page.timeline()->cellDoubleClicked(sixRow, ui::CampaignTimeline::Recordings);
+            QCOMPARE(review.count(), 1);
+            QCOMPARE(review.first().first().toLongLong(), page.timeline()->recordingIds(sixRow).front());
+            shownBefore = child<QLabel>(page, "campaignSummary")->text();
+        }
+        // Reopening: a new database object and page on the same file come back to the same campaign.
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        ui::CampaignPage again(&db);
+        QCOMPARE(again.currentSession(), session);
+        QCOMPARE(child<QLabel>(again, "campaignSummary")->text(), shownBefore);
+        for (int position = 1; position <= 7; ++position)
+            QCOMPARE(statusOf(again, position), store::StepStatus::Done);
+        QCOMPARE(statusOf(again, 8), store::StepStatus::Pending);
+        QCOMPARE(again.timeline()->positionAt(7), 8);
+        QVERIFY(again.timeline()->item(7, ui::CampaignTimeline::Position)->text().contains(QStringLiteral("▶")));
+        for (int row = 0; row < 7; ++row) {
+            std::vector<qint64> stored;
+            for (const auto &r : again.campaign()->recordings(row + 1))
+                stored.push_back(r.id);
+            QCOMPARE(again.timeline()->recordingIds(row), stored);
+        }
+    }
+
+    void aSkipNeedsAReasonAndStoresIt()
+    {
+        const QString path = freshPath();
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        ui::CampaignPage page(&db);
+        const qint64 session = makeCampaign(page, QStringLiteral("V2"), QStringLiteral("quick"));
+        QVERIFY(session > 0);
+        // The button asks for the reason; an empty one is refused by the campaign and said.
+        QString asked;
+        page.setReasonPrompt([&asked](const QString &title, const QString &) {
+            asked = title;
+            return std::optional<QString>(QString());
+        });
+        page.timeline()->selectRow(1);
+        QTest::mouseClick(child<QPushButton>(page, "campaignSkip"), Qt::LeftButton);
+        QVERIFY(asked.contains(QStringLiteral("2")));
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Pending);
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("reason")), qPrintable(page.lastMessage()));
+        // Cancelling the dialog changes nothing either.
+        page.setReasonPrompt([](const QString &, const QString &) { return std::optional<QString>(); });
+        QTest::mouseClick(child<QPushButton>(page, "campaignSkip"), Qt::LeftButton);
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Pending);
+        // With a reason it is skipped, and the reason stored and shown.
+        page.setReasonPrompt([](const QString &, const QString &) { return std::optional<QString>(QStringLiteral("no turntable today")); });
+        QTest::mouseClick(child<QPushButton>(page, "campaignSkip"), Qt::LeftButton);
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Skipped);
+        QCOMPARE(page.timeline()->item(1, ui::CampaignTimeline::Reason)->text(), QStringLiteral("no turntable today"));
+        QString error;
+        auto stored = procedure::Campaign::open(*db.connection(), session, QStringLiteral("t"), &error);
+        QVERIFY2(stored, qPrintable(error));
+        QCOMPARE(stored->step(2)->status, store::StepStatus::Skipped);
+        QCOMPARE(stored->step(2)->reason, QStringLiteral("no turntable today"));
+    }
+
+    void anOutOfOrderStartAsksForAReason()
+    {
+        const QString path = freshPath();
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        ui::CampaignPage page(&db);
+        QVERIFY(makeCampaign(page, QStringLiteral("V3"), QStringLiteral("quick")) > 0);
+        // Starting a skipped step again is out of order: the page asks why, and a cancel starts nothing.
+        QVERIFY(page.skipStep(1, QStringLiteral("fixture busy")));
+        int prompts = 0;
+        page.setReasonPrompt([&prompts](const QString &, const QString &) {
+            ++prompts;
+            return std::optional<QString>(); // the technician cancels
+        });
+        page.timeline()->selectRow(0);
+        QTest::mouseClick(child<QPushButton>(page, "campaignRedo"), Qt::LeftButton);
+        QCOMPARE(prompts, 1);
+        QCOMPARE(statusOf(page, 1), store::StepStatus::Skipped);
+        QVERIFY(!page.isRunning());
+        // A skip without a reason is refused whichever the step.
+        QVERIFY(!page.skipStep(3, QString()));
+        QCOMPARE(statusOf(page, 3), store::StepStatus::Pending);
+    }
+};
+
+QTEST_MAIN(TestCampaignPage)
+#include "tst_campaignpage.moc"

@@ -1,0 +1,639 @@
+#include "procedure/CampaignPage.h"
+
+#include "lab/DisplayNames.h"
+#include "lab/LabDatabase.h"
+#include "procedure/CampaignRunJob.h"
+#include "procedure/CampaignTimeline.h"
+#include "procedure/VirtualStepRunner.h"
+#include "store/Database.h"
+#include "store/SessionRepository.h"
+#include "store/UnitRepository.h"
+#include "units/Duration.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QVBoxLayout>
+
+Q_LOGGING_CATEGORY(lcCampaign, "imulab.ui.campaign", QtInfoMsg)
+
+namespace imulab::ui {
+
+namespace {
+/// Reloads of the campaign while a step runs, at most this often (the worker writes meanwhile).
+constexpr qint64 kReloadIntervalMs = 1000;
+/// Below this fraction of a step, a wall-clock ETA would be a guess.
+constexpr double kEtaMinFraction = 0.02;
+
+QString settingsKey(const QString &databasePath)
+{
+    return QStringLiteral("campaign/last/") + QString::number(qHash(databasePath));
+}
+
+QPushButton *makeButton(const QString &text, const QString &name, const QString &tip, QWidget *parent)
+{
+    auto *b = new QPushButton(text, parent);
+    b->setObjectName(name);
+    b->setToolTip(tip);
+    return b;
+}
+
+QString etaText(const QDateTime &t)
+{
+    return t.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"));
+}
+} // namespace
+
+CampaignPage::CampaignPage(LabDatabase *database, QWidget *parent)
+    : QWidget(parent), m_database(database), m_job(new CampaignRunJob(this))
+{
+    setObjectName(QStringLiteral("CampaignPage"));
+    buildLayout();
+    connect(m_job, &CampaignRunJob::progress, this, &CampaignPage::runProgress);
+    connect(m_job, &CampaignRunJob::stepFinished, this, [this](int position) {
+        say(tr("Step %1 is done.").arg(position));
+        refresh();
+    });
+    connect(m_job, &CampaignRunJob::finished, this, &CampaignPage::runFinished);
+    connect(m_timeline, &CampaignTimeline::recordingActivated, this, &CampaignPage::reviewRequested);
+    connect(m_timeline, &QTableWidget::itemSelectionChanged, this, &CampaignPage::updateActions);
+    if (m_database) {
+        connect(m_database, &LabDatabase::opened, this, &CampaignPage::databaseOpened);
+        connect(m_database, &LabDatabase::changed, this, [this] {
+            if (!isRunning())
+                reload();
+        });
+        if (m_database->isOpen())
+            databaseOpened();
+    }
+    updateActions();
+}
+
+CampaignPage::~CampaignPage() = default;
+
+void CampaignPage::buildLayout()
+{
+    auto *column = new QVBoxLayout(this);
+
+    // Which campaign: an existing one, or a new one for a unit.
+    auto *choose = new QHBoxLayout;
+    m_chooser = new QComboBox(this);
+    m_chooser->setObjectName(QStringLiteral("campaignChooser"));
+    m_chooser->setToolTip(tr("The campaigns (sessions) in this lab database"));
+    m_chooser->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_chooser->setMinimumContentsLength(40);
+    connect(m_chooser, &QComboBox::activated, this, [this](int index) {
+        const qint64 id = m_chooser->itemData(index).toLongLong();
+        if (id > 0 && id != currentSession())
+            openCampaign(id);
+    });
+    choose->addWidget(new QLabel(tr("Campaign:"), this));
+    choose->addWidget(m_chooser, 1);
+    choose->addSpacing(24);
+    m_serial = new QLineEdit(this);
+    m_serial->setObjectName(QStringLiteral("campaignSerial"));
+    m_serial->setPlaceholderText(tr("Unit serial"));
+    m_serial->setToolTip(tr("The unit the new campaign tests; a serial not in the database yet is added"));
+    m_template = new QComboBox(this);
+    m_template->setObjectName(QStringLiteral("campaignTemplate"));
+    for (const QString &name : procedure::campaignTemplateNames()) {
+        const auto t = procedure::campaignTemplate(name);
+        m_template->addItem(name, name);
+        m_template->setItemData(m_template->count() - 1, t ? t->description : QString(), Qt::ToolTipRole);
+    }
+    m_new = makeButton(tr("New campaign"), QStringLiteral("campaignNew"),
+                       tr("Create a campaign for the unit from the template and open it"), this);
+    connect(m_new, &QPushButton::clicked, this, [this] {
+        createCampaign(m_serial->text().trimmed(), m_template->currentData().toString());
+    });
+    connect(m_serial, &QLineEdit::returnPressed, m_new, &QPushButton::click);
+    choose->addWidget(new QLabel(tr("Unit:"), this));
+    choose->addWidget(m_serial);
+    choose->addWidget(new QLabel(tr("Template:"), this));
+    choose->addWidget(m_template);
+    choose->addWidget(m_new);
+    column->addLayout(choose);
+
+    // Where it stands.
+    m_title = new QLabel(this);
+    m_title->setObjectName(QStringLiteral("campaignTitle"));
+    QFont big = m_title->font();
+    big.setPointSizeF(big.pointSizeF() * 1.4);
+    big.setBold(true);
+    m_title->setFont(big);
+    m_summary = new QLabel(this);
+    m_summary->setObjectName(QStringLiteral("campaignSummary"));
+    m_times = new QLabel(this);
+    m_times->setObjectName(QStringLiteral("campaignTimes"));
+    m_times->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    column->addWidget(m_title);
+    column->addWidget(m_summary);
+    column->addWidget(m_times);
+
+    // Running: the next step, all of them, cancel; the demo pace; progress.
+    auto *runBox = new QGroupBox(tr("Run on the virtual IMU"), this);
+    auto *run = new QVBoxLayout(runBox);
+    auto *buttons = new QHBoxLayout;
+    m_next = makeButton(tr("Run the next step"), QStringLiteral("campaignNext"),
+                        tr("Start the next step and run it on the virtual IMU"), runBox);
+    QFont bold = m_next->font();
+    bold.setBold(true);
+    bold.setPointSizeF(bold.pointSizeF() * 1.15);
+    m_next->setFont(bold);
+    m_next->setMinimumHeight(m_next->sizeHint().height() * 3 / 2);
+    m_next->setDefault(true);
+    connect(m_next, &QPushButton::clicked, this, &CampaignPage::runNext);
+    m_runAll = makeButton(tr("Run all remaining"), QStringLiteral("campaignRunAll"),
+                          tr("Run every runnable step left, in order, up to the comparison"), runBox);
+    connect(m_runAll, &QPushButton::clicked, this, &CampaignPage::runAll);
+    m_cancel = makeButton(tr("Cancel"), QStringLiteral("campaignCancel"),
+                          tr("Stop the run; the step stays running and the next run goes on from it"), runBox);
+    connect(m_cancel, &QPushButton::clicked, this, &CampaignPage::cancelRun);
+    m_timeFactor = new QDoubleSpinBox(runBox);
+    m_timeFactor->setObjectName(QStringLiteral("campaignTimeFactor"));
+    m_timeFactor->setRange(0, 100000);
+    m_timeFactor->setDecimals(1);
+    m_timeFactor->setValue(1);
+    m_timeFactor->setSpecialValueText(tr("unpaced"));
+    m_timeFactor->setPrefix(QStringLiteral("× "));
+    m_timeFactor->setToolTip(tr("Bench seconds per wall-clock second: 1 is real time; anything else is a demo and "
+                                "says so in each recording's source; 0 runs as fast as the computer goes"));
+    connect(m_timeFactor, &QDoubleSpinBox::valueChanged, this, &CampaignPage::updateDemoNote);
+    m_demoNote = new QLabel(runBox);
+    m_demoNote->setObjectName(QStringLiteral("campaignDemoNote"));
+    m_demoNote->setWordWrap(true);
+    buttons->addWidget(m_next, 2);
+    buttons->addWidget(m_runAll);
+    buttons->addWidget(m_cancel);
+    buttons->addSpacing(24);
+    buttons->addWidget(new QLabel(tr("Time factor:"), runBox));
+    buttons->addWidget(m_timeFactor);
+    buttons->addWidget(m_demoNote, 1);
+    run->addLayout(buttons);
+    auto *progressRow = new QHBoxLayout;
+    m_progress = new QProgressBar(runBox);
+    m_progress->setObjectName(QStringLiteral("campaignProgress"));
+    m_progress->setRange(0, 1000);
+    m_progress->setFormat(QStringLiteral("%p %"));
+    m_runStatus = new QLabel(runBox);
+    m_runStatus->setObjectName(QStringLiteral("campaignRunStatus"));
+    progressRow->addWidget(m_progress, 1);
+    progressRow->addWidget(m_runStatus, 2);
+    run->addLayout(progressRow);
+    column->addWidget(runBox);
+
+    m_timeline = new CampaignTimeline(this);
+    column->addWidget(m_timeline, 1);
+
+    // What to do with the selected step.
+    auto *stepRow = new QHBoxLayout;
+    m_skip = makeButton(tr("Skip…"), QStringLiteral("campaignSkip"), tr("Skip the selected step, with a reason"), this);
+    m_redo = makeButton(tr("Redo…"), QStringLiteral("campaignRedo"),
+                        tr("Run the selected step again, with a reason; its old results are kept, superseded"), this);
+    m_fail = makeButton(tr("Mark failed…"), QStringLiteral("campaignFail"),
+                        tr("Mark the running step failed, with a reason"), this);
+    connect(m_skip, &QPushButton::clicked, this, &CampaignPage::askAndSkip);
+    connect(m_redo, &QPushButton::clicked, this, &CampaignPage::askAndRedo);
+    connect(m_fail, &QPushButton::clicked, this, &CampaignPage::askAndFail);
+    m_status = new QLabel(this);
+    m_status->setObjectName(QStringLiteral("campaignStatus"));
+    m_status->setWordWrap(true);
+    stepRow->addWidget(new QLabel(tr("Selected step:"), this));
+    stepRow->addWidget(m_skip);
+    stepRow->addWidget(m_redo);
+    stepRow->addWidget(m_fail);
+    stepRow->addWidget(m_status, 1);
+    column->addLayout(stepRow);
+    updateDemoNote();
+}
+
+void CampaignPage::databaseOpened()
+{
+    if (isRunning())
+        cancelRun();
+    m_campaign.reset();
+    m_timeline->clearSteps();
+    fillChooser();
+    // Resume: the campaign last opened on this file, else the newest one still running, else the newest.
+    const qint64 remembered = QSettings().value(settingsKey(m_database->path()), 0).toLongLong();
+    qint64 pick = 0;
+    for (int i = 0; i < m_chooser->count(); ++i)
+        if (m_chooser->itemData(i).toLongLong() == remembered)
+            pick = remembered;
+    if (!pick) {
+        QString error;
+        const auto sessions = store::SessionRepository(*m_database->connection(), {}).list({}, &error);
+        for (auto it = sessions.rbegin(); it != sessions.rend() && !pick; ++it)
+            if (it->status == store::SessionStatus::Running)
+                pick = it->id;
+        if (!pick && !sessions.empty())
+            pick = sessions.back().id;
+    }
+    if (pick)
+        openCampaign(pick);
+    else
+        refresh();
+}
+
+void CampaignPage::fillChooser()
+{
+    const QSignalBlocker block(m_chooser);
+    m_chooser->clear();
+    if (!m_database || !m_database->connection())
+        return;
+    QString error;
+    const auto &db = *m_database->connection();
+    const auto sessions = store::SessionRepository(db, {}).list({}, &error);
+    if (!error.isEmpty())
+        say(error, true);
+    for (auto it = sessions.rbegin(); it != sessions.rend(); ++it) {
+        const auto unit = store::UnitRepository(db, {}).byId(it->unitId);
+        const QString tmpl = it->templateName.isEmpty() ? tr("no template") : it->templateName;
+        m_chooser->addItem(tr("%1 · unit %2 · %3 · %4")
+                               .arg(it->id)
+                               .arg(unit ? unit->serial : QString::number(it->unitId), tmpl, statusName(it->status)),
+                           it->id);
+    }
+    const int index = m_chooser->findData(currentSession());
+    m_chooser->setCurrentIndex(index);
+}
+
+bool CampaignPage::openCampaign(qint64 sessionId)
+{
+    if (!m_database || !m_database->connection())
+        return false;
+    if (isRunning()) {
+        say(tr("A step is running: cancel it before opening another campaign."), true);
+        return false;
+    }
+    QString error;
+    auto c = procedure::Campaign::open(*m_database->connection(), sessionId, store::defaultActor(), &error);
+    if (!c) {
+        say(tr("Campaign %1 could not be opened: %2").arg(sessionId).arg(error), true);
+        return false;
+    }
+    m_campaign = std::move(*c);
+    QSettings().setValue(settingsKey(m_database->path()), sessionId);
+    qCInfo(lcCampaign) << "opened campaign" << sessionId << m_campaign->summary();
+    const int index = m_chooser->findData(sessionId);
+    if (index < 0)
+        fillChooser();
+    else
+        m_chooser->setCurrentIndex(index);
+    refresh();
+    return true;
+}
+
+std::optional<qint64> CampaignPage::createCampaign(const QString &serial, const QString &templateName)
+{
+    if (!m_database || !m_database->connection() || m_database->isReadOnly())
+        return std::nullopt;
+    if (serial.isEmpty()) {
+        say(tr("Give the unit's serial for the new campaign."), true);
+        return std::nullopt;
+    }
+    const auto plan = procedure::campaignTemplate(templateName);
+    if (!plan) {
+        say(tr("There is no campaign template \"%1\".").arg(templateName), true);
+        return std::nullopt;
+    }
+    const auto &db = *m_database->connection();
+    QString error;
+    if (!store::UnitRepository(db, store::defaultActor()).findOrAdd(serial, &error)) {
+        say(tr("Unit %1 could not be added: %2").arg(serial, error), true);
+        return std::nullopt;
+    }
+    const auto id = procedure::Campaign::create(db, serial, *plan, store::defaultActor(), &error);
+    if (!id) {
+        say(tr("The campaign could not be created: %1").arg(error), true);
+        return std::nullopt;
+    }
+    qCInfo(lcCampaign) << "created campaign" << *id << "for" << serial << "from" << templateName;
+    fillChooser();
+    openCampaign(*id);
+    say(tr("Campaign %1 for unit %2 from the %3 template.").arg(*id).arg(serial, templateName));
+    m_database->notifyChanged();
+    return id;
+}
+
+void CampaignPage::reload()
+{
+    fillChooser();
+    if (m_campaign) {
+        QString error;
+        if (!m_campaign->reload(&error))
+            say(error, true);
+    }
+    refresh();
+}
+
+void CampaignPage::refresh()
+{
+    if (!m_campaign) {
+        m_title->setText(tr("No campaign open"));
+        m_summary->setText(tr("Create one for a unit above, or choose one."));
+        m_times->clear();
+        m_timeline->clearSteps();
+        updateActions();
+        return;
+    }
+    const auto &c = *m_campaign;
+    const auto p = c.progress();
+    m_title->setText(tr("Unit %1 · %2 template · %3")
+                         .arg(c.unitSerial(), c.session().templateName.isEmpty() ? tr("no") : c.session().templateName,
+                              statusName(c.session().status)));
+    m_summary->setText(c.summary());
+    QString times = tr("Planned in all: %1 · spent: %2 · remaining (planned): %3")
+                        .arg(units::formatDuration(p.plannedSeconds), units::formatDuration(p.spentSeconds),
+                             units::formatDuration(p.remainingSeconds));
+    if (p.eta)
+        times += tr(" · ETA at real time: %1").arg(etaText(*p.eta));
+    m_times->setText(times);
+    m_timeline->fill(c);
+    updateActions();
+}
+
+bool CampaignPage::isRunning() const { return m_job->isRunning(); }
+
+int CampaignPage::actedOnPosition() const
+{
+    if (const int p = m_timeline->selectedPosition())
+        return p;
+    return m_campaign && m_campaign->nextStep() ? *m_campaign->nextStep() : 0;
+}
+
+void CampaignPage::updateActions()
+{
+    const bool writable = m_database && m_database->isOpen() && !m_database->isReadOnly();
+    const bool running = isRunning();
+    m_new->setEnabled(writable && !running);
+    m_chooser->setEnabled(!running);
+    m_cancel->setEnabled(running);
+    m_timeFactor->setEnabled(!running);
+    const auto next = m_campaign ? m_campaign->nextStep() : std::nullopt;
+    const store::Step *n = next ? m_campaign->step(*next) : nullptr;
+    const bool runnable = n && procedure::VirtualStepRunner::runs(n->kind);
+    m_next->setEnabled(writable && !running && runnable);
+    m_runAll->setEnabled(writable && !running && runnable);
+    if (!m_campaign)
+        m_next->setText(tr("Run the next step"));
+    else if (!n)
+        m_next->setText(tr("Campaign complete"));
+    else if (!runnable)
+        m_next->setText(tr("Step %1 (%2): not runnable here").arg(n->position).arg(procedure::stepTitle(n->kind)));
+    else
+        m_next->setText((n->status == store::StepStatus::Running ? tr("Continue step %1: %2") : tr("Run step %1: %2"))
+                            .arg(n->position)
+                            .arg(procedure::stepTitle(n->kind)));
+    m_next->setToolTip(n && !runnable ? tr("The %1 stays pending: its analysis is not part of this build yet")
+                                             .arg(procedure::stepTitle(n->kind).toLower())
+                                      : tr("Start the next step and run it on the virtual IMU"));
+    const int position = actedOnPosition();
+    const store::Step *s = m_campaign && position ? m_campaign->step(position) : nullptr;
+    const bool idle = writable && !running && s;
+    m_skip->setEnabled(idle && s->status != store::StepStatus::Done && s->status != store::StepStatus::Skipped);
+    m_redo->setEnabled(idle && (s->status == store::StepStatus::Done || s->status == store::StepStatus::Skipped ||
+                                s->status == store::StepStatus::Failed));
+    m_fail->setEnabled(idle && s->status == store::StepStatus::Running);
+}
+
+void CampaignPage::updateDemoNote()
+{
+    const double f = m_timeFactor->value();
+    if (f == 1.0) {
+        m_demoNote->setText(tr("real time"));
+        m_demoNote->setStyleSheet({});
+    } else {
+        m_demoNote->setText(f == 0 ? tr("DEMO: unpaced, bench time runs as fast as the computer goes")
+                                   : tr("DEMO: bench time runs %1 × faster than the clock").arg(f));
+        m_demoNote->setStyleSheet(QStringLiteral("QLabel { background: #f0ad4e; color: black; padding: 2px 6px; "
+                                                 "border-radius: 3px; font-weight: bold; }"));
+    }
+}
+
+void CampaignPage::say(const QString &message, bool isProblem)
+{
+    m_lastMessage = message;
+    m_status->setText(message);
+    if (isProblem) {
+        qCWarning(lcCampaign) << message;
+        Q_EMIT problem(message);
+    } else {
+        qCInfo(lcCampaign) << message;
+    }
+}
+
+std::optional<QString> CampaignPage::askReason(const QString &title, const QString &why)
+{
+    if (m_prompt)
+        return m_prompt(title, why);
+    bool ok = false;
+    const QString text = QInputDialog::getText(this, title, tr("%1\n\nReason:").arg(why), QLineEdit::Normal, {}, &ok);
+    if (!ok)
+        return std::nullopt;
+    return text.trimmed();
+}
+
+bool CampaignPage::runNext() { return begin(false); }
+
+bool CampaignPage::runAll() { return begin(true); }
+
+bool CampaignPage::begin(bool all)
+{
+    if (!m_campaign || isRunning())
+        return false;
+    const auto next = m_campaign->nextStep();
+    if (!next)
+        return false;
+    if (m_campaign->step(*next)->status == store::StepStatus::Running)
+        return startRun(*next, all, {}, false); // left running (cancelled, or the app was closed): go on
+    const auto check = m_campaign->checkStart(*next);
+    if (check.verdict == procedure::Campaign::StartCheck::Verdict::Refused) {
+        say(check.why, true);
+        return false;
+    }
+    QString reason;
+    if (check.verdict == procedure::Campaign::StartCheck::Verdict::NeedsReason) {
+        const auto r = askReason(tr("Start step %1 out of order").arg(*next), check.why);
+        if (!r || r->isEmpty()) {
+            say(tr("Step %1 was not started: %2").arg(*next).arg(check.why), true);
+            return false;
+        }
+        reason = *r;
+    }
+    return startRun(*next, all, reason, true);
+}
+
+bool CampaignPage::startRun(int position, bool all, const QString &reason, bool needsStart)
+{
+    const store::Step *s = m_campaign->step(position);
+    if (!s || !procedure::VirtualStepRunner::runs(s->kind)) {
+        say(tr("Step %1 does not run on the virtual IMU.").arg(position), true);
+        return false;
+    }
+    QString error;
+    // Started here, on the GUI connection, so the reason is the technician's; the worker runs it.
+    if (needsStart && !m_campaign->start(position, reason, &error)) {
+        say(tr("Step %1 could not start: %2").arg(position).arg(error), true);
+        return false;
+    }
+    CampaignRunJob::Request request;
+    request.databasePath = m_database->path();
+    request.sessionId = m_campaign->session().id;
+    request.firstPosition = position;
+    request.runAll = all;
+    request.actor = store::defaultActor();
+    request.options.timeFactor = m_timeFactor->value();
+    request.options.seed = quint64(m_campaign->session().id);
+    if (!m_job->start(request))
+        return false;
+    m_runningPosition = position;
+    m_stepClock.start();
+    m_reloadClock.start();
+    m_progress->setValue(0);
+    m_runStatus->setText(tr("Step %1: starting…").arg(position));
+    say(all ? tr("Running the remaining steps from step %1.").arg(position) : tr("Running step %1.").arg(position));
+    refresh();
+    return true;
+}
+
+void CampaignPage::runProgress(int position, double fraction, const QString &what)
+{
+    if (position != m_runningPosition) {
+        // run all moved on to the next step
+        m_runningPosition = position;
+        m_stepClock.start();
+        refresh();
+    }
+    m_progress->setValue(int(fraction * 1000));
+    QString text = tr("Step %1: %2 %, %3").arg(position).arg(int(fraction * 100)).arg(what);
+    const double elapsed = double(m_stepClock.elapsed()) / 1000.0;
+    if (fraction >= kEtaMinFraction && fraction < 1.0)
+        text += tr(" · about %1 left").arg(units::formatDuration(elapsed * (1.0 - fraction) / fraction));
+    m_runStatus->setText(text);
+    if (m_reloadClock.elapsed() >= kReloadIntervalMs) {
+        m_reloadClock.restart();
+        QString error;
+        if (m_campaign && m_campaign->reload(&error))
+            refresh();
+    }
+}
+
+void CampaignPage::runFinished(bool ok, bool cancelled, const QString &message)
+{
+    m_runningPosition = 0;
+    QString error;
+    if (m_campaign && !m_campaign->reload(&error))
+        say(error, true);
+    if (ok) {
+        m_progress->setValue(m_progress->maximum());
+        m_runStatus->setText(tr("Finished."));
+        const auto next = m_campaign ? m_campaign->nextStep() : std::nullopt;
+        if (!next)
+            say(tr("The campaign is complete."));
+        else if (const store::Step *n = m_campaign->step(*next); !procedure::VirtualStepRunner::runs(n->kind))
+            say(tr("Steps run; step %1 (%2) stays pending: its analysis is not part of this build yet.")
+                    .arg(*next)
+                    .arg(procedure::stepTitle(n->kind)));
+        else
+            say(tr("Done; next: step %1 (%2).").arg(*next).arg(procedure::stepTitle(n->kind)));
+    } else {
+        m_runStatus->setText(cancelled ? tr("Cancelled.") : tr("Failed."));
+        say(message, !cancelled);
+    }
+    reload();
+    if (m_database)
+        m_database->notifyChanged();
+}
+
+void CampaignPage::cancelRun()
+{
+    if (isRunning()) {
+        m_job->cancel();
+        m_runStatus->setText(tr("Cancelling…"));
+    }
+}
+
+bool CampaignPage::skipStep(int position, const QString &reason)
+{
+    if (!m_campaign || isRunning())
+        return false;
+    QString error;
+    if (!m_campaign->skip(position, reason.trimmed(), &error)) {
+        say(tr("Step %1 was not skipped: %2").arg(position).arg(error), true);
+        return false;
+    }
+    say(tr("Step %1 skipped: %2").arg(position).arg(reason.trimmed()));
+    reload();
+    m_database->notifyChanged();
+    return true;
+}
+
+bool CampaignPage::failStep(int position, const QString &reason)
+{
+    if (!m_campaign || isRunning())
+        return false;
+    QString error;
+    if (!m_campaign->fail(position, reason.trimmed(), &error)) {
+        say(tr("Step %1 was not marked failed: %2").arg(position).arg(error), true);
+        return false;
+    }
+    say(tr("Step %1 failed: %2").arg(position).arg(reason.trimmed()));
+    reload();
+    m_database->notifyChanged();
+    return true;
+}
+
+bool CampaignPage::redoStep(int position, const QString &reason)
+{
+    if (!m_campaign || isRunning())
+        return false;
+    const store::Step *s = m_campaign->step(position);
+    if (!s)
+        return false;
+    if (procedure::VirtualStepRunner::runs(s->kind))
+        return startRun(position, false, reason.trimmed(), true);
+    QString error;
+    if (!m_campaign->start(position, reason.trimmed(), &error)) {
+        say(tr("Step %1 could not start: %2").arg(position).arg(error), true);
+        return false;
+    }
+    reload();
+    return true;
+}
+
+void CampaignPage::askAndSkip()
+{
+    const int position = actedOnPosition();
+    if (const auto r = askReason(tr("Skip step %1").arg(position), tr("Why is this step skipped?")))
+        skipStep(position, *r);
+}
+
+void CampaignPage::askAndFail()
+{
+    const int position = actedOnPosition();
+    if (const auto r = askReason(tr("Mark step %1 failed").arg(position), tr("What went wrong?")))
+        failStep(position, *r);
+}
+
+void CampaignPage::askAndRedo()
+{
+    const int position = actedOnPosition();
+    const auto check = m_campaign ? m_campaign->checkStart(position) : procedure::Campaign::StartCheck{};
+    if (check.verdict == procedure::Campaign::StartCheck::Verdict::Refused) {
+        say(check.why, true);
+        return;
+    }
+    if (const auto r = askReason(tr("Redo step %1").arg(position), check.why.isEmpty() ? tr("Why is it run again?") : check.why))
+        redoStep(position, *r);
+}
+
+} // namespace imulab::ui
