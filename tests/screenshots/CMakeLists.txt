@@ -4,3 +4,6 @@ target_link_libraries(screenshot_tour PRIVATE imulab_ui imulab_core Qt6::Test)
 # The six-position wizard's pages, on the virtual IMU.
 qt_add_executable(screenshot_wizard wizard_tour.cpp)
 target_link_libraries(screenshot_wizard PRIVATE imulab_ui imulab_core Qt6::Test)
+# The Campaign tab: a quick campaign made, its vibration running, run up to the comparison.
+qt_add_executable(screenshot_campaign campaign_tour.cpp)
+target_link_libraries(screenshot_campaign PRIVATE imulab_ui imulab_core Qt6::Test)

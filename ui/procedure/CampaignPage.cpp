@@ -23,6 +23,8 @@
 #include <QSettings>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 Q_LOGGING_CATEGORY(lcCampaign, "imulab.ui.campaign", QtInfoMsg)
 
 namespace imulab::ui {
@@ -44,6 +46,14 @@ QPushButton *makeButton(const QString &text, const QString &name, const QString 
     b->setObjectName(name);
     b->setToolTip(tip);
     return b;
+}
+
+/// A duration for the header: whole seconds and up ("0 s", not "0 ms").
+QString durationText(double seconds)
+{
+    if (seconds < 0.5)
+        return CampaignPage::tr("0 s");
+    return units::formatDuration(seconds < 10 ? std::round(seconds) : seconds);
 }
 
 QString etaText(const QDateTime &t)
@@ -183,7 +193,8 @@ void CampaignPage::buildLayout()
     m_progress->setObjectName(QStringLiteral("campaignProgress"));
     m_progress->setRange(0, 1000);
     m_progress->setFormat(QStringLiteral("%p %"));
-    m_runStatus = new QLabel(runBox);
+    m_progress->setVisible(false); // until something runs
+    m_runStatus = new QLabel(tr("Nothing running."), runBox);
     m_runStatus->setObjectName(QStringLiteral("campaignRunStatus"));
     progressRow->addWidget(m_progress, 1);
     progressRow->addWidget(m_runStatus, 2);
@@ -281,6 +292,11 @@ bool CampaignPage::openCampaign(qint64 sessionId)
         return false;
     }
     m_campaign = std::move(*c);
+    m_progress->setVisible(false);
+    if (const auto running = m_campaign->runningStep())
+        m_runStatus->setText(tr("Step %1 was left running: Continue goes on from where it stood.").arg(*running));
+    else
+        m_runStatus->setText(tr("Nothing running."));
     QSettings().setValue(settingsKey(m_database->path()), sessionId);
     qCInfo(lcCampaign) << "opened campaign" << sessionId << m_campaign->summary();
     const int index = m_chooser->findData(sessionId);
@@ -352,9 +368,8 @@ void CampaignPage::refresh()
                               statusName(c.session().status)));
     m_summary->setText(c.summary());
     QString times = tr("Planned in all: %1 · spent: %2 · remaining (planned): %3")
-                        .arg(units::formatDuration(p.plannedSeconds), units::formatDuration(p.spentSeconds),
-                             units::formatDuration(p.remainingSeconds));
-    if (p.eta)
+                        .arg(durationText(p.plannedSeconds), durationText(p.spentSeconds), durationText(p.remainingSeconds));
+    if (p.eta && p.remainingSeconds > 0)
         times += tr(" · ETA at real time: %1").arg(etaText(*p.eta));
     m_times->setText(times);
     m_timeline->fill(c);
@@ -499,6 +514,7 @@ bool CampaignPage::startRun(int position, bool all, const QString &reason, bool 
     m_stepClock.start();
     m_reloadClock.start();
     m_progress->setValue(0);
+    m_progress->setVisible(true);
     m_runStatus->setText(tr("Step %1: starting…").arg(position));
     say(all ? tr("Running the remaining steps from step %1.").arg(position) : tr("Running step %1.").arg(position));
     refresh();
@@ -517,7 +533,7 @@ void CampaignPage::runProgress(int position, double fraction, const QString &wha
     QString text = tr("Step %1: %2 %, %3").arg(position).arg(int(fraction * 100)).arg(what);
     const double elapsed = double(m_stepClock.elapsed()) / 1000.0;
     if (fraction >= kEtaMinFraction && fraction < 1.0)
-        text += tr(" · about %1 left").arg(units::formatDuration(elapsed * (1.0 - fraction) / fraction));
+        text += tr(" · about %1 left").arg(units::formatDuration(std::ceil(elapsed * (1.0 - fraction) / fraction)));
     m_runStatus->setText(text);
     if (m_reloadClock.elapsed() >= kReloadIntervalMs) {
         m_reloadClock.restart();

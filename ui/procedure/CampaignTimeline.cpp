@@ -44,6 +44,12 @@ QColor statusTint(store::StepStatus status)
     return {};
 }
 
+/// The next step, while it waits.
+QColor nextTint()
+{
+    return Theme::instance().kind() == Theme::Kind::Dark ? QColor(0x5a, 0x52, 0x20) : QColor(0xff, 0xf4, 0xb8);
+}
+
 QString resultKindName(store::ResultKind kind)
 {
     return kind == store::ResultKind::Calibration ? CampaignTimeline::tr("calibration") : CampaignTimeline::tr("Allan");
@@ -162,7 +168,7 @@ void CampaignTimeline::fill(const procedure::Campaign &campaign, const QDateTime
         res->setData(kIdsRole, resIds);
         setItem(row, Results, res);
 
-        const QColor tint = statusTint(s.status);
+        const QColor tint = isNext && s.status == store::StepStatus::Pending ? nextTint() : statusTint(s.status);
         QFont font = this->font();
         font.setBold(isNext);
         for (int c = 0; c < ColumnCount; ++c) {
@@ -174,9 +180,12 @@ void CampaignTimeline::fill(const procedure::Campaign &campaign, const QDateTime
             }
         }
     }
-    const int keep = rowOf(selected > 0 ? selected : next.value_or(0));
-    if (keep >= 0)
+    // Only the technician's choice is kept selected: a selection made here would hide the next step's
+    // highlight and the status colours under the selection colour.
+    if (const int keep = selected > 0 ? rowOf(selected) : -1; keep >= 0)
         selectRow(keep);
+    else
+        clearSelection();
 }
 
 int CampaignTimeline::positionAt(int row) const

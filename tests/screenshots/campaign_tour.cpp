@@ -1,0 +1,93 @@
+// The Campaign tab at three moments of a quick campaign on the virtual IMU: just made, with the
+// vibration running (a demo pace of ×50), and run up to the comparison. A tool, not a test:
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/screenshots/screenshot_campaign OUTPUT_DIR
+#include "MainWindow.h"
+#include "NoticeBar.h"
+#include "Translations.h"
+#include "procedure/CampaignPage.h"
+#include "procedure/CampaignTimeline.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QProgressBar>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <functional>
+
+using namespace imulab;
+
+namespace {
+void pause(int ms)
+{
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms)
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+bool waitFor(const std::function<bool()> &done, int ms)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!done() && t.elapsed() < ms)
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+    return done();
+}
+
+void shoot(QWidget *w, const QString &dir, const QString &name)
+{
+    pause(300);
+    w->grab().save(QDir(dir).filePath(name));
+    std::printf("%s\n", qPrintable(QDir(dir).filePath(name)));
+    std::fflush(stdout);
+}
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("imulab-screenshots"));
+    QApplication::setStyle(QStringLiteral("Fusion"));
+    ui::installTranslations();
+    const QString out = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QStringLiteral("screenshots");
+    QDir().mkpath(out);
+    QTemporaryDir data;
+    QSettings().clear();
+
+    ui::MainWindow window;
+    window.resize(1580, 960);
+    window.show();
+    window.openDatabase(data.filePath(QStringLiteral("lab.sqlite")));
+    window.notices()->clear();
+    auto *page = window.campaignPage();
+    window.findChild<QTabWidget *>(QStringLiteral("mainTabs"))->setCurrentWidget(page);
+    if (!page->createCampaign(QStringLiteral("AIS-0042"), QStringLiteral("quick")))
+        return 1;
+    shoot(&window, out, QStringLiteral("campaign-start.png"));
+
+    // The characterisation before, unpaced; then the vibration at a demo pace.
+    auto *factor = page->findChild<QDoubleSpinBox *>(QStringLiteral("campaignTimeFactor"));
+    factor->setValue(0);
+    while (page->campaign()->nextStep() && page->campaign()->step(*page->campaign()->nextStep())->kind != store::StepKind::Vibration) {
+        if (!page->runNext() || !waitFor([page] { return !page->isRunning(); }, 120000))
+            return 2;
+    }
+    factor->setValue(50);
+    page->runNext();
+    auto *bar = page->findChild<QProgressBar *>(QStringLiteral("campaignProgress"));
+    waitFor([bar] { return bar->value() >= 400; }, 60000);
+    shoot(&window, out, QStringLiteral("campaign-vibration.png"));
+    if (!waitFor([page] { return !page->isRunning(); }, 120000))
+        return 3;
+    factor->setValue(0);
+    page->runAll();
+    if (!waitFor([page] { return !page->isRunning(); }, 240000))
+        return 4;
+    shoot(&window, out, QStringLiteral("campaign-complete.png"));
+    return 0;
+}
