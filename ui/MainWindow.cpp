@@ -78,6 +78,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         if (m_review->openRecording(id))
             m_tabs->setCurrentWidget(m_review);
     });
+    connect(m_units, &UnitsBrowser::campaignRequested, this, [this](qint64 id) {
+        if (m_campaign->openCampaign(id))
+            m_tabs->setCurrentWidget(m_campaign);
+    });
     connect(m_campaign, &CampaignPage::reviewRequested, this, [this](qint64 id) {
         if (m_review->openRecording(id))
             m_tabs->setCurrentWidget(m_review);

@@ -52,7 +52,9 @@ void addOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("template"), tr("new: the template, %1.").arg(procedure::campaignTemplateNames().join(QStringLiteral(", "))),
                  tr("T"), QStringLiteral("paper")});
     p.addOption({QStringLiteral("operator"), tr("Who runs it (default: the login name)."), tr("NAME")});
-    p.addOption({QStringLiteral("reason"), tr("step: why (a skip, a failure, a redo, an order exception)."), tr("TEXT")});
+    p.addOption({QStringLiteral("reason"), tr("step: why (a skip, a failure, a redo, an order exception); run: the reason for "
+                                              "any step it must start out of order."),
+                 tr("TEXT")});
     p.addOption({QStringLiteral("sim"), tr("run: the virtual IMU preset."), tr("PRESET")});
     p.addOption({QStringLiteral("seed"), tr("run: the virtual IMU's seed."), tr("N"), QStringLiteral("1")});
     p.addOption({QStringLiteral("time-factor"), tr("run: bench seconds per wall-clock second (0: unpaced)."), tr("F"),
@@ -289,7 +291,7 @@ int runRun(const QCommandLineParser &p, Messages &messages)
             continue;
         }
         // A step left running (the app or a run was stopped) goes on; the others start in order.
-        if (s.status != store::StepStatus::Running && !c.start(s.position, {}, &error))
+        if (s.status != store::StepStatus::Running && !c.start(s.position, p.value(QStringLiteral("reason")), &error))
             throw Failure{tr("step %1: %2").arg(s.position).arg(error)};
         messages.say(tr("step %1: %2 (%3 of bench time)").arg(s.position).arg(procedure::stepTitle(s.kind),
                                                                                formatSeconds(procedure::plannedSeconds(s.kind, s.parameters))));

@@ -5,6 +5,7 @@
 #include "devices/BenchPage.h"
 #include "devices/RecordPanel.h"
 #include "devices/SerialPortsDialog.h"
+#include "units/UnitsBrowser.h"
 
 #include <QApplication>
 #include <QLineEdit>
@@ -116,7 +117,9 @@ private Q_SLOTS:
             QVERIFY(QTest::qWaitForWindowExposed(&w));
             auto *tabs = w.findChild<QTabWidget *>();
             QVERIFY(tabs);
-            tabs->setCurrentIndex(2);
+            const int unitsTab = tabs->indexOf(w.findChild<imulab::ui::UnitsBrowser *>());
+            QVERIFY(unitsTab > 0);
+            tabs->setCurrentIndex(unitsTab);
             auto *split = w.findChild<QSplitter *>(QStringLiteral("unitsMain"));
             QVERIFY(split);
             split->setSizes({300, 900});
@@ -129,7 +132,8 @@ private Q_SLOTS:
         again.show();
         QVERIFY(QTest::qWaitForWindowExposed(&again));
         QCOMPARE(again.size(), QSize(1300, 800));
-        QCOMPARE(again.findChild<QTabWidget *>()->currentIndex(), 2);
+        QCOMPARE(again.findChild<QTabWidget *>()->currentIndex(),
+                 again.findChild<QTabWidget *>()->indexOf(again.findChild<imulab::ui::UnitsBrowser *>()));
         QCOMPARE(again.findChild<QSplitter *>(QStringLiteral("unitsMain"))->sizes().first(), left);
     }
 

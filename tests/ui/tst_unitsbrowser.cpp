@@ -263,6 +263,23 @@ private Q_SLOTS:
         QCOMPARE(b.unitNotes()->text(), QStringLiteral("typed, not saved yet"));
     }
 
+    void aSessionOpensAsACampaign()
+    {
+        ui::LabDatabase db;
+        QVERIFY(db.open(copyOfDemo()));
+        ui::UnitsBrowser b(&db);
+        QVERIFY(b.selectUnit(demoUnit(db)));
+        const qint64 sid = b.currentSession();
+        QVERIFY(sid > 0);
+        QSignalSpy requested(&b, &ui::UnitsBrowser::campaignRequested);
+        QVERIFY(button(b, "openCampaign")->isEnabled());
+        button(b, "openCampaign")->click();
+        QCOMPARE(requested.count(), 1);
+        QCOMPARE(requested.first().at(0).toLongLong(), sid);
+        QVERIFY(b.deleteCurrentSession(false));
+        QVERIFY(!button(b, "openCampaign")->isEnabled()); // no session left to open
+    }
+
     void deletingASessionWithoutResultsRemovesItsRowsAndIsAudited()
     {
         ui::LabDatabase db;

@@ -166,6 +166,20 @@ UnitsBrowser::UnitsBrowser(LabDatabase *database, QWidget *parent)
     connect(m_deleteSession, &QPushButton::clicked, this, [this] { deleteCurrentSession(true); });
     m_sessionNotes->addButton(m_deleteSession);
 
+    m_openCampaign = makeButton(tr("Open campaign"), QStringLiteral("openCampaign"),
+                                    tr("Open the selected session in the Campaign tab: its steps, their recordings and "
+                                       "results, and the next step (Enter on a session)"),
+                                    this);
+    connect(m_openCampaign, &QPushButton::clicked, this, [this] {
+        if (currentSession() > 0)
+            Q_EMIT campaignRequested(currentSession());
+    });
+    connect(m_sessionView, &QTableView::activated, this, [this](const QModelIndex &index) {
+        if (index.column() != SessionsModel::Notes && currentSession() > 0)
+            Q_EMIT campaignRequested(currentSession());
+    });
+    m_sessionNotes->addButton(m_openCampaign);
+
     m_review = makeButton(tr("Review recording"), QStringLiteral("reviewButton"),
                           tr("Open the selected recording in the Review tab (Enter)"), this);
     connect(m_review, &QPushButton::clicked, this, [this] {
@@ -385,6 +399,7 @@ void UnitsBrowser::updateActions()
     const bool canWrite = writable();
     m_deleteUnit->setEnabled(canWrite && currentUnit() > 0);
     m_deleteSession->setEnabled(canWrite && sid > 0);
+    m_openCampaign->setEnabled(sid > 0); // reading one needs no write access
     m_abortSession->setEnabled(canWrite && sid > 0 && status != store::SessionStatus::Complete &&
                                status != store::SessionStatus::Aborted);
     m_review->setEnabled(currentRecording() > 0);

@@ -70,6 +70,8 @@ public Q_SLOTS:
 
 Q_SIGNALS:
     void reviewRequested(qint64 recordingId);
+    /// A session to open as a campaign (its button, or Enter / a double-click on it).
+    void campaignRequested(qint64 sessionId);
     void problem(const QString &message);
 
 private:
@@ -102,7 +104,7 @@ private:
     QTableWidget *m_results;
     QLabel *m_unitTitle, *m_outcome;
     NotesEditor *m_unitNotes, *m_sessionNotes;
-    QPushButton *m_deleteUnit, *m_deleteSession, *m_abortSession, *m_review, *m_delete;
+    QPushButton *m_deleteUnit, *m_deleteSession, *m_abortSession, *m_openCampaign, *m_review, *m_delete;
 };
 
 } // namespace imulab::ui
