@@ -82,6 +82,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         if (m_campaign->openCampaign(id))
             m_tabs->setCurrentWidget(m_campaign);
     });
+    connect(m_campaign, &CampaignPage::benchToolRequested, this, &MainWindow::openBenchTool);
     connect(m_campaign, &CampaignPage::reviewRequested, this, [this](qint64 id) {
         if (m_review->openRecording(id))
             m_tabs->setCurrentWidget(m_review);
@@ -223,19 +224,7 @@ void MainWindow::createMenus()
     QAction *sixPosition = calibration->addAction(tr("&Six-position test…"));
     sixPosition->setObjectName(QStringLiteral("actionSixPosition"));
     sixPosition->setStatusTip(tr("Guided six-position static test; resumes a step already begun"));
-    connect(sixPosition, &QAction::triggered, this, [this] {
-        // One non-modal wizard; closed, it is deleted and reopening resumes from the store.
-        auto *wizard = findChild<SixPositionWizard *>();
-        if (!wizard) {
-            wizard = new SixPositionWizard(this);
-            wizard->setAttribute(Qt::WA_DeleteOnClose);
-            wizard->setupPage()->setDatabasePath(m_database->path());
-            wizard->setupPage()->setUnitSerial(m_bench->recordPanel()->unitSerial());
-            wizard->setDevicePanel(m_bench->devicePanel());
-        }
-        wizard->show();
-        wizard->raise();
-    });
+    connect(sixPosition, &QAction::triggered, this, [this] { openSixPositionWizard(m_bench->recordPanel()->unitSerial()); });
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     auto *themes = new QActionGroup(this);
@@ -252,6 +241,45 @@ void MainWindow::createMenus()
     QAction *about = help->addAction(tr("&About IMU Reliability Lab"), this, &MainWindow::showAbout);
     about->setObjectName(QStringLiteral("actionAbout"));
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+SixPositionWizard *MainWindow::openSixPositionWizard(const QString &unitSerial)
+{
+    // One non-modal wizard; closed, it is deleted and reopening resumes from the store.
+    auto *wizard = findChild<SixPositionWizard *>();
+    if (!wizard) {
+        wizard = new SixPositionWizard(this);
+        wizard->setAttribute(Qt::WA_DeleteOnClose);
+        wizard->setupPage()->setDatabasePath(m_database->path());
+        wizard->setupPage()->setUnitSerial(unitSerial);
+        wizard->setDevicePanel(m_bench->devicePanel());
+    }
+    wizard->show();
+    wizard->raise();
+    return wizard;
+}
+
+void MainWindow::openBenchTool(qint64 sessionId, const QString &serial, int position, store::StepKind kind)
+{
+    if (kind == store::StepKind::SixPosition || kind == store::StepKind::SixPositionAfter) {
+        SixPositionWizard *wizard = openSixPositionWizard(serial);
+        wizard->setupPage()->setUnitSerial(serial);
+        if (!wizard->setupPage()->setCampaignStep(sessionId, kind))
+            m_notices->post(QStringLiteral("campaign"), NoticeBar::Level::Warning,
+                            tr("The wizard could not select campaign %1 of unit %2: choose it on its first page.")
+                                .arg(sessionId)
+                                .arg(serial));
+        return;
+    }
+    // A recording step: the Live tab's recorder, bound to the step; the device is the bench's.
+    m_bench->recordPanel()->setUnitSerial(serial);
+    m_bench->recordPanel()->setSession(sessionId, kind);
+    m_tabs->setCurrentWidget(m_bench);
+    m_notices->post(QStringLiteral("campaign"), NoticeBar::Level::Info,
+                    tr("Step %1 of campaign %2 records here: connect the unit, record for the planned time, then mark "
+                       "the step done in the Campaign tab.")
+                        .arg(position)
+                        .arg(sessionId));
 }
 
 QString MainWindow::aboutText()

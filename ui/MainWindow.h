@@ -1,5 +1,7 @@
 #pragma once
 
+#include "store/Entities.h"
+
 #include <QMainWindow>
 
 class QLabel;
@@ -18,6 +20,7 @@ class CampaignPage;
 class LabDatabase;
 class NoticeBar;
 class ReviewView;
+class SixPositionWizard;
 class UnitsBrowser;
 
 /// The bench application's shell: menus File / Device / Help, the status bar, the About box.
@@ -50,6 +53,9 @@ protected:
 private:
     void createMenus();
     void showAbout();
+    SixPositionWizard *openSixPositionWizard(const QString &unitSerial);
+    /// The Campaign tab's bench step: the wizard or the Live tab's recorder, bound to it.
+    void openBenchTool(qint64 sessionId, const QString &serial, int position, store::StepKind kind);
     void showSerialPorts();
     void browseDatabase();
     void fitToScreen();

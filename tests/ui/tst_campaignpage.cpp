@@ -219,6 +219,37 @@ private Q_SLOTS:
         QVERIFY(!page.skipStep(3, QString()));
         QCOMPARE(statusOf(page, 3), store::StepStatus::Pending);
     }
+
+    void aBenchStepOpensItsToolBoundToTheStepAndIsDoneOnlyWithItsData()
+    {
+        const QString path = freshPath();
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        ui::CampaignPage page(&db);
+        const qint64 session = makeCampaign(page, QStringLiteral("HW-1"), QStringLiteral("quick"));
+        QVERIFY(session > 0);
+        QVERIFY(page.skipStep(1, QStringLiteral("calibrated yesterday")));
+        QSignalSpy tool(&page, &ui::CampaignPage::benchToolRequested);
+        page.timeline()->selectRow(1); // the static recording
+        QVERIFY(child<QPushButton>(page, "campaignBenchTool")->isEnabled());
+        QVERIFY(!child<QPushButton>(page, "campaignMarkDone")->isEnabled()); // not running yet
+        QTest::mouseClick(child<QPushButton>(page, "campaignBenchTool"), Qt::LeftButton);
+        QCOMPARE(tool.count(), 1);
+        QCOMPARE(tool.first().at(0).toLongLong(), session);
+        QCOMPARE(tool.first().at(1).toString(), QStringLiteral("HW-1"));
+        QCOMPARE(tool.first().at(2).toInt(), 2);
+        QCOMPARE(tool.first().at(3).value<store::StepKind>(), store::StepKind::StaticAllan);
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Running);
+        // Done without its recording and its Allan result: refused, and said why.
+        page.timeline()->selectRow(1);
+        QVERIFY(child<QPushButton>(page, "campaignMarkDone")->isEnabled());
+        QTest::mouseClick(child<QPushButton>(page, "campaignMarkDone"), Qt::LeftButton);
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Running);
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("no recording")), qPrintable(page.lastMessage()));
+        // The vibration has no bench tool yet (the tracker is to come).
+        page.timeline()->selectRow(3);
+        QVERIFY(!child<QPushButton>(page, "campaignBenchTool")->isEnabled());
+    }
 };
 
 QTEST_MAIN(TestCampaignPage)

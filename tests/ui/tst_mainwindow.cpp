@@ -5,6 +5,7 @@
 #include "devices/BenchPage.h"
 #include "devices/RecordPanel.h"
 #include "devices/SerialPortsDialog.h"
+#include "procedure/CampaignPage.h"
 #include "units/UnitsBrowser.h"
 
 #include <QApplication>
@@ -105,6 +106,19 @@ private Q_SLOTS:
         QVERIFY(dialogs.first()->isVisible());
         QVERIFY(!dialogs.first()->isModal());
         QVERIFY(dialogs.first()->portCount() >= 0);
+    }
+
+    void aBenchStepOfTheCampaignTabOpensTheRecorderBoundToIt()
+    {
+        imulab::ui::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto *campaign = w.findChild<imulab::ui::CampaignPage *>();
+        QVERIFY(campaign);
+        Q_EMIT campaign->benchToolRequested(0, QStringLiteral("HW-77"), 2, imulab::store::StepKind::StaticAllan);
+        auto *tabs = w.findChild<QTabWidget *>();
+        QCOMPARE(tabs->currentWidget(), static_cast<QWidget *>(w.findChild<imulab::ui::BenchPage *>()));
+        QCOMPARE(w.findChild<imulab::ui::RecordPanel *>()->unitSerial(), QStringLiteral("HW-77"));
     }
 
     void windowLayoutSurvivesARestart()

@@ -469,6 +469,17 @@ void SixPositionSetupPage::setDatabasePath(const QString &path)
     refreshSessions();
 }
 
+bool SixPositionSetupPage::setCampaignStep(qint64 sessionId, store::StepKind kind)
+{
+    const int session = m_session->findData(sessionId);
+    const int step = m_step->findData(int(kind));
+    if (session < 0 || step < 0)
+        return false;
+    m_session->setCurrentIndex(session);
+    m_step->setCurrentIndex(step);
+    return true;
+}
+
 void SixPositionSetupPage::setUnitSerial(const QString &serial)
 {
     if (serial.trimmed().isEmpty())

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sim/ImuModel.h"
+#include "store/Entities.h"
 
 #include <QWizardPage>
 
@@ -47,6 +48,9 @@ public:
     void setDatabasePath(const QString &path);
     /// The unit the bench is on (the record panel's), so that no stray unit is created; empty: kept.
     void setUnitSerial(const QString &serial);
+    /// The campaign step the run belongs to (opened from the Campaign tab): its unit's session and
+    /// the step's kind are chosen; false when the session is not among the unit's.
+    bool setCampaignStep(qint64 sessionId, store::StepKind kind);
     /// The bench device the run can use instead of the virtual IMU; chosen by default when connected.
     void setDevicePanel(DevicePanel *panel);
     void setUseDevice(bool on);

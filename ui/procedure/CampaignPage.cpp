@@ -211,6 +211,29 @@ void CampaignPage::buildLayout()
                         tr("Run the selected step again, with a reason; its old results are kept, superseded"), this);
     m_fail = makeButton(tr("Mark failed…"), QStringLiteral("campaignFail"),
                         tr("Mark the running step failed, with a reason"), this);
+    m_benchTool = makeButton(tr("Open bench tool"), QStringLiteral("campaignBenchTool"),
+                             tr("Do the selected step at the bench with the connected device: the six-position wizard, "
+                                "or the Live tab's recorder, bound to this unit, campaign and step"),
+                             this);
+    m_done = makeButton(tr("Mark done"), QStringLiteral("campaignMarkDone"),
+                        tr("The running step was done at the bench: its recordings (and, for a static recording, its "
+                           "Allan result) are in the lab database"),
+                        this);
+    connect(m_benchTool, &QPushButton::clicked, this, [this] {
+        const int position = actedOnPosition();
+        const auto check = m_campaign ? m_campaign->checkStart(position) : procedure::Campaign::StartCheck{};
+        const store::Step *s = m_campaign ? m_campaign->step(position) : nullptr;
+        QString reason;
+        if (s && s->status != store::StepStatus::Running &&
+            check.verdict == procedure::Campaign::StartCheck::Verdict::NeedsReason) {
+            const auto r = askReason(tr("Start step %1").arg(position), check.why);
+            if (!r || r->isEmpty())
+                return;
+            reason = *r;
+        }
+        openBenchTool(position, reason);
+    });
+    connect(m_done, &QPushButton::clicked, this, [this] { markDone(actedOnPosition()); });
     connect(m_skip, &QPushButton::clicked, this, &CampaignPage::askAndSkip);
     connect(m_redo, &QPushButton::clicked, this, &CampaignPage::askAndRedo);
     connect(m_fail, &QPushButton::clicked, this, &CampaignPage::askAndFail);
@@ -221,6 +244,8 @@ void CampaignPage::buildLayout()
     stepRow->addWidget(m_skip);
     stepRow->addWidget(m_redo);
     stepRow->addWidget(m_fail);
+    stepRow->addWidget(m_benchTool);
+    stepRow->addWidget(m_done);
     stepRow->addWidget(m_status, 1);
     column->addLayout(stepRow);
     updateDemoNote();
@@ -418,6 +443,68 @@ void CampaignPage::updateActions()
     m_redo->setEnabled(idle && (s->status == store::StepStatus::Done || s->status == store::StepStatus::Skipped ||
                                 s->status == store::StepStatus::Failed));
     m_fail->setEnabled(idle && s->status == store::StepStatus::Running);
+    m_benchTool->setEnabled(idle && hasBenchTool(s->kind) && s->status != store::StepStatus::Done &&
+                            s->status != store::StepStatus::Skipped);
+    m_done->setEnabled(idle && s->status == store::StepStatus::Running);
+}
+
+bool CampaignPage::hasBenchTool(store::StepKind kind)
+{
+    return kind != store::StepKind::Vibration && kind != store::StepKind::Comparison;
+}
+
+bool CampaignPage::openBenchTool(int position, const QString &reason)
+{
+    if (!m_campaign || isRunning())
+        return false;
+    const store::Step *s = m_campaign->step(position);
+    if (!s || !hasBenchTool(s->kind)) {
+        say(tr("Step %1 has no bench tool yet.").arg(position), true);
+        return false;
+    }
+    QString error;
+    if (s->status != store::StepStatus::Running && !m_campaign->start(position, reason, &error)) {
+        say(tr("Step %1 could not start: %2").arg(position).arg(error), true);
+        return false;
+    }
+    const store::StepKind kind = m_campaign->step(position)->kind;
+    say(tr("Step %1 (%2) is running at the bench; mark it done here when its data are stored (planned: %3).")
+            .arg(position)
+            .arg(procedure::stepTitle(kind), units::formatDuration(procedure::plannedSeconds(kind, m_campaign->step(position)->parameters))));
+    reload();
+    m_database->notifyChanged();
+    Q_EMIT benchToolRequested(m_campaign->session().id, m_campaign->unitSerial(), position, kind);
+    return true;
+}
+
+bool CampaignPage::markDone(int position)
+{
+    if (!m_campaign || isRunning())
+        return false;
+    const store::Step *s = m_campaign->step(position);
+    if (!s)
+        return false;
+    const bool isStatic = s->kind == store::StepKind::StaticAllan || s->kind == store::StepKind::StaticAllanAfter;
+    const bool records = hasBenchTool(s->kind);
+    QString error;
+    if (records && m_campaign->recordings(position).empty()) {
+        say(tr("Step %1 has no recording yet: record it first (or skip it with a reason).").arg(position), true);
+        return false;
+    }
+    if (isStatic && !m_campaign->currentResult(position, store::ResultKind::Allan)) {
+        say(tr("Step %1 has no Allan result yet: open its recording in Review, compute its Allan deviation and save it.")
+                .arg(position),
+            true);
+        return false;
+    }
+    if (!m_campaign->finish(position, &error)) {
+        say(tr("Step %1 was not marked done: %2").arg(position).arg(error), true);
+        return false;
+    }
+    say(tr("Step %1 done.").arg(position));
+    reload();
+    m_database->notifyChanged();
+    return true;
 }
 
 void CampaignPage::updateDemoNote()

@@ -62,6 +62,15 @@ public:
     bool failStep(int position, const QString &reason);
     /// Starts `position` again (its old results kept, superseded) and runs it when it runs here.
     bool redoStep(int position, const QString &reason);
+    /// A step done at the bench (a real device): starts it when it has not (`reason` for an order
+    /// exception) and asks for the tool that does it, bound to this unit, session and step.
+    bool openBenchTool(int position, const QString &reason = {});
+    /// The running bench step is done: refused while it lacks what it must leave (a recording; for a
+    /// static recording also its Allan result).
+    bool markDone(int position);
+    /// Steps a bench tool does: the six positions (the wizard), the static recording and the signal
+    /// tests (the Live tab's recorder).
+    static bool hasBenchTool(store::StepKind kind);
 
 public Q_SLOTS:
     /// Reads the campaign list and the open campaign again.
@@ -70,6 +79,8 @@ public Q_SLOTS:
 Q_SIGNALS:
     void reviewRequested(qint64 recordingId);
     void problem(const QString &message);
+    /// Open the tool for step `position` of campaign `sessionId` (unit `serial`), which is running.
+    void benchToolRequested(qint64 sessionId, const QString &serial, int position, imulab::store::StepKind kind);
 
 private:
     void buildLayout();
@@ -116,6 +127,8 @@ private:
     QPushButton *m_skip = nullptr;
     QPushButton *m_redo = nullptr;
     QPushButton *m_fail = nullptr;
+    QPushButton *m_benchTool = nullptr;
+    QPushButton *m_done = nullptr;
     QLabel *m_status = nullptr;
 };
 
