@@ -63,16 +63,16 @@ QString etaText(const QDateTime &t)
 } // namespace
 
 CampaignPage::CampaignPage(LabDatabase *database, QWidget *parent)
-    : QWidget(parent), m_database(database), m_job(new CampaignRunJob(this))
+    : QWidget(parent), m_database(database), m_job(new procedure::CampaignRunJob(this))
 {
     setObjectName(QStringLiteral("CampaignPage"));
     buildLayout();
-    connect(m_job, &CampaignRunJob::progress, this, &CampaignPage::runProgress);
-    connect(m_job, &CampaignRunJob::stepFinished, this, [this](int position) {
+    connect(m_job, &procedure::CampaignRunJob::progress, this, &CampaignPage::runProgress);
+    connect(m_job, &procedure::CampaignRunJob::stepFinished, this, [this](int position) {
         say(tr("Step %1 is done.").arg(position));
         refresh();
     });
-    connect(m_job, &CampaignRunJob::finished, this, &CampaignPage::runFinished);
+    connect(m_job, &procedure::CampaignRunJob::finished, this, &CampaignPage::runFinished);
     connect(m_timeline, &CampaignTimeline::recordingActivated, this, &CampaignPage::reviewRequested);
     connect(m_timeline, &QTableWidget::itemSelectionChanged, this, &CampaignPage::updateActions);
     if (m_database) {
@@ -587,7 +587,7 @@ bool CampaignPage::startRun(int position, bool all, const QString &reason, bool 
         say(tr("Step %1 could not start: %2").arg(position).arg(error), true);
         return false;
     }
-    CampaignRunJob::Request request;
+    procedure::CampaignRunJob::Request request;
     request.databasePath = m_database->path();
     request.sessionId = m_campaign->session().id;
     request.firstPosition = position;

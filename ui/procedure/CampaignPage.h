@@ -18,9 +18,12 @@ class QPushButton;
 
 Q_DECLARE_LOGGING_CATEGORY(lcCampaign)
 
+namespace imulab::procedure {
+class CampaignRunJob;
+}
+
 namespace imulab::ui {
 
-class CampaignRunJob;
 class CampaignTimeline;
 class LabDatabase;
 
@@ -102,7 +105,7 @@ private:
 
     LabDatabase *m_database;
     std::optional<procedure::Campaign> m_campaign;
-    CampaignRunJob *m_job;
+    procedure::CampaignRunJob *m_job;
     ReasonPrompt m_prompt;
     QString m_lastMessage;
     QElapsedTimer m_stepClock;   ///< wall-clock time of the step that runs now

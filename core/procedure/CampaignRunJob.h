@@ -10,7 +10,7 @@
 
 class QThread;
 
-namespace imulab::ui {
+namespace imulab::procedure {
 
 /// Runs campaign steps on the virtual IMU on a thread of its own, with a connection and a Campaign of
 /// its own (a store::Connection serves one thread). The first step must already be running (the page
@@ -54,4 +54,4 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel;
 };
 
-} // namespace imulab::ui
+} // namespace imulab::procedure

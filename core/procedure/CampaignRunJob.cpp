@@ -7,9 +7,9 @@
 #include <QLoggingCategory>
 #include <QThread>
 
-Q_LOGGING_CATEGORY(lcCampaignRun, "imulab.ui.campaign.run", QtInfoMsg)
+Q_LOGGING_CATEGORY(lcCampaignRun, "imulab.procedure.campaign.run", QtInfoMsg)
 
-namespace imulab::ui {
+namespace imulab::procedure {
 
 namespace {
 /// Progress reports closer than this are dropped (the last one of a step always goes).
@@ -53,12 +53,12 @@ bool CampaignRunJob::start(const Request &request)
             *outcome = {false, false, error};
             return;
         }
-        auto campaign = procedure::Campaign::open(*db, request.sessionId, request.actor, &error);
+        auto campaign = Campaign::open(*db, request.sessionId, request.actor, &error);
         if (!campaign) {
             *outcome = {false, false, error};
             return;
         }
-        procedure::VirtualStepRunner runner(*db, *campaign, request.options);
+        VirtualStepRunner runner(*db, *campaign, request.options);
         int position = request.firstPosition;
         while (true) {
             const store::Step *s = campaign->step(position);
@@ -100,9 +100,9 @@ bool CampaignRunJob::start(const Request &request)
             if (!next)
                 return;
             const store::Step *n = campaign->step(*next);
-            if (!procedure::VirtualStepRunner::runs(n->kind))
+            if (!VirtualStepRunner::runs(n->kind))
                 return;
-            if (campaign->checkStart(*next).verdict != procedure::Campaign::StartCheck::Verdict::Allowed)
+            if (campaign->checkStart(*next).verdict != Campaign::StartCheck::Verdict::Allowed)
                 return;
             if (cancelFlag->load()) {
                 *outcome = {false, true, tr("stopped after step %1").arg(position)};
@@ -122,4 +122,4 @@ bool CampaignRunJob::start(const Request &request)
     return true;
 }
 
-} // namespace imulab::ui
+} // namespace imulab::procedure
