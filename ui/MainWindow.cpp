@@ -61,6 +61,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_bench = new BenchPage(m_database, tabs);
     tabs->addTab(m_bench, tr("Live"));
     m_campaign = new CampaignPage(m_database, tabs);
+    m_campaign->setBench(m_bench->recordPanel(), m_bench->devicePanel());
     tabs->addTab(m_campaign, tr("Campaign"));
     connect(m_campaign, &CampaignPage::problem, this,
             [this](const QString &message) { m_notices->post(QStringLiteral("campaign"), NoticeBar::Level::Warning, message); });

@@ -1,6 +1,10 @@
 // The Campaign tab: a quick campaign made on the page runs unpaced on the virtual IMU up to the
 // comparison, its recordings and results listed per step; a new page on the same file resumes it;
 // a skip needs a reason and stores it; an out-of-order start asks for one.
+#include "acquisition/Recorder.h"
+#include "devices/DevicePanel.h"
+#include "devices/DeviceSettings.h"
+#include "devices/RecordPanel.h"
 #include "lab/LabDatabase.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignPage.h"
@@ -10,6 +14,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -249,6 +254,51 @@ private Q_SLOTS:
         // The vibration has no bench tool yet (the tracker is to come).
         page.timeline()->selectRow(3);
         QVERIFY(!child<QPushButton>(page, "campaignBenchTool")->isEnabled());
+    }
+
+    void aStaticStepRecordsAtTheBenchForItsPlannedTimeAndStoresItsAllanResult()
+    {
+        const QString path = freshPath();
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        ui::DevicePanel device(&db);
+        ui::RecordPanel record(&db, &device);
+        ui::CampaignPage page(&db);
+        page.setBench(&record, &device);
+        const qint64 session = makeCampaign(page, QStringLiteral("BENCH-1"), QStringLiteral("quick"));
+        QVERIFY(session > 0);
+        QVERIFY(page.skipStep(1, QStringLiteral("done on Monday")));
+        // A short plan for the test: 1 s of warm-up, 4 s of recording, from the virtual bench device.
+        QJsonObject plan = page.campaign()->step(2)->parameters;
+        plan.insert(QStringLiteral("warmup_s"), 1.0);
+        plan.insert(QStringLiteral("duration_s"), 4.0);
+        QString error;
+        auto editable = procedure::Campaign::open(*db.connection(), session, QStringLiteral("t"), &error);
+        QVERIFY2(editable && editable->setParameters(2, plan, &error), qPrintable(error));
+        page.reload();
+        ui::DeviceSettings s;
+        s.kind = ui::DeviceSettings::Kind::Virtual;
+        device.setSettings(s);
+        QVERIFY(device.connectDevice());
+        QTRY_VERIFY_WITH_TIMEOUT(device.state() == io::ImuSource::State::Running, 10000);
+        QSignalSpy tool(&page, &ui::CampaignPage::benchToolRequested);
+        QVERIFY2(page.openBenchTool(2), qPrintable(page.lastMessage()));
+        QCOMPARE(tool.count(), 0); // it runs here, not in another tool
+        QVERIFY(page.isRunning());
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Running);
+        QVERIFY(!record.recorder()->isRecording()); // warming up
+        QTRY_VERIFY_WITH_TIMEOUT(record.recorder()->isRecording(), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(!page.isRunning(), 60000);
+        QVERIFY2(statusOf(page, 2) == store::StepStatus::Done, qPrintable(page.lastMessage()));
+        const auto recordings = page.campaign()->recordings(2);
+        QCOMPARE(recordings.size(), std::size_t(1));
+        QCOMPARE(recordings[0].status, store::RecordingStatus::Complete);
+        QVERIFY2(recordings[0].tLast && recordings[0].tFirst && *recordings[0].tLast - *recordings[0].tFirst > 3.0,
+                 qPrintable(QString::number(recordings[0].sampleCount)));
+        const auto result = page.campaign()->currentResult(2, store::ResultKind::Allan);
+        QVERIFY(result);
+        QCOMPARE(result->inputs.at(0).recordingId, recordings[0].id);
+        device.disconnectDevice();
     }
 };
 

@@ -2,6 +2,9 @@
 
 #include "lab/DisplayNames.h"
 #include "lab/LabDatabase.h"
+#include "devices/DevicePanel.h"
+#include "devices/RecordPanel.h"
+#include "procedure/BenchStaticStep.h"
 #include "procedure/CampaignRunJob.h"
 #include "procedure/CampaignTimeline.h"
 #include "procedure/VirtualStepRunner.h"
@@ -395,13 +398,60 @@ void CampaignPage::refresh()
     QString times = tr("Planned in all: %1 · spent: %2 · remaining (planned): %3")
                         .arg(durationText(p.plannedSeconds), durationText(p.spentSeconds), durationText(p.remainingSeconds));
     if (p.eta && p.remainingSeconds > 0)
-        times += tr(" · ETA at real time: %1").arg(etaText(*p.eta));
+        times += tr(" · ETA at real time: %1 (local time)").arg(etaText(*p.eta));
     m_times->setText(times);
     m_timeline->fill(c);
     updateActions();
 }
 
-bool CampaignPage::isRunning() const { return m_job->isRunning(); }
+bool CampaignPage::isRunning() const { return m_job->isRunning() || m_benchStep; }
+
+void CampaignPage::setBench(RecordPanel *record, DevicePanel *device)
+{
+    m_record = record;
+    m_device = device;
+}
+
+bool CampaignPage::runBenchStatic(int position)
+{
+    const QString serial = m_campaign->unitSerial();
+    const store::StepKind kind = m_campaign->step(position)->kind;
+    RecordPanel *record = m_record;
+    m_benchStep = new procedure::BenchStaticStep(*m_database->connection(), record->recorder(), [record, serial, kind, this](QString *error) {
+        record->setUnitSerial(serial);
+        record->setSession(m_campaign->session().id, kind);
+        if (record->startRecording())
+            return true;
+        *error = tr("the recorder refused (see the notice)");
+        return false;
+    }, this);
+    connect(m_benchStep, &procedure::BenchStaticStep::progress, this, [this, position](double f, const QString &what, double left) {
+        m_progress->setValue(int(f * 1000));
+        QString text = tr("Step %1: %2 %, %3").arg(position).arg(int(f * 100)).arg(what);
+        if (left > 0)
+            text += tr(" · about %1 left").arg(units::formatDuration(std::ceil(left)));
+        m_runStatus->setText(text);
+    });
+    connect(m_benchStep, &procedure::BenchStaticStep::finished, this, [this](bool ok, const QString &message) {
+        m_benchStep->deleteLater();
+        m_benchStep = nullptr;
+        runFinished(ok, false, message);
+    });
+    QString error;
+    if (!m_benchStep->start(*m_campaign, position, &error)) {
+        delete m_benchStep;
+        m_benchStep = nullptr;
+        say(tr("Step %1 could not run at the bench: %2").arg(position).arg(error), true);
+        return false;
+    }
+    m_progress->setValue(0);
+    m_progress->setVisible(true);
+    say(tr("Step %1 records at the bench: warm-up, then %2; the Live tab shows the unit meanwhile.")
+            .arg(position)
+            .arg(units::formatDuration(m_campaign->step(position)->parameters.value(QStringLiteral("duration_s")).toDouble())));
+    refresh();
+    return true;
+}
 
 int CampaignPage::actedOnPosition() const
 {
@@ -468,6 +518,11 @@ bool CampaignPage::openBenchTool(int position, const QString &reason)
         return false;
     }
     const store::StepKind kind = m_campaign->step(position)->kind;
+    const bool isStatic = kind == store::StepKind::StaticAllan || kind == store::StepKind::StaticAllanAfter;
+    if (isStatic && m_record && m_device && m_device->state() == io::ImuSource::State::Running) {
+        reload();
+        return runBenchStatic(position);
+    }
     say(tr("Step %1 (%2) is running at the bench; mark it done here when its data are stored (planned: %3).")
             .arg(position)
             .arg(procedure::stepTitle(kind), units::formatDuration(procedure::plannedSeconds(kind, m_campaign->step(position)->parameters))));
@@ -661,6 +716,8 @@ void CampaignPage::cancelRun()
 {
     if (isRunning()) {
         m_job->cancel();
+        if (m_benchStep)
+            m_benchStep->cancel();
         m_runStatus->setText(tr("Cancelling…"));
     }
 }

@@ -19,12 +19,15 @@ class QPushButton;
 Q_DECLARE_LOGGING_CATEGORY(lcCampaign)
 
 namespace imulab::procedure {
+class BenchStaticStep;
 class CampaignRunJob;
 }
 
 namespace imulab::ui {
 
 class CampaignTimeline;
+class DevicePanel;
+class RecordPanel;
 class LabDatabase;
 
 /// The Campaign tab: one reliability campaign of one unit, step by step. The header says where it
@@ -74,6 +77,9 @@ public:
     /// Steps a bench tool does: the six positions (the wizard), the static recording and the signal
     /// tests (the Live tab's recorder).
     static bool hasBenchTool(store::StepKind kind);
+    /// The bench's recorder and device: with the device connected, a static recording step runs from
+    /// here (warm-up, the planned recording, its Allan result, done).
+    void setBench(RecordPanel *record, DevicePanel *device);
 
 public Q_SLOTS:
     /// Reads the campaign list and the open campaign again.
@@ -106,6 +112,11 @@ private:
     LabDatabase *m_database;
     std::optional<procedure::Campaign> m_campaign;
     procedure::CampaignRunJob *m_job;
+    procedure::BenchStaticStep *m_benchStep = nullptr; ///< while a static step records at the bench
+    RecordPanel *m_record = nullptr;
+    DevicePanel *m_device = nullptr;
+    /// Runs the running static step `position` on the connected bench device.
+    bool runBenchStatic(int position);
     ReasonPrompt m_prompt;
     QString m_lastMessage;
     QElapsedTimer m_stepClock;   ///< wall-clock time of the step that runs now

@@ -68,8 +68,9 @@ QTableWidgetItem *cell(const QString &text, const QString &tip = {})
 CampaignTimeline::CampaignTimeline(QWidget *parent) : QTableWidget(0, ColumnCount, parent)
 {
     setObjectName(QStringLiteral("campaignSteps"));
-    setHorizontalHeaderLabels({tr("#"), tr("Step"), tr("Status"), tr("Planned"), tr("Planned start"), tr("Planned end"),
-                               tr("Started"), tr("Ended"), tr("Took"), tr("Operator"), tr("Reason"), tr("Recordings"),
+    // Times of day in the bench's local time (when to come back); the store keeps them in UTC.
+    setHorizontalHeaderLabels({tr("#"), tr("Step"), tr("Status"), tr("Planned"), tr("Planned start (local)"),
+                               tr("Planned end (local)"), tr("Started (local)"), tr("Ended (local)"), tr("Took"), tr("Operator"), tr("Reason"), tr("Recordings"),
                                tr("Results")});
     horizontalHeaderItem(Planned)->setToolTip(tr("Bench time the step's plan takes (its parameters)"));
     horizontalHeaderItem(PlannedStart)->setToolTip(
