@@ -677,7 +677,10 @@ void CampaignPage::runProgress(int position, double fraction, const QString &wha
     if (fraction >= kEtaMinFraction && fraction < 1.0)
         text += tr(" · about %1 left").arg(units::formatDuration(std::ceil(elapsed * (1.0 - fraction) / fraction)));
     m_runStatus->setText(text);
-    if (m_reloadClock.elapsed() >= kReloadIntervalMs) {
+    // A new phase (a vibration section, a signal-test run) has just been noted in the store: show it.
+    const bool newPhase = what != m_lastPhase;
+    m_lastPhase = what;
+    if (newPhase || m_reloadClock.elapsed() >= kReloadIntervalMs) {
         m_reloadClock.restart();
         QString error;
         if (m_campaign && m_campaign->reload(&error))

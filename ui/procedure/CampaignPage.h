@@ -119,6 +119,7 @@ private:
     bool runBenchStatic(int position);
     ReasonPrompt m_prompt;
     QString m_lastMessage;
+    QString m_lastPhase; ///< what the running step last said it was doing
     QElapsedTimer m_stepClock;   ///< wall-clock time of the step that runs now
     QElapsedTimer m_reloadClock; ///< throttles reloads on progress
     int m_runningPosition = 0;
