@@ -23,7 +23,7 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::Cam
 
 using procedure::Campaign;
 
-const QStringList kActions{"new", "list", "show", "step", "run"};
+const QStringList kActions{"new", "list", "show", "step", "edit", "run"};
 
 QString details()
 {
@@ -36,6 +36,11 @@ QString details()
               "  step ID N start|done|fail|skip [--reason TEXT]\n"
               "                                   move step N; a skip, a failure, a redo and an out-of-order start "
               "need a reason\n"
+              "  step ID N set --param KEY=VALUE...\n"
+              "                                   change a pending step's parameters (SI; VALUE is JSON or text)\n"
+              "  edit ID add N KIND | remove N | move N M\n"
+              "                                   a custom campaign: add a step of KIND at N (with the template's "
+              "defaults), remove step N, move step N to M; only among steps that have not started\n"
               "  run ID --sim PRESET [--seed N] [--time-factor F]\n"
               "                                   run every pending step on the virtual IMU, unattended, up to the "
               "comparison (which stays pending until its analysis exists); prints the session id last. F is bench "
@@ -55,6 +60,7 @@ void addOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("reason"), tr("step: why (a skip, a failure, a redo, an order exception); run: the reason for "
                                               "any step it must start out of order."),
                  tr("TEXT")});
+    p.addOption({QStringLiteral("param"), tr("step … set: a parameter, KEY=VALUE (repeatable)."), tr("KEY=VALUE")});
     p.addOption({QStringLiteral("sim"), tr("run: the virtual IMU preset."), tr("PRESET")});
     p.addOption({QStringLiteral("seed"), tr("run: the virtual IMU's seed."), tr("N"), QStringLiteral("1")});
     p.addOption({QStringLiteral("time-factor"), tr("run: bench seconds per wall-clock second (0: unpaced)."), tr("F"),
@@ -233,20 +239,54 @@ int runShow(const QCommandLineParser &p, const Messages &messages)
     return Ok;
 }
 
+int stepNumber(const QString &text)
+{
+    bool ok = false;
+    const int position = text.toInt(&ok);
+    if (!ok || position < 1)
+        throw Failure::usage(tr("'%1' is not a step number").arg(text));
+    return position;
+}
+
+/// --param KEY=VALUE into `parameters`: VALUE as JSON when it parses (a number, an array), else text.
+QJsonObject withParameters(QJsonObject parameters, const QStringList &assignments)
+{
+    for (const QString &a : assignments) {
+        const auto eq = a.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            throw Failure::usage(tr("--param: '%1' is not KEY=VALUE").arg(a));
+        const QString value = a.mid(eq + 1);
+        const QJsonDocument doc = QJsonDocument::fromJson(QStringLiteral("[%1]").arg(value).toUtf8());
+        parameters.insert(a.left(eq), doc.isArray() && doc.array().size() == 1 ? doc.array().first() : QJsonValue(value));
+    }
+    return parameters;
+}
+
 int runStep(const QCommandLineParser &p, const Messages &messages)
 {
     const QStringList args = arguments(p);
     if (args.size() != 3)
-        throw Failure::usage(tr("campaign step ID N start|done|fail|skip [--reason TEXT]"));
-    bool ok = false;
-    const int position = args[1].toInt(&ok);
-    if (!ok)
-        throw Failure::usage(tr("'%1' is not a step number").arg(args[1]));
+        throw Failure::usage(tr("campaign step ID N start|done|fail|skip|set [--reason TEXT] [--param KEY=VALUE]"));
+    const int position = stepNumber(args[1]);
     const QString action = args[2];
-    if (!QStringList{"start", "done", "fail", "skip"}.contains(action))
-        throw Failure::usage(tr("'%1' is not start, done, fail or skip").arg(action));
+    if (!QStringList{"start", "done", "fail", "skip", "set"}.contains(action))
+        throw Failure::usage(tr("'%1' is not start, done, fail, skip or set").arg(action));
     const auto db = storecli::open(p, messages);
     auto c = openCampaign(*db, sessionArgument(p), actorOf(p));
+    if (action == QLatin1String("set")) {
+        if (!c.step(position))
+            throw Failure{tr("campaign %1 has no step %2").arg(c.session().id).arg(position)};
+        if (p.values(QStringLiteral("param")).isEmpty())
+            throw Failure::usage(tr("campaign step ID N set needs --param KEY=VALUE"));
+        QString error;
+        if (!c.setParameters(position, withParameters(c.step(position)->parameters, p.values(QStringLiteral("param"))), &error))
+            throw Failure{error};
+        messages.say(tr("step %1 (%2) now plans %3")
+                         .arg(position)
+                         .arg(procedure::stepTitle(c.step(position)->kind),
+                              formatSeconds(procedure::plannedSeconds(c.step(position)->kind, c.step(position)->parameters))));
+        return Ok;
+    }
     const QString reason = p.value(QStringLiteral("reason"));
     QString error;
     const bool moved = action == QLatin1String("start") ? c.start(position, reason, &error)
@@ -258,6 +298,40 @@ int runStep(const QCommandLineParser &p, const Messages &messages)
     messages.say(tr("step %1 (%2) is %3; %4")
                      .arg(position)
                      .arg(procedure::stepTitle(c.step(position)->kind), store::keyword(c.step(position)->status), c.summary()));
+    return Ok;
+}
+
+int runEdit(const QCommandLineParser &p, const Messages &messages)
+{
+    const QStringList args = arguments(p);
+    const QString what = args.value(1);
+    const bool add = what == QLatin1String("add"), remove = what == QLatin1String("remove"), move = what == QLatin1String("move");
+    if ((add && args.size() != 4) || (remove && args.size() != 3) || (move && args.size() != 4) || !(add || remove || move))
+        throw Failure::usage(tr("campaign edit ID add N KIND | remove N | move N M"));
+    const qint64 id = sessionArgument(p);
+    const int position = stepNumber(args[2]);
+    const auto db = storecli::open(p, messages);
+    const auto c = openCampaign(*db, id, actorOf(p));
+    store::SessionRepository sessions(*db, actorOf(p));
+    QString error;
+    bool ok = false;
+    if (add) {
+        const auto kind = store::fromKeyword<store::StepKind>(args[3]);
+        if (!kind)
+            throw Failure::usage(tr("'%1' is not one of %2").arg(args[3], store::keywords<store::StepKind>().join(QStringLiteral(", "))));
+        ok = sessions.insertStep(id, position, *kind, procedure::defaultParameters(*kind, c.session().templateName), &error).has_value();
+    } else if (remove) {
+        ok = sessions.removeStep(id, position, &error);
+    } else {
+        ok = sessions.moveStep(id, position, stepNumber(args[3]), &error);
+    }
+    if (!ok)
+        throw Failure{error};
+    const auto after = openCampaign(*db, id, actorOf(p));
+    QStringList kinds;
+    for (const auto &s : after.steps())
+        kinds << QStringLiteral("%1 %2").arg(s.position).arg(store::keyword(s.kind));
+    messages.say(tr("campaign %1 now has %2 steps: %3").arg(id).arg(after.steps().size()).arg(kinds.join(QStringLiteral(", "))));
     return Ok;
 }
 
@@ -336,6 +410,8 @@ int run(const QCommandLineParser &p, Messages &messages)
         return runShow(p, messages);
     if (action == QLatin1String("step"))
         return runStep(p, messages);
+    if (action == QLatin1String("edit"))
+        return runEdit(p, messages);
     return runRun(p, messages);
 }
 } // namespace
@@ -345,11 +421,12 @@ std::unique_ptr<Command> campaignCommand()
 {
     return std::make_unique<Command>(
         Command::About{QStringLiteral("campaign"), tr("Campaigns: the reliability procedure for one unit, step by step"),
-                       tr("new|list|show|step|run [ID] [N start|done|fail|skip] [--db FILE] [options]"),
+                       tr("new|list|show|step|edit|run [ID] [N start|done|fail|skip|set] [--db FILE] [options]"),
                        {{QStringLiteral("ACTION"), {}, tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))},
                         {QStringLiteral("ID")},
                         {QStringLiteral("N")},
-                        {QStringLiteral("WHAT")}}},
+                        {QStringLiteral("WHAT")},
+                        {QStringLiteral("EXTRA")}}},
         Command::Parts{details, addOptions, run});
 }
 

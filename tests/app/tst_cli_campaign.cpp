@@ -83,6 +83,37 @@ private Q_SLOTS:
         QCOMPARE(steps[0].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("done"));
     }
 
+    void aCustomCampaignIsEditedBeforeItsStepsStart()
+    {
+        const QString id = cli({"campaign", "new", "--unit", "U3", "--template", "quick"}, "custom.sqlite").lastLine();
+        Run r = cli({"campaign", "edit", id, "add", "7", "static_allan_after"}, "custom.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("9 steps")), qPrintable(r.err));
+        r = cli({"campaign", "edit", id, "move", "3", "1"}, "custom.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = cli({"campaign", "edit", id, "remove", "9"}, "custom.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(cli({"campaign", "edit", id, "add", "2", "coffee"}, "custom.sqlite").code, 2);
+        r = cli({"campaign", "step", id, "3", "set", "--param", "duration_s=3600", "--param", "face=\"-z\""}, "custom.sqlite");
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("1 h 1 min")), qPrintable(r.err)); // 1 min warm-up + 1 h
+        QJsonArray steps = show(id, "custom.sqlite").value(QStringLiteral("steps")).toArray();
+        QStringList kinds;
+        for (const auto &v : steps)
+            kinds << v.toObject().value(QStringLiteral("kind")).toString();
+        QCOMPARE(kinds, (QStringList{"signal_tests", "six_position", "static_allan", "vibration", "six_position_after",
+                                     "static_allan_after", "static_allan_after", "signal_tests_after"}));
+        const QJsonObject plan = steps[2].toObject().value(QStringLiteral("parameters")).toObject();
+        QCOMPARE(plan.value(QStringLiteral("duration_s")).toDouble(), 3600.0);
+        QCOMPARE(plan.value(QStringLiteral("face")).toString(), QStringLiteral("-z"));
+        // Once a step has started it neither moves nor changes.
+        QCOMPARE(cli({"campaign", "step", id, "1", "start"}, "custom.sqlite").code, 0);
+        QCOMPARE(cli({"campaign", "edit", id, "move", "1", "2"}, "custom.sqlite").code, 1);
+        r = cli({"campaign", "step", id, "1", "set", "--param", "duration_s=1"}, "custom.sqlite");
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("started")), qPrintable(r.err));
+    }
+
     void runTakesAQuickCampaignThroughEveryStep()
     {
         const QString id = cli({"campaign", "new", "--unit", "VIRT-1", "--template", "quick"}).lastLine();
