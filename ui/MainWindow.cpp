@@ -35,6 +35,8 @@
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include <limits>
+
 namespace imulab::ui {
 
 namespace {
@@ -84,6 +86,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
             m_tabs->setCurrentWidget(m_campaign);
     });
     connect(m_campaign, &CampaignPage::benchToolRequested, this, &MainWindow::openBenchTool);
+    connect(m_campaign, &CampaignPage::allanResultRequested, this, [this](qint64 resultId, qint64 recordingId) {
+        m_allan->openStoredRecording(m_database->path(), recordingId, -std::numeric_limits<double>::infinity(),
+                                     std::numeric_limits<double>::infinity(), tr("recording %1").arg(recordingId));
+        if (m_allan->openStoredResult(resultId))
+            m_tabs->setCurrentWidget(m_allan);
+    });
     connect(m_campaign, &CampaignPage::reviewRequested, this, [this](qint64 id) {
         if (m_review->openRecording(id))
             m_tabs->setCurrentWidget(m_review);

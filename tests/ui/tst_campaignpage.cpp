@@ -145,6 +145,18 @@ private Q_SLOTS:
             Q_EMIT page.timeline()->cellDoubleClicked(sixRow, ui::CampaignTimeline::Recordings);
             QCOMPARE(review.count(), 1);
             QCOMPARE(review.first().first().toLongLong(), page.timeline()->recordingIds(sixRow).front());
+            // One on a static step's result asks the Allan view for it, with its recording.
+            QSignalSpy allan(&page, &ui::CampaignPage::allanResultRequested);
+            const int staticRow = 1;
+            QCOMPARE(page.timeline()->resultIds(staticRow).size(), std::size_t(1));
+            Q_EMIT page.timeline()->cellDoubleClicked(staticRow, ui::CampaignTimeline::Results);
+            QCOMPARE(allan.count(), 1);
+            QCOMPARE(allan.first().at(0).toLongLong(), page.timeline()->resultIds(staticRow).front());
+            QCOMPARE(allan.first().at(1).toLongLong(), page.timeline()->recordingIds(staticRow).front());
+            // One on a calibration result shows its biases, with their unit.
+            Q_EMIT page.timeline()->cellDoubleClicked(sixRow, ui::CampaignTimeline::Results);
+            QCOMPARE(allan.count(), 1);
+            QVERIFY2(page.lastMessage().contains(QStringLiteral(" mg")), qPrintable(page.lastMessage()));
             shownBefore = child<QLabel>(page, "campaignSummary")->text();
         }
         // Reopening: a new database object and page on the same file come back to the same campaign.

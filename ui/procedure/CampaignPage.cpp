@@ -9,6 +9,7 @@
 #include "procedure/CampaignTimeline.h"
 #include "procedure/VirtualStepRunner.h"
 #include "store/Database.h"
+#include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
 #include "store/UnitRepository.h"
 #include "units/Duration.h"
@@ -19,6 +20,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QInputDialog>
+#include <QJsonArray>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
@@ -77,6 +79,23 @@ CampaignPage::CampaignPage(LabDatabase *database, QWidget *parent)
     });
     connect(m_job, &procedure::CampaignRunJob::finished, this, &CampaignPage::runFinished);
     connect(m_timeline, &CampaignTimeline::recordingActivated, this, &CampaignPage::reviewRequested);
+    connect(m_timeline, &CampaignTimeline::resultActivated, this, [this](qint64 id) {
+        const auto r = store::ResultRepository(*m_database->connection(), {}).byId(id);
+        if (!r || r->inputs.empty())
+            return;
+        if (r->kind == store::ResultKind::Allan) {
+            Q_EMIT allanResultRequested(id, r->inputs.front().recordingId);
+            return;
+        }
+        // A calibration result: its figures here; the wizard shows a step's result when it is reopened.
+        const QJsonArray bias = r->coefficients.value(QStringLiteral("bias")).toArray();
+        say(tr("Calibration result %1 (from recording %2): accelerometer bias %3, %4, %5 mg")
+                .arg(id)
+                .arg(r->inputs.front().recordingId)
+                .arg(bias.at(0).toDouble() / 9.80665e-3, 0, 'f', 2)
+                .arg(bias.at(1).toDouble() / 9.80665e-3, 0, 'f', 2)
+                .arg(bias.at(2).toDouble() / 9.80665e-3, 0, 'f', 2));
+    });
     connect(m_timeline, &QTableWidget::itemSelectionChanged, this, &CampaignPage::updateActions);
     if (m_database) {
         connect(m_database, &LabDatabase::opened, this, &CampaignPage::databaseOpened);

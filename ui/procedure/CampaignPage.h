@@ -87,6 +87,8 @@ public Q_SLOTS:
 
 Q_SIGNALS:
     void reviewRequested(qint64 recordingId);
+    /// An Allan result of a step to show as it was stored, with the recording it was computed from.
+    void allanResultRequested(qint64 resultId, qint64 recordingId);
     void problem(const QString &message);
     /// Open the tool for step `position` of campaign `sessionId` (unit `serial`), which is running.
     void benchToolRequested(qint64 sessionId, const QString &serial, int position, imulab::store::StepKind kind);

@@ -225,6 +225,12 @@ std::vector<qint64> CampaignTimeline::resultIds(int row) const { return idsOf(it
 
 void CampaignTimeline::cellActivated(int row, int column)
 {
+    if (column == Results) {
+        const auto results = resultIds(row);
+        if (!results.empty())
+            Q_EMIT resultActivated(results.back());
+        return;
+    }
     if (column != Recordings)
         return;
     const auto ids = recordingIds(row);

@@ -39,6 +39,8 @@ public:
 
 Q_SIGNALS:
     void recordingActivated(qint64 recordingId);
+    /// A double-click on a step's results: the newest one.
+    void resultActivated(qint64 resultId);
 
 private:
     void cellActivated(int row, int column);
