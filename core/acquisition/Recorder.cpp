@@ -75,7 +75,7 @@ bool Recorder::start(store::Connection &connection, store::Recording r, io::ImuS
             auto progress = [this, sink] {
                 updateProgress(*sink);
                 if (sink->failed() && !m_stopping)
-                    QMetaObject::invokeMethod(this, &Recorder::stop, Qt::QueuedConnection);
+                    QMetaObject::invokeMethod(this, [this] { stop(); }, Qt::QueuedConnection);
             };
             connect(source, &io::ImuSource::samplesReady, link, progress);
             connect(source, &io::ImuSource::countersChanged, link, progress);
@@ -103,7 +103,7 @@ bool Recorder::start(store::Connection &connection, store::Recording r, io::ImuS
     return true;
 }
 
-void Recorder::stop()
+void Recorder::stop(const QString &interruption)
 {
     if (!m_sink || m_stopping)
         return;
@@ -113,7 +113,14 @@ void Recorder::stop()
     QObject *link = m_link;
     // Queued behind the batches already on their way, so they are written; later ones are dropped
     // with the connections.
-    QMetaObject::invokeMethod(m_home, [this, sink, link] { closeOnRecordingThread(sink, link); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        m_home,
+        [this, sink, link, interruption] {
+            if (!interruption.isEmpty())
+                sink->interrupt(interruption);
+            closeOnRecordingThread(sink, link);
+        },
+        Qt::QueuedConnection);
 }
 
 void Recorder::closeOnRecordingThread(const std::shared_ptr<RecordingSink> &sink, QObject *link)

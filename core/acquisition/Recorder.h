@@ -51,8 +51,9 @@ public:
     /// Waits for the sink's connection to open (milliseconds).
     bool start(store::Connection &connection, store::Recording r, io::ImuSource *source, QString *error,
                RecordingSink::Rate rate = RecordingSink::Rate::AsRecorded);
-    /// Writes what is queued and closes the recording in the background; stopped() follows.
-    void stop();
+    /// Writes what is queued and closes the recording in the background; stopped() follows. With an
+    /// `interruption` (why it was cut short before its planned end) it closes `interrupted`, its samples kept.
+    void stop(const QString &interruption = {});
 
     [[nodiscard]] bool isRecording() const { return m_sink && !m_stopping; }
     [[nodiscard]] bool isStopping() const { return m_stopping; }

@@ -138,6 +138,12 @@ void RecordingSink::counters(const AcquisitionCounters &c)
         m_writer->setSourceCounters(c);
 }
 
+void RecordingSink::interrupt(const QString &reason)
+{
+    if (m_writer)
+        m_writer->endInterrupted(reason);
+}
+
 void RecordingSink::finish()
 {
     if (m_finished)

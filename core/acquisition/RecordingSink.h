@@ -42,6 +42,8 @@ public:
     void gap(const io::GapEvent &g) override;
     void counters(const AcquisitionCounters &c) override;
     void finish() override;
+    /// The recording is cut short on purpose: it will close `interrupted` with `reason`.
+    void interrupt(const QString &reason);
 
     /// Finishes the writer if finish() has not, and returns its verdict: false with one message when
     /// anything was lost on the way to the database (the committed part is kept either way).

@@ -86,7 +86,10 @@ void BenchStaticStep::cancel()
     switch (m_phase) {
     case Phase::Idle: return;
     case Phase::WarmUp: end(false, tr("stopped during the warm-up")); return;
-    case Phase::Recording: m_recorder->stop(); return; // recordingStopped() ends it
+    case Phase::Recording: // recordingStopped() ends it
+        m_recorder->stop(tr("the static step was stopped after %1 of %2")
+                             .arg(units::formatDuration(std::floor(double(m_clock.elapsed()) / 1000.0)), units::formatDuration(m_duration)));
+        return;
     case Phase::Analysing: m_job->cancel(); return;
     }
 }

@@ -33,6 +33,42 @@ class TestCampaignPage : public QObject
 
     QString freshPath() { return m_dir.filePath(QStringLiteral("lab-%1.sqlite").arg(++m_files)); }
 
+    /// A bench with the virtual device connected and a quick campaign whose static step plans 1 s of
+    /// warm-up and `seconds` of recording (step 1 skipped).
+    struct Bench
+    {
+        ui::LabDatabase db;
+        std::unique_ptr<ui::DevicePanel> device;
+        std::unique_ptr<ui::RecordPanel> record;
+        std::unique_ptr<ui::CampaignPage> page;
+        qint64 session = 0;
+    };
+    bool makeBench(Bench &b, double seconds)
+    {
+        if (!b.db.open(freshPath()))
+            return false;
+        b.device = std::make_unique<ui::DevicePanel>(&b.db);
+        b.record = std::make_unique<ui::RecordPanel>(&b.db, b.device.get());
+        b.page = std::make_unique<ui::CampaignPage>(&b.db);
+        b.page->setBench(b.record.get(), b.device.get());
+        b.session = makeCampaign(*b.page, QStringLiteral("BENCH-1"), QStringLiteral("quick"));
+        if (b.session <= 0 || !b.page->skipStep(1, QStringLiteral("done on Monday")))
+            return false;
+        QJsonObject plan = b.page->campaign()->step(2)->parameters;
+        plan.insert(QStringLiteral("warmup_s"), 1.0);
+        plan.insert(QStringLiteral("duration_s"), seconds);
+        QString error;
+        auto editable = procedure::Campaign::open(*b.db.connection(), b.session, QStringLiteral("t"), &error);
+        if (!editable || !editable->setParameters(2, plan, &error))
+            return false;
+        b.page->reload();
+        ui::DeviceSettings s;
+        s.kind = ui::DeviceSettings::Kind::Virtual;
+        b.device->setSettings(s);
+        return b.device->connectDevice();
+    }
+
+
     template <typename T> static T *child(const QWidget &w, const char *name)
     {
         auto *c = w.findChild<T *>(QLatin1String(name));
@@ -270,36 +306,17 @@ private Q_SLOTS:
 
     void aStaticStepRecordsAtTheBenchForItsPlannedTimeAndStoresItsAllanResult()
     {
-        const QString path = freshPath();
-        ui::LabDatabase db;
-        QVERIFY(db.open(path));
-        ui::DevicePanel device(&db);
-        ui::RecordPanel record(&db, &device);
-        ui::CampaignPage page(&db);
-        page.setBench(&record, &device);
-        const qint64 session = makeCampaign(page, QStringLiteral("BENCH-1"), QStringLiteral("quick"));
-        QVERIFY(session > 0);
-        QVERIFY(page.skipStep(1, QStringLiteral("done on Monday")));
-        // A short plan for the test: 1 s of warm-up, 4 s of recording, from the virtual bench device.
-        QJsonObject plan = page.campaign()->step(2)->parameters;
-        plan.insert(QStringLiteral("warmup_s"), 1.0);
-        plan.insert(QStringLiteral("duration_s"), 4.0);
-        QString error;
-        auto editable = procedure::Campaign::open(*db.connection(), session, QStringLiteral("t"), &error);
-        QVERIFY2(editable && editable->setParameters(2, plan, &error), qPrintable(error));
-        page.reload();
-        ui::DeviceSettings s;
-        s.kind = ui::DeviceSettings::Kind::Virtual;
-        device.setSettings(s);
-        QVERIFY(device.connectDevice());
-        QTRY_VERIFY_WITH_TIMEOUT(device.state() == io::ImuSource::State::Running, 10000);
+        Bench b;
+        QVERIFY(makeBench(b, 4.0));
+        ui::CampaignPage &page = *b.page;
+        QTRY_VERIFY_WITH_TIMEOUT(b.device->state() == io::ImuSource::State::Running, 10000);
         QSignalSpy tool(&page, &ui::CampaignPage::benchToolRequested);
         QVERIFY2(page.openBenchTool(2), qPrintable(page.lastMessage()));
         QCOMPARE(tool.count(), 0); // it runs here, not in another tool
         QVERIFY(page.isRunning());
         QCOMPARE(statusOf(page, 2), store::StepStatus::Running);
-        QVERIFY(!record.recorder()->isRecording()); // warming up
-        QTRY_VERIFY_WITH_TIMEOUT(record.recorder()->isRecording(), 5000);
+        QVERIFY(!b.record->recorder()->isRecording()); // warming up
+        QTRY_VERIFY_WITH_TIMEOUT(b.record->recorder()->isRecording(), 5000);
         QTRY_VERIFY_WITH_TIMEOUT(!page.isRunning(), 60000);
         QVERIFY2(statusOf(page, 2) == store::StepStatus::Done, qPrintable(page.lastMessage()));
         const auto recordings = page.campaign()->recordings(2);
@@ -310,7 +327,27 @@ private Q_SLOTS:
         const auto result = page.campaign()->currentResult(2, store::ResultKind::Allan);
         QVERIFY(result);
         QCOMPARE(result->inputs.at(0).recordingId, recordings[0].id);
-        device.disconnectDevice();
+        b.device->disconnectDevice();
+    }
+
+    void aStaticStepStoppedAtTheBenchKeepsItsRecordingAsInterrupted()
+    {
+        Bench b;
+        QVERIFY(makeBench(b, 600.0));
+        ui::CampaignPage &page = *b.page;
+        QTRY_VERIFY_WITH_TIMEOUT(b.device->state() == io::ImuSource::State::Running, 10000);
+        QVERIFY2(page.openBenchTool(2), qPrintable(page.lastMessage()));
+        QTRY_VERIFY_WITH_TIMEOUT(b.record->recorder()->samplesCommitted() > 100, 10000);
+        page.cancelRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!page.isRunning(), 20000);
+        QCOMPARE(statusOf(page, 2), store::StepStatus::Running); // to go on, or to redo
+        const auto recordings = page.campaign()->recordings(2);
+        QCOMPARE(recordings.size(), std::size_t(1));
+        QCOMPARE(recordings[0].status, store::RecordingStatus::Interrupted);
+        QVERIFY(recordings[0].sampleCount > 100);
+        QVERIFY(!page.campaign()->currentResult(2, store::ResultKind::Allan));
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("kept")), qPrintable(page.lastMessage()));
+        b.device->disconnectDevice();
     }
 };
 
