@@ -2,6 +2,7 @@
 // vibration running (a demo pace of ×50), and run up to the comparison. A tool, not a test:
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/screenshots/screenshot_campaign OUTPUT_DIR
 #include "MainWindow.h"
+#include "Shots.h"
 #include "NoticeBar.h"
 #include "Translations.h"
 #include "procedure/CampaignPage.h"
@@ -20,16 +21,10 @@
 #include <functional>
 
 using namespace imulab;
+using shots::pause;
+using shots::shoot;
 
 namespace {
-void pause(int ms)
-{
-    QElapsedTimer t;
-    t.start();
-    while (t.elapsed() < ms)
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
-}
-
 bool waitFor(const std::function<bool()> &done, int ms)
 {
     QElapsedTimer t;
@@ -39,13 +34,6 @@ bool waitFor(const std::function<bool()> &done, int ms)
     return done();
 }
 
-void shoot(QWidget *w, const QString &dir, const QString &name)
-{
-    pause(300);
-    w->grab().save(QDir(dir).filePath(name));
-    std::printf("%s\n", qPrintable(QDir(dir).filePath(name)));
-    std::fflush(stdout);
-}
 } // namespace
 
 int main(int argc, char **argv)

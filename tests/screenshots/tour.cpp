@@ -4,6 +4,7 @@
 //   screenshot_tour OUTPUT_DIR
 #include "AppLog.h"
 #include "MainWindow.h"
+#include "Shots.h"
 #include "NoticeBar.h"
 #include "SettingsDialog.h"
 #include "Theme.h"
@@ -32,24 +33,8 @@
 #include <cstdio>
 
 using namespace imulab;
-
-namespace {
-void pause(int ms)
-{
-    QElapsedTimer t;
-    t.start();
-    while (t.elapsed() < ms)
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
-}
-
-void shoot(QWidget *w, const QString &dir, const QString &name)
-{
-    pause(300); // queued replots
-    w->grab().save(QDir(dir).filePath(name));
-    std::printf("%s\n", qPrintable(QDir(dir).filePath(name)));
-    std::fflush(stdout);
-}
-} // namespace
+using shots::pause;
+using shots::shoot;
 
 int main(int argc, char **argv)
 {

@@ -14,6 +14,8 @@
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
 
+#include "Shots.h"
+
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -26,14 +28,10 @@
 #include <cstdio>
 
 using namespace imulab;
+using shots::pause;
+using shots::shoot;
 
 namespace {
-void shoot(QWidget *w, const QString &dir, const QString &name)
-{
-    QApplication::processEvents();
-    w->grab().save(QDir(dir).filePath(name));
-    std::printf("%s\n", qPrintable(QDir(dir).filePath(name)));
-}
 template <typename F> void waitFor(F f, int ms)
 {
     if (!QTest::qWaitFor(f, ms))
