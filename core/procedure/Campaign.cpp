@@ -38,6 +38,22 @@ QDateTime parseTime(const QString &iso)
     return t;
 }
 
+std::optional<int> firstOpen(const store::Session &session)
+{
+    for (const auto &s : session.steps)
+        if (!ended(s.status))
+            return s.position;
+    return std::nullopt;
+}
+
+const store::Step *stepAt(const store::Session &session, int position)
+{
+    for (const auto &s : session.steps)
+        if (s.position == position)
+            return &s;
+    return nullptr;
+}
+
 } // namespace
 
 std::optional<qint64> Campaign::create(const store::Connection &db, const QString &unitSerial, const CampaignTemplate &plan,
@@ -84,26 +100,24 @@ bool Campaign::reload(QString *error)
     if (!s)
         return failWith(error, e.isEmpty() ? tr("no campaign (session) with id %1").arg(m_session.id) : e);
     m_session = *s;
+    m_recordings.reset();
+    m_results.reset();
     const auto unit = store::UnitRepository(*m_db, m_actor).byId(s->unitId);
     m_serial = unit ? unit->serial : QString();
     return true;
 }
 
-const store::Step *Campaign::step(int position) const
+const store::Step *Campaign::step(int position) const { return stepAt(m_session, position); }
+
+const store::Step *Campaign::existing(int position, QString *error) const
 {
-    for (const auto &s : m_session.steps)
-        if (s.position == position)
-            return &s;
-    return nullptr;
+    const store::Step *s = step(position);
+    if (!s)
+        failWith(error, tr("the campaign has no step %1").arg(position));
+    return s;
 }
 
-std::optional<int> Campaign::nextStep() const
-{
-    for (const auto &s : m_session.steps)
-        if (!ended(s.status))
-            return s.position;
-    return std::nullopt;
-}
+std::optional<int> Campaign::nextStep() const { return firstOpen(m_session); }
 
 std::optional<int> Campaign::runningStep() const
 {
@@ -145,9 +159,9 @@ Campaign::StartCheck Campaign::checkStart(int position) const
 
 bool Campaign::setStatus(int position, StepStatus status, const QString &reason, QString *error)
 {
-    const store::Step *s = step(position);
+    const store::Step *s = existing(position, error);
     if (!s)
-        return failWith(error, tr("the campaign has no step %1").arg(position));
+        return false;
     store::SessionRepository sessions(*m_db, m_actor);
     if (!sessions.setStepStatus(s->id, status, reason, m_actor, error))
         return false;
@@ -180,9 +194,9 @@ bool Campaign::start(int position, const QString &reason, QString *error)
 
 bool Campaign::finish(int position, QString *error)
 {
-    const store::Step *s = step(position);
+    const store::Step *s = existing(position, error);
     if (!s)
-        return failWith(error, tr("the campaign has no step %1").arg(position));
+        return false;
     if (s->status != StepStatus::Running)
         return failWith(error, tr("step %1 is %2, not running: start it first").arg(position).arg(store::keyword(s->status)));
     return setStatus(position, StepStatus::Done, {}, error);
@@ -190,9 +204,9 @@ bool Campaign::finish(int position, QString *error)
 
 bool Campaign::fail(int position, const QString &reason, QString *error)
 {
-    const store::Step *s = step(position);
+    const store::Step *s = existing(position, error);
     if (!s)
-        return failWith(error, tr("the campaign has no step %1").arg(position));
+        return false;
     if (s->status != StepStatus::Running)
         return failWith(error, tr("step %1 is %2, not running").arg(position).arg(store::keyword(s->status)));
     if (reason.trimmed().isEmpty())
@@ -202,9 +216,9 @@ bool Campaign::fail(int position, const QString &reason, QString *error)
 
 bool Campaign::skip(int position, const QString &reason, QString *error)
 {
-    const store::Step *s = step(position);
+    const store::Step *s = existing(position, error);
     if (!s)
-        return failWith(error, tr("the campaign has no step %1").arg(position));
+        return false;
     if (s->status == StepStatus::Done)
         return failWith(error, tr("step %1 is done; to replace its results, redo it").arg(position));
     if (s->status == StepStatus::Skipped)
@@ -216,17 +230,17 @@ bool Campaign::skip(int position, const QString &reason, QString *error)
 
 bool Campaign::setParameters(int position, const QJsonObject &parameters, QString *error)
 {
-    const store::Step *s = step(position);
+    const store::Step *s = existing(position, error);
     if (!s)
-        return failWith(error, tr("the campaign has no step %1").arg(position));
+        return false;
     return store::SessionRepository(*m_db, m_actor).setStepParameters(s->id, parameters, error) && reload(error);
 }
 
 bool Campaign::setState(int position, const QJsonObject &state, QString *error)
 {
-    const store::Step *s = step(position);
+    const store::Step *s = existing(position, error);
     if (!s)
-        return failWith(error, tr("the campaign has no step %1").arg(position));
+        return false;
     return store::SessionRepository(*m_db, m_actor).setStepState(s->id, state, error) && reload(error);
 }
 
@@ -236,11 +250,21 @@ std::vector<store::Recording> Campaign::recordings(int position, QString *error)
     std::vector<store::Recording> out;
     if (!s)
         return out;
-    store::RecordingFilter f;
-    f.sessionId = m_session.id;
-    for (auto &r : store::RecordingRepository(*m_db, m_actor).list(f, error))
+    // The session's recordings are read once per reload(), not once per step asked about.
+    if (!m_recordings) {
+        store::RecordingFilter f;
+        f.sessionId = m_session.id;
+        QString e;
+        auto all = store::RecordingRepository(*m_db, m_actor).list(f, &e);
+        if (!e.isEmpty()) {
+            failWith(error, e);
+            return out;
+        }
+        m_recordings = std::move(all);
+    }
+    for (const auto &r : *m_recordings)
         if (r.stepId && *r.stepId == s->id)
-            out.push_back(std::move(r));
+            out.push_back(r);
     return out;
 }
 
@@ -250,9 +274,18 @@ std::vector<store::Result> Campaign::results(int position, QString *error) const
     std::vector<store::Result> out;
     if (!s)
         return out;
-    for (auto &r : store::ResultRepository(*m_db, m_actor).forUnit(m_session.unitId, false, error))
+    if (!m_results) {
+        QString e;
+        auto all = store::ResultRepository(*m_db, m_actor).forUnit(m_session.unitId, false, &e);
+        if (!e.isEmpty()) {
+            failWith(error, e);
+            return out;
+        }
+        m_results = std::move(all);
+    }
+    for (const auto &r : *m_results)
         if (r.stepId && *r.stepId == s->id)
-            out.push_back(std::move(r));
+            out.push_back(r);
     return out;
 }
 
@@ -269,22 +302,6 @@ std::optional<store::Result> Campaign::currentResult(int position, store::Result
     return std::nullopt;
 }
 
-namespace {
-std::optional<int> firstOpen(const store::Session &session)
-{
-    for (const auto &s : session.steps)
-        if (!ended(s.status))
-            return s.position;
-    return std::nullopt;
-}
-const store::Step *stepAt(const store::Session &session, int position)
-{
-    for (const auto &s : session.steps)
-        if (s.position == position)
-            return &s;
-    return nullptr;
-}
-} // namespace
 
 Campaign::Progress campaignProgress(const store::Session &session, const QDateTime &now)
 {

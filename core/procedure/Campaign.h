@@ -92,10 +92,15 @@ public:
 private:
     Campaign(const store::Connection &db, QString actor) : m_db(&db), m_actor(std::move(actor)) {}
     bool setStatus(int position, store::StepStatus status, const QString &reason, QString *error);
+    /// The step, or nullptr and "no step N".
+    const store::Step *existing(int position, QString *error) const;
     const store::Connection *m_db;
     QString m_actor;
     store::Session m_session;
     QString m_serial;
+    /// The session's recordings and the unit's results, read on first use after each reload().
+    mutable std::optional<std::vector<store::Recording>> m_recordings;
+    mutable std::optional<std::vector<store::Result>> m_results;
 };
 
 /// Where a session stands as a campaign, and in one line ("5/8 steps, vibration y endurance"), from

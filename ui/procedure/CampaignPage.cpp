@@ -555,12 +555,16 @@ bool CampaignPage::markDone(int position)
 {
     if (!m_campaign || isRunning())
         return false;
+    QString error;
+    if (!m_campaign->reload(&error)) { // its data were stored elsewhere (the wizard, the Allan view)
+        say(error, true);
+        return false;
+    }
     const store::Step *s = m_campaign->step(position);
     if (!s)
         return false;
     const bool isStatic = s->kind == store::StepKind::StaticAllan || s->kind == store::StepKind::StaticAllanAfter;
     const bool records = hasBenchTool(s->kind);
-    QString error;
     if (records && m_campaign->recordings(position).empty()) {
         say(tr("Step %1 has no recording yet: record it first (or skip it with a reason).").arg(position), true);
         return false;
