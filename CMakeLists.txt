@@ -12,6 +12,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets SerialPort Sql PrintSu
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto) # SHA-256 at SHA-NI speed: every chunk read is verified
+find_package(SQLite3 REQUIRED) # the chunk scan reads the pages Qt SQL's own SQLite holds, without copies
 qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra -Wpedantic)

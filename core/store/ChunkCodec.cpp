@@ -1,5 +1,7 @@
 #include "store/ChunkCodec.h"
 
+#include "platform/Sha256.h"
+
 #include <QtEndian>
 
 #include <algorithm>
@@ -43,6 +45,35 @@ QByteArray encode(const SampleBlock &b, std::size_t from, std::size_t n, Channel
     return data;
 }
 
+std::vector<int> columnsOf(ChannelMask want, ChannelMask stored)
+{
+    std::vector<int> out;
+    if (want & kTimeChannel)
+        out.push_back(0);
+    int column = 0;
+    for (int c = 0; c < kValueChannels; ++c) {
+        if (!(stored & valueChannelBit(c)))
+            continue;
+        ++column;
+        if (want & valueChannelBit(c))
+            out.push_back(column);
+    }
+    if (want & kCounterChannel)
+        out.push_back(column + 1);
+    return out;
+}
+
+QByteArray columnDigests(QByteArrayView data, std::size_t n, ChannelMask stored)
+{
+    if (static_cast<std::size_t>(data.size()) != byteSize(n, stored))
+        return {};
+    QByteArray out;
+    out.reserve(32 * columnCount(stored));
+    for (int k = 0; k < columnCount(stored); ++k)
+        out += platform::sha256(data.constData() + 8 * n * std::size_t(k), 8 * n);
+    return out;
+}
+
 namespace {
 
 /// Appends k little-endian 8-byte values to `v`: one memcpy on a little-endian host.
@@ -71,7 +102,7 @@ double timeAt(const char *data, std::size_t i)
 
 } // namespace
 
-bool appendRange(const QByteArray &data, std::size_t n, ChannelMask stored, ChannelMask want, std::size_t from,
+bool appendRange(QByteArrayView data, std::size_t n, ChannelMask stored, ChannelMask want, std::size_t from,
                  std::size_t to, SampleBlock &out)
 {
     if (static_cast<std::size_t>(data.size()) != byteSize(n, stored))
@@ -97,7 +128,7 @@ bool appendRange(const QByteArray &data, std::size_t n, ChannelMask stored, Chan
     return true;
 }
 
-std::pair<std::size_t, std::size_t> timeRange(const QByteArray &data, std::size_t n, double t0, double t1)
+std::pair<std::size_t, std::size_t> timeRange(QByteArrayView data, std::size_t n, double t0, double t1)
 {
     const char *base = data.constData();
     if (static_cast<std::size_t>(data.size()) < 8 * n)

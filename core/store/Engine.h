@@ -5,6 +5,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -27,6 +28,16 @@ struct DanglingReference
     QString table;
     qint64 row = 0;
     QString parent;
+};
+
+/// One stored chunk as a scan hands it over. The buffers are valid only while it is visited.
+struct ChunkRow
+{
+    qint64 seq = 0;
+    double t0 = 0, t1 = 0;
+    qint64 n = 0;
+    QByteArrayView data, digest;
+    QByteArrayView columnDigests; ///< empty in a chunk written before schema version 3
 };
 
 /// A lock between processes that open one database, held while its schema is created or migrated.
@@ -103,6 +114,15 @@ public:
     [[nodiscard]] virtual QString beginWrite() const = 0;
     /// Another connection holds the lock this call needed.
     [[nodiscard]] virtual bool isLockError(const QSqlError &e) const = 0;
+
+    // ---- reading
+
+    /// Visits the chunks of `recordingId` from sequence number `fromSeq` on, in sequence order, until
+    /// `visit` returns false; `columnDigests`: the schema has them (version 3). False with the
+    /// engine's message when the database cannot be read. This one copies each row; the SQLite
+    /// engine hands out its own page buffers instead, which a 12 h read needs (bench_stored_allan).
+    virtual bool scanChunks(const QSqlDatabase &db, qint64 recordingId, qint64 fromSeq, bool columnDigests,
+                            const std::function<bool(const ChunkRow &)> &visit, QString *error) const;
 
     // ---- schema pieces
 

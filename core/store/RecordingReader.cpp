@@ -3,9 +3,10 @@
 #include "store/Keywords.h"
 #include "store/ChunkCodec.h"
 #include "store/Database.h"
+#include "store/DigestCheck.h"
+#include "store/Engine.h"
 #include "store/RecordingRepository.h"
 #include "store/Sql.h"
-#include "platform/Sha256.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -27,6 +28,8 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::store::R
 
 constexpr int kPyramidFactor = 16;
 constexpr int kPyramidLevels = 3;
+/// A read of at least this many chunks has their digests checked beside it, on a second thread.
+constexpr qint64 kParallelDigestChunks = 64;
 
 struct Info
 {
@@ -95,46 +98,71 @@ namespace {
 
 /// What every read checks of the chunks it gets: each one's SHA-256 against the digest stored with
 /// it, consecutive sequence numbers, and in the end the count the recording row holds. Errors name
-/// the recording and the span of time that is damaged or missing.
+/// the recording and the span of time that is damaged or missing; of several, the earliest.
 class ChunkCheck
 {
 public:
-    /// `reading`: the check guards a read, and a failure says that nothing was read.
-    ChunkCheck(qint64 recordingId, QString *error, bool reading = true)
-        : m_id(recordingId), m_error(error), m_outcome(reading ? tr("; nothing was read") : QString())
+    /// `reading`: the check guards a read, and a failure says that nothing was read. `parallel`:
+    /// digests are checked on a helper thread (DigestCheck), for a read whose result the caller
+    /// sees only once end() has passed.
+    ChunkCheck(qint64 recordingId, QString *error, bool reading = true, bool parallel = false)
+        : m_id(recordingId), m_error(error), m_outcome(reading ? tr("; nothing was read") : QString()), m_digests(parallel)
     {
     }
 
     /// The chunk that comes next in the query starts where the previous one ended.
     bool follows(qint64 seq, double t0)
     {
-        return m_last == -2 || seq == m_last + 1 || missing(m_lastT1, t0, m_last + 1, seq - 1);
+        if (m_last == -2 || seq == m_last + 1)
+            return true;
+        return digestsMatch() && missing(m_lastT1, t0, m_last + 1, seq - 1);
     }
-    /// A chunk that follows(): its samples are what was written.
+    /// A chunk that follows(), all of it taken: its samples are what was written (checked now, or
+    /// by end()).
     bool take(qint64 seq, double t0, double t1, const QByteArray &data, const QByteArray &digest)
     {
-        if (platform::sha256(data) != digest)
-            return fail(m_error, tr("recording %1 is damaged: the samples from %2 s to %3 s (chunk %4) do not match their "
-                                    "SHA-256 digest%5")
-                                     .arg(m_id).arg(t0, 0, 'f', 3).arg(t1, 0, 'f', 3).arg(seq).arg(m_outcome));
+        m_digests.add(seq, t0, t1, data, digest, data);
+        return taken(seq, t1);
+    }
+    /// Chunk `seq` has had its checks added to digests(); false when one has failed so far.
+    bool taken(qint64 seq, double t1)
+    {
         m_last = seq;
         m_lastT1 = t1;
-        return true;
+        return !m_digests.failed() || digestsMatch();
     }
-    /// After the last row: the query ended cleanly and, for a read that goes on to the end, no chunk
-    /// is missing there (`chunks` is the count the writer committed).
-    bool end(const QSqlQuery &q, bool toTheEnd, qint64 chunks, double tLast)
+    DigestCheck &digests() { return m_digests; }
+    /// After the last row: every digest matched, the scan ended cleanly (`dbError` empty) and, for a
+    /// read that goes on to the end, no chunk is missing there (`chunks` is the count the writer
+    /// committed).
+    bool end(const QString &dbError, bool toTheEnd, qint64 chunks, double tLast)
     {
-        if (q.lastError().isValid())
+        if (!digestsMatch())
+            return false;
+        if (!dbError.isEmpty())
             return fail(m_error, tr("recording %1 is damaged after %2 s: the database cannot be read there (%3)%4")
-                                     .arg(m_id).arg(m_last >= 0 ? m_lastT1 : 0.0, 0, 'f', 3).arg(sqlMessage(q.lastError()), m_outcome));
+                                     .arg(m_id).arg(m_last >= 0 ? m_lastT1 : 0.0, 0, 'f', 3).arg(dbError, m_outcome));
         if (toTheEnd && m_last != -2 && m_last + 1 < chunks)
             return missing(m_last >= 0 ? m_lastT1 : std::nan(""), tLast, m_last + 1, chunks - 1);
         return true;
     }
+    bool end(const QSqlQuery &q, bool toTheEnd, qint64 chunks, double tLast)
+    {
+        return end(q.lastError().isValid() ? sqlMessage(q.lastError()) : QString(), toTheEnd, chunks, tLast);
+    }
     void expectFirst(qint64 seq) { m_last = seq - 1; }
 
 private:
+    /// Waits for the digests of every chunk taken; false, naming the first, when one differs.
+    bool digestsMatch()
+    {
+        const auto bad = m_digests.finish();
+        if (!bad)
+            return true;
+        return fail(m_error, tr("recording %1 is damaged: the samples from %2 s to %3 s (chunk %4) do not match their "
+                                "SHA-256 digest%5")
+                                 .arg(m_id).arg(bad->t0, 0, 'f', 3).arg(bad->t1, 0, 'f', 3).arg(bad->seq).arg(m_outcome));
+    }
     bool missing(double from, double to, qint64 a, qint64 b)
     {
         const QString span = std::isnan(from) ? tr("up to %1 s").arg(to, 0, 'f', 3)
@@ -148,6 +176,7 @@ private:
     QString m_outcome;
     qint64 m_last = -2; ///< the last chunk taken; -2: none yet and any may come first
     double m_lastT1 = std::nan("");
+    DigestCheck m_digests;
 };
 
 /// The channels of `want` that a recording storing `stored` has.
@@ -189,6 +218,44 @@ void reserveChannels(SampleBlock &b, ChannelMask want, std::size_t n)
 
 } // namespace
 
+namespace {
+
+/// One of the read's arrays, by its column in the chunk layout, as bytes: where a chunk's column
+/// lands when it is copied whole, so the digest helper hashes it there.
+struct Destination
+{
+    int column = 0;
+    std::vector<double> *values = nullptr;
+    std::vector<std::uint64_t> *counters = nullptr;
+    [[nodiscard]] std::size_t size() const { return values ? values->size() : counters->size(); }
+    [[nodiscard]] std::size_t capacity() const { return values ? values->capacity() : counters->capacity(); }
+    [[nodiscard]] QByteArrayView bytes(std::size_t from, std::size_t n) const
+    {
+        const char *base = values ? reinterpret_cast<const char *>(values->data()) : reinterpret_cast<const char *>(counters->data());
+        return {base + 8 * from, qsizetype(8 * n)};
+    }
+};
+
+std::vector<Destination> destinations(SampleBlock &out, ChannelMask want, ChannelMask stored)
+{
+    std::vector<Destination> d;
+    if (want & kTimeChannel)
+        d.push_back({0, &out.t, nullptr});
+    int column = 0;
+    for (int c = 0; c < kValueChannels; ++c) {
+        if (!(stored & valueChannelBit(c)))
+            continue;
+        ++column;
+        if (want & valueChannelBit(c))
+            d.push_back({column, &out.values(c), nullptr});
+    }
+    if (want & kCounterChannel)
+        d.push_back({column + 1, nullptr, &out.counter});
+    return d;
+}
+
+} // namespace
+
 std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, double t1, QString *error, ChannelMask want,
                                                  std::vector<ReadSpan> *spans) const
 {
@@ -206,51 +273,95 @@ std::optional<SampleBlock> RecordingReader::read(qint64 recordingId, double t0, 
         expected = std::min(expected, std::ceil(expected * covered / span) + 2.0 * expected / double(rec->chunks));
     }
     reserveChannels(out, want, std::size_t(expected) + 1);
-    // Chunks are ordered in time; the index on t1 starts at the first chunk that reaches t0 and the
-    // loop stops at the first one that starts after t1. Only a chunk cut by the range has its
-    // times looked at.
-    Statement q(m_db, QStringLiteral("SELECT seq, t0, t1, n, data, sha256 FROM chunks WHERE recording_id = ? AND t1 >= ? "
-                                     "ORDER BY t1, seq"));
-    if (!q.exec({recordingId, std::isfinite(t0) ? t0 : -1e300})) {
-        fail(error, q.error());
+
+    // Chunks are ordered in time: the index on t1 names the first that reaches t0, and from there the
+    // scan goes in sequence order until the first chunk that starts after t1. Only a chunk cut by
+    // the range has its times looked at.
+    const bool fromStart = !(t0 > rec->tFirst);
+    qint64 first = 0;
+    if (!fromStart) {
+        Statement q(m_db, QStringLiteral("SELECT seq FROM chunks WHERE recording_id = ? AND t1 >= ? ORDER BY t1, seq LIMIT 1"));
+        if (!q.exec({recordingId, t0})) {
+            fail(error, q.error());
+            return std::nullopt;
+        }
+        if (!q.next())
+            return out; // the recording ends before t0
+        first = q.value(0).toLongLong();
+    }
+    const auto schema = engineOf(m_db).schemaState(m_db, error);
+    if (!schema)
         return std::nullopt;
-    }
-    ChunkCheck check(recordingId, error);
-    if (!(t0 > rec->tFirst))
-        check.expectFirst(0); // from the start: a missing first chunk is damage too
-    bool stoppedEarly = false;
-    while (q.next()) {
-        const double c0 = q.value(1).toDouble(), c1 = q.value(2).toDouble();
-        if (!check.follows(q.value(0).toLongLong(), c0))
-            return std::nullopt;
-        if (c0 > t1) {
-            stoppedEarly = true;
-            break;
-        }
-        const auto n = static_cast<std::size_t>(q.value(3).toLongLong());
-        const QByteArray data = q.value(4).toByteArray();
-        if (!check.take(q.value(0).toLongLong(), c0, c1, data, q.value(5).toByteArray()))
-            return std::nullopt;
-        const bool whole = c0 >= t0 && c1 <= t1;
-        auto [from, to] = whole ? std::pair<std::size_t, std::size_t>{0, n} : chunk::timeRange(data, n, t0, t1);
-        if (spans && to > from) {
-            if (whole) {
-                spans->push_back({c0, c1, qint64(n)});
-            } else { // the two chunks a range cuts: their times at the cut
-                SampleBlock times;
-                chunk::appendRange(data, n, rec->stored, kTimeChannel, from, to, times);
-                if (!times.t.empty())
-                    spans->push_back({times.t.front(), times.t.back(), qint64(times.t.size())});
+
+    // The caller sees `out` only once every digest has passed: the helper may check them.
+    ChunkCheck check(recordingId, error, true, rec->chunks >= kParallelDigestChunks);
+    if (fromStart)
+        check.expectFirst(0); // a missing first chunk is damage too
+    // What is checked of a chunk: the columns taken (of one the range cuts, its times too), by
+    // their own digests where the chunk has them, else the whole chunk by its digest.
+    const int columns = chunk::columnCount(rec->stored);
+    const std::vector<int> cutColumns = chunk::columnsOf(want | kTimeChannel, rec->stored);
+    const std::vector<Destination> whole = destinations(out, want, rec->stored);
+    bool good = true, stoppedEarly = false;
+    QString dbError;
+    const bool scanned = engineOf(m_db).scanChunks(
+        m_db, recordingId, first, schema->version >= 3,
+        [&](const ChunkRow &row) {
+            if (!check.follows(row.seq, row.t0))
+                return good = false;
+            if (row.t0 > t1) {
+                stoppedEarly = true;
+                return false;
             }
-        }
-        if (!chunk::appendRange(data, n, rec->stored, want, from, to, out)) {
-            fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
-                            .arg(recordingId)
-                            .arg(q.value(0).toLongLong()));
-            return std::nullopt;
-        }
-    }
-    if (!check.end(q.query(), !stoppedEarly, rec->chunks, rec->tLast))
+            const auto n = static_cast<std::size_t>(row.n);
+            const bool all = row.t0 >= t0 && row.t1 <= t1;
+            auto [from, to] = all ? std::pair<std::size_t, std::size_t>{0, n} : chunk::timeRange(row.data, n, t0, t1);
+            if (spans && to > from) {
+                if (all) {
+                    spans->push_back({row.t0, row.t1, row.n});
+                } else { // the two chunks a range cuts: their times at the cut
+                    SampleBlock times;
+                    chunk::appendRange(row.data, n, rec->stored, kTimeChannel, from, to, times);
+                    if (!times.t.empty())
+                        spans->push_back({times.t.front(), times.t.back(), qint64(times.t.size())});
+                }
+            }
+            const auto column = qsizetype(8 * n);
+            const bool perColumn = row.columnDigests.size() == 32 * columns && row.data.size() == column * columns;
+            // A whole chunk's columns are checked where they land (the bytes are the same on a
+            // little-endian host); an array about to grow past its room would move them, so the
+            // checks queued so far finish first.
+            const bool inPlace = perColumn && all && Q_BYTE_ORDER == Q_LITTLE_ENDIAN;
+            std::vector<std::size_t> at;
+            if (inPlace) {
+                for (const auto &d : whole) {
+                    if (d.size() + n > d.capacity())
+                        check.digests().finish();
+                    at.push_back(d.size());
+                }
+            }
+            if (!chunk::appendRange(row.data, n, rec->stored, want, from, to, out)) {
+                fail(error, tr("recording %1: chunk %2 is damaged (its size does not match its sample count)")
+                                .arg(recordingId)
+                                .arg(row.seq));
+                return good = false;
+            }
+            if (inPlace) {
+                for (std::size_t k = 0; k < whole.size(); ++k)
+                    check.digests().add(row.seq, row.t0, row.t1, whole[k].bytes(at[k], n),
+                                        row.columnDigests.sliced(32 * whole[k].column, 32));
+            } else if (perColumn) {
+                for (int k : cutColumns)
+                    check.digests().checkNow(row.seq, row.t0, row.t1, row.data.sliced(column * k, column),
+                                             row.columnDigests.sliced(32 * k, 32));
+            } else { // a chunk from before schema version 3: all of it, from a copy the helper may keep
+                const QByteArray copy = row.data.toByteArray();
+                check.digests().add(row.seq, row.t0, row.t1, copy, row.digest, copy);
+            }
+            return good = check.taken(row.seq, row.t1);
+        },
+        &dbError);
+    if (!good || !check.end(scanned ? QString() : dbError, !stoppedEarly, rec->chunks, rec->tLast))
         return std::nullopt;
     return out;
 }
@@ -395,15 +506,26 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
         return fail(error, stored.error().isEmpty() ? tr("no recording with id %1").arg(recordingId) : stored.error());
     const QString expected = stored.value(0).toString();
     const bool open = stored.value(1).toString() == keyword(RecordingStatus::Recording);
-    Statement q(m_db, QStringLiteral("SELECT seq, sha256, data, t0, t1 FROM chunks WHERE recording_id = ? ORDER BY seq"));
+    const auto rec = info(m_db, recordingId, error);
+    if (!rec)
+        return false;
+    Statement q(m_db, QStringLiteral("SELECT seq, sha256, data, t0, t1, n, column_sha256 FROM chunks WHERE recording_id = ? "
+                                     "ORDER BY seq"));
     if (!q.exec({recordingId}))
         return fail(error, q.error());
     QCryptographicHash content(QCryptographicHash::Sha256);
     ChunkCheck check(recordingId, error, false);
     while (q.next()) {
-        const QByteArray digest = q.value(1).toByteArray();
-        if (!check.take(q.value(0).toLongLong(), q.value(3).toDouble(), q.value(4).toDouble(), q.value(2).toByteArray(), digest))
+        const QByteArray digest = q.value(1).toByteArray(), data = q.value(2).toByteArray();
+        const qint64 seq = q.value(0).toLongLong();
+        if (!check.take(seq, q.value(3).toDouble(), q.value(4).toDouble(), data, digest))
             return false;
+        // The per-column digests a read of a few channels relies on agree with the chunk.
+        const QByteArray columns = q.value(6).toByteArray();
+        if (!q.value(6).isNull() && chunk::columnDigests(data, std::size_t(q.value(5).toLongLong()), rec->stored) != columns)
+            return fail(error, tr("recording %1 is damaged: the column digests of chunk %2 (%3 s to %4 s) do not match its "
+                                  "samples")
+                                   .arg(recordingId).arg(seq).arg(q.value(3).toDouble(), 0, 'f', 3).arg(q.value(4).toDouble(), 0, 'f', 3));
         content.addData(digest);
     }
     if (q.query().lastError().isValid())

@@ -64,7 +64,8 @@ public:
         const QByteArray data = chunk::encode(b, from, n, m_stored);
         const QByteArray digest = platform::sha256(data);
         const double t0 = b.t[from], t1 = b.t[from + n - 1];
-        if (!m_insertChunk.exec({m_id, m_seq, t0, t1, static_cast<qint64>(n), digest, data}))
+        if (!m_insertChunk.exec({m_id, m_seq, t0, t1, static_cast<qint64>(n), digest, chunk::columnDigests(data, n, m_stored),
+                                 data}))
             return fail(error, m_insertChunk.error());
         Group leaf;
         leaf.firstSeq = leaf.lastSeq = m_seq;
@@ -149,8 +150,8 @@ private:
     qint64 m_seq = 0;
     bool m_lockedOut = false;
     Group m_groups[kPyramidLevels];
-    Statement m_insertChunk{m_db, QStringLiteral("INSERT INTO chunks(recording_id, seq, t0, t1, n, sha256, data) "
-                                                 "VALUES(?, ?, ?, ?, ?, ?, ?)")};
+    Statement m_insertChunk{m_db, QStringLiteral("INSERT INTO chunks(recording_id, seq, t0, t1, n, sha256, column_sha256, "
+                                                 "data) VALUES(?, ?, ?, ?, ?, ?, ?, ?)")};
     Statement m_insertOverview{m_db, QStringLiteral("INSERT INTO overview(recording_id, level, first_seq, last_seq, t0, t1, "
                                                     "n, minmax) VALUES(?, ?, ?, ?, ?, ?, ?, ?)")};
     Statement m_updateRecording{m_db, QStringLiteral("UPDATE recordings SET sample_count = sample_count + ?, chunk_count = ?, "

@@ -210,7 +210,13 @@ QStringList version2()
     return out;
 }
 
-constexpr int kCurrentVersion = 2;
+// Version 3: each chunk also holds the SHA-256 of each of its columns (t, each value channel, the
+// counters), so a read checks exactly the bytes it takes: an Allan analysis of three channels hashes
+// three eighths of a chunk, not all of it (bench_stored_allan). NULL in a chunk written before: a
+// read then checks the whole chunk's digest, as it did.
+QStringList version3(const Engine &engine) { return {render("ALTER TABLE chunks ADD COLUMN column_sha256 ${blob}", engine)}; }
+
+constexpr int kCurrentVersion = 3;
 
 } // namespace
 
@@ -220,6 +226,7 @@ std::vector<Migration> migrations(const Engine &engine)
         {1, QStringLiteral("units, sessions and steps, chunked recordings with an overview pyramid, results, audit log"),
          version1(engine)},
         {2, QStringLiteral("campaigns: the session's template, each step's parameters, operator, reason and state"), version2()},
+        {3, QStringLiteral("a SHA-256 digest per chunk column, so a read checks only the channels it takes"), version3(engine)},
     };
     Q_ASSERT(steps.back().version == kCurrentVersion);
     return steps;

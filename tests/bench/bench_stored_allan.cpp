@@ -2,7 +2,8 @@
 // statistics alone and the numpy baseline (issue: ≤ 1.3× the statistics, ≥ 10× numpy):
 //   1. statistics alone: 3 accelerometer channels already in memory, rate → phase, OADEV at
 //      20 τ per decade with noise ID, EDF and 68 % intervals;
-//   2. the store read alone (the 3 channels, straight into their arrays);
+//   2. the store read alone (the 3 channels, straight into their arrays, each column checked
+//      against its SHA-256);
 //   3. `imulab-cli allan --db … --recording … --columns acc_x,acc_y,acc_z --estimators oadev
 //      --taus 20 --ci` as a process (read + statistics + CSV);
 //   4. the GUI's computation (computeAllanCurves: read + statistics + the IEEE 952 fit), against
@@ -77,22 +78,30 @@ int main(int argc, char **argv)
         return std::fprintf(stderr, "%s\n", qPrintable(error)), 1;
     const std::size_t n = block->acc[0].size();
     std::printf("%.1f h at %.0f Hz: %zu samples per channel, 3 accelerometer channels\n", hours, model.sampleRate, n);
-    // What every read now spends on checking each chunk against its SHA-256 (all channels' bytes).
+    // What the read checks: the SHA-256 of each column it takes (schema 3), 3 of a chunk's 8; and
+    // what checking whole chunks would cost instead, the fallback for chunks written before.
     qint64 blobBytes = 0;
     {
         store::Statement q(c->db(), QStringLiteral("SELECT sum(length(data)) FROM chunks WHERE recording_id = ?"));
         if (q.exec({id}) && q.next())
             blobBytes = q.value(0).toLongLong();
     }
-    const double digests = bestOf(3, [&] {
+    const double columnDigests = bestOf(3, [&] {
+        for (const auto &ch : block->acc)
+            for (std::size_t i = 0; i < ch.size(); i += 100)
+                platform::sha256(reinterpret_cast<const char *>(ch.data() + i), 8 * std::min<std::size_t>(100, ch.size() - i));
+    });
+    const double wholeDigests = bestOf(3, [&] {
         store::Statement q(c->db(), QStringLiteral("SELECT data FROM chunks WHERE recording_id = ?"));
         q.exec({id});
         QByteArray sink;
         while (q.next())
             sink = platform::sha256(q.value(0).toByteArray());
     });
-    std::printf("store read, 3 channels:                 %.3f s, of which the SHA-256 check of %.0f MB of chunks is at most %.3f s\n",
-                read, double(blobBytes) / 1e6, digests);
+    std::printf("store read, 3 channels:                 %.3f s; hashing the %.0f MB of columns it takes: %.3f s of CPU, "
+                "on a second thread\n",
+                read, double(3 * n * 8) / 1e6, columnDigests);
+    std::printf("  (whole chunks, %.0f MB, fetched and hashed: %.3f s)\n", double(blobBytes) / 1e6, wholeDigests);
 
     std::vector<std::vector<double>> phase(3);
     const double stats = bestOf(3, [&] {

@@ -5,12 +5,15 @@
 #include "store/Sql.h"
 
 #include <QCoreApplication>
+#include <QSqlDriver>
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLockFile>
 #include <QUrl>
+
+#include <sqlite3.h>
 
 namespace imulab::store::sqlite {
 
@@ -231,6 +234,48 @@ void SqliteEngine::closing(const QSqlDatabase &db, const QString &location, bool
 }
 
 QString SqliteEngine::beginWrite() const { return QStringLiteral("BEGIN IMMEDIATE"); }
+
+bool SqliteEngine::scanChunks(const QSqlDatabase &db, qint64 recordingId, qint64 fromSeq, bool columnDigests,
+                              const std::function<bool(const ChunkRow &)> &visit, QString *error) const
+{
+    const QVariant h = db.driver() ? db.driver()->handle() : QVariant();
+    sqlite3 *handle = h.isValid() && qstrcmp(h.typeName(), "sqlite3*") == 0 ? *static_cast<sqlite3 *const *>(h.constData())
+                                                                              : nullptr;
+    if (!handle)
+        return Engine::scanChunks(db, recordingId, fromSeq, columnDigests, visit, error);
+    // The same statement the generic scan runs, on the connection's own handle: sqlite3_column_blob
+    // points into SQLite's page cache, where Qt would copy each 6 KB row into a QByteArray first.
+    const QByteArray sql = QStringLiteral("SELECT seq, t0, t1, n, data, sha256, %1 FROM chunks WHERE recording_id = ?1 AND "
+                                          "seq >= ?2 ORDER BY seq")
+                               .arg(columnDigests ? QStringLiteral("column_sha256") : QStringLiteral("NULL"))
+                               .toUtf8();
+    sqlite3_stmt *raw = nullptr;
+    if (sqlite3_prepare_v2(handle, sql.constData(), int(sql.size()), &raw, nullptr) != SQLITE_OK) {
+        if (error)
+            *error = QString::fromUtf8(sqlite3_errmsg(handle));
+        sqlite3_finalize(raw);
+        return false;
+    }
+    const std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt *)> statement(raw, sqlite3_finalize);
+    sqlite3_bind_int64(raw, 1, recordingId);
+    sqlite3_bind_int64(raw, 2, fromSeq);
+    auto blob = [raw](int column) {
+        const auto *p = static_cast<const char *>(sqlite3_column_blob(raw, column));
+        return QByteArrayView(p, p ? sqlite3_column_bytes(raw, column) : 0);
+    };
+    int rc;
+    while ((rc = sqlite3_step(raw)) == SQLITE_ROW) {
+        if (!visit({sqlite3_column_int64(raw, 0), sqlite3_column_double(raw, 1), sqlite3_column_double(raw, 2),
+                    sqlite3_column_int64(raw, 3), blob(4), blob(5), blob(6)}))
+            return true;
+    }
+    if (rc != SQLITE_DONE) {
+        if (error)
+            *error = QString::fromUtf8(sqlite3_errmsg(handle));
+        return false;
+    }
+    return true;
+}
 
 bool SqliteEngine::isLockError(const QSqlError &e) const
 {

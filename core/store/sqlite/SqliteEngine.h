@@ -34,6 +34,9 @@ public:
     [[nodiscard]] QString beginWrite() const override;
     [[nodiscard]] bool isLockError(const QSqlError &e) const override;
 
+    bool scanChunks(const QSqlDatabase &db, qint64 recordingId, qint64 fromSeq, bool columnDigests,
+                    const std::function<bool(const ChunkRow &)> &visit, QString *error) const override;
+
     [[nodiscard]] QString columnType(Column type) const override;
     [[nodiscard]] QStringList refusal(const QString &name, const QString &table, Change change,
                                       const QString &message) const override;

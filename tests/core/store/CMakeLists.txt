@@ -7,6 +7,7 @@ imulab_add_test(tst_deletion tst_deletion.cpp)
 imulab_add_test(tst_recordingwriter tst_recordingwriter.cpp)
 imulab_add_test(tst_recordingcsv tst_recordingcsv.cpp)
 imulab_add_test(tst_sessiontransfer tst_sessiontransfer.cpp)
+imulab_add_test(tst_digestcheck tst_digestcheck.cpp)
 
 # A child process that records into a database, to be killed (crash test) or starved of disk (full-disk test).
 qt_add_executable(store_test_child ${CMAKE_CURRENT_SOURCE_DIR}/store_test_child.cpp)

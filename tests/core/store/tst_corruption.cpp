@@ -45,6 +45,53 @@ class TestCorruption : public QObject
         const qsizetype at = bytes.indexOf(middle);
         return {bytes, at >= 0 && bytes.indexOf(middle, at + 1) < 0 ? at : -1};
     }
+    /// A copy of the lab in which chunk 100's samples of channel `channel` (a value channel index)
+    /// have one byte flipped; with `withoutColumnDigests`, every chunk first loses its per-column
+    /// digests, as a chunk written before schema version 3 has none.
+    QString columnFlippedCopy(const QString &name, int channel, bool withoutColumnDigests = false)
+    {
+        const QString copy = path(name);
+        QFile::remove(copy);
+        if (!QFile::copy(m_lab, copy))
+            return {};
+        QByteArray blob;
+        qint64 n = 0;
+        {
+            QString error;
+            store::OpenOptions o;
+            o.create = false;
+            auto c = store::Connection::open(copy, o, &error);
+            if (!c)
+                return {};
+            store::Statement q(c->db(), QStringLiteral("SELECT data, n FROM chunks WHERE recording_id = 1 AND seq = 100"));
+            if (!q.exec() || !q.next())
+                return {};
+            blob = q.value(0).toByteArray();
+            n = q.value(1).toLongLong();
+            if (withoutColumnDigests) {
+                for (const char *sql : {"DROP TRIGGER chunks_immutable", "UPDATE chunks SET column_sha256 = NULL"}) {
+                    store::Statement raw(c->db(), QLatin1String(sql));
+                    if (!raw.exec())
+                        return {};
+                }
+            }
+        }
+        // The layout: t, then the value channels (the six of a motion recording here), then the counters.
+        const qsizetype column = 8 * n, start = column * (1 + channel);
+        QFile f(copy);
+        if (!f.open(QIODevice::ReadWrite))
+            return {};
+        QByteArray bytes = f.readAll();
+        const QByteArray window = blob.mid(start, 64);
+        const qsizetype at = bytes.indexOf(window);
+        if (at < 0 || bytes.indexOf(window, at + 1) >= 0)
+            return {};
+        bytes[at + 3] = char(bytes[at + 3] ^ 0x10);
+        f.seek(0);
+        f.write(bytes);
+        return copy;
+    }
+
     /// A copy of the lab with one byte flipped in the middle of chunk 100's samples.
     QString flippedCopy()
     {
@@ -138,6 +185,93 @@ private Q_SLOTS:
                 QCOMPARE(head->size(), std::size_t(5001));
             }
         }
+    }
+
+    void aDamagedChannelFailsEveryReadThatTakesIt()
+    {
+        // gyro_x of chunk 100 damaged: a read of the accelerometers takes none of its bytes and
+        // reads exactly what was written; a read of gyro_x, the check and the CLI refuse.
+        const QString copy = columnFlippedCopy(QStringLiteral("gyro.sqlite"), 3);
+        QVERIFY2(!copy.isEmpty(), "could not damage the copy");
+        QString error;
+        store::OpenOptions o;
+        o.create = o.migrate = o.recover = false;
+        auto good = store::Connection::open(m_lab, o, &error);
+        auto c = store::Connection::open(copy, o, &error);
+        QVERIFY2(c && good, qPrintable(error));
+        const store::RecordingReader reader(c->db());
+        const auto acc = reader.readAll(1, &error, kAccChannels);
+        QVERIFY2(acc, qPrintable(error));
+        QCOMPARE(acc->acc, store::RecordingReader(good->db()).readAll(1, &error, kAccChannels)->acc);
+        QVERIFY(!reader.readAll(1, &error, valueChannelBit(3)));
+        QVERIFY2(error.contains(QLatin1String("100.000 s to 100.990 s")) && error.contains(QLatin1String("SHA-256")),
+                 qPrintable(error));
+        QVERIFY(!reader.read(1, 100.5, 101.5, &error, valueChannelBit(3))); // a range that cuts the chunk
+        QVERIFY(!reader.verify(1, &error));
+        QCOMPARE(runCli({"db", "check", "--db", copy}).code, 1);
+        const auto r = runCli({"allan", "--recording", "1", "--columns", "gyro_x", "-o", path(QStringLiteral("gyro.csv")), "--db", copy});
+        QCOMPARE(r.code, 1);
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("gyro.csv"))));
+    }
+
+    void aChunkWithoutColumnDigestsIsCheckedWhole()
+    {
+        // As a chunk written before schema version 3: a read of any channel checks the whole chunk,
+        // so damage in the gyroscopes fails a read of the accelerometers too; undamaged, it reads as
+        // the original does.
+        const QString copy = columnFlippedCopy(QStringLiteral("old-gyro.sqlite"), 3, true);
+        QVERIFY2(!copy.isEmpty(), "could not damage the copy");
+        QString error;
+        store::OpenOptions o;
+        o.create = o.migrate = o.recover = false;
+        auto c = store::Connection::open(copy, o, &error);
+        QVERIFY2(c, qPrintable(error));
+        QVERIFY(!store::RecordingReader(c->db()).readAll(1, &error, kAccChannels));
+        QVERIFY2(error.contains(QLatin1String("100.000 s to 100.990 s")), qPrintable(error));
+
+        const QString undamaged = path(QStringLiteral("old.sqlite"));
+        QFile::remove(undamaged);
+        QVERIFY(QFile::copy(m_lab, undamaged));
+        {
+            auto w = store::Connection::open(undamaged, {}, &error);
+            QVERIFY2(w, qPrintable(error));
+            for (const char *sql : {"DROP TRIGGER chunks_immutable", "UPDATE chunks SET column_sha256 = NULL"})
+                QVERIFY(store::Statement(w->db(), QLatin1String(sql)).exec());
+        }
+        auto old = store::Connection::open(undamaged, o, &error);
+        auto good = store::Connection::open(m_lab, o, &error);
+        QVERIFY2(old && good, qPrintable(error));
+        const auto a = store::RecordingReader(old->db()).readAll(1, &error);
+        QVERIFY2(a, qPrintable(error));
+        const auto b = store::RecordingReader(good->db()).readAll(1, &error);
+        QCOMPARE(a->t, b->t);
+        QCOMPARE(a->acc, b->acc);
+        QCOMPARE(a->gyro, b->gyro);
+        QCOMPARE(a->counter, b->counter);
+    }
+
+    void damagedColumnDigestsFailTheRead()
+    {
+        const QString copy = path(QStringLiteral("digests.sqlite"));
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(m_lab, copy));
+        QString error;
+        {
+            auto w = store::Connection::open(copy, {}, &error);
+            QVERIFY2(w, qPrintable(error));
+            for (const char *sql : {"DROP TRIGGER chunks_immutable",
+                                    "UPDATE chunks SET column_sha256 = zeroblob(length(column_sha256)) WHERE seq = 100"})
+                QVERIFY(store::Statement(w->db(), QLatin1String(sql)).exec());
+        }
+        store::OpenOptions o;
+        o.create = o.migrate = o.recover = false;
+        auto c = store::Connection::open(copy, o, &error);
+        QVERIFY2(c, qPrintable(error));
+        const store::RecordingReader reader(c->db());
+        QVERIFY(!reader.readAll(1, &error, kAccChannels));
+        QVERIFY2(error.contains(QLatin1String("chunk 100")), qPrintable(error));
+        QVERIFY(!reader.verify(1, &error));
+        QVERIFY2(error.contains(QLatin1String("column digests")), qPrintable(error));
     }
 
     void aMissingChunkIsNamedWithItsSpan()
