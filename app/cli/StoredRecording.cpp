@@ -30,15 +30,18 @@ StoredRecording loadStoredRecording(const QCommandLineParser &p, ChannelMask wan
     if (!QFileInfo::exists(db))
         throw Failure{tr("%1: no such lab database").arg(db)};
     // Open the file first: an error about it names it once, not after "recording N in FILE" again.
+    // As store::readRecording opens it: never created or migrated; a file this user may write has a
+    // dead writer's recording recovered first, one it may not is read as it is.
     QString why;
-    store::OpenOptions readOnly;
-    readOnly.create = readOnly.migrate = readOnly.recover = false;
-    const auto c = store::Connection::open(db, readOnly, &why);
+    store::OpenOptions o;
+    o.create = o.migrate = false;
+    o.readOnly = !QFileInfo(db).isWritable();
+    const auto c = store::Connection::open(db, o, &why);
     if (!c)
         throw Failure{why};
     StoredRecording r;
     r.description = tr("recording %1 in %2").arg(id).arg(db);
-    auto samples = store::readRecording(db, id, &why, &r.sampleRate, want, &r.spans);
+    auto samples = store::readRecording(*c, id, &why, &r.sampleRate, want, &r.spans);
     if (!samples)
         throw Failure{QStringLiteral("%1: %2").arg(r.description, why)};
     r.samples = std::move(*samples);

@@ -547,19 +547,27 @@ std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 rec
     auto c = Connection::open(databasePath, o, error);
     if (!c)
         return std::nullopt;
+    return readRecording(*c, recordingId, error, sampleRate, want, spans, t0, t1);
+}
+
+std::optional<SampleBlock> readRecording(const Connection &c, qint64 recordingId, QString *error, double *sampleRate,
+                                         ChannelMask want, std::vector<ReadSpan> *spans, double t0, double t1)
+{
     QString e;
-    const auto r = RecordingRepository(c->db(), defaultActor()).byId(recordingId, &e);
+    const auto r = RecordingRepository(c.db(), defaultActor()).byId(recordingId, &e);
     if (!r) {
-        fail(error, e.isEmpty() ? tr("%1: no recording with id %2").arg(databasePath).arg(recordingId) : e);
+        fail(error, e.isEmpty() ? tr("%1: no recording with id %2").arg(c.path()).arg(recordingId) : e);
         return std::nullopt;
     }
     if (r->status == RecordingStatus::Recording) {
-        fail(error, tr("%1: recording %2 is still being written").arg(databasePath).arg(recordingId));
+        fail(error, tr("%1: recording %2 is still being written").arg(c.path()).arg(recordingId));
         return std::nullopt;
     }
     if (sampleRate)
         *sampleRate = r->sampleRate;
-    return RecordingReader(c->db()).read(recordingId, t0, t1, error, want, spans);
+    if (spans)
+        spans->reserve(std::size_t(std::max<qint64>(0, r->chunkCount)));
+    return RecordingReader(c.db()).read(recordingId, t0, t1, error, want, spans);
 }
 
 } // namespace imulab::store

@@ -84,5 +84,11 @@ std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 rec
                                          std::vector<ReadSpan> *spans = nullptr,
                                          double t0 = -std::numeric_limits<double>::infinity(),
                                          double t1 = std::numeric_limits<double>::infinity());
+/// The same on a connection already open.
+std::optional<SampleBlock> readRecording(const Connection &connection, qint64 recordingId, QString *error,
+                                         double *sampleRate = nullptr, ChannelMask want = RecordingReader::kEverything,
+                                         std::vector<ReadSpan> *spans = nullptr,
+                                         double t0 = -std::numeric_limits<double>::infinity(),
+                                         double t1 = std::numeric_limits<double>::infinity());
 
 } // namespace imulab::store

@@ -26,6 +26,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -104,24 +105,23 @@ int main(int argc, char **argv)
     std::printf("  (whole chunks, %.0f MB, fetched and hashed: %.3f s)\n", double(blobBytes) / 1e6, wholeDigests);
 
     std::vector<std::vector<double>> phase(3);
-    const double stats = bestOf(3, [&] {
+    auto statsAlone = [&] {
         for (int k = 0; k < 3; ++k) {
             phase[std::size_t(k)].reserve(n + 1);
             phase[std::size_t(k)].assign(block->acc[std::size_t(k)].begin(), block->acc[std::size_t(k)].end());
             allan::rateToPhaseInPlace(phase[std::size_t(k)], tau0);
             allan::analyzePhase(phase[std::size_t(k)], tau0, options());
         }
-    });
-    const double statsAndFit = bestOf(3, [&] {
+    };
+    auto statsWithFit = [&] {
         for (int k = 0; k < 3; ++k) {
             auto &y = phase[std::size_t(k)];
             y.assign(block->acc[std::size_t(k)].begin(), block->acc[std::size_t(k)].end());
             allan::rateToPhaseInPlace(y, tau0);
             allan::fitNoiseModel(allan::analyzePhase(y, tau0, options()).rows);
         }
-    });
-
-    const double cli = bestOf(3, [&] {
+    };
+    auto cliRun = [&] {
         QProcess p;
         p.start(QStringLiteral(IMULAB_CLI_PATH),
                 {QStringLiteral("allan"), QStringLiteral("--db"), path, QStringLiteral("--recording"), QString::number(id),
@@ -130,18 +130,34 @@ int main(int argc, char **argv)
                  QStringLiteral("-o"), tmp.path() + QStringLiteral("/allan.csv")});
         if (!p.waitForFinished(600000) || p.exitCode() != 0)
             std::fprintf(stderr, "imulab-cli failed: %s\n", p.readAllStandardError().constData());
-    });
-
+    };
     procedure::AllanJob::Request request;
     request.databasePath = path;
     request.recordingId = id;
     request.columns = {QStringLiteral("acc_x"), QStringLiteral("acc_y"), QStringLiteral("acc_z")};
-    const double gui = bestOf(3, [&] {
+    auto guiRun = [&] {
         QString e;
         const auto r = procedure::computeAllanCurves(request, {}, &e);
         if (!r || r->curves.size() != 3)
             std::fprintf(stderr, "GUI computation failed: %s\n", qPrintable(e));
-    });
+    };
+
+    // A shared VM's speed drifts by 10-20 % over a minute: each round times the four side by side,
+    // and the ratios are taken within a round (their median, and the best of each time).
+    constexpr int kRounds = 7;
+    std::vector<double> cliRatio, guiRatio;
+    double stats = 1e300, statsAndFit = 1e300, cli = 1e300, gui = 1e300;
+    for (int r = 0; r < kRounds; ++r) {
+        const double s0 = bestOf(1, statsAlone), c0 = bestOf(1, cliRun), f0 = bestOf(1, statsWithFit), g0 = bestOf(1, guiRun);
+        cliRatio.push_back(c0 / s0);
+        guiRatio.push_back(g0 / f0);
+        stats = std::min(stats, s0);
+        cli = std::min(cli, c0);
+        statsAndFit = std::min(statsAndFit, f0);
+        gui = std::min(gui, g0);
+    }
+    std::sort(cliRatio.begin(), cliRatio.end());
+    std::sort(guiRatio.begin(), guiRatio.end());
 
     // numpy on the same samples, in memory (the script times its own computation only).
     const QString raw = tmp.path() + QStringLiteral("/acc.f64");
@@ -167,10 +183,13 @@ int main(int argc, char **argv)
         std::printf("numpy baseline failed: %s\n", py.readAllStandardError().constData());
 
     std::printf("statistics alone (OADEV, 20/decade, CI): %.3f s\n", stats);
-    std::printf("imulab-cli allan from the store:         %.3f s = %.2f x the statistics (target <= 1.3)\n", cli, cli / stats);
+    std::printf("imulab-cli allan from the store:         %.3f s; per round %.2f x the statistics, median of %d "
+                "(%.2f to %.2f; target <= 1.3)\n",
+                cli, cliRatio[kRounds / 2], kRounds, cliRatio.front(), cliRatio.back());
     std::printf("statistics + IEEE 952 fit alone:          %.3f s\n", statsAndFit);
-    std::printf("GUI computation from the store (+ fit):   %.3f s = %.2f x statistics + fit (target <= 1.3)\n", gui,
-                gui / statsAndFit);
+    std::printf("GUI computation from the store (+ fit):   %.3f s; per round %.2f x statistics + fit, median "
+                "(%.2f to %.2f; target <= 1.3)\n",
+                gui, guiRatio[kRounds / 2], guiRatio.front(), guiRatio.back());
     if (numpy > 0)
         std::printf("numpy OADEV in memory, no intervals:     %.3f s: the CLI end to end is %.1f x faster, the GUI %.1f x "
                     "(target >= 10)\n",
