@@ -36,6 +36,9 @@ QString details()
               "  step ID N start|done|fail|skip [--reason TEXT]\n"
               "                                   move step N; a skip, a failure, a redo and an out-of-order start "
               "need a reason\n"
+              "  step ID N continue | restart --reason TEXT\n"
+              "                                   after a static recording was interrupted: record the time still "
+              "missing and analyse the recordings joined (the gaps stated), or record it all again\n"
               "  step ID N set --param KEY=VALUE...\n"
               "                                   change a pending step's parameters (SI; VALUE is JSON or text)\n"
               "  edit ID add N KIND | remove N | move N M\n"
@@ -266,11 +269,11 @@ int runStep(const QCommandLineParser &p, const Messages &messages)
 {
     const QStringList args = arguments(p);
     if (args.size() != 3)
-        throw Failure::usage(tr("campaign step ID N start|done|fail|skip|set [--reason TEXT] [--param KEY=VALUE]"));
+        throw Failure::usage(tr("campaign step ID N start|done|fail|skip|set|continue|restart [--reason TEXT] [--param KEY=VALUE]"));
     const int position = stepNumber(args[1]);
     const QString action = args[2];
-    if (!QStringList{"start", "done", "fail", "skip", "set"}.contains(action))
-        throw Failure::usage(tr("'%1' is not start, done, fail, skip or set").arg(action));
+    if (!QStringList{"start", "done", "fail", "skip", "set", "continue", "restart"}.contains(action))
+        throw Failure::usage(tr("'%1' is not start, done, fail, skip, set, continue or restart").arg(action));
     const auto db = storecli::open(p, messages);
     auto c = openCampaign(*db, sessionArgument(p), actorOf(p));
     if (action == QLatin1String("set")) {
@@ -289,6 +292,23 @@ int runStep(const QCommandLineParser &p, const Messages &messages)
     }
     const QString reason = p.value(QStringLiteral("reason"));
     QString error;
+    if (action == QLatin1String("continue") || action == QLatin1String("restart")) {
+        const auto cut = c.interruption(position);
+        const bool chosen = action == QLatin1String("continue") ? c.continueAfterInterruption(position, &error)
+                                                                : c.restartAfterInterruption(position, reason, &error);
+        if (!chosen)
+            throw Failure{error};
+        const auto plan = c.staticPlan(position, &error);
+        messages.say(action == QLatin1String("continue")
+                         ? tr("step %1 goes on after recording %2: %3 still to record, analysed joined with what was kept")
+                               .arg(position)
+                               .arg(cut->recording.id)
+                               .arg(formatSeconds(plan ? plan->remainingSeconds : 0))
+                         : tr("step %1 records again from the start; recording %2 stays with the step, left out of its analysis")
+                               .arg(position)
+                               .arg(cut->recording.id));
+        return Ok;
+    }
     const bool moved = action == QLatin1String("start") ? c.start(position, reason, &error)
                        : action == QLatin1String("done") ? c.finish(position, &error)
                        : action == QLatin1String("fail") ? c.fail(position, reason, &error)
@@ -364,6 +384,13 @@ int runRun(const QCommandLineParser &p, Messages &messages)
                              .arg(procedure::stepTitle(s.kind)));
             continue;
         }
+        if (const auto cut = c.interruption(s.position))
+            throw Failure{tr("step %1: recording %2 was interrupted after %3 of %4; choose 'campaign step %5 %1 continue' "
+                             "(record the rest, analysed joined) or 'campaign step %5 %1 restart --reason TEXT'")
+                              .arg(s.position)
+                              .arg(cut->recording.id)
+                              .arg(formatSeconds(cut->recordedSeconds), formatSeconds(cut->plannedSeconds))
+                              .arg(c.session().id)};
         // A step left running (the app or a run was stopped) goes on; the others start in order.
         if (s.status != store::StepStatus::Running && !c.start(s.position, p.value(QStringLiteral("reason")), &error))
             throw Failure{tr("step %1: %2").arg(s.position).arg(error)};

@@ -30,13 +30,8 @@ StoredRecording loadStoredRecording(const QCommandLineParser &p, ChannelMask wan
     if (!QFileInfo::exists(db))
         throw Failure{tr("%1: no such lab database").arg(db)};
     // Open the file first: an error about it names it once, not after "recording N in FILE" again.
-    // As store::readRecording opens it: never created or migrated; a file this user may write has a
-    // dead writer's recording recovered first, one it may not is read as it is.
     QString why;
-    store::OpenOptions o;
-    o.create = o.migrate = false;
-    o.readOnly = !QFileInfo(db).isWritable();
-    const auto c = store::Connection::open(db, o, &why);
+    const auto c = store::openForReading(db, &why);
     if (!c)
         throw Failure{why};
     StoredRecording r;

@@ -3,8 +3,11 @@
 #include "analysis/allan/ChannelAnalysis.h"
 #include "analysis/allan/TimeBase.h"
 #include "text/TextTable.h"
+#include "store/Database.h"
 #include "store/RecordingReader.h"
+#include "store/RecordingRepository.h"
 
+#include <QDateTime>
 #include <QMetaObject>
 
 #include <cmath>
@@ -23,8 +26,14 @@ std::optional<AllanCurves> computeAllanCurves(const AllanJob::Request &request,
     std::vector<std::pair<QString, std::vector<double>>> columns;
     std::vector<allan::TimeRun> runs;
     double nominalPeriod = 0;
-    const QString source = request.databasePath.isEmpty() ? request.path
-                                                          : QObject::tr("recording %1").arg(request.recordingId);
+    AllanCurves out;
+    QStringList names;
+    for (qint64 id : request.joined)
+        names << QString::number(id);
+    names << QString::number(request.recordingId);
+    const QString source = !request.databasePath.isEmpty() ? (request.joined.empty() ? QObject::tr("recording %1").arg(request.recordingId)
+                                                                                      : QObject::tr("recordings %1 joined").arg(names.join(QLatin1String(" + "))))
+                                                           : request.path;
     if (!request.databasePath.isEmpty()) {
         ChannelMask want = 0;
         std::vector<int> wanted;
@@ -37,20 +46,66 @@ std::optional<AllanCurves> computeAllanCurves(const AllanJob::Request &request,
         }
         // Only the channels asked for, each read straight into the array the analysis keeps; the
         // time base from the chunks' spans. Read-only, so it works on a read-only lab database too.
-        QString readError;
-        double rate = 0;
-        std::vector<store::ReadSpan> spans;
-        auto block = store::readRecording(request.databasePath, request.recordingId, &readError, &rate, want, &spans,
-                                          request.t0, request.t1);
-        if (!block)
-            return fail(readError);
-        if (wanted.empty() || block->values(wanted.front()).size() < 16)
+        // Joined recordings follow one another on the wall clock: each one's times are moved to
+        // where it started, so the time-base check sees (and counts) the gap between them.
+        std::vector<qint64> ids = request.joined;
+        ids.push_back(request.recordingId);
+        std::vector<SampleBlock> blocks;
+        QString openError;
+        const auto connection = store::openForReading(request.databasePath, &openError);
+        if (!connection)
+            return fail(openError);
+        QDateTime lastEnd;
+        double previousEnd = 0;
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+            const bool last = k + 1 == ids.size();
+            QString readError;
+            double rate = 0;
+            std::vector<store::ReadSpan> spans;
+            auto block = store::readRecording(*connection, ids[k], &readError, &rate, want, &spans,
+                                              last ? request.t0 : -std::numeric_limits<double>::infinity(),
+                                              last ? request.t1 : std::numeric_limits<double>::infinity());
+            if (!block)
+                return fail(readError);
+            nominalPeriod = rate > 0 ? 1.0 / rate : 0.0;
+            double shift = 0;
+            if (ids.size() > 1) {
+                // Each joined recording follows the one before by the wall-clock time between them
+                // (none for one made faster than real time, whose times end when it was stored).
+                const auto info = store::RecordingRepository(*connection, store::defaultActor()).byId(ids[k], &readError);
+                if (!info)
+                    return fail(readError);
+                const QDateTime started = QDateTime::fromString(info->startedAt, Qt::ISODateWithMs);
+                if (k > 0 && !spans.empty()) {
+                    const double gap = std::max(0.0, double(lastEnd.msecsTo(started)) / 1e3);
+                    shift = previousEnd + nominalPeriod + gap - spans.front().t0;
+                    out.joinGaps.push_back(gap);
+                }
+                lastEnd = QDateTime::fromString(info->endedAt, Qt::ISODateWithMs);
+                if (!spans.empty())
+                    previousEnd = spans.back().t1 + shift;
+                out.recordings.push_back(ids[k]);
+            }
+            for (const auto &s : spans)
+                runs.push_back({s.t0 + shift, s.t1 + shift, s.n});
+            blocks.push_back(std::move(*block));
+        }
+        if (wanted.empty())
             return fail(QObject::tr("%1: too few samples for an Allan deviation").arg(source));
-        nominalPeriod = rate > 0 ? 1.0 / rate : 0.0;
-        for (const auto &s : spans)
-            runs.push_back({s.t0, s.t1, s.n});
-        for (std::size_t i = 0; i < wanted.size(); ++i)
-            columns.emplace_back(request.columns[int(i)], std::move(block->values(wanted[i])));
+        for (std::size_t i = 0; i < wanted.size(); ++i) {
+            std::vector<double> values = std::move(blocks.front().values(wanted[i]));
+            if (blocks.size() > 1) {
+                std::size_t total = 0;
+                for (const auto &b : blocks)
+                    total += b.values(wanted[i]).size();
+                values.reserve(total + 1);
+                for (std::size_t k = 1; k < blocks.size(); ++k)
+                    values.insert(values.end(), blocks[k].values(wanted[i]).begin(), blocks[k].values(wanted[i]).end());
+            }
+            if (values.size() < 16)
+                return fail(QObject::tr("%1: too few samples for an Allan deviation").arg(source));
+            columns.emplace_back(request.columns[int(i)], std::move(values));
+        }
     } else {
         QString readError;
         // The time column gives τ0; it is looked up separately so a file without one fails clearly.
@@ -80,7 +135,6 @@ std::optional<AllanCurves> computeAllanCurves(const AllanJob::Request &request,
     if (!base)
         return fail(QStringLiteral("%1: %2").arg(source, why));
 
-    AllanCurves out;
     out.tau0 = base->tau0;
     out.gaps = base->gaps;
     out.warning = allan::gapWarning(source, *base);

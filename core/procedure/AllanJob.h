@@ -7,6 +7,8 @@
 #include <QThread>
 #include <QVector>
 
+#include <vector>
+
 #include <atomic>
 #include <limits>
 #include <memory>
@@ -21,6 +23,10 @@ struct AllanCurves
     double tau0 = 0;      ///< s
     long long gaps = 0;   ///< holes in the time base (allan::timeBase)
     QString warning;      ///< allan::gapWarning(), empty without gaps
+    /// A joined analysis (Request::joined): the recordings in the order analysed, and the wall-clock
+    /// seconds between the end of each and the start of the next, stated with the result.
+    std::vector<long long> recordings;
+    std::vector<double> joinGaps;
 };
 
 /// Reads a recording's channels and computes their OADEV curves, noise fits and bias-instability
@@ -38,6 +44,9 @@ public:
         /// acc_x … gyro_z.
         QString databasePath;
         qint64 recordingId = 0;
+        /// Recordings analysed before `recordingId`, joined in this order: a static step continued
+        /// after an interruption. Each whole; t0 and t1 apply to `recordingId` alone then.
+        std::vector<qint64> joined;
         double t0 = -std::numeric_limits<double>::infinity();
         double t1 = std::numeric_limits<double>::infinity();
         QStringList columns; ///< channels to analyse

@@ -58,6 +58,19 @@ std::optional<qint64> saveAllanResult(const QString &databasePath, qint64 record
                                     qint64(row.n)});
     }
     r.coefficients = {{QStringLiteral("curves"), list}};
+    if (computed.recordings.size() > 1) {
+        // A joined analysis states what it joined and the gaps between: its every input is named.
+        QJsonArray ids, gaps;
+        for (long long id : computed.recordings) {
+            ids.append(qint64(id));
+            if (id != recordingId)
+                r.inputs.push_back({qint64(id), {}});
+        }
+        for (double g : computed.joinGaps)
+            gaps.append(g);
+        r.parameters[QStringLiteral("joined_recordings")] = ids;
+        r.parameters[QStringLiteral("join_gaps_s")] = gaps;
+    }
     r.inputs.push_back({recordingId, {}});
     return storeStepResult(*c, r, supersedes, error);
 }

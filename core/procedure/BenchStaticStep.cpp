@@ -64,7 +64,14 @@ bool BenchStaticStep::start(Campaign &campaign, int position, QString *error)
     m_campaign = &campaign;
     m_position = position;
     m_warmup = s->parameters.value(QStringLiteral("warmup_s")).toDouble();
-    m_duration = s->parameters.value(QStringLiteral("duration_s")).toDouble();
+    // After an interruption the technician chose to continue: the warm-up again (the unit may have
+    // been off), then only the time still missing, the recordings so far joined in the analysis.
+    // Undecided, nothing starts.
+    const auto plan = campaign.staticPlan(position, error);
+    if (!plan)
+        return false;
+    m_joined = plan->joined;
+    m_duration = plan->remainingSeconds;
     if (!(m_duration > 0)) {
         *error = tr("step %1 plans no recording time (duration_s)").arg(position);
         return false;
@@ -147,6 +154,7 @@ void BenchStaticStep::recordingStopped(bool ok, const QString &message, qint64 r
     AllanJob::Request request;
     request.databasePath = m_db.path();
     request.recordingId = recordingId;
+    request.joined = m_joined;
     request.columns = QStringList{"acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z"};
     const store::Step *s = m_campaign->step(m_position);
     request.label = s && isAfterStep(s->kind) ? tr("after") : tr("before");

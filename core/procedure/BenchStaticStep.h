@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 class QTimer;
 
@@ -67,6 +68,7 @@ private:
     double m_warmup = 0, m_duration = 0; ///< s
     QElapsedTimer m_clock;               ///< since the phase began
     qint64 m_recordingId = 0;
+    std::vector<qint64> m_joined; ///< recordings before this one, analysed with it
     bool m_cancelled = false;
 };
 

@@ -1,6 +1,7 @@
 #include "procedure/Campaign.h"
 
 #include "store/Database.h"
+#include "units/Duration.h"
 #include "store/Keywords.h"
 #include "store/RecordingRepository.h"
 #include "store/ResultRepository.h"
@@ -242,6 +243,112 @@ bool Campaign::setState(int position, const QJsonObject &state, QString *error)
     if (!s)
         return false;
     return store::SessionRepository(*m_db, m_actor).setStepState(s->id, state, error) && reload(error);
+}
+
+namespace {
+
+std::vector<qint64> idsIn(const QJsonObject &state, const char *key)
+{
+    std::vector<qint64> out;
+    for (const auto &v : state.value(QLatin1String(key)).toArray())
+        out.push_back(qint64(v.toDouble()));
+    return out;
+}
+
+bool isStatic(StepKind k) { return k == StepKind::StaticAllan || k == StepKind::StaticAllanAfter; }
+
+/// Seconds of samples a recording holds.
+double recordedSeconds(const store::Recording &r)
+{
+    return r.tFirst && r.tLast && r.sampleRate > 0 ? *r.tLast - *r.tFirst + 1.0 / r.sampleRate : 0.0;
+}
+
+} // namespace
+
+std::optional<Campaign::Interruption> Campaign::interruption(int position) const
+{
+    const store::Step *s = step(position);
+    if (!s || !isStatic(s->kind) || s->status != StepStatus::Running)
+        return std::nullopt;
+    // This run's recordings only: a redo's earlier ones, which ended before it started, belong to
+    // the run it replaced. (Their start says less: one made faster than real time starts its span
+    // before it was stored.)
+    const QDateTime since = QDateTime::fromString(s->startedAt, Qt::ISODateWithMs);
+    std::optional<store::Recording> last;
+    for (const auto &r : recordings(position)) {
+        const QDateTime ended = QDateTime::fromString(r.endedAt, Qt::ISODateWithMs);
+        if (!since.isValid() || !ended.isValid() || ended >= since)
+            last = r;
+    }
+    if (!last || last->status != store::RecordingStatus::Interrupted)
+        return std::nullopt;
+    const auto joined = idsIn(s->state, "joined_recordings"), excluded = idsIn(s->state, "excluded_recordings");
+    const auto decided = [&](qint64 id) {
+        return std::find(joined.begin(), joined.end(), id) != joined.end() ||
+               std::find(excluded.begin(), excluded.end(), id) != excluded.end();
+    };
+    if (decided(last->id))
+        return std::nullopt;
+    Interruption i;
+    i.recording = *last;
+    i.plannedSeconds = s->parameters.value(QStringLiteral("duration_s")).toDouble();
+    i.recordedSeconds = s->state.value(QStringLiteral("recorded_s")).toDouble() + recordedSeconds(*last);
+    return i;
+}
+
+bool Campaign::continueAfterInterruption(int position, QString *error)
+{
+    const auto i = interruption(position);
+    if (!i)
+        return failWith(error, tr("step %1 has no interrupted recording to continue").arg(position));
+    QJsonObject state = step(position)->state;
+    QJsonArray joined = state.value(QStringLiteral("joined_recordings")).toArray();
+    joined.append(i->recording.id);
+    state[QStringLiteral("joined_recordings")] = joined;
+    state[QStringLiteral("recorded_s")] = i->recordedSeconds;
+    return setState(position, state, error);
+}
+
+bool Campaign::restartAfterInterruption(int position, const QString &reason, QString *error)
+{
+    const auto i = interruption(position);
+    if (!i)
+        return failWith(error, tr("step %1 has no interrupted recording to restart after").arg(position));
+    if (reason.trimmed().isEmpty())
+        return failWith(error, tr("restarting the recording of step %1 needs a reason").arg(position));
+    // What was joined so far is left out too: the step records its whole time again.
+    QJsonObject state = step(position)->state;
+    QJsonArray excluded = state.value(QStringLiteral("excluded_recordings")).toArray();
+    for (qint64 id : idsIn(state, "joined_recordings"))
+        excluded.append(id);
+    excluded.append(i->recording.id);
+    state[QStringLiteral("excluded_recordings")] = excluded;
+    state.remove(QStringLiteral("joined_recordings"));
+    state.remove(QStringLiteral("recorded_s"));
+    state[QStringLiteral("restart_reason")] = reason.trimmed();
+    return setState(position, state, error);
+}
+
+std::optional<Campaign::StaticPlan> Campaign::staticPlan(int position, QString *why) const
+{
+    const store::Step *s = step(position);
+    if (!s || !isStatic(s->kind)) {
+        failWith(why, tr("step %1 is not a static recording").arg(position));
+        return std::nullopt;
+    }
+    if (const auto i = interruption(position)) {
+        failWith(why, tr("the recording of step %1 (recording %2) was interrupted after %3 of %4: continue with a new "
+                         "recording or restart it first")
+                          .arg(position)
+                          .arg(i->recording.id)
+                          .arg(units::formatDuration(i->recordedSeconds), units::formatDuration(i->plannedSeconds)));
+        return std::nullopt;
+    }
+    StaticPlan plan;
+    plan.joined = idsIn(s->state, "joined_recordings");
+    plan.remainingSeconds = std::max(0.0, s->parameters.value(QStringLiteral("duration_s")).toDouble() -
+                                              s->state.value(QStringLiteral("recorded_s")).toDouble());
+    return plan;
 }
 
 std::vector<store::Recording> Campaign::recordings(int position, QString *error) const

@@ -63,6 +63,30 @@ public:
     /// Notes what the running step has done so far (for resume).
     bool setState(int position, const QJsonObject &state, QString *error);
 
+    /// A static recording step left running with its last recording interrupted (the app closed,
+    /// the power cut, a stop) and no choice made yet: on reopening the technician either continues
+    /// with a new recording of the time still missing (the step then has several, analysed joined,
+    /// the gaps between them stated) or restarts (the interrupted one stays linked to the step and is
+    /// left out of the analysis).
+    struct Interruption
+    {
+        store::Recording recording;
+        double recordedSeconds = 0; ///< of the step's planned recording, kept so far (joined ones included)
+        double plannedSeconds = 0;
+    };
+    [[nodiscard]] std::optional<Interruption> interruption(int position) const;
+    bool continueAfterInterruption(int position, QString *error);
+    bool restartAfterInterruption(int position, const QString &reason, QString *error);
+    /// What a static step's runner records and analyses, from its state: the recordings the next one
+    /// is joined to, and the seconds of the planned recording still to record.
+    struct StaticPlan
+    {
+        std::vector<qint64> joined;
+        double remainingSeconds = 0;
+    };
+    /// nullopt with why when an interruption waits for its choice.
+    [[nodiscard]] std::optional<StaticPlan> staticPlan(int position, QString *why) const;
+
     /// The recordings and the results a step produced, oldest first; superseded results included
     /// (Result::supersedes names what a newer one replaced).
     [[nodiscard]] std::vector<store::Recording> recordings(int position, QString *error = nullptr) const;

@@ -89,8 +89,13 @@ bool VirtualStepRunner::run(int position, const Progress &progress, QString *err
     case StepKind::Vibration: ok = runVibration(step, progress, error); break;
     case StepKind::Comparison: break;
     }
-    if (!ok || !m_campaign.reload(error))
+    // Read back what the run wrote, a stopped run's interrupted recording too.
+    QString reloadError;
+    const bool reloaded = m_campaign.reload(&reloadError);
+    if (!ok)
         return false;
+    if (!reloaded)
+        return failWith(error, reloadError);
     // The calibration store marks its step done itself; the others are finished here.
     if (m_campaign.step(position)->status == store::StepStatus::Running && !m_campaign.finish(position, error))
         return false;
@@ -262,8 +267,13 @@ bool VirtualStepRunner::runStatic(const store::Step &step, const Progress &progr
     const auto model = currentModel(m_campaign, m_options.preset, error);
     if (!model)
         return false;
+    const auto plan = m_campaign.staticPlan(step.position, error);
+    if (!plan)
+        return false;
+    // Continued after an interruption: a warm-up again, then the time still missing, joined to what
+    // was kept.
     const double warmup = step.parameters.value(QStringLiteral("warmup_s")).toDouble();
-    const double duration = step.parameters.value(QStringLiteral("duration_s")).toDouble(43200);
+    const double duration = plan->remainingSeconds;
     const auto face = sim::parseFace(step.parameters.value(QStringLiteral("face")).toString(QStringLiteral("+z")));
     if (!face)
         return failWith(error, tr("step %1: the face \"%2\" is not one of +x … -z").arg(step.position)
@@ -310,6 +320,7 @@ bool VirtualStepRunner::runStatic(const store::Step &step, const Progress &progr
     AllanJob::Request request;
     request.databasePath = m_db.path();
     request.recordingId = rec.id();
+    request.joined = plan->joined;
     request.columns = QStringList{"acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z"};
     request.label = isAfterStep(step.kind) ? tr("after") : tr("before");
     const auto curves = computeAllanCurves(

@@ -535,8 +535,7 @@ bool RecordingReader::verify(qint64 recordingId, QString *error) const
     return true;
 }
 
-std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error, double *sampleRate,
-                                         ChannelMask want, std::vector<ReadSpan> *spans, double t0, double t1)
+std::unique_ptr<Connection> openForReading(const QString &databasePath, QString *error)
 {
     OpenOptions o;
     o.create = false;
@@ -544,7 +543,13 @@ std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 rec
     // A file this user cannot write (a colleague's, an archive) is still read; one it can write
     // has a dead writer's recording recovered first, as every open does.
     o.readOnly = !QFileInfo(databasePath).isWritable();
-    auto c = Connection::open(databasePath, o, error);
+    return Connection::open(databasePath, o, error);
+}
+
+std::optional<SampleBlock> readRecording(const QString &databasePath, qint64 recordingId, QString *error, double *sampleRate,
+                                         ChannelMask want, std::vector<ReadSpan> *spans, double t0, double t1)
+{
+    const auto c = openForReading(databasePath, error);
     if (!c)
         return std::nullopt;
     return readRecording(*c, recordingId, error, sampleRate, want, spans, t0, t1);

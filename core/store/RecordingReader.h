@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -73,6 +74,10 @@ public:
 private:
     QSqlDatabase m_db;
 };
+
+/// A connection for reading the lab database at `databasePath`: never created or migrated; read-only
+/// when this user cannot write the file.
+std::unique_ptr<Connection> openForReading(const QString &databasePath, QString *error);
 
 /// A whole recording from the lab database at `databasePath`, read on a connection of its own: what
 /// a command given `--db FILE --recording ID` instead of a CSV file needs. The recording must not be

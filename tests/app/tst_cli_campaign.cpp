@@ -6,6 +6,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
 #include <QTest>
@@ -146,6 +147,46 @@ private Q_SLOTS:
         QCOMPARE(cli({"campaign", "run", id}).code, 2); // no --sim
         QCOMPARE(cli({"campaign", "run", id, "--sim", "paper", "--time-factor", "-1"}).code, 2);
         QCOMPARE(cli({"campaign", "show", "999"}).code, 1);
+    }
+
+    void anInterruptedStaticRecordingWaitsForContinueOrRestart()
+    {
+        // A run stopped (SIGTERM, as a shutdown does) in the middle of the static recording.
+        const QString id = cli({"campaign", "new", "--unit", "VIRT-2", "--template", "quick"}).lastLine();
+        QVERIFY(cli({"campaign", "step", id, "1", "skip", "--reason", "calibrated last week"}).code == 0);
+        QProcess run;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("XDG_DATA_HOME"), m_dir.filePath(QStringLiteral("home")));
+        run.setProcessEnvironment(env);
+        run.start(QStringLiteral(IMULAB_CLI_PATH), {"campaign", "run", id, "--sim", "paper", "--time-factor", "40", "--db",
+                                                    m_dir.filePath(QStringLiteral("lab.sqlite"))});
+        QString err;
+        QTRY_VERIFY_WITH_TIMEOUT((err += QString::fromUtf8(run.readAllStandardError())).contains(QLatin1String("static recording")),
+                                 60000);
+        QTest::qWait(3000); // some of the recording is kept
+        run.terminate();
+        QVERIFY(run.waitForFinished(30000));
+        QCOMPARE(show(id).value(QStringLiteral("steps")).toArray()[1].toObject().value(QStringLiteral("status")).toString(),
+                 QStringLiteral("running"));
+
+        // Nothing runs on until the choice is made; the message names both commands.
+        const Run refused = cli({"campaign", "run", id, "--sim", "paper", "--time-factor", "0"});
+        QCOMPARE(refused.code, 1);
+        QVERIFY2(refused.err.contains(QStringLiteral("interrupted")) &&
+                     refused.err.contains(QStringLiteral("campaign step %1 2 continue").arg(id)) &&
+                     refused.err.contains(QStringLiteral("restart --reason")),
+                 qPrintable(refused.err));
+        QCOMPARE(cli({"campaign", "step", id, "2", "restart"}).code, 1); // a restart needs a reason
+        const Run chosen = cli({"campaign", "step", id, "2", "continue"});
+        QVERIFY2(chosen.code == 0 && chosen.err.contains(QStringLiteral("still to record")), qPrintable(chosen.err));
+        QCOMPARE(cli({"campaign", "step", id, "2", "continue"}).code, 1); // nothing left to choose
+
+        const Run done = cli({"campaign", "run", id, "--sim", "paper", "--time-factor", "0"});
+        QVERIFY2(done.code == 0, qPrintable(done.err));
+        const QJsonObject step = show(id).value(QStringLiteral("steps")).toArray()[1].toObject();
+        QCOMPARE(step.value(QStringLiteral("status")).toString(), QStringLiteral("done"));
+        QCOMPARE(step.value(QStringLiteral("recordings")).toArray().size(), 2);
+        QCOMPARE(step.value(QStringLiteral("results")).toArray().size(), 1);
     }
 };
 

@@ -1,6 +1,7 @@
 // The campaign as a state machine on the lab database: the paper's order (an after step before the
 // vibration needs a reason), skips and failures with reasons, redo with superseded results, resume
-// from another connection, and a cancelled recording that stays visible as interrupted.
+// from another connection, and a cancelled recording that stays visible as interrupted until the
+// technician continues it (joined, the gap stated) or restarts it (with a reason).
 #include "procedure/Campaign.h"
 #include "procedure/VirtualStepRunner.h"
 #include "store/AuditLog.h"
@@ -171,28 +172,109 @@ private Q_SLOTS:
         QCOMPARE(reopened->enduranceCredited(), 1.0);
     }
 
-    void aStoppedRecordingIsInterruptedAndARerunAddsANewOne()
+    /// Quick campaign with step 2's static recording cut at about half of its time.
+    Campaign withAnInterruptedRecording()
     {
         Campaign c = make(QStringLiteral("quick"));
         QString error;
-        QVERIFY(c.skip(1, QStringLiteral("done last week"), &error));
-        QVERIFY(c.start(2, {}, &error));
+        if (!c.skip(1, QStringLiteral("done last week"), &error) || !c.start(2, {}, &error))
+            qFatal("%s", qPrintable(error));
         VirtualStepRunner runner(*m_c, c, unpaced());
-        QVERIFY(!runner.run(2, [](double f, const QString &) { return f < 0.5; }, &error));
+        if (runner.run(2, [](double f, const QString &) { return f < 0.5; }, &error))
+            qFatal("the run was not stopped");
+        return c;
+    }
+
+    void aStoppedRecordingIsInterruptedAndWaitsForAChoice()
+    {
+        Campaign c = withAnInterruptedRecording();
+        QString error;
         QCOMPARE(c.step(2)->status, StepStatus::Running);
-        auto recordings = c.recordings(2);
+        const auto recordings = c.recordings(2);
         QCOMPARE(recordings.size(), std::size_t(1));
         QCOMPARE(recordings[0].status, store::RecordingStatus::Interrupted);
         QVERIFY(recordings[0].sampleCount > 0);
         QVERIFY(!c.currentResult(2, store::ResultKind::Allan));
+        // Reopened elsewhere (a restart of the app): shown as interrupted, with what was kept.
+        auto again = Campaign::open(*m_c, c.session().id, QStringLiteral("tech"), &error);
+        QVERIFY2(again, qPrintable(error));
+        const auto i = again->interruption(2);
+        QVERIFY(i);
+        QCOMPARE(i->recording.id, recordings[0].id);
+        const double planned = c.step(2)->parameters.value(QStringLiteral("duration_s")).toDouble();
+        QCOMPARE(i->plannedSeconds, planned);
+        QVERIFY(i->recordedSeconds > 0.3 * planned && i->recordedSeconds < 0.7 * planned);
+        // Neither runs until the technician chooses.
+        VirtualStepRunner runner(*m_c, *again, unpaced());
+        QVERIFY(!runner.run(2, {}, &error));
+        QVERIFY2(error.contains(QLatin1String("interrupted")) && error.contains(QLatin1String("continue")) &&
+                     error.contains(QLatin1String("restart")),
+                 qPrintable(error));
+        QCOMPARE(again->recordings(2).size(), std::size_t(1));
+        QVERIFY(!again->restartAfterInterruption(2, QStringLiteral("  "), &error)); // a restart needs a reason
+        QVERIFY(!again->continueAfterInterruption(3, &error));
+    }
+
+    void aRestartRecordsTheWholeTimeAndAnalysesOnlyTheNewRecording()
+    {
+        Campaign c = withAnInterruptedRecording();
+        QString error;
+        QVERIFY2(c.restartAfterInterruption(2, QStringLiteral("power cut at 03:10"), &error), qPrintable(error));
+        QVERIFY(!c.interruption(2));
+        VirtualStepRunner runner(*m_c, c, unpaced());
         QVERIFY2(runner.run(2, {}, &error), qPrintable(error));
-        recordings = c.recordings(2);
+        const auto recordings = c.recordings(2);
         QCOMPARE(recordings.size(), std::size_t(2));
         QCOMPARE(recordings[1].status, store::RecordingStatus::Complete);
+        const double planned = c.step(2)->parameters.value(QStringLiteral("duration_s")).toDouble();
+        QCOMPARE(double(recordings[1].sampleCount), planned * recordings[1].sampleRate);
         const auto result = c.currentResult(2, store::ResultKind::Allan);
         QVERIFY(result);
         QCOMPARE(result->inputs.size(), std::size_t(1));
         QCOMPARE(result->inputs[0].recordingId, recordings[1].id); // the complete one, not the cut one
+        QVERIFY(!result->parameters.contains(QStringLiteral("joined_recordings")));
+        // The choice and its reason are in the audit log.
+        const auto entries = store::AuditLog(m_c->db(), {}).entries(QStringLiteral("step"), c.step(2)->id);
+        bool found = false;
+        for (const auto &e : entries)
+            found = found || (e.action == QLatin1String("state") &&
+                              e.details.value(QStringLiteral("restart_reason")).toString() == QLatin1String("power cut at 03:10"));
+        QVERIFY(found);
+    }
+
+    void aContinuedRecordingIsAnalysedJoinedWithTheGapStated()
+    {
+        Campaign c = withAnInterruptedRecording();
+        QString error;
+        const auto cut = c.interruption(2);
+        QVERIFY(cut);
+        QVERIFY2(c.continueAfterInterruption(2, &error), qPrintable(error));
+        QVERIFY(!c.interruption(2));
+        VirtualStepRunner runner(*m_c, c, unpaced());
+        QVERIFY2(runner.run(2, {}, &error), qPrintable(error));
+        QCOMPARE(c.step(2)->status, StepStatus::Done);
+        const auto recordings = c.recordings(2);
+        QCOMPARE(recordings.size(), std::size_t(2));
+        // The second records only the time still missing: together they hold the planned time.
+        const double planned = c.step(2)->parameters.value(QStringLiteral("duration_s")).toDouble();
+        const double rate = recordings[1].sampleRate;
+        QCOMPARE(double(recordings[0].sampleCount + recordings[1].sampleCount), planned * rate);
+        const auto result = c.currentResult(2, store::ResultKind::Allan);
+        QVERIFY(result);
+        QCOMPARE(result->inputs.size(), std::size_t(2));
+        const QJsonArray joined = result->parameters.value(QStringLiteral("joined_recordings")).toArray();
+        QCOMPARE(joined.size(), 2);
+        QCOMPARE(qint64(joined[0].toDouble()), recordings[0].id);
+        QCOMPARE(qint64(joined[1].toDouble()), recordings[1].id);
+        const QJsonArray gaps = result->parameters.value(QStringLiteral("join_gaps_s")).toArray();
+        QCOMPARE(gaps.size(), 1);
+        QVERIFY(gaps[0].toDouble() >= 0);
+        // The curves cover the joined samples: the longest τ reaches past what either alone allows.
+        const auto &curve = result->allanCurve;
+        double tauMax = 0;
+        for (const auto &p : curve)
+            tauMax = std::max(tauMax, p.tau);
+        QVERIFY(tauMax > 0.5 * planned * 0.1); // m up to N/10 (the 20-per-decade grid's stop ratio)
     }
 
     void aCustomCampaignChangesOnlyStepsThatHaveNotStarted()
