@@ -14,6 +14,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
@@ -348,6 +349,30 @@ private Q_SLOTS:
         QVERIFY(!page.campaign()->currentResult(2, store::ResultKind::Allan));
         QVERIFY2(page.lastMessage().contains(QStringLiteral("kept")), qPrintable(page.lastMessage()));
         b.device->disconnectDevice();
+
+        // Shown as interrupted, here and on a page opened later (a restart of the app): nothing runs
+        // on until the technician chooses.
+        auto *bar = child<QWidget>(page, "campaignInterruption");
+        QVERIFY(bar->isVisibleTo(&page));
+        QVERIFY2(child<QLabel>(page, "campaignInterruptionText")->text().contains(QStringLiteral("interrupted")),
+                 qPrintable(child<QLabel>(page, "campaignInterruptionText")->text()));
+        QVERIFY(!child<QPushButton>(page, "campaignNext")->isEnabled());
+        ui::CampaignPage reopened(&b.db);
+        reopened.openCampaign(b.session);
+        QVERIFY(child<QWidget>(reopened, "campaignInterruption")->isVisibleTo(&reopened));
+
+        // Continue: the rest is recorded (here on the virtual IMU, unpaced) and analysed joined.
+        child<QPushButton>(reopened, "campaignContinue")->click();
+        QVERIFY(!child<QWidget>(reopened, "campaignInterruption")->isVisibleTo(&reopened));
+        QVERIFY2(reopened.lastMessage().contains(QStringLiteral("still missing")), qPrintable(reopened.lastMessage()));
+        child<QDoubleSpinBox>(reopened, "campaignTimeFactor")->setValue(0);
+        QVERIFY(child<QPushButton>(reopened, "campaignNext")->isEnabled());
+        child<QPushButton>(reopened, "campaignNext")->click();
+        QTRY_VERIFY_WITH_TIMEOUT(statusOf(reopened, 2) == store::StepStatus::Done, 60000);
+        const auto result = reopened.campaign()->currentResult(2, store::ResultKind::Allan);
+        QVERIFY(result);
+        QCOMPARE(result->inputs.size(), std::size_t(2));
+        QCOMPARE(result->parameters.value(QStringLiteral("joined_recordings")).toArray().size(), 2);
     }
 };
 

@@ -7,6 +7,7 @@
 #include "procedure/BenchStaticStep.h"
 #include "procedure/CampaignRunJob.h"
 #include "procedure/CampaignTimeline.h"
+#include "procedure/InterruptionBar.h"
 #include "procedure/VirtualStepRunner.h"
 #include "store/Database.h"
 #include "store/ResultRepository.h"
@@ -169,6 +170,32 @@ void CampaignPage::buildLayout()
     column->addWidget(m_title);
     column->addWidget(m_summary);
     column->addWidget(m_times);
+    m_interruption = new InterruptionBar(this);
+    connect(m_interruption, &InterruptionBar::continueRequested, this, [this](int position) {
+        QString error;
+        if (!m_campaign || !m_campaign->continueAfterInterruption(position, &error))
+            return say(error, true);
+        const auto plan = m_campaign->staticPlan(position, &error);
+        say(tr("Step %1 goes on with a new recording of the %2 still missing.")
+                .arg(position)
+                .arg(units::formatDuration(plan ? plan->remainingSeconds : 0)));
+        reload();
+        m_database->notifyChanged();
+    });
+    connect(m_interruption, &InterruptionBar::restartRequested, this, [this](int position) {
+        const auto reason = askReason(tr("Restart the recording of step %1").arg(position),
+                                      tr("The whole planned time is recorded again; the interrupted recording stays with "
+                                         "the step, left out of its analysis."));
+        if (!reason || reason->isEmpty() || !m_campaign)
+            return;
+        QString error;
+        if (!m_campaign->restartAfterInterruption(position, *reason, &error))
+            return say(error, true);
+        say(tr("Step %1 records again from the start.").arg(position));
+        reload();
+        m_database->notifyChanged();
+    });
+    column->addWidget(m_interruption);
 
     // Running: the next step, all of them, cancel; the demo pace; progress.
     auto *runBox = new QGroupBox(tr("Run on the virtual IMU"), this);
@@ -420,6 +447,8 @@ void CampaignPage::refresh()
         times += tr(" · ETA at real time: %1 (local time)").arg(etaText(*p.eta));
     m_times->setText(times);
     m_timeline->fill(c);
+    const auto running = c.runningStep();
+    m_interruption->showFor(running.value_or(0), running ? c.interruption(*running) : std::nullopt);
     updateActions();
 }
 
@@ -490,8 +519,9 @@ void CampaignPage::updateActions()
     const auto next = m_campaign ? m_campaign->nextStep() : std::nullopt;
     const store::Step *n = next ? m_campaign->step(*next) : nullptr;
     const bool runnable = n && procedure::VirtualStepRunner::runs(n->kind);
-    m_next->setEnabled(writable && !running && runnable);
-    m_runAll->setEnabled(writable && !running && runnable);
+    const bool chooseFirst = m_interruption->isVisibleTo(this); // an interrupted recording waits for its choice
+    m_next->setEnabled(writable && !running && runnable && !chooseFirst);
+    m_runAll->setEnabled(writable && !running && runnable && !chooseFirst);
     if (!m_campaign)
         m_next->setText(tr("Run the next step"));
     else if (!n)

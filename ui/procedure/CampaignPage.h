@@ -26,6 +26,7 @@ class CampaignRunJob;
 namespace imulab::ui {
 
 class CampaignTimeline;
+class InterruptionBar;
 class DevicePanel;
 class RecordPanel;
 class LabDatabase;
@@ -141,6 +142,7 @@ private:
     QProgressBar *m_progress = nullptr;
     QLabel *m_runStatus = nullptr;
     CampaignTimeline *m_timeline = nullptr;
+    InterruptionBar *m_interruption = nullptr;
     QPushButton *m_skip = nullptr;
     QPushButton *m_redo = nullptr;
     QPushButton *m_fail = nullptr;
