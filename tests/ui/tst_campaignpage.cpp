@@ -6,6 +6,7 @@
 #include "devices/DeviceSettings.h"
 #include "devices/RecordPanel.h"
 #include "lab/LabDatabase.h"
+#include "calibration/CalibrationResultView.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignPage.h"
 #include "procedure/CampaignTimeline.h"
@@ -190,10 +191,26 @@ private Q_SLOTS:
             QCOMPARE(allan.count(), 1);
             QCOMPARE(allan.first().at(0).toLongLong(), page.timeline()->resultIds(staticRow).front());
             QCOMPARE(allan.first().at(1).toLongLong(), page.timeline()->recordingIds(staticRow).front());
-            // One on a calibration result shows its biases, with their unit.
+            // One on a calibration result opens it in its own window: every figure with its unit, as stored.
             Q_EMIT page.timeline()->cellDoubleClicked(sixRow, ui::CampaignTimeline::Results);
             QCOMPARE(allan.count(), 1);
-            QVERIFY2(page.lastMessage().contains(QStringLiteral(" mg")), qPrintable(page.lastMessage()));
+            auto *view = page.findChild<ui::CalibrationResultView *>(QStringLiteral("calibrationResultView"));
+            QVERIFY(view);
+            QVERIFY(view->isVisible());
+            const auto stored = page.campaign()->currentResult(1, store::ResultKind::Calibration);
+            QVERIFY(stored);
+            QVERIFY(view->windowTitle().contains(QString::number(stored->id)));
+            const QJsonArray bias = stored->coefficients.value(QStringLiteral("bias")).toArray();
+            const QStringList lines = view->tableText().split(QLatin1Char('\n'));
+            QCOMPARE(lines.value(1), QStringLiteral("Bias (on-axis, eq. 4)\t%1\t%2\t%3\tmg")
+                                         .arg(bias[0].toDouble() / 9.80665e-3, 0, 'f', 3)
+                                         .arg(bias[1].toDouble() / 9.80665e-3, 0, 'f', 3)
+                                         .arg(bias[2].toDouble() / 9.80665e-3, 0, 'f', 3));
+            QVERIFY(view->tableText().contains(QStringLiteral("Scale factor S = M_ii − 1")));
+            QVERIFY(view->tableText().contains(QStringLiteral("\t°/h")));
+            QVERIFY2(child<QLabel>(*view, "calibrationResultOrigin")->text().contains(QStringLiteral("DEMO")),
+                     qPrintable(child<QLabel>(*view, "calibrationResultOrigin")->text())); // made unpaced
+            view->close();
             shownBefore = child<QLabel>(page, "campaignSummary")->text();
         }
         // Reopening: a new database object and page on the same file come back to the same campaign.

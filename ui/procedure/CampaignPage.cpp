@@ -1,5 +1,6 @@
 #include "procedure/CampaignPage.h"
 
+#include "calibration/CalibrationResultView.h"
 #include "lab/DisplayNames.h"
 #include "lab/LabDatabase.h"
 #include "devices/DevicePanel.h"
@@ -88,14 +89,10 @@ CampaignPage::CampaignPage(LabDatabase *database, QWidget *parent)
             Q_EMIT allanResultRequested(id, r->inputs.front().recordingId);
             return;
         }
-        // A calibration result: its figures here; the wizard shows a step's result when it is reopened.
-        const QJsonArray bias = r->coefficients.value(QStringLiteral("bias")).toArray();
-        say(tr("Calibration result %1 (from recording %2): accelerometer bias %3, %4, %5 mg")
-                .arg(id)
-                .arg(r->inputs.front().recordingId)
-                .arg(bias.at(0).toDouble() / 9.80665e-3, 0, 'f', 2)
-                .arg(bias.at(1).toDouble() / 9.80665e-3, 0, 'f', 2)
-                .arg(bias.at(2).toDouble() / 9.80665e-3, 0, 'f', 2));
+        // A calibration result: all its figures, from the store, beside the campaign.
+        auto *view = new CalibrationResultView(*r, this);
+        view->show();
+        say(tr("Calibration result %1 (from recording %2) is open in its own window.").arg(id).arg(r->inputs.front().recordingId));
     });
     connect(m_timeline, &QTableWidget::itemSelectionChanged, this, &CampaignPage::updateActions);
     if (m_database) {
