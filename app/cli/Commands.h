@@ -20,5 +20,6 @@ std::unique_ptr<Command> convertCommand();
 std::unique_ptr<Command> emulateCommand();
 std::unique_ptr<Command> recordCommand();
 std::unique_ptr<Command> campaignCommand();
+std::unique_ptr<Command> vibrationCommand();
 
 } // namespace imulab::cli
