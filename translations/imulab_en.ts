@@ -87,6 +87,23 @@
     </message>
 </context>
 <context>
+    <name>imulab::ui::AsdPlot</name>
+    <message numerus="yes">
+        <source>beyond abort: %n line(s)</source>
+        <translation>
+            <numerusform>beyond abort: %n line</numerusform>
+            <numerusform>beyond abort: %n lines</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>beyond alarm: %n line(s)</source>
+        <translation>
+            <numerusform>beyond alarm: %n line</numerusform>
+            <numerusform>beyond alarm: %n lines</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>imulab::ui::SerialPortsDialog</name>
     <message numerus="yes">
         <source>%n serial port(s) found.</source>

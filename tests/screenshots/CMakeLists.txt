@@ -7,3 +7,6 @@ target_link_libraries(screenshot_wizard PRIVATE imulab_ui imulab_core Qt6::Test)
 # The Campaign tab: a quick campaign made, its vibration running, run up to the comparison.
 qt_add_executable(screenshot_campaign campaign_tour.cpp)
 target_link_libraries(screenshot_campaign PRIVATE imulab_ui imulab_core Qt6::Test)
+# The vibration profile's ASD plot with a control spectrum.
+qt_add_executable(screenshot_asd asd_tour.cpp)
+target_link_libraries(screenshot_asd PRIVATE imulab_ui imulab_core Qt6::Test)
