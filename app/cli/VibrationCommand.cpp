@@ -48,16 +48,16 @@ QString details()
 void addOptions(QCommandLineParser &p)
 {
     p.addOption({QStringLiteral("format"), tr("Output format: text (default) or json."), tr("FORMAT"), QStringLiteral("text")});
-    p.addOption({QStringLiteral("preset"), tr("profile: a built-in profile, %1.").arg(vib::presetNames().join(QStringLiteral(", "))),
-                 tr("NAME")});
+    p.addOption({QStringLiteral("preset"),
+                 tr("profile: a built-in profile, %1.").arg(vib::presetNames().join(QStringLiteral(", "))), tr("NAME")});
     p.addOption({QStringLiteral("asd"), tr("profile: ASD breakpoints, FREQUENCY:ASD pairs in Hz:g²/Hz, log-log between them."),
                  tr("f:P,...")});
     p.addOption({QStringLiteral("profile"), tr("profile: a profile as JSON (the form a vibration step stores)."), tr("FILE")});
     p.addOption({QStringLiteral("band"), tr("profile: also the g-rms over LO–HI Hz (repeatable)."), tr("LO:HI")});
-    p.addOption({QStringLiteral("duration"), tr("profile: the section's duration for sweeps per section (90s, 30min, 5h)."),
-                 tr("D")});
-    p.addOption({QStringLiteral("control"), tr("profile: a control spectrum to compare, CSV of f (Hz) and ASD (g²/Hz)."),
-                 tr("FILE")});
+    p.addOption(
+        {QStringLiteral("duration"), tr("profile: the section's duration for sweeps per section (90s, 30min, 5h)."), tr("D")});
+    p.addOption(
+        {QStringLiteral("control"), tr("profile: a control spectrum to compare, CSV of f (Hz) and ASD (g²/Hz)."), tr("FILE")});
 }
 
 void printText(const QString &text)
@@ -67,13 +67,17 @@ void printText(const QString &text)
     std::fflush(stdout);
 }
 
-bool json(const QCommandLineParser &p) { return choiceOption(p, QStringLiteral("format"), {"text", "json"}) == QLatin1String("json"); }
+bool json(const QCommandLineParser &p)
+{
+    return choiceOption(p, QStringLiteral("format"), {"text", "json"}) == QLatin1String("json");
+}
 
 // ---- profile ------------------------------------------------------------------------------------
 
 std::vector<vib::Profile> profilesOf(const QCommandLineParser &p)
 {
-    const int given = int(p.isSet(QStringLiteral("preset"))) + int(p.isSet(QStringLiteral("asd"))) + int(p.isSet(QStringLiteral("profile")));
+    const int given =
+        int(p.isSet(QStringLiteral("preset"))) + int(p.isSet(QStringLiteral("asd"))) + int(p.isSet(QStringLiteral("profile")));
     if (given > 1)
         throw Failure::usage(tr("give one of --preset, --asd and --profile"));
     if (p.isSet(QStringLiteral("asd"))) {
@@ -229,7 +233,10 @@ QJsonObject reportJson(const Report &r)
             {"definition", vib::toJson(r.profile)}};
 }
 
-QString row(const QString &label, const QString &value) { return QStringLiteral("  %1 %2\n").arg(label.leftJustified(28), value); }
+QString row(const QString &label, const QString &value)
+{
+    return QStringLiteral("  %1 %2\n").arg(label.leftJustified(28), value);
+}
 
 QString hz(double f) { return formatFigure(f) + tr(" Hz"); }
 
@@ -241,33 +248,39 @@ QString reportText(const Report &r)
     if (!r.profile.description.isEmpty())
         out += QStringLiteral(": ") + r.profile.description;
     out += QLatin1Char('\n');
-    out += row(tr("range"), tr("%1–%2, %3 breakpoints").arg(hz(r.profile.fMinHz()), hz(r.profile.fMaxHz())).arg(r.profile.breakpoints.size()));
+    out += row(tr("range"),
+               tr("%1–%2, %3 breakpoints").arg(hz(r.profile.fMinHz()), hz(r.profile.fMaxHz())).arg(r.profile.breakpoints.size()));
     out += row(tr("overall"), tr("%1 g rms (%2 g²)").arg(formatFigure(f.grms), formatFigure(f.grms * f.grms)));
     if (!r.profile.narrowBands.empty())
-        out += row(tr("broadband alone"), tr("%1 g rms (%2 g²)").arg(formatFigure(f.grmsBroadband), formatFigure(f.grmsBroadband * f.grmsBroadband)));
+        out += row(tr("broadband alone"),
+                   tr("%1 g rms (%2 g²)").arg(formatFigure(f.grmsBroadband), formatFigure(f.grmsBroadband * f.grmsBroadband)));
     for (const auto &b : f.bands)
         out += row(tr("band %1–%2").arg(hz(b.fLoHz), hz(b.fHiHz)), tr("%1 g rms").arg(formatFigure(b.grms)));
     out += row(tr("velocity"), tr("%1 m/s rms").arg(formatFigure(f.velocityRmsMPerS)));
-    out += row(tr("displacement"), tr("%1 mm rms, 3σ peak-to-peak %2 mm (6 × rms)")
-                                       .arg(formatFigure(f.displacementRmsM * 1e3), formatFigure(f.displacementPeakToPeakM * 1e3)));
+    out +=
+        row(tr("displacement"), tr("%1 mm rms, 3σ peak-to-peak %2 mm (6 × rms)")
+                                    .arg(formatFigure(f.displacementRmsM * 1e3), formatFigure(f.displacementPeakToPeakM * 1e3)));
     out += row(tr("tolerances"), tr("ASD alarm ±%1 dB, abort ±%2 dB; g-rms ±%3 %")
                                      .arg(formatFigure(t.alarmDb), formatFigure(t.abortDb), formatFigure(100 * t.grmsFraction)));
     if (f.sectionDurationS)
-        out += row(tr("section"), tr("%1 s (%2)").arg(formatFigure(*f.sectionDurationS, 6), units::formatDuration(*f.sectionDurationS)));
+        out += row(tr("section"),
+                   tr("%1 s (%2)").arg(formatFigure(*f.sectionDurationS, 6), units::formatDuration(*f.sectionDurationS)));
     for (const auto &s : f.sweeps) {
         const QString what = s.kind == vib::SweepFigure::Kind::Broadband    ? tr("broadband sweep")
                              : s.kind == vib::SweepFigure::Kind::NarrowBand ? tr("narrow-band sweep")
                                                                             : tr("sine sweep");
-        QString value = tr("%1 → %2 at %3: %4 s one way")
-                            .arg(hz(s.f1Hz), hz(s.f2Hz), formatFigure(s.rate) + (s.octavesPerMinute ? tr(" oct/min") : tr(" Hz/s")),
-                                 formatFigure(s.oneWaySeconds));
+        QString value =
+            tr("%1 → %2 at %3: %4 s one way")
+                .arg(hz(s.f1Hz), hz(s.f2Hz), formatFigure(s.rate) + (s.octavesPerMinute ? tr(" oct/min") : tr(" Hz/s")),
+                     formatFigure(s.oneWaySeconds));
         if (s.sweepsPerSection)
             value += tr(", %1 per section").arg(formatFigure(*s.sweepsPerSection, 3));
         out += row(what, value);
     }
     for (std::size_t i = 0; i < f.sines.size(); ++i)
-        out += row(tr("sine %1").arg(i + 1), tr("%1 g rms, %2 mm peak displacement at its lowest frequency")
-                                                 .arg(formatFigure(f.sines[i].rmsG), formatFigure(f.sines[i].peakDisplacementM * 1e3)));
+        out += row(tr("sine %1").arg(i + 1),
+                   tr("%1 g rms, %2 mm peak displacement at its lowest frequency")
+                       .arg(formatFigure(f.sines[i].rmsG), formatFigure(f.sines[i].peakDisplacementM * 1e3)));
     for (const QString &w : f.warnings)
         out += tr("  warning: %1\n").arg(w);
     return out;
@@ -279,9 +292,10 @@ QString controlText(const vib::ControlSpectrum &c, const vib::ControlComparison 
                       .arg(c.path)
                       .arg(c.lines.size())
                       .arg(hz(c.lines.front().frequencyHz), hz(c.lines.back().frequencyHz));
-    out += row(tr("g-rms"), tr("%1 g rms over %2–%3; within %4–%5 g rms: %6")
-                                .arg(formatFigure(r.controlGrms), hz(r.overlapLoHz), hz(r.overlapHiHz), formatFigure(r.grmsLowLimit),
-                                     formatFigure(r.grmsHighLimit), r.grmsWithin ? tr("yes") : tr("no")));
+    out +=
+        row(tr("g-rms"), tr("%1 g rms over %2–%3; within %4–%5 g rms: %6")
+                             .arg(formatFigure(r.controlGrms), hz(r.overlapLoHz), hz(r.overlapHiHz), formatFigure(r.grmsLowLimit),
+                                  formatFigure(r.grmsHighLimit), r.grmsWithin ? tr("yes") : tr("no")));
     out += row(tr("lines beyond alarm ±%1 dB").arg(formatFigure(t.alarmDb)), QString::number(r.alarmLines));
     out += row(tr("lines beyond abort ±%1 dB").arg(formatFigure(t.abortDb)), QString::number(r.abortLines));
     if (r.outsideLines)
@@ -366,12 +380,14 @@ int run(const QCommandLineParser &p, Messages &messages)
 /// `imulab-cli vibration ACTION`: the vibration step's profiles (and, to come, its plan, runs and events).
 std::unique_ptr<Command> vibrationCommand()
 {
-    return std::make_unique<Command>(
-        Command::About{QStringLiteral("vibration"), tr("Vibration step: profile figures and control-spectrum checks"),
-                       tr("profile [options]"),
-                       {{QStringLiteral("ACTION"), {}, tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))},
-                        {QStringLiteral("ARG")}}},
-        Command::Parts{details, addOptions, run});
+    return std::make_unique<Command>(Command::About{QStringLiteral("vibration"),
+                                                    tr("Vibration step: profile figures and control-spectrum checks"),
+                                                    tr("profile [options]"),
+                                                    {{QStringLiteral("ACTION"),
+                                                      {},
+                                                      tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))},
+                                                     {QStringLiteral("ARG")}}},
+                                     Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

@@ -91,8 +91,9 @@ private Q_SLOTS:
     {
         const Run r = runCli({"vibration", "profile", "--preset", "paper-endurance"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        for (const char *s : {"12.17 g rms", "8.911 g rms", "band 300 Hz–400 Hz", "5.158 g rms", "m/s rms", "mm rms",
-                              "3σ peak-to-peak", "19850 s one way", "alarm ±3 dB, abort ±6 dB; g-rms ±10 %", "warning: broadband"})
+        for (const char *s :
+             {"12.17 g rms", "8.911 g rms", "band 300 Hz–400 Hz", "5.158 g rms", "m/s rms", "mm rms", "3σ peak-to-peak",
+              "19850 s one way", "alarm ±3 dB, abort ±6 dB; g-rms ±10 %", "warning: broadband"})
             QVERIFY2(r.out.contains(QString::fromUtf8(s)), qPrintable(QString::fromUtf8(s) + "\n" + r.out));
     }
 
@@ -126,7 +127,11 @@ private Q_SLOTS:
 
     void usageErrors()
     {
-        const struct { QStringList args; const char *message; } cases[] = {
+        const struct
+        {
+            QStringList args;
+            const char *message;
+        } cases[] = {
             {{"vibration", "profile", "--asd", "20:0.04,2000"}, "--asd: item 2, '2000'"},
             {{"vibration", "profile", "--asd", "20:0.04,10:0.04"}, "--asd: breakpoint 2: 10 Hz does not follow 20 Hz"},
             {{"vibration", "profile", "--asd", "20:0.04,80:-1"}, "is not positive"},

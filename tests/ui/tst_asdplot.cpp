@@ -1,8 +1,8 @@
 // The ASD plot of a vibration profile, offscreen: log-log axes with units, the profile with its
 // plateaus and tolerance lines, the sweep ranges shaded, a control spectrum with its out-of-tolerance
 // lines marked, and an export.
-#include "analysis/vibration/Presets.h"
 #include "Translations.h"
+#include "analysis/vibration/Presets.h"
 #include "vibration/AsdPlot.h"
 
 #include <QTemporaryDir>
@@ -89,7 +89,7 @@ private Q_SLOTS:
         vibration::ControlSpectrum c;
         for (int f = 20; f <= 2000; f += 20)
             c.lines.push_back({double(f), 0.04});
-        c.lines[4].asd = 0.04 * std::pow(10.0, 0.4);  // 100 Hz, +4 dB: alarm
+        c.lines[4].asd = 0.04 * std::pow(10.0, 0.4);   // 100 Hz, +4 dB: alarm
         c.lines[30].asd = 0.04 * std::pow(10.0, -0.8); // 620 Hz, −8 dB: abort
         c.lines[40].asd = 0.04 * std::pow(10.0, 0.7);  // 820 Hz, +7 dB: abort
         plot.setControl(c);

@@ -167,9 +167,14 @@ void AsdPlot::rebuild()
 
     QVector<double> f, asd;
     const auto &t = p.tolerances;
-    const struct { double db; QColor color; Qt::PenStyle style; QString name; } limits[] = {
-        {t.abortDb, kAbort, Qt::DashLine, tr("abort ±%1 dB").arg(vibration::formatFigure(t.abortDb))},
-        {t.alarmDb, kAlarm, Qt::DashLine, tr("alarm ±%1 dB").arg(vibration::formatFigure(t.alarmDb))}};
+    const struct
+    {
+        double db;
+        QColor color;
+        Qt::PenStyle style;
+        QString name;
+    } limits[] = {{t.abortDb, kAbort, Qt::DashLine, tr("abort ±%1 dB").arg(vibration::formatFigure(t.abortDb))},
+                  {t.alarmDb, kAlarm, Qt::DashLine, tr("alarm ±%1 dB").arg(vibration::formatFigure(t.alarmDb))}};
     for (const auto &l : limits) {
         const double k = std::pow(10.0, l.db / 10.0);
         outline(p, k, false, f, asd);
@@ -211,10 +216,16 @@ void AsdPlot::rebuild()
         g->setPen(QPen(kControl, 1.2));
         g->setName(tr("control: %1 g rms%2")
                        .arg(vibration::formatFigure(m_comparison->controlGrms),
-                            m_comparison->grmsWithin ? QString() : tr(" (outside ±%1 %)").arg(vibration::formatFigure(100 * t.grmsFraction))));
-        const struct { QVector<double> &x, &y; QColor color; QString name; } marks[] = {
-            {alarmF, alarmA, kAlarm, tr("beyond alarm: %n line(s)", nullptr, int(alarmF.size()))},
-            {abortF, abortA, kAbort, tr("beyond abort: %n line(s)", nullptr, int(abortF.size()))}};
+                            m_comparison->grmsWithin
+                                ? QString()
+                                : tr(" (outside ±%1 %)").arg(vibration::formatFigure(100 * t.grmsFraction))));
+        const struct
+        {
+            QVector<double> &x, &y;
+            QColor color;
+            QString name;
+        } marks[] = {{alarmF, alarmA, kAlarm, tr("beyond alarm: %n line(s)", nullptr, int(alarmF.size()))},
+                     {abortF, abortA, kAbort, tr("beyond abort: %n line(s)", nullptr, int(abortF.size()))}};
         for (const auto &m : marks) {
             if (m.x.isEmpty())
                 continue;
@@ -236,7 +247,8 @@ bool AsdPlot::exportTo(const QString &path, QString *error)
     const QString suffix = QFileInfo(path).suffix().toLower();
     bool ok = false;
     if (suffix == QLatin1String("pdf"))
-        ok = m_plot->savePdf(path, 960, 640, QCP::epNoCosmetic, QStringLiteral("IMU Reliability Lab"), tr("Vibration profile ASD"));
+        ok = m_plot->savePdf(path, 960, 640, QCP::epNoCosmetic, QStringLiteral("IMU Reliability Lab"),
+                             tr("Vibration profile ASD"));
     else if (suffix == QLatin1String("png"))
         ok = m_plot->savePng(path, 960, 640, 2.0);
     else if (error)

@@ -21,8 +21,7 @@ double asdAt(const std::vector<Breakpoint> &table, double f)
 {
     if (table.size() < 2 || !(f >= table.front().frequencyHz) || !(f <= table.back().frequencyHz))
         return 0;
-    auto hi = std::lower_bound(table.begin(), table.end(), f,
-                               [](const Breakpoint &b, double x) { return b.frequencyHz < x; });
+    auto hi = std::lower_bound(table.begin(), table.end(), f, [](const Breakpoint &b, double x) { return b.frequencyHz < x; });
     if (hi->frequencyHz == f)
         return hi->asd;
     const auto lo = hi - 1;

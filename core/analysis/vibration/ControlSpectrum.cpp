@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <cmath>
 
-Q_LOGGING_CATEGORY(lcVibration, "imulab.vibration", QtInfoMsg)
-
 namespace imulab::vibration {
 
 namespace {
@@ -54,7 +52,8 @@ std::optional<ControlSpectrum> readControlSpectrum(const QString &path, QString 
         if (!positive(f))
             problems << at + tr("the frequency %1 Hz is not positive").arg(f);
         else if (!out.lines.empty() && !(f > out.lines.back().frequencyHz))
-            problems << at + tr("%1 Hz does not follow %2 Hz (frequencies must increase)").arg(f).arg(out.lines.back().frequencyHz);
+            problems
+                << at + tr("%1 Hz does not follow %2 Hz (frequencies must increase)").arg(f).arg(out.lines.back().frequencyHz);
         if (!positive(a))
             problems << at + tr("the ASD %1 g²/Hz is not positive").arg(a);
         if (positive(f) && (out.lines.empty() || f > out.lines.back().frequencyHz)) {

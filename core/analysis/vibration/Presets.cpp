@@ -22,19 +22,23 @@ Profile paperSection(const QString &name, const QString &description, double upp
 }
 } // namespace
 
-QStringList presetNames() { return {QStringLiteral("paper-functional"), QStringLiteral("paper-endurance"), QStringLiteral("paper")}; }
+QStringList presetNames()
+{
+    return {QStringLiteral("paper-functional"), QStringLiteral("paper-endurance"), QStringLiteral("paper")};
+}
 
 Profile paperFunctional()
 {
-    return paperSection(QStringLiteral("paper-functional"),
-                        tr("De Pasquale & Somà 2010, Table 2, functional section (30 min per axis, before and after the endurance)"),
-                        0.172, 3.684, 30 * 60.0);
+    return paperSection(
+        QStringLiteral("paper-functional"),
+        tr("De Pasquale & Somà 2010, Table 2, functional section (30 min per axis, before and after the endurance)"), 0.172,
+        3.684, 30 * 60.0);
 }
 
 Profile paperEndurance()
 {
-    return paperSection(QStringLiteral("paper-endurance"), tr("De Pasquale & Somà 2010, Table 2, endurance section (5 h per axis)"),
-                        0.266, 0.100, 5 * 3600.0);
+    return paperSection(QStringLiteral("paper-endurance"),
+                        tr("De Pasquale & Somà 2010, Table 2, endurance section (5 h per axis)"), 0.266, 0.100, 5 * 3600.0);
 }
 
 std::vector<Profile> preset(const QString &name)

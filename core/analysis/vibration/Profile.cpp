@@ -64,7 +64,10 @@ QStringList validate(const Profile &p)
         const SineSweep &s = p.sineSweeps[i];
         const QString which = tr("sine sweep %1").arg(i + 1);
         if (!positive(s.f1Hz) || !positive(s.f2Hz) || s.f1Hz == s.f2Hz)
-            errors << tr("%1: %2 → %3 Hz is not a sweep between two different positive frequencies").arg(which).arg(s.f1Hz).arg(s.f2Hz);
+            errors << tr("%1: %2 → %3 Hz is not a sweep between two different positive frequencies")
+                          .arg(which)
+                          .arg(s.f1Hz)
+                          .arg(s.f2Hz);
         if (!positive(s.amplitudeG))
             errors << tr("%1: the amplitude %2 g is not positive").arg(which).arg(s.amplitudeG);
         if (!positive(s.rate))

@@ -44,10 +44,7 @@ double maxBackground(const Profile &p, double lo, double hi)
 QString hz(double f) { return formatFigure(f) + tr(" Hz"); }
 QString seconds(double s) { return formatFigure(s) + tr(" s"); }
 QString hours(double s) { return QLocale::c().toString(s / 3600.0, 'f', 2) + tr(" h"); }
-QString rateText(const SweepFigure &s)
-{
-    return formatFigure(s.rate) + (s.octavesPerMinute ? tr(" oct/min") : tr(" Hz/s"));
-}
+QString rateText(const SweepFigure &s) { return formatFigure(s.rate) + (s.octavesPerMinute ? tr(" oct/min") : tr(" Hz/s")); }
 
 QString elementName(const SweepFigure &s)
 {
@@ -65,10 +62,9 @@ void sweepWarnings(const SweepFigure &s, double duration, QStringList &warnings)
     if (!s.sweepsPerSection)
         return;
     const double n = *s.sweepsPerSection;
-    const QString broadbandNote =
-        s.kind == SweepFigure::Kind::Broadband
-            ? tr(" Random broadband is not normally swept; the rate is kept as given, not corrected.")
-            : QString();
+    const QString broadbandNote = s.kind == SweepFigure::Kind::Broadband
+                                      ? tr(" Random broadband is not normally swept; the rate is kept as given, not corrected.")
+                                      : QString();
     if (n < 1) {
         // The rate a whole pass would need, rounded up, and how far the given rate gets.
         const double scale = std::pow(10.0, 3 - std::floor(std::log10(s.rate)));

@@ -32,33 +32,33 @@ struct SweepFigure
     Kind kind = Kind::NarrowBand;
     double f1Hz = 0, f2Hz = 0;
     double rate = 0;
-    bool octavesPerMinute = false; ///< rate unit: oct/min, else Hz/s
-    double oneWaySeconds = 0;      ///< one pass f1 → f2
+    bool octavesPerMinute = false;          ///< rate unit: oct/min, else Hz/s
+    double oneWaySeconds = 0;               ///< one pass f1 → f2
     std::optional<double> sweepsPerSection; ///< one-way passes in the section duration
 };
 
 /// A sine sweep's own figures: rms, and the peak displacement at its lowest frequency (the stroke it needs).
 struct SineFigure
 {
-    double rmsG = 0;               ///< amplitude/√2
-    double peakDisplacementM = 0;  ///< A·g/(2πf_min)², zero-to-peak
+    double rmsG = 0;              ///< amplitude/√2
+    double peakDisplacementM = 0; ///< A·g/(2πf_min)², zero-to-peak
 };
 
 struct ProfileFigures
 {
-    double grms = 0;               ///< envelope, g rms
-    double grmsBroadband = 0;      ///< the breakpoint table alone, g rms
-    double velocityRmsMPerS = 0;   ///< envelope, m/s rms: sqrt(∫ P·g²/(2πf)² df)
-    double displacementRmsM = 0;   ///< envelope, m rms: sqrt(∫ P·g²/(2πf)⁴ df)
+    double grms = 0;             ///< envelope, g rms
+    double grmsBroadband = 0;    ///< the breakpoint table alone, g rms
+    double velocityRmsMPerS = 0; ///< envelope, m/s rms: sqrt(∫ P·g²/(2πf)² df)
+    double displacementRmsM = 0; ///< envelope, m rms: sqrt(∫ P·g²/(2πf)⁴ df)
     /// Peak-to-peak displacement estimate, 3σ each way: 6 × displacementRmsM (Gaussian random; to
     /// check against the shaker's stroke).
     double displacementPeakToPeakM = 0;
-    std::vector<BandFigure> bands; ///< one per narrow band
+    std::vector<BandFigure> bands;   ///< one per narrow band
     std::vector<SweepFigure> sweeps; ///< broadband (if a rate is given), narrow bands, sine sweeps
-    std::vector<SineFigure> sines; ///< one per sine sweep
+    std::vector<SineFigure> sines;   ///< one per sine sweep
     std::optional<double> sectionDurationS;
-    /// Figures that do not fit together (a sweep that does not fit the section, a fractional number
-    /// of passes, a narrow band below the background): shown, never corrected.
+    /// Figures that do not fit together (a sweep that does not fit the section, a partial last pass
+    /// over 5 % of the section, a narrow band below the background): shown, never corrected.
     QStringList warnings;
 };
 

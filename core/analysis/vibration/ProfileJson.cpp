@@ -18,7 +18,8 @@ public:
     {
         const QJsonValue v = m_o.value(QLatin1String(key));
         if (!v.isDouble()) {
-            m_errors << (v.isUndefined() ? tr("%1: '%2' is missing") : tr("%1: '%2' is not a number")).arg(m_where, QLatin1String(key));
+            m_errors << (v.isUndefined() ? tr("%1: '%2' is missing") : tr("%1: '%2' is not a number"))
+                            .arg(m_where, QLatin1String(key));
             return 0;
         }
         return v.toDouble();
@@ -59,8 +60,10 @@ QJsonObject toJson(const Profile &p)
     for (const Breakpoint &b : p.breakpoints)
         breakpoints.append(QJsonObject{{"f_hz", b.frequencyHz}, {"asd_g2_per_hz", b.asd}});
     for (const NarrowBand &b : p.narrowBands)
-        bands.append(QJsonObject{
-            {"f_lo_hz", b.fLoHz}, {"f_hi_hz", b.fHiHz}, {"asd_g2_per_hz", b.asd}, {"sweep_rate_hz_per_s", b.sweepRateHzPerS}});
+        bands.append(QJsonObject{{"f_lo_hz", b.fLoHz},
+                                 {"f_hi_hz", b.fHiHz},
+                                 {"asd_g2_per_hz", b.asd},
+                                 {"sweep_rate_hz_per_s", b.sweepRateHzPerS}});
     for (const SineSweep &s : p.sineSweeps) {
         QJsonObject o{{"f1_hz", s.f1Hz}, {"f2_hz", s.f2Hz}, {"amplitude_g_peak", s.amplitudeG}, {"mode", modeKeyword(s.mode)}};
         o.insert(s.mode == SweepMode::Linear ? QStringLiteral("rate_hz_per_s") : QStringLiteral("rate_oct_per_min"), s.rate);
@@ -101,7 +104,8 @@ std::optional<Profile> profileFromJson(const QJsonObject &o, QString *error)
     for (qsizetype i = 0; i < bands.size(); ++i) {
         const QString where = tr("narrow band %1").arg(i + 1);
         Reader r(top.object(bands[i], where), where, errors);
-        p.narrowBands.push_back({r.number("f_lo_hz"), r.number("f_hi_hz"), r.number("asd_g2_per_hz"), r.number("sweep_rate_hz_per_s")});
+        p.narrowBands.push_back(
+            {r.number("f_lo_hz"), r.number("f_hi_hz"), r.number("asd_g2_per_hz"), r.number("sweep_rate_hz_per_s")});
     }
     const QJsonArray sines = top.array("sine_sweeps");
     for (qsizetype i = 0; i < sines.size(); ++i) {

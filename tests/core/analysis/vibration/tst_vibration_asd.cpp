@@ -16,7 +16,8 @@ constexpr double kPi = 3.14159265358979323846;
 const double g = imulab::units::kStandardGravity;
 
 bool near(double a, double b, double rel) { return std::abs(a - b) <= rel * std::abs(b); }
-#define QVERIFY_NEAR(a, b, rel) QVERIFY2(near((a), (b), (rel)), qPrintable(QStringLiteral("%1 vs %2").arg(double(a), 0, 'g', 17).arg(double(b), 0, 'g', 17)))
+#define QVERIFY_NEAR(a, b, rel)                                                                                                  \
+    QVERIFY2(near((a), (b), (rel)), qPrintable(QStringLiteral("%1 vs %2").arg(double(a), 0, 'g', 17).arg(double(b), 0, 'g', 17)))
 
 Profile profileOf(std::vector<Breakpoint> table)
 {
@@ -110,8 +111,8 @@ private Q_SLOTS:
 
     void interpolationIsLogLog()
     {
-        QVERIFY_NEAR(asdAt(kMulti, 40), 0.02, 1e-14);   // n = 1: halfway in octaves, twice the level
-        QVERIFY_NEAR(asdAt(kMulti, 700), 0.02, 1e-14);  // n = −1
+        QVERIFY_NEAR(asdAt(kMulti, 40), 0.02, 1e-14);  // n = 1: halfway in octaves, twice the level
+        QVERIFY_NEAR(asdAt(kMulti, 700), 0.02, 1e-14); // n = −1
         QCOMPARE(asdAt(kMulti, 350), 0.04);
         QCOMPARE(asdAt(kMulti, 10), 0.0);
         QCOMPARE(asdAt(kMulti, 2001), 0.0);
@@ -151,7 +152,8 @@ private Q_SLOTS:
         QVERIFY_NEAR(computeFigures(up).velocityRmsMPerS, std::sqrt(g * g / (4 * kPi * kPi) * 0.0005 * std::log(4.0)), 1e-13);
         // n = 3 (+9 dB/oct) makes P/f⁴ one: P = 0.001·(f/10)³ on 10–20 Hz, ∫ = 1e-6·ln 2.
         const Profile steep = profileOf({{10, 0.001}, {20, 0.008}});
-        QVERIFY_NEAR(computeFigures(steep).displacementRmsM, std::sqrt(g * g / std::pow(2 * kPi, 4) * 1e-6 * std::log(2.0)), 1e-13);
+        QVERIFY_NEAR(computeFigures(steep).displacementRmsM, std::sqrt(g * g / std::pow(2 * kPi, 4) * 1e-6 * std::log(2.0)),
+                     1e-13);
         // Any table, against the quadrature.
         const auto f = computeFigures(profileOf(kMulti));
         QVERIFY_NEAR(f.velocityRmsMPerS, std::sqrt(g * g / (4 * kPi * kPi) * quadrature(kMulti, 20, 2000, -2)), 1e-9);

@@ -66,13 +66,13 @@ private Q_SLOTS:
     {
         QTemporaryDir dir;
         const QString path = writeFile(dir, QStringLiteral("bad.csv"),
-                                       "f,asd\n"          // 1
-                                       "20,0.04\n"        // 2
-                                       "# a comment\n"    // 3
-                                       "40,0\n"           // 4 ASD not positive
-                                       "30,0.04\n"        // 5 not increasing
-                                       "-5,0.04\n"        // 6 frequency not positive
-                                       "60,0.04\n");      // 7
+                                       "f,asd\n"       // 1
+                                       "20,0.04\n"     // 2
+                                       "# a comment\n" // 3
+                                       "40,0\n"        // 4 ASD not positive
+                                       "30,0.04\n"     // 5 not increasing
+                                       "-5,0.04\n"     // 6 frequency not positive
+                                       "60,0.04\n");   // 7
         QString error;
         QVERIFY(!readControlSpectrum(path, &error));
         const QStringList lines = error.split('\n');
@@ -159,8 +159,8 @@ private Q_SLOTS:
         ControlSpectrum c;
         for (double f : {15.0, 50.0, 55.0, 59.0, 350.0, 1500.0, 2000.0})
             c.lines.push_back({f, 0.04});
-        c.lines[2].asd = 0.1;                      // the band at 55 Hz
-        c.lines[3].asd = 0.1 * std::pow(10, 0.5);  // 5 dB over the band's level
+        c.lines[2].asd = 0.1;                       // the band at 55 Hz
+        c.lines[3].asd = 0.1 * std::pow(10, 0.5);   // 5 dB over the band's level
         c.lines[4].asd = 0.04 * std::pow(10, -0.4); // 4 dB under the background in 300–400 Hz
         const auto r = compareControl(p, c);
         QVERIFY(r.lines[1].verdict == LineCheck::Verdict::Within);

@@ -16,8 +16,9 @@ bool shownAs(double v, double expected, int decimals)
     const double scale = std::pow(10.0, decimals);
     return std::abs(std::round(v * scale) - std::round(expected * scale)) < 0.5;
 }
-#define QVERIFY_SHOWN(v, expected, decimals) \
-    QVERIFY2(shownAs((v), (expected), (decimals)), qPrintable(QStringLiteral("%1, not %2").arg(double(v), 0, 'f', 6).arg(double(expected))))
+#define QVERIFY_SHOWN(v, expected, decimals)                                                                                     \
+    QVERIFY2(shownAs((v), (expected), (decimals)),                                                                               \
+             qPrintable(QStringLiteral("%1, not %2").arg(double(v), 0, 'f', 6).arg(double(expected))))
 
 QString joined(const QStringList &l) { return l.join(QLatin1Char('\n')); }
 } // namespace
@@ -144,7 +145,8 @@ private Q_SLOTS:
         Profile p = paperFunctional();
         p.narrowBands[0].asd = 0.02;
         const auto fig = computeFigures(p);
-        QVERIFY2(fig.warnings.join('\n').contains("narrow band 45 Hz–60 Hz at 0.02 g²/Hz is below the broadband level (up to 0.04 g²/Hz)"),
+        QVERIFY2(fig.warnings.join('\n').contains(
+                     "narrow band 45 Hz–60 Hz at 0.02 g²/Hz is below the broadband level (up to 0.04 g²/Hz)"),
                  qPrintable(joined(fig.warnings)));
     }
 

@@ -1,6 +1,6 @@
 // The profile model: validation messages, the f:P list, and the JSON a step's parameters hold.
-#include "analysis/vibration/ProfileJson.h"
 #include "analysis/vibration/Presets.h"
+#include "analysis/vibration/ProfileJson.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
