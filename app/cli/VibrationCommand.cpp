@@ -315,8 +315,6 @@ QString controlText(const vib::ControlSpectrum &c, const vib::ControlComparison 
 
 int runProfile(const QCommandLineParser &p, const Messages &messages)
 {
-    if (p.positionalArguments().size() > 1)
-        throw Failure::usage(tr("vibration profile takes no argument, got '%1'").arg(p.positionalArguments()[1]));
     const bool asJson = json(p);
     std::vector<Report> reports;
     for (const auto &profile : profilesOf(p))
@@ -380,14 +378,10 @@ int run(const QCommandLineParser &p, Messages &messages)
 /// `imulab-cli vibration ACTION`: the vibration step's profiles (and, to come, its plan, runs and events).
 std::unique_ptr<Command> vibrationCommand()
 {
-    return std::make_unique<Command>(Command::About{QStringLiteral("vibration"),
-                                                    tr("Vibration step: profile figures and control-spectrum checks"),
-                                                    tr("profile [options]"),
-                                                    {{QStringLiteral("ACTION"),
-                                                      {},
-                                                      tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))},
-                                                     {QStringLiteral("ARG")}}},
-                                     Command::Parts{details, addOptions, run});
+    Command::About about{QStringLiteral("vibration"), tr("Vibration step: profile figures and control-spectrum checks"),
+                         tr("profile [options]")};
+    about.positionals = {{QStringLiteral("ACTION"), {}, tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))}};
+    return std::make_unique<Command>(std::move(about), Command::Parts{details, addOptions, run});
 }
 
 } // namespace imulab::cli

@@ -65,7 +65,8 @@ private Q_SLOTS:
                                                {"db", {"info"}},        {"units", {}},         {"sessions", {}},
                                                {"recordings", {}},      {"export", {}},        {"import", {"in.csv"}},
                                                {"convert", {"in.bin"}}, {"emulate", {}},       {"record", {}},
-                                               {"campaign", {"edit", "1", "add", "2", "static_allan"}}};
+                                               {"campaign", {"edit", "1", "add", "2", "static_allan"}},
+                                               {"vibration", {"profile"}}};
         QStringList listed;
         for (const QString &line : cli({QStringLiteral("help")}).out.split(QLatin1Char('\n')))
             if (line.startsWith(QLatin1String("  ")) && !line.startsWith(QLatin1String("  help ")))
