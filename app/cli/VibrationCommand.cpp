@@ -4,6 +4,7 @@
 #include "analysis/vibration/ProfileJson.h"
 #include "cli/Commands.h"
 #include "cli/Options.h"
+#include "cli/VibrationSchedule.h"
 #include "units/Duration.h"
 
 #include <QCoreApplication>
@@ -23,8 +24,8 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::Vib
 namespace vib = imulab::vibration;
 using vib::formatFigure;
 
-// One entry per action; `run` dispatches on it. The plan, run and event actions join this list.
-const QStringList kActions{"profile"};
+// One entry per action; `run` dispatches on it.
+const QStringList kActions{"profile", "event", "status"};
 
 QString details()
 {
@@ -40,9 +41,11 @@ QString details()
               "      (highest g-rms) section, with every section under \"profiles\". Without a profile\n"
               "      option: --preset paper.\n"
               "      --control compares a controller's control spectrum (CSV: f Hz, ASD g²/Hz) with one profile:\n"
-              "      dB per line against the alarm and abort lines, and the g-rms against its tolerance.\n\n"
-              "Example: imulab-cli vibration profile --asd 20:0.01,80:0.04,350:0.04,2000:0.007 --format json")
-        .arg(vib::presetNames().join(QStringLiteral(", ")));
+              "      dB per line against the alarm and abort lines, and the g-rms against its tolerance.\n")
+               .arg(vib::presetNames().join(QStringLiteral(", "))) +
+           scheduleDetails() +
+           tr("\n"
+              "Example: imulab-cli vibration profile --asd 20:0.01,80:0.04,350:0.04,2000:0.007 --format json");
 }
 
 void addOptions(QCommandLineParser &p)
@@ -58,6 +61,7 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("duration"), tr("profile: the section's duration for sweeps per section (90s, 30min, 5h)."), tr("D")});
     p.addOption(
         {QStringLiteral("control"), tr("profile: a control spectrum to compare, CSV of f (Hz) and ASD (g²/Hz)."), tr("FILE")});
+    addScheduleOptions(p);
 }
 
 void printText(const QString &text)
@@ -371,15 +375,20 @@ int run(const QCommandLineParser &p, Messages &messages)
     messages.speakAs(QStringLiteral("vibration ") + action);
     if (action == QLatin1String("profile"))
         return runProfile(p, messages);
+    if (action == QLatin1String("event"))
+        return runScheduleEvent(p, messages);
+    if (action == QLatin1String("status"))
+        return runScheduleStatus(p, messages);
     throw Failure::usage(tr("'%1' is not one of %2").arg(action, kActions.join(QStringLiteral(", "))));
 }
 } // namespace
 
-/// `imulab-cli vibration ACTION`: the vibration step's profiles (and, to come, its plan, runs and events).
+/// `imulab-cli vibration ACTION`: the vibration step's profiles, its event log and the schedule it makes.
 std::unique_ptr<Command> vibrationCommand()
 {
-    Command::About about{QStringLiteral("vibration"), tr("Vibration step: profile figures and control-spectrum checks"),
-                         tr("profile [options]")};
+    Command::About about{QStringLiteral("vibration"),
+                         tr("Vibration step: profile figures, control-spectrum checks, the schedule's event log and status"),
+                         tr("profile|event|status [options]")};
     about.positionals = {{QStringLiteral("ACTION"), {}, tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))}};
     return std::make_unique<Command>(std::move(about), Command::Parts{details, addOptions, run});
 }

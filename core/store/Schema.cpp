@@ -216,7 +216,35 @@ QStringList version2()
 // read then checks the whole chunk's digest, as it did.
 QStringList version3(const Engine &engine) { return {render("ALTER TABLE chunks ADD COLUMN column_sha256 ${blob}", engine)}; }
 
-constexpr int kCurrentVersion = 3;
+// Version 4: the vibration tracker's event log (issue 16): what happened at the shaker during a
+// campaign's vibration step, one row per event, in UTC, with who logged it and when. Append-only like
+// the audit log; a correction is a new row naming the one it replaces (`corrects`).
+const char *const kVersion4Table = R"(CREATE TABLE vibration_events(
+        id ${key},
+        step_id ${int} NOT NULL REFERENCES steps(id),
+        utc TEXT NOT NULL,              -- when it happened, ISO 8601 UTC
+        operator TEXT NOT NULL,
+        axis TEXT NOT NULL,             -- x, y, z (the shaker's)
+        section TEXT NOT NULL,          -- functional-1, endurance, functional-2
+        type TEXT NOT NULL,             -- start, pause, resume, level, alarm, abort, complete, dut-failure, inspection, note, decision
+        reason TEXT NOT NULL DEFAULT '',
+        level_db ${real},               -- relative to the profile; NULL when not given
+        text TEXT NOT NULL DEFAULT '',
+        corrects ${int} REFERENCES vibration_events(id),
+        logged_at TEXT NOT NULL))";
+
+QStringList version4(const Engine &engine)
+{
+    QStringList out{render(kVersion4Table, engine),
+                    QStringLiteral("CREATE INDEX vibration_events_step ON vibration_events(step_id, utc)")};
+    out << engine.refusal(QStringLiteral("vibration_events_immutable"), QStringLiteral("vibration_events"), Engine::Change::Update,
+                          QStringLiteral("the vibration log is append-only; log a correction as a new event"));
+    out << engine.refusal(QStringLiteral("vibration_events_undeletable"), QStringLiteral("vibration_events"), Engine::Change::Delete,
+                          QStringLiteral("the vibration log is append-only"));
+    return out;
+}
+
+constexpr int kCurrentVersion = 4;
 
 } // namespace
 
@@ -227,6 +255,7 @@ std::vector<Migration> migrations(const Engine &engine)
          version1(engine)},
         {2, QStringLiteral("campaigns: the session's template, each step's parameters, operator, reason and state"), version2()},
         {3, QStringLiteral("a SHA-256 digest per chunk column, so a read checks only the channels it takes"), version3(engine)},
+        {4, QStringLiteral("the vibration tracker's append-only event log"), version4(engine)},
     };
     Q_ASSERT(steps.back().version == kCurrentVersion);
     return steps;

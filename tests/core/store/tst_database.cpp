@@ -166,7 +166,11 @@ private Q_SLOTS:
                                QStringLiteral("<refuse allan_points_immutable update on allan_points: Allan curves are never edited>"),
                                QStringLiteral("<refuse audit_immutable update on audit_log: the audit log is append-only>"),
                                QStringLiteral("<refuse audit_undeletable delete on audit_log: the audit log is append-only>"),
-                               QStringLiteral("<refuse chunks_immutable update on chunks: raw samples are never edited>")}));
+                               QStringLiteral("<refuse chunks_immutable update on chunks: raw samples are never edited>"),
+                               QStringLiteral("<refuse vibration_events_immutable update on vibration_events: the vibration log is "
+                                              "append-only; log a correction as a new event>"),
+                               QStringLiteral("<refuse vibration_events_undeletable delete on vibration_events: the vibration log is "
+                                              "append-only>")}));
     }
 
     void aNewFileGetsTheCurrentSchemaInWalWithForeignKeys()
