@@ -1,10 +1,13 @@
 // The Campaign tab at three moments of a quick campaign on the virtual IMU: just made, with the
-// vibration running (a demo pace of ×50), and run up to the comparison. A tool, not a test:
+// vibration running (a demo pace of ×50), and run up to the comparison; then a second campaign whose
+// static recording was stopped half-way (the interruption banner), and the calibration result window.
+// A tool, not a test:
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/screenshots/screenshot_campaign OUTPUT_DIR
 #include "MainWindow.h"
 #include "Shots.h"
 #include "NoticeBar.h"
 #include "Translations.h"
+#include "calibration/CalibrationResultView.h"
 #include "procedure/CampaignPage.h"
 #include "procedure/CampaignTimeline.h"
 
@@ -77,5 +80,27 @@ int main(int argc, char **argv)
     if (!waitFor([page] { return !page->isRunning(); }, 240000))
         return 4;
     shoot(&window, out, QStringLiteral("campaign-complete.png"));
+
+    // The calibration result of step 1 in its own window.
+    page->timeline()->selectRow(0);
+    Q_EMIT page->timeline()->cellDoubleClicked(0, ui::CampaignTimeline::Results);
+    if (auto *view = page->findChild<ui::CalibrationResultView *>(QStringLiteral("calibrationResultView"))) {
+        shoot(view, out, QStringLiteral("calibration-result.png"));
+        view->close();
+    }
+
+    // Another unit: its static recording stopped half-way, as a power cut would leave it.
+    if (!page->createCampaign(QStringLiteral("AIS-0043"), QStringLiteral("quick")))
+        return 5;
+    factor->setValue(0);
+    if (!page->runNext() || !waitFor([page] { return !page->isRunning(); }, 120000))
+        return 6;
+    factor->setValue(20);
+    page->runNext();
+    waitFor([bar] { return bar->value() >= 500; }, 60000);
+    page->cancelRun();
+    if (!waitFor([page] { return !page->isRunning(); }, 60000))
+        return 7;
+    shoot(&window, out, QStringLiteral("campaign-interrupted.png"));
     return 0;
 }

@@ -12,9 +12,18 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace imulab::ui {
 
 namespace {
+
+/// A number to `decimals` places; what rounds to zero reads 0, never −0.
+QString fixed(double v, int decimals)
+{
+    const QString s = QString::number(v, 'f', decimals);
+    return std::round(v * std::pow(10.0, decimals)) == 0 ? QString::number(0.0, 'f', decimals) : s;
+}
 
 /// Three numbers of a JSON [x, y, z], scaled; empty cells for what the result lacks.
 QStringList triple(const QJsonValue &v, double scale, int decimals)
@@ -22,7 +31,7 @@ QStringList triple(const QJsonValue &v, double scale, int decimals)
     const QJsonArray a = v.toArray();
     QStringList out;
     for (int k = 0; k < 3; ++k)
-        out << (k < a.size() && a[k].isDouble() ? QString::number(a[k].toDouble() * scale, 'f', decimals) : QString());
+        out << (k < a.size() && a[k].isDouble() ? fixed(a[k].toDouble() * scale, decimals) : QString());
     return out;
 }
 
@@ -49,7 +58,9 @@ CalibrationResultView::CalibrationResultView(const store::Result &result, QWidge
     if (result.supersedes)
         origin += tr("; it supersedes result %1").arg(*result.supersedes);
     const double factor = result.parameters.value(QStringLiteral("time_factor")).toDouble(1.0);
-    if (factor != 1.0)
+    if (factor == 0.0)
+        origin += tr(". DEMO: made unpaced (time factor 0), not for qualification");
+    else if (factor != 1.0)
         origin += tr(". DEMO: made with the time factor ×%1, not for qualification").arg(factor);
     m_origin->setText(origin + QLatin1Char('.'));
     column->addWidget(m_origin);
@@ -102,7 +113,7 @@ void CalibrationResultView::fill(const QJsonObject &c)
     const QJsonObject readBack = c.value(QStringLiteral("read_back")).toObject();
     auto rb = [&](const char *label) {
         const QJsonValue v = readBack.value(QLatin1String(label));
-        return v.isDouble() ? QString::number(v.toDouble() * 1e3, 'f', 3) : QString();
+        return v.isDouble() ? fixed(v.toDouble() * 1e3, 3) : QString();
     };
     if (!readBack.isEmpty()) {
         row(tr("Read-back |â| − g, +x +y +z up"), {rb("+x"), rb("+y"), rb("+z")}, tr("mm/s²"));
