@@ -211,6 +211,28 @@ std::optional<TransferReport> SessionTransfer::copy(const QSqlDatabase &from, co
                                    {{QStringLiteral("session_id"), &*sessions}}, error);
     if (!steps)
         return std::nullopt;
+    // The vibration log of its steps, one event at a time in id order, so that a correction finds
+    // the event it corrects already copied. A file from before schema version 4 has none.
+    QString noTable;
+    if (!engineOf(from).columns(from, QStringLiteral("vibration_events"), &noTable).isEmpty()) {
+        QString listError;
+        const std::vector<qint64> events =
+            ids(from, QStringLiteral("SELECT e.id FROM vibration_events e JOIN steps s ON s.id = e.step_id WHERE s.session_id = ? "
+                                     "ORDER BY e.id"),
+                sessionId, &listError);
+        if (!listError.isEmpty()) {
+            fail(error, listError);
+            return std::nullopt;
+        }
+        IdMap copiedEvents;
+        for (qint64 ev : events) {
+            const auto one = copier.copy(QStringLiteral("vibration_events"), QStringLiteral("id"), ev,
+                                         {{QStringLiteral("step_id"), &*steps}, {QStringLiteral("corrects"), &copiedEvents}}, error);
+            if (!one)
+                return std::nullopt;
+            copiedEvents.insert(one->begin(), one->end());
+        }
+    }
 
     TransferReport report;
     report.sessionId = sessions->at(sessionId);

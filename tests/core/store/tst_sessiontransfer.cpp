@@ -11,6 +11,7 @@
 #include "store/SessionRepository.h"
 #include "store/SessionTransfer.h"
 #include "store/UnitRepository.h"
+#include "store/VibrationEventRepository.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -74,6 +75,15 @@ private Q_SLOTS:
             fix.allanCurve = {{QStringLiteral("acc_x"), 1, 1.1e-4, {}, 100}};
             QVERIFY(ResultRepository(a->db(), QStringLiteral("t")).correct(res.id, fix, QStringLiteral("tau grid"), &error));
             resultId = fix.id;
+            // The vibration log of step 4: an event and the correction of it.
+            VibrationEventRow start{0, s.steps[3].id, QStringLiteral("2026-12-21T08:00:00.000Z"), QStringLiteral("tech"),
+                                    QStringLiteral("x"), QStringLiteral("endurance"), QStringLiteral("start")};
+            QVERIFY2(VibrationEventRepository(a->db(), QStringLiteral("t")).append(start, &error), qPrintable(error));
+            VibrationEventRow fixed = start;
+            fixed.utc = QStringLiteral("2026-12-21T08:05:00.000Z");
+            fixed.corrects = start.id;
+            fixed.text = QStringLiteral("logged late");
+            QVERIFY2(VibrationEventRepository(a->db(), QStringLiteral("t")).append(fixed, &error), qPrintable(error));
         }
         const auto exported = SessionTransfer::exportSession(*a, sessionId, carrier, &error);
         QVERIFY2(exported, qPrintable(error));
@@ -116,6 +126,12 @@ private Q_SLOTS:
         QVERIFY(results[0].supersedes);
         QCOMPARE(AuditLog(b->db(), QStringLiteral("t")).entries(QStringLiteral("session"), rep.sessionId).back().action,
                  QStringLiteral("import"));
+        // The vibration log came along, its correction still naming the event it corrects.
+        const auto events = VibrationEventRepository(b->db(), QStringLiteral("t")).forStep(s->steps[3].id);
+        QCOMPARE(events.size(), std::size_t(2));
+        QCOMPARE(events[0].utc, QStringLiteral("2026-12-21T08:00:00.000Z"));
+        QCOMPARE(events[1].corrects, std::optional<qint64>(events[0].id));
+        QCOMPARE(events[1].text, QStringLiteral("logged late"));
 
         // Importing the same file again is refused, naming the recording already there; nothing is added.
         QVERIFY(!SessionTransfer::importSessions(*b, carrier, &error));
