@@ -238,19 +238,19 @@ struct Destination
 
 std::vector<Destination> destinations(SampleBlock &out, ChannelMask want, ChannelMask stored)
 {
+    std::vector<int> channels; // column k (1 …) holds channels[k - 1]
+    for (int c = 0; c < kValueChannels; ++c)
+        if (stored & valueChannelBit(c))
+            channels.push_back(c);
     std::vector<Destination> d;
-    if (want & kTimeChannel)
-        d.push_back({0, &out.t, nullptr});
-    int column = 0;
-    for (int c = 0; c < kValueChannels; ++c) {
-        if (!(stored & valueChannelBit(c)))
-            continue;
-        ++column;
-        if (want & valueChannelBit(c))
-            d.push_back({column, &out.values(c), nullptr});
+    for (int column : chunk::columnsOf(want, stored)) {
+        if (column == 0)
+            d.push_back({column, &out.t, nullptr});
+        else if (column > int(channels.size()))
+            d.push_back({column, nullptr, &out.counter});
+        else
+            d.push_back({column, &out.values(channels[std::size_t(column - 1)]), nullptr});
     }
-    if (want & kCounterChannel)
-        d.push_back({column + 1, nullptr, &out.counter});
     return d;
 }
 

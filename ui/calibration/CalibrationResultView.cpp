@@ -1,5 +1,6 @@
 #include "calibration/CalibrationResultView.h"
 
+#include "calibration/XyzTable.h"
 #include "units/Units.h"
 
 #include <QApplication>
@@ -83,15 +84,7 @@ CalibrationResultView::CalibrationResultView(const store::Result &result, QWidge
 
 void CalibrationResultView::row(const QString &name, const QStringList &values, const QString &unit)
 {
-    const int i = m_table->rowCount();
-    m_table->insertRow(i);
-    m_table->setItem(i, 0, new QTableWidgetItem(name));
-    for (int k = 0; k < 3; ++k) {
-        auto *it = new QTableWidgetItem(k < values.size() ? values[k] : QString());
-        it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        m_table->setItem(i, k + 1, it);
-    }
-    m_table->setItem(i, 4, new QTableWidgetItem(unit));
+    addXyzRow(m_table, name, values, unit);
 }
 
 void CalibrationResultView::fill(const QJsonObject &c)
@@ -137,16 +130,6 @@ void CalibrationResultView::fill(const QJsonObject &c)
     m_table->resizeColumnsToContents();
 }
 
-QString CalibrationResultView::tableText() const
-{
-    QStringList lines{QStringList{tr("Quantity"), tr("x"), tr("y"), tr("z"), tr("Unit")}.join(QLatin1Char('\t'))};
-    for (int r = 0; r < m_table->rowCount(); ++r) {
-        QStringList cells;
-        for (int k = 0; k < m_table->columnCount(); ++k)
-            cells << (m_table->item(r, k) ? m_table->item(r, k)->text() : QString());
-        lines << cells.join(QLatin1Char('\t'));
-    }
-    return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
-}
+QString CalibrationResultView::tableText() const { return tableAsText(m_table); }
 
 } // namespace imulab::ui

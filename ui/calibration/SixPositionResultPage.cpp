@@ -3,6 +3,7 @@
 #include "analysis/calibration/Calibration.h"
 #include "calibration/PoseTile.h"
 #include "calibration/SixPositionWizard.h"
+#include "calibration/XyzTable.h"
 #include "units/Units.h"
 
 #include <QApplication>
@@ -97,15 +98,7 @@ void SixPositionResultPage::fill(const calibration::SixPositionResult &r, const 
 {
     m_table->setRowCount(0);
     auto row = [this](const QString &name, const QStringList &values, const QString &unit) {
-        const int i = m_table->rowCount();
-        m_table->insertRow(i);
-        m_table->setItem(i, 0, new QTableWidgetItem(name));
-        for (int k = 0; k < 3; ++k) {
-            auto *it = new QTableWidgetItem(k < values.size() ? values[k] : QString());
-            it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            m_table->setItem(i, k + 1, it);
-        }
-        m_table->setItem(i, 4, new QTableWidgetItem(unit));
+        addXyzRow(m_table, name, values, unit);
     };
     auto v3 = [](const Eigen::Vector3d &v, double scale, int decimals) {
         return QStringList{QString::number(v[0] * scale, 'f', decimals), QString::number(v[1] * scale, 'f', decimals),
@@ -177,21 +170,7 @@ void SixPositionResultPage::fill(const calibration::SixPositionResult &r, const 
     m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
 }
 
-QString SixPositionResultPage::tableText() const
-{
-    QStringList lines;
-    QStringList header;
-    for (int c = 0; c < m_table->columnCount(); ++c)
-        header << m_table->horizontalHeaderItem(c)->text();
-    lines << header.join(QLatin1Char('\t'));
-    for (int r = 0; r < m_table->rowCount(); ++r) {
-        QStringList cells;
-        for (int c = 0; c < m_table->columnCount(); ++c)
-            cells << (m_table->item(r, c) ? m_table->item(r, c)->text() : QString());
-        lines << cells.join(QLatin1Char('\t'));
-    }
-    return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
-}
+QString SixPositionResultPage::tableText() const { return tableAsText(m_table); }
 
 void SixPositionResultPage::copyToClipboard() const { QApplication::clipboard()->setText(tableText()); }
 
