@@ -359,8 +359,14 @@ void SerialWorker::onError(QSerialPort::SerialPortError e)
             linkLost(m_port->errorString());
         return;
     }
-    // Ptys refuse the modem-line ioctls (DTR/RTS) with UnsupportedOperationError: not a fault, and
-    // neither is anything the port says while it is being closed after a loss.
+    // The zero-timeout poll that drains a read ends in TimeoutError every time: that is its answer,
+    // not a fault (logged, it was a hundred warnings a second). Ptys refuse the modem-line ioctls
+    // (DTR/RTS) with UnsupportedOperationError: not a fault either, and neither is anything the
+    // port says while it is being closed after a loss.
+    if (e == QSerialPort::TimeoutError) {
+        m_port->clearError();
+        return;
+    }
     if (e == QSerialPort::UnsupportedOperationError || m_lost)
         qCDebug(lcSerial) << m_settings.portPath << m_port->errorString();
     else

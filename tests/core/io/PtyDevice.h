@@ -51,9 +51,14 @@ public:
         return ::rename(tmp.constData(), QFile::encodeName(m_link).constData()) == 0; // atomic replace
     }
 
-    /// Closes the master: the port end sees a hang-up, and the slave node goes away.
+    /// Closes the master: the port end sees a hang-up, and the slave node and its link go away, as
+    /// udev removes a pulled adapter's node. The freed pty number may be handed at once to another
+    /// test's pty (ctest runs two at a time); a link left pointing at it would connect this test's
+    /// reader to that device, and two readers would split its bytes.
     void hangUp()
     {
+        if (m_master >= 0)
+            ::unlink(QFile::encodeName(m_link).constData());
         if (m_master >= 0)
             ::close(m_master);
         m_master = -1;

@@ -13,6 +13,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -34,6 +35,8 @@ private Q_SLOTS:
     void everyProtocolArrivesCompleteOverAPty()
     {
         QFETCH(Protocol, protocol);
+        // A healthy stream logs no warning: a night run's log must not fill with per-read noise.
+        QTest::failOnWarning(QRegularExpression(QStringLiteral(".")));
         QTemporaryDir dir;
         PtyDevice pty(dir.filePath(QStringLiteral("ttyIMU0")));
         QVERIFY(pty.plugIn());
