@@ -25,7 +25,7 @@ namespace vib = imulab::vibration;
 using vib::formatFigure;
 
 // One entry per action; `run` dispatches on it.
-const QStringList kActions{"profile", "event", "status"};
+const QStringList kActions{"profile", "event", "import", "status"};
 
 QString details()
 {
@@ -373,10 +373,14 @@ int run(const QCommandLineParser &p, Messages &messages)
     if (!kActions.contains(action))
         throw Failure::usage(tr("'%1' is not one of %2").arg(action, kActions.join(QStringLiteral(", "))));
     messages.speakAs(QStringLiteral("vibration ") + action);
+    if (action != QLatin1String("import") && p.positionalArguments().size() > 1)
+        throw Failure::usage(tr("unexpected argument '%1'").arg(p.positionalArguments().at(1)));
     if (action == QLatin1String("profile"))
         return runProfile(p, messages);
     if (action == QLatin1String("event"))
         return runScheduleEvent(p, messages);
+    if (action == QLatin1String("import"))
+        return runScheduleImport(p, messages);
     if (action == QLatin1String("status"))
         return runScheduleStatus(p, messages);
     throw Failure::usage(tr("'%1' is not one of %2").arg(action, kActions.join(QStringLiteral(", "))));
@@ -388,8 +392,9 @@ std::unique_ptr<Command> vibrationCommand()
 {
     Command::About about{QStringLiteral("vibration"),
                          tr("Vibration step: profile figures, control-spectrum checks, the schedule's event log and status"),
-                         tr("profile|event|status [options]")};
-    about.positionals = {{QStringLiteral("ACTION"), {}, tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))}};
+                         tr("profile|event|import|status [options]")};
+    about.positionals = {{QStringLiteral("ACTION"), {}, tr("say what to do: %1").arg(kActions.join(QStringLiteral(", ")))},
+                         {QStringLiteral("LOG"), {}, {}}}; // import's file; the action checks it is there
     return std::make_unique<Command>(std::move(about), Command::Parts{details, addOptions, run});
 }
 

@@ -2,11 +2,13 @@
 
 #include "cli/StoreCli.h"
 #include "procedure/Campaign.h"
+#include "procedure/vibration/EventLogCsv.h"
 #include "procedure/vibration/Tracker.h"
 #include "store/Database.h"
 #include "units/Duration.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -18,7 +20,10 @@ namespace imulab::cli {
 
 namespace {
 
-QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::VibrationSchedule", s); }
+QString tr(const char *s, const char *c = nullptr, int n = -1)
+{
+    return QCoreApplication::translate("imulab::cli::VibrationSchedule", s, c, n);
+}
 
 namespace vib = imulab::procedure::vibration;
 
@@ -54,6 +59,38 @@ vib::Tracker openTracker(const store::Connection &db, const procedure::Campaign 
     return std::move(*t);
 }
 
+/// A vibration step starts with its first event, a start, where the campaign allows it.
+void startStepFor(procedure::Campaign &campaign, int position, vib::EventType first)
+{
+    if (campaign.step(position)->status == store::StepStatus::Running)
+        return;
+    if (first != vib::EventType::Start)
+        throw Failure{tr("step %1 (vibration) is not running: its first event is a start").arg(position)};
+    const auto check = campaign.checkStart(position);
+    if (check.verdict != procedure::Campaign::StartCheck::Verdict::Allowed)
+        throw Failure{tr("step %1 (vibration) cannot start here: %2; start it with 'campaign step %3 %1 start --reason TEXT'")
+                          .arg(position)
+                          .arg(check.why)
+                          .arg(campaign.session().id)};
+    QString error;
+    if (!campaign.start(position, {}, &error))
+        throw Failure{error};
+}
+
+/// The warnings of the schedule; the step is done once every section is credited.
+void finishIfCredited(procedure::Campaign &campaign, int position, const vib::ScheduleState &state, const Messages &messages)
+{
+    for (const auto &w : state.warnings)
+        messages.say(tr("warning: %1").arg(w));
+    if (!std::all_of(state.sections.begin(), state.sections.end(),
+                     [](const vib::SectionState &s) { return s.status == vib::SectionStatus::Complete; }))
+        return;
+    QString error;
+    if (!campaign.reload(&error) || !campaign.finish(position, &error))
+        throw Failure{error};
+    messages.say(tr("every section is credited: step %1 (vibration) is done").arg(position));
+}
+
 QString sectionTitle(const vib::Section &s) { return QStringLiteral("%1 %2").arg(vib::axisName(s.axis), vib::sectionName(s.kind)); }
 
 } // namespace
@@ -71,6 +108,15 @@ QString scheduleDetails()
               "      --at without an offset is local time; the log keeps UTC. An event earlier than its\n"
               "      section's last is refused. The log is never edited: --corrects names the event a new one\n"
               "      replaces.\n"
+              "  import --session ID LOG.csv\n"
+              "      Log a shaker controller's events from a CSV file: a header naming utc, event, section (or\n"
+              "      axis) and optionally level_db, reason, text, operator, then one event per row, in time order:\n"
+              "        utc,event,section,level_db,reason,text\n"
+              "        2026-12-21T08:00:00Z,start,x functional-1,0,,\n"
+              "        2026-12-21T08:12:30Z,abort,x,,control-loss,accelerometer cable\n"
+              "      An axis alone means its open run, else its first section not complete; times without an\n"
+              "      offset are UTC. Every row is checked as the event command checks one; a file with any bad\n"
+              "      row is refused whole, each bad row named by its line, and nothing is stored.\n"
               "  status --session ID [--format text|json]\n"
               "      Per section planned, credited and remaining time, status and runs; overall credited and\n"
               "      remaining time, ETA at real time, and what waits for a decision.\n");
@@ -79,7 +125,7 @@ QString scheduleDetails()
 void addScheduleOptions(QCommandLineParser &p)
 {
     storecli::addDatabaseOption(p);
-    p.addOption({QStringLiteral("session"), tr("event, status: the campaign's session id."), tr("ID")});
+    p.addOption({QStringLiteral("session"), tr("event, import, status: the campaign's session id."), tr("ID")});
     p.addOption({QStringLiteral("axis"), tr("event: the shaker axis, x, y or z."), tr("AXIS")});
     p.addOption({QStringLiteral("section"), tr("event: functional-1, endurance or functional-2."), tr("SECTION")});
     p.addOption({QStringLiteral("type"), tr("event: what happened (start, pause, resume, level, alarm, abort, complete, "
@@ -90,7 +136,7 @@ void addScheduleOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("level-db"), tr("event: the level relative to the profile, dB (0: full level)."), tr("D")});
     p.addOption({QStringLiteral("text"), tr("event: free text; a decision starts with continue, repeat or new-unit."), tr("T")});
     p.addOption({QStringLiteral("corrects"), tr("event: the id of the event this one replaces."), tr("EVENT")});
-    p.addOption({QStringLiteral("operator"), tr("event: who logs it (default: the login name)."), tr("NAME")});
+    p.addOption({QStringLiteral("operator"), tr("event, import: who logs it (default: the login name; an import's operator column wins)."), tr("NAME")});
 }
 
 int runScheduleEvent(const QCommandLineParser &p, const Messages &messages)
@@ -141,20 +187,9 @@ int runScheduleEvent(const QCommandLineParser &p, const Messages &messages)
     }
     const auto db = storecli::open(p, messages);
     auto [campaign, position] = vibrationStepOf(*db, p);
-    QString error;
-    if (campaign.step(position)->status != store::StepStatus::Running) {
-        if (e.type != vib::EventType::Start)
-            throw Failure{tr("step %1 (vibration) is not running: its first event is a start").arg(position)};
-        const auto check = campaign.checkStart(position);
-        if (check.verdict != procedure::Campaign::StartCheck::Verdict::Allowed)
-            throw Failure{tr("step %1 (vibration) cannot start here: %2; start it with 'campaign step %3 %1 start --reason TEXT'")
-                              .arg(position)
-                              .arg(check.why)
-                              .arg(campaign.session().id)};
-        if (!campaign.start(position, {}, &error))
-            throw Failure{error};
-    }
+    startStepFor(campaign, position, e.type);
     auto tracker = openTracker(*db, campaign, position, p);
+    QString error;
     if (!tracker.log(e, &error))
         throw Failure{error};
     const auto state = tracker.state(e.utc); // what this event made of the schedule, at its time
@@ -165,14 +200,50 @@ int runScheduleEvent(const QCommandLineParser &p, const Messages &messages)
                      .arg(sectionTitle(sec.section), vib::eventTypeName(e.type), e.utc.toString(Qt::ISODate),
                           units::formatDuration(sec.creditedSeconds), units::formatDuration(sec.section.plannedSeconds),
                           units::formatDuration(sec.remainingSeconds()), vib::sectionStatusName(sec.status)));
-    for (const auto &w : state.warnings)
-        messages.say(tr("warning: %1").arg(w));
-    if (std::all_of(state.sections.begin(), state.sections.end(),
-                    [](const vib::SectionState &s) { return s.status == vib::SectionStatus::Complete; })) {
-        if (!campaign.reload(&error) || !campaign.finish(position, &error))
-            throw Failure{error};
-        messages.say(tr("every section is credited: step %1 (vibration) is done").arg(position));
+    finishIfCredited(campaign, position, state, messages);
+    return Ok;
+}
+
+int runScheduleImport(const QCommandLineParser &p, const Messages &messages)
+{
+    const QStringList args = p.positionalArguments();
+    if (args.size() != 2)
+        throw Failure::usage(tr("vibration import --session ID LOG.csv: one log file"));
+    QFile file(args[1]);
+    if (!file.open(QIODevice::ReadOnly))
+        throw Failure{tr("cannot read %1: %2").arg(args[1], file.errorString())};
+    const QByteArray csv = file.readAll();
+    const auto db = storecli::open(p, messages);
+    auto [campaign, position] = vibrationStepOf(*db, p);
+    const bool running = campaign.step(position)->status == store::StepStatus::Running;
+    std::vector<vib::Event> logged;
+    std::optional<vib::Plan> plan;
+    QString error;
+    if (running) {
+        const auto tracker = openTracker(*db, campaign, position, p);
+        logged = tracker.events();
+        plan = tracker.plan();
+    } else if (!(plan = vib::planOfStep(campaign.step(position)->parameters, &error))) {
+        throw Failure{tr("step %1: %2").arg(position).arg(error)};
     }
+    auto read = vib::readEventLog(csv, *plan, logged, actor(p));
+    if (!read.errors.isEmpty()) {
+        for (const auto &e : read.errors)
+            messages.say(tr("%1: %2").arg(args[1], e));
+        throw Failure{tr("%1: %n bad row(s); nothing was imported", nullptr, int(read.errors.size())).arg(args[1])};
+    }
+    startStepFor(campaign, position, read.events.front().type);
+    auto tracker = openTracker(*db, campaign, position, p);
+    if (!tracker.logAll(read.events, &error))
+        throw Failure{tr("%1: %2; nothing was imported").arg(args[1], error)};
+    const auto state = tracker.state(read.events.back().utc);
+    messages.say(tr("%1: %n event(s) imported (ids %2 to %3); %4 credited of %5, %6 left", nullptr, int(read.events.size()))
+                     .arg(args[1])
+                     .arg(read.events.front().id)
+                     .arg(read.events.back().id)
+                     .arg(units::formatDuration(state.creditedSeconds), units::formatDuration(state.plannedSeconds),
+                          units::formatDuration(state.remainingSeconds)));
+    finishIfCredited(campaign, position, state, messages);
     return Ok;
 }
 

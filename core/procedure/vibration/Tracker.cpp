@@ -2,6 +2,7 @@
 
 #include "store/Database.h"
 #include "store/SessionRepository.h"
+#include "store/Sql.h"
 #include "store/VibrationEventRepository.h"
 
 #include <QCoreApplication>
@@ -12,6 +13,13 @@ namespace imulab::procedure::vibration {
 namespace {
 
 QString tr(const char *s) { return QCoreApplication::translate("imulab::procedure::vibration::Tracker", s); }
+
+bool failWith(QString *error, const QString &why)
+{
+    if (error)
+        *error = why;
+    return false;
+}
 
 Event fromRow(const store::VibrationEventRow &r)
 {
@@ -73,12 +81,42 @@ std::optional<Tracker> Tracker::open(const store::Connection &db, qint64 stepId,
 
 bool Tracker::log(Event &e, QString *error)
 {
-    e.utc = e.utc.toUTC();
-    if (const QString why = refuse(m_plan, m_events, e); !why.isEmpty()) {
-        if (error)
-            *error = why;
-        return false;
+    store::Transaction tx(m_db->db());
+    if (!tx.active())
+        return failWith(error, tx.error());
+    const std::size_t before = m_events.size();
+    if (append(e, error) && store::SessionRepository(*m_db, m_actor).setStepState(m_stepId, stepState(e.utc), error) &&
+        tx.commit(error))
+        return true;
+    m_events.resize(before);
+    return false;
+}
+
+bool Tracker::logAll(std::vector<Event> &events, QString *error)
+{
+    store::Transaction tx(m_db->db());
+    if (!tx.active())
+        return failWith(error, tx.error());
+    const std::size_t before = m_events.size();
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        QString why;
+        if (!append(events[i], &why)) {
+            m_events.resize(before);
+            return failWith(error, tr("event %1 of %2: %3").arg(i + 1).arg(events.size()).arg(why));
+        }
     }
+    const QDateTime last = events.empty() ? QDateTime::currentDateTimeUtc() : events.back().utc;
+    if (store::SessionRepository(*m_db, m_actor).setStepState(m_stepId, stepState(last), error) && tx.commit(error))
+        return true;
+    m_events.resize(before);
+    return false;
+}
+
+bool Tracker::append(Event &e, QString *error)
+{
+    e.utc = e.utc.toUTC();
+    if (const QString why = refuse(m_plan, m_events, e); !why.isEmpty())
+        return failWith(error, why);
     store::VibrationEventRow row;
     row.stepId = m_stepId;
     row.utc = e.utc.toString(Qt::ISODateWithMs);
@@ -94,7 +132,7 @@ bool Tracker::log(Event &e, QString *error)
         return false;
     e.id = row.id;
     m_events.push_back(e);
-    return store::SessionRepository(*m_db, m_actor).setStepState(m_stepId, stepState(e.utc), error);
+    return true;
 }
 
 ScheduleState Tracker::state(const QDateTime &now) const { return replay(m_plan, m_events, now); }

@@ -26,6 +26,9 @@ public:
                                        const QString &actor, QString *error);
     /// Stores `e` unless refuse() says why not; its id is set.
     bool log(Event &e, QString *error);
+    /// Stores all of `events` in one transaction, or none of them (the first refusal or failure, named
+    /// by its position from 1); their ids are set.
+    bool logAll(std::vector<Event> &events, QString *error);
     [[nodiscard]] ScheduleState state(const QDateTime &now = QDateTime::currentDateTimeUtc()) const;
     [[nodiscard]] const Plan &plan() const { return m_plan; }
     [[nodiscard]] const std::vector<Event> &events() const { return m_events; }
@@ -33,6 +36,7 @@ public:
     [[nodiscard]] QJsonObject stepState(const QDateTime &now = QDateTime::currentDateTimeUtc()) const;
 
 private:
+    bool append(Event &e, QString *error);
     Tracker(const store::Connection &db, qint64 stepId, Plan plan, QString actor)
         : m_db(&db), m_stepId(stepId), m_plan(std::move(plan)), m_actor(std::move(actor))
     {
