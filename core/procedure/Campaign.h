@@ -112,6 +112,8 @@ public:
     /// The fraction of the planned endurance time the vibration step has credited (0…1): what the
     /// virtual unit's damage is scaled by.
     [[nodiscard]] double enduranceCredited() const;
+    /// Who acts on the campaign (the audit log's actor).
+    [[nodiscard]] const QString &actor() const { return m_actor; }
 
 private:
     Campaign(const store::Connection &db, QString actor) : m_db(&db), m_actor(std::move(actor)) {}

@@ -5,6 +5,8 @@
 #include "procedure/AllanJob.h"
 #include "procedure/AllanResults.h"
 #include "procedure/SixPositionStepStore.h"
+#include "procedure/vibration/Tracker.h"
+#include "procedure/vibration/VirtualShaker.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
 #include "store/Database.h"
@@ -407,34 +409,54 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
 
 bool VirtualStepRunner::runVibration(const store::Step &step, const Progress &progress, QString *error)
 {
-    // Until the tracker exists, each section is credited its planned time at full level.
-    const QJsonArray sections = step.parameters.value(QStringLiteral("sections")).toArray();
-    QJsonObject state = step.state;
-    QJsonArray done = state.value(QStringLiteral("sections")).toArray();
-    const double total = std::max(1e-9, plannedSeconds(step.kind, step.parameters));
-    double credited = 0;
-    for (const auto &d : done)
-        credited += d.toObject().value(QStringLiteral("credited_s")).toDouble();
-    const double before = credited;
-    for (int i = int(done.size()); i < sections.size(); ++i) {
-        const QJsonObject sec = sections[i].toObject();
-        const double seconds = sec.value(QStringLiteral("duration_s")).toDouble();
-        const QString what = tr("%1 %2").arg(sec.value(QStringLiteral("axis")).toString(), sec.value(QStringLiteral("kind")).toString());
+    // The virtual shaker runs the plan at full level and logs what a controller would, on the
+    // schedule's own clock from now (a demo's clock runs ahead of the wall's by its time factor).
+    auto tracker = vibration::Tracker::open(m_db, step.id, step.parameters, m_campaign.actor(), error);
+    if (!tracker)
+        return false;
+    vibration::VirtualShaker shaker(tracker->plan());
+    QDateTime origin = QDateTime::currentDateTimeUtc();
+    for (const auto &e : tracker->events())
+        origin = std::max(origin, e.utc);
+    const double planned = std::max(1e-9, tracker->plan().plannedSeconds());
+    pace(0);
+    for (auto e = shaker.next(tracker->events(), origin); e; e = shaker.next(tracker->events(), origin)) {
         // The shaker time passes (paced) in slices, so a cancel or a progress bar see it move.
+        const double from = std::max<qint64>(0, origin.msecsTo(tracker->events().empty() ? origin : tracker->events().back().utc)) / 1e3;
+        const double to = std::max<qint64>(0, origin.msecsTo(e->utc)) / 1e3;
         constexpr int kSlices = 20;
-        for (int k = 1; k <= kSlices; ++k) {
-            pace(credited - before + seconds * k / kSlices);
-            if (progress && !progress((credited + seconds * k / kSlices) / total, what))
+        for (int k = 1; k <= kSlices && to > from; ++k) {
+            const double bench = from + (to - from) * k / kSlices;
+            pace(bench);
+            const auto now = vibration::replay(tracker->plan(), tracker->events(), origin.addMSecs(qint64(bench * 1e3)));
+            const QString what = now.current ? QStringLiteral("%1 %2").arg(vibration::axisName(now.sections[std::size_t(*now.current)].section.axis),
+                                                                            vibration::sectionName(now.sections[std::size_t(*now.current)].section.kind))
+                                             : tr("between sections");
+            if (progress && !progress(now.creditedSeconds / planned, what)) {
+                // The run stops at the shaker as an operator stop would: an undertest, resumed next time.
+                if (now.current) {
+                    vibration::Event stop;
+                    stop.utc = origin.addMSecs(qint64(bench * 1e3));
+                    stop.operatorName = vibration::VirtualShaker::operatorName();
+                    stop.axis = now.sections[std::size_t(*now.current)].section.axis;
+                    stop.section = now.sections[std::size_t(*now.current)].section.kind;
+                    stop.type = vibration::EventType::Abort;
+                    stop.reason = vibration::Reason::Operator;
+                    stop.text = tr("the virtual run was cancelled");
+                    QString ignored;
+                    tracker->log(stop, &ignored);
+                }
                 return failWith(error, tr("cancelled"));
+            }
         }
-        credited += seconds;
-        done.append(QJsonObject{{QStringLiteral("credited_s"), seconds}, {QStringLiteral("interruptions"), 0}});
-        state.insert(QStringLiteral("sections"), done);
-        state.insert(QStringLiteral("credited_s"), credited);
-        state.insert(QStringLiteral("credit"), QStringLiteral("planned time (virtual shaker)"));
-        if (!m_campaign.setState(step.position, state, error))
+        if (!tracker->log(*e, error))
             return false;
+        shaker.logged(*e);
     }
+    const auto end = tracker->state(tracker->events().empty() ? origin : tracker->events().back().utc);
+    if (end.remainingSeconds > 0)
+        return failWith(error, tr("the vibration schedule stopped with %1 still to credit: %2")
+                                   .arg(units::formatDuration(end.remainingSeconds), end.warnings.join(QStringLiteral("; "))));
     return true;
 }
 

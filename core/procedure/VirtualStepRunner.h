@@ -27,7 +27,7 @@ struct VirtualRunOptions
 /// positions (one recording with a labelled segment per face, then the calibration result), the
 /// static recording (warm-up, recording, then the Allan result with intervals and the noise fit), the
 /// signal-test runs (the unit on a shaker, sine and sweep, one recording each, linked to the step),
-/// and the vibration (until the tracker exists it credits each section its planned time). After the
+/// and the vibration (the virtual shaker's events in the step's vibration log). After the
 /// vibration, the unit carries the paper's damage in proportion to the endurance time credited. The
 /// comparison is not run here: it stays pending until its analysis exists.
 ///
