@@ -16,6 +16,7 @@
 #include "procedure/CampaignPage.h"
 #include "review/ReviewView.h"
 #include "units/UnitsBrowser.h"
+#include "vibration/TrackerPage.h"
 #include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 
@@ -268,6 +269,25 @@ SixPositionWizard *MainWindow::openSixPositionWizard(const QString &unitSerial)
     return wizard;
 }
 
+TrackerPage *MainWindow::openVibrationTracker(qint64 sessionId)
+{
+    // One non-modal tracker window per main window, switched to the campaign asked for.
+    auto *tracker = findChild<TrackerPage *>();
+    if (!tracker) {
+        tracker = new TrackerPage(m_database, this);
+        tracker->setWindowFlag(Qt::Window);
+        tracker->setAttribute(Qt::WA_DeleteOnClose);
+        tracker->resize(1280, 860);
+        connect(tracker, &TrackerPage::logged, m_campaign, &CampaignPage::reload);
+    }
+    if (tracker->session() != sessionId && !tracker->shakerRunning())
+        tracker->openSession(sessionId);
+    tracker->setWindowTitle(tr("Vibration tracker — campaign %1").arg(sessionId));
+    tracker->show();
+    tracker->raise();
+    return tracker;
+}
+
 void MainWindow::openBenchTool(qint64 sessionId, const QString &serial, int position, store::StepKind kind)
 {
     if (kind == store::StepKind::SixPosition || kind == store::StepKind::SixPositionAfter) {
@@ -278,6 +298,10 @@ void MainWindow::openBenchTool(qint64 sessionId, const QString &serial, int posi
                             tr("The wizard could not select campaign %1 of unit %2: choose it on its first page.")
                                 .arg(sessionId)
                                 .arg(serial));
+        return;
+    }
+    if (kind == store::StepKind::Vibration) {
+        openVibrationTracker(sessionId);
         return;
     }
     // A recording step: the Live tab's recorder, bound to the step; the device is the bench's.

@@ -20,6 +20,7 @@ class CampaignPage;
 class LabDatabase;
 class NoticeBar;
 class ReviewView;
+class TrackerPage;
 class SixPositionWizard;
 class UnitsBrowser;
 
@@ -54,7 +55,9 @@ private:
     void createMenus();
     void showAbout();
     SixPositionWizard *openSixPositionWizard(const QString &unitSerial);
-    /// The Campaign tab's bench step: the wizard or the Live tab's recorder, bound to it.
+    /// The vibration tracker window, showing campaign `sessionId`.
+    TrackerPage *openVibrationTracker(qint64 sessionId);
+    /// The Campaign tab's bench step: the wizard, the vibration tracker or the Live tab's recorder, bound to it.
     void openBenchTool(qint64 sessionId, const QString &serial, int position, store::StepKind kind);
     void showSerialPorts();
     void browseDatabase();

@@ -546,7 +546,7 @@ void CampaignPage::updateActions()
 
 bool CampaignPage::hasBenchTool(store::StepKind kind)
 {
-    return kind != store::StepKind::Vibration && kind != store::StepKind::Comparison;
+    return kind != store::StepKind::Comparison;
 }
 
 bool CampaignPage::openBenchTool(int position, const QString &reason)

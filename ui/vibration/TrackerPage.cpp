@@ -1,0 +1,635 @@
+#include "vibration/TrackerPage.h"
+
+#include "lab/LabDatabase.h"
+#include "vibration/AsdPlot.h"
+
+#include "analysis/vibration/Presets.h"
+#include "analysis/vibration/ProfileFigures.h"
+#include "store/Database.h"
+#include "units/Duration.h"
+
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLoggingCategory>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcTracker, "imulab.ui.tracker", QtInfoMsg)
+
+namespace imulab::ui {
+
+namespace vib = procedure::vibration;
+
+namespace {
+
+QString sectionTitle(const vib::Section &s)
+{
+    const QString kind = s.kind == vib::SectionKind::Endurance ? TrackerPage::tr("endurance") : TrackerPage::tr("functional");
+    return TrackerPage::tr("%1 %2").arg(vib::axisName(s.axis), kind);
+}
+
+/// h:mm:ss, the running clock an operator reads from across the room.
+QString clockText(double seconds)
+{
+    const qint64 s = qint64(std::floor(std::max(0.0, seconds)));
+    return QStringLiteral("%1:%2:%3").arg(s / 3600).arg(s / 60 % 60, 2, 10, QLatin1Char('0')).arg(s % 60, 2, 10, QLatin1Char('0'));
+}
+
+QString statusText(vib::SectionStatus s)
+{
+    switch (s) {
+    case vib::SectionStatus::Pending: return TrackerPage::tr("pending");
+    case vib::SectionStatus::Running: return TrackerPage::tr("running");
+    case vib::SectionStatus::Paused: return TrackerPage::tr("paused");
+    case vib::SectionStatus::Interrupted: return TrackerPage::tr("interrupted");
+    case vib::SectionStatus::AwaitingDecision: return TrackerPage::tr("awaiting a decision");
+    case vib::SectionStatus::Complete: return TrackerPage::tr("complete");
+    }
+    return {};
+}
+
+QPushButton *bigButton(const QString &text, const QString &name, QWidget *parent)
+{
+    auto *b = new QPushButton(text, parent);
+    b->setObjectName(name);
+    b->setMinimumHeight(56);
+    QFont f = b->font();
+    f.setPointSizeF(f.pointSizeF() * 1.4);
+    f.setBold(true);
+    b->setFont(f);
+    return b;
+}
+
+} // namespace
+
+TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(parent), m_database(database)
+{
+    m_title = new QLabel(this);
+    QFont big = m_title->font();
+    big.setPointSizeF(big.pointSizeF() * 1.3);
+    big.setBold(true);
+    m_title->setFont(big);
+    m_demo = new QLabel(this);
+    m_demo->setObjectName(QStringLiteral("trackerDemo"));
+    m_demo->setStyleSheet(QStringLiteral("QLabel { background: #b8860b; color: white; padding: 2px 8px; border-radius: 3px; }"));
+    m_demo->hide();
+    m_clock = new QLabel(this);
+    m_clock->setObjectName(QStringLiteral("trackerClock"));
+    QFont clockFont = m_clock->font();
+    clockFont.setPointSizeF(clockFont.pointSizeF() * 2.2);
+    clockFont.setBold(true);
+    m_clock->setFont(clockFont);
+    m_overall = new QLabel(this);
+    m_message = new QLabel(this);
+    m_message->setWordWrap(true);
+    m_warnings = new QLabel(this);
+    m_warnings->setWordWrap(true);
+    m_warnings->setStyleSheet(QStringLiteral("QLabel { color: #b00020; }"));
+
+    // The timeline: one row per axis, one column per section.
+    auto *grid = new QGridLayout;
+    const QStringList columns{tr("Functional"), tr("Endurance"), tr("Functional")};
+    for (int c = 0; c < 3; ++c)
+        grid->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(columns[c]), this), 0, c + 1, Qt::AlignHCenter);
+    for (int r = 0; r < 3; ++r) {
+        grid->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(tr("%1 axis").arg(vib::axisName(vib::Axis(r)))), this), r + 1, 0);
+        for (int c = 0; c < 3; ++c) {
+            auto *bar = new QProgressBar(this);
+            bar->setObjectName(QStringLiteral("trackerBar%1%2").arg(vib::axisName(vib::Axis(r))).arg(c));
+            bar->setRange(0, 1000);
+            bar->setMinimumHeight(34);
+            bar->setTextVisible(true);
+            bar->setAlignment(Qt::AlignCenter);
+            grid->addWidget(bar, r + 1, c + 1);
+            m_bars.push_back(bar);
+        }
+    }
+    grid->setColumnStretch(2, 3); // the endurance column: ten times as long, three times as wide
+    grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(3, 1);
+
+    m_start = bigButton(tr("Start"), QStringLiteral("trackerStart"), this);
+    m_pause = bigButton(tr("Pause"), QStringLiteral("trackerPause"), this);
+    m_resume = bigButton(tr("Resume"), QStringLiteral("trackerResume"), this);
+    m_abort = bigButton(tr("Abort…"), QStringLiteral("trackerAbort"), this);
+    m_note = bigButton(tr("Note…"), QStringLiteral("trackerNote"), this);
+    m_decision = bigButton(tr("Decision…"), QStringLiteral("trackerDecision"), this);
+    m_start->setToolTip(tr("Log the start of the next section's run (after an abort, the run goes on from the credited time)"));
+    m_abort->setToolTip(tr("Log that the controller stopped the run, and why: an overtest then waits for a decision"));
+    connect(m_start, &QPushButton::clicked, this, [this] { start(); });
+    connect(m_pause, &QPushButton::clicked, this, [this] { pause(); });
+    connect(m_resume, &QPushButton::clicked, this, [this] { resume(); });
+    connect(m_abort, &QPushButton::clicked, this, &TrackerPage::askAbort);
+    connect(m_note, &QPushButton::clicked, this, &TrackerPage::askNote);
+    connect(m_decision, &QPushButton::clicked, this, &TrackerPage::askDecision);
+    auto *buttons = new QHBoxLayout;
+    for (auto *b : {m_start, m_pause, m_resume, m_abort, m_note, m_decision})
+        buttons->addWidget(b);
+
+    m_factor = new QDoubleSpinBox(this);
+    m_factor->setObjectName(QStringLiteral("trackerTimeFactor"));
+    m_factor->setRange(1, 100000);
+    m_factor->setValue(60);
+    m_factor->setPrefix(QStringLiteral("× "));
+    m_factor->setToolTip(tr("Schedule seconds per wall-clock second for the virtual shaker"));
+    m_virtual = new QPushButton(tr("Run on the virtual shaker"), this);
+    m_virtual->setObjectName(QStringLiteral("trackerVirtual"));
+    m_virtual->setToolTip(tr("No shaker: the virtual one runs the plan at full level and logs what a controller would"));
+    connect(m_virtual, &QPushButton::clicked, this, [this] {
+        if (shakerRunning())
+            stopVirtualShaker();
+        else
+            runVirtualShaker(m_factor->value());
+    });
+    auto *virtualRow = new QHBoxLayout;
+    virtualRow->addWidget(new QLabel(tr("No shaker at hand:"), this));
+    virtualRow->addWidget(m_virtual);
+    virtualRow->addWidget(m_factor);
+    virtualRow->addStretch();
+
+    m_log = new QTableWidget(0, 7, this);
+    m_log->setObjectName(QStringLiteral("trackerLog"));
+    m_log->setHorizontalHeaderLabels({tr("Time (local)"), tr("Section"), tr("Event"), tr("Reason"), tr("Level (dB)"), tr("Text"), tr("Operator")});
+    m_log->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_log->horizontalHeader()->setStretchLastSection(true);
+    m_log->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_log->verticalHeader()->hide();
+
+    m_asd = new AsdPlot(this);
+    m_asd->setMinimumSize(360, 260);
+    m_figures = new QLabel(this);
+    m_figures->setWordWrap(true);
+    m_figures->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *profileBox = new QWidget(this);
+    auto *profileLayout = new QVBoxLayout(profileBox);
+    profileLayout->setContentsMargins(0, 0, 0, 0);
+    profileLayout->addWidget(m_asd, 1);
+    profileLayout->addWidget(m_figures);
+
+    auto *split = new QSplitter(Qt::Horizontal, this);
+    split->addWidget(m_log);
+    split->addWidget(profileBox);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+
+    auto *head = new QHBoxLayout;
+    head->addWidget(m_title);
+    head->addWidget(m_demo);
+    head->addStretch();
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(head);
+    layout->addWidget(m_clock);
+    layout->addWidget(m_overall);
+    layout->addLayout(grid);
+    layout->addLayout(buttons);
+    layout->addWidget(m_message);
+    layout->addWidget(m_warnings);
+    layout->addLayout(virtualRow);
+    layout->addWidget(split, 1);
+
+    m_timer = new QTimer(this);
+    m_timer->setInterval(200);
+    connect(m_timer, &QTimer::timeout, this, &TrackerPage::tick);
+    refresh();
+}
+
+TrackerPage::~TrackerPage() = default;
+
+qint64 TrackerPage::session() const { return m_campaign ? m_campaign->session().id : 0; }
+
+bool TrackerPage::openSession(qint64 sessionId)
+{
+    stopVirtualShaker();
+    m_tracker.reset();
+    m_campaign.reset();
+    if (!m_database || !m_database->connection()) {
+        say(tr("No lab database is open."), true);
+        return false;
+    }
+    QString error;
+    m_campaign = procedure::Campaign::open(*m_database->connection(), sessionId, store::defaultActor(), &error);
+    if (!m_campaign) {
+        say(tr("Campaign %1 cannot be opened: %2").arg(sessionId).arg(error), true);
+        refresh();
+        return false;
+    }
+    const auto step = std::find_if(m_campaign->steps().begin(), m_campaign->steps().end(),
+                                   [](const store::Step &s) { return s.kind == store::StepKind::Vibration; });
+    if (step == m_campaign->steps().end()) {
+        say(tr("Campaign %1 has no vibration step.").arg(sessionId), true);
+        m_campaign.reset();
+        refresh();
+        return false;
+    }
+    m_position = step->position;
+    m_tracker = vib::Tracker::open(*m_database->connection(), step->id, step->parameters, store::defaultActor(), &error);
+    if (!m_tracker) {
+        say(tr("The vibration plan of campaign %1 cannot be read: %2").arg(sessionId).arg(error), true);
+        m_campaign.reset();
+        refresh();
+        return false;
+    }
+    // A log written ahead of the wall clock (a demo) keeps its clock ahead, so new events follow it.
+    m_aheadMs = 0;
+    for (const auto &e : m_tracker->events())
+        m_aheadMs = std::max(m_aheadMs, QDateTime::currentDateTimeUtc().msecsTo(e.utc));
+    m_profileShown = -1;
+    say({}, false);
+    refresh();
+    m_timer->start();
+    return true;
+}
+
+QDateTime TrackerPage::clock() const
+{
+    if (m_shaker)
+        return m_shakerOrigin.addMSecs(qint64(double(m_shakerWall.elapsed()) * m_timeFactor));
+    return QDateTime::currentDateTimeUtc().addMSecs(m_aheadMs);
+}
+
+vib::ScheduleState TrackerPage::state() const
+{
+    return m_tracker ? m_tracker->state(clock()) : vib::ScheduleState{};
+}
+
+const std::vector<vib::Event> &TrackerPage::events() const
+{
+    static const std::vector<vib::Event> none;
+    return m_tracker ? m_tracker->events() : none;
+}
+
+std::optional<int> TrackerPage::target() const
+{
+    if (!m_tracker)
+        return std::nullopt;
+    const auto s = state();
+    if (s.current)
+        return s.current;
+    if (s.pendingDecision)
+        return s.pendingDecision;
+    for (std::size_t i = 0; i < s.sections.size(); ++i)
+        if (s.sections[i].status != vib::SectionStatus::Complete)
+            return int(i);
+    return std::nullopt;
+}
+
+bool TrackerPage::log(vib::Event e)
+{
+    if (!m_tracker || !m_campaign) {
+        say(tr("Open a campaign first."), true);
+        return false;
+    }
+    QString error;
+    if (!m_campaign->reload(&error)) {
+        say(error, true);
+        return false;
+    }
+    if (m_campaign->step(m_position)->status != store::StepStatus::Running) {
+        if (e.type != vib::EventType::Start) {
+            say(tr("The vibration step has not started: its first event is a start."), true);
+            return false;
+        }
+        const auto check = m_campaign->checkStart(m_position);
+        if (check.verdict != procedure::Campaign::StartCheck::Verdict::Allowed) {
+            say(tr("The vibration step cannot start here: %1. Start it from the Campaign tab, with a reason.").arg(check.why), true);
+            return false;
+        }
+        if (!m_campaign->start(m_position, {}, &error)) {
+            say(error, true);
+            return false;
+        }
+    }
+    if (!m_tracker->log(e, &error)) {
+        say(tr("Not logged: %1").arg(error), true);
+        refresh();
+        return false;
+    }
+    if (m_shaker)
+        m_shaker->logged(e);
+    qCInfo(lcTracker).noquote() << "campaign" << session() << vib::axisName(e.axis) << vib::sectionName(e.section)
+                                << vib::eventTypeName(e.type) << e.utc.toString(Qt::ISODateWithMs);
+    say(tr("Logged: %1 %2 at %3 (local time).")
+            .arg(sectionTitle(m_tracker->plan().sections[std::size_t(*m_tracker->plan().find(e.axis, e.section))]),
+                 vib::eventTypeName(e.type), e.utc.toLocalTime().toString(QStringLiteral("HH:mm:ss"))),
+        false);
+    const auto s = m_tracker->state(e.utc);
+    if (std::all_of(s.sections.begin(), s.sections.end(),
+                    [](const vib::SectionState &x) { return x.status == vib::SectionStatus::Complete; })) {
+        if (m_campaign->reload(&error) && m_campaign->finish(m_position, &error))
+            say(tr("Every section is credited: the vibration step is done."), false);
+        else
+            say(tr("Every section is credited, but the step could not be marked done: %1").arg(error), true);
+        stopVirtualShaker();
+    }
+    refreshLog();
+    refresh();
+    if (m_database)
+        m_database->notifyChanged();
+    Q_EMIT logged();
+    return true;
+}
+
+namespace {
+vib::Event eventAt(const vib::Plan &plan, int section, vib::EventType type, const QDateTime &utc)
+{
+    vib::Event e;
+    e.utc = utc;
+    e.type = type;
+    e.operatorName = store::defaultActor();
+    e.axis = plan.sections[std::size_t(section)].axis;
+    e.section = plan.sections[std::size_t(section)].kind;
+    return e;
+}
+} // namespace
+
+bool TrackerPage::start()
+{
+    const auto at = target();
+    if (!at) {
+        say(tr("Every section is complete."), true);
+        return false;
+    }
+    auto e = eventAt(m_tracker->plan(), *at, vib::EventType::Start, clock());
+    e.levelDb = 0.0;
+    return log(e);
+}
+
+bool TrackerPage::pause()
+{
+    const auto at = target();
+    return at && log(eventAt(m_tracker->plan(), *at, vib::EventType::Pause, clock()));
+}
+
+bool TrackerPage::resume()
+{
+    const auto at = target();
+    return at && log(eventAt(m_tracker->plan(), *at, vib::EventType::Resume, clock()));
+}
+
+bool TrackerPage::abort(vib::Reason reason, std::optional<double> levelDb, const QString &text)
+{
+    const auto at = target();
+    if (!at)
+        return false;
+    auto e = eventAt(m_tracker->plan(), *at, vib::EventType::Abort, clock());
+    e.reason = reason == vib::Reason::None ? vib::Reason::Other : reason;
+    e.levelDb = levelDb;
+    e.text = text;
+    return log(e);
+}
+
+bool TrackerPage::note(const QString &text)
+{
+    const auto at = target();
+    auto e = eventAt(m_tracker ? m_tracker->plan() : vib::Plan::paper(), at.value_or(0), vib::EventType::Note, clock());
+    e.text = text;
+    return log(e);
+}
+
+bool TrackerPage::decide(const QString &text)
+{
+    const auto s = state();
+    if (!s.pendingDecision) {
+        say(tr("Nothing waits for a decision."), true);
+        return false;
+    }
+    auto e = eventAt(m_tracker->plan(), *s.pendingDecision, vib::EventType::Decision, clock());
+    e.text = text;
+    return log(e);
+}
+
+void TrackerPage::runVirtualShaker(double timeFactor, std::vector<vib::Injection> injections)
+{
+    if (!m_tracker)
+        return;
+    m_shakerOrigin = clock();
+    m_shakerWall.start();
+    m_timeFactor = std::max(1.0, timeFactor);
+    m_shaker = std::make_unique<vib::VirtualShaker>(m_tracker->plan(), std::move(injections));
+    qCInfo(lcTracker) << "virtual shaker at" << m_timeFactor << "x for campaign" << session();
+    tick();
+}
+
+void TrackerPage::stopVirtualShaker()
+{
+    if (!m_shaker)
+        return;
+    m_aheadMs = QDateTime::currentDateTimeUtc().msecsTo(clock());
+    m_shaker.reset();
+    refresh();
+}
+
+void TrackerPage::tick()
+{
+    if (m_shaker && m_tracker) {
+        const QDateTime now = clock();
+        // Each event the shaker has due, in order, through log() (the step starts and ends there).
+        for (auto e = m_shaker->next(m_tracker->events(), m_shakerOrigin); m_shaker && e && e->utc <= now;
+             e = m_shaker ? m_shaker->next(m_tracker->events(), m_shakerOrigin) : std::nullopt) {
+            e->operatorName = vib::VirtualShaker::operatorName();
+            if (!log(*e)) {
+                stopVirtualShaker();
+                break;
+            }
+        }
+    }
+    refresh();
+}
+
+void TrackerPage::refresh()
+{
+    const bool open = m_tracker.has_value();
+    const auto s = state();
+    m_title->setText(open ? tr("Vibration tracker — campaign %1, unit %2, step %3").arg(session()).arg(m_campaign->unitSerial()).arg(m_position)
+                          : tr("Vibration tracker — no campaign open"));
+    m_demo->setVisible(m_shaker || m_aheadMs > 1000);
+    m_demo->setText(m_shaker ? tr("virtual shaker × %1").arg(m_timeFactor) : tr("demo: the schedule's clock is ahead of the wall's"));
+    for (std::size_t i = 0; i < m_bars.size(); ++i) {
+        QProgressBar *bar = m_bars[i];
+        const auto at = open ? m_tracker->plan().find(vib::Axis(i / 3), vib::SectionKind(i % 3)) : std::nullopt;
+        bar->setEnabled(at.has_value());
+        if (!at) {
+            bar->setValue(0);
+            bar->setFormat(open ? tr("not in the plan") : QString());
+            continue;
+        }
+        const auto &sec = s.sections[std::size_t(*at)];
+        bar->setValue(int(std::lround(1000 * std::min(1.0, sec.creditedSeconds / sec.section.plannedSeconds))));
+        bar->setFormat(tr("%1 of %2 · %3").arg(units::formatDuration(sec.creditedSeconds), units::formatDuration(sec.section.plannedSeconds),
+                                               statusText(sec.status)));
+        const bool current = s.current && *s.current == *at;
+        bar->setStyleSheet(current ? QStringLiteral("QProgressBar { border: 2px solid #1565c0; }") : QString());
+    }
+    if (s.current) {
+        const auto &sec = s.sections[std::size_t(*s.current)];
+        m_clock->setText(tr("%1 · run %2 · %3 · %4 left")
+                             .arg(sectionTitle(sec.section))
+                             .arg(sec.runs)
+                             .arg(clockText(s.currentRunSeconds), clockText(sec.remainingSeconds())));
+    } else if (open && s.remainingSeconds <= 0) {
+        m_clock->setText(tr("Schedule complete"));
+    } else if (open && s.pendingDecision) {
+        m_clock->setText(tr("Stopped: %1 waits for a decision").arg(sectionTitle(s.sections[std::size_t(*s.pendingDecision)].section)));
+    } else {
+        const auto at = target();
+        m_clock->setText(at ? tr("Next: %1").arg(sectionTitle(s.sections[std::size_t(*at)].section)) : QString());
+    }
+    m_overall->setText(open ? tr("Credited %1 of %2, %3 left%4")
+                                  .arg(units::formatDuration(s.creditedSeconds), units::formatDuration(s.plannedSeconds),
+                                       units::formatDuration(s.remainingSeconds),
+                                       s.eta ? tr("; ETA %1 (local time, on the schedule's clock)")
+                                                   .arg(s.eta->toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+                                             : QString())
+                            : QString());
+    m_warnings->setText(s.warnings.join(QLatin1Char('\n')));
+    m_warnings->setVisible(!s.warnings.isEmpty());
+    const bool running = s.current && s.sections[std::size_t(*s.current)].status == vib::SectionStatus::Running;
+    const bool paused = s.current && s.sections[std::size_t(*s.current)].status == vib::SectionStatus::Paused;
+    const bool canStart = open && !s.current && !s.pendingDecision && !s.stopped && target().has_value();
+    m_start->setEnabled(canStart && !m_shaker);
+    m_pause->setEnabled(running);
+    m_resume->setEnabled(paused);
+    m_abort->setEnabled(running || paused);
+    m_note->setEnabled(open);
+    m_decision->setEnabled(s.pendingDecision.has_value());
+    m_virtual->setEnabled(open && (m_shaker || (!s.stopped && s.remainingSeconds > 0)));
+    m_virtual->setText(m_shaker ? tr("Stop the virtual shaker") : tr("Run on the virtual shaker"));
+    m_factor->setEnabled(!m_shaker);
+    if (m_log->rowCount() != int(events().size()))
+        refreshLog();
+    const int shown = s.current.value_or(target().value_or(0));
+    if (open && shown != m_profileShown)
+        showProfile(shown);
+}
+
+void TrackerPage::refreshLog()
+{
+    const auto &list = events();
+    m_log->setRowCount(int(list.size()));
+    for (int r = 0; r < int(list.size()); ++r) {
+        const auto &e = list[std::size_t(r)];
+        const QStringList cells{e.utc.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")),
+                                QStringLiteral("%1 %2").arg(vib::axisName(e.axis), vib::sectionName(e.section)),
+                                vib::eventTypeName(e.type),
+                                vib::reasonName(e.reason),
+                                e.levelDb ? QString::number(*e.levelDb, 'f', 1) : QString(),
+                                e.text,
+                                e.operatorName};
+        for (int c = 0; c < cells.size(); ++c)
+            m_log->setItem(r, c, new QTableWidgetItem(cells[c]));
+    }
+    m_log->scrollToBottom();
+}
+
+void TrackerPage::showProfile(int section)
+{
+    m_profileShown = section;
+    const vib::Section &sec = m_tracker->plan().sections[std::size_t(section)];
+    const auto profiles = vibration::preset(sec.profile);
+    if (profiles.empty()) {
+        m_figures->setText(tr("%1: profile \"%2\" is not a built-in one; its figures are not shown.").arg(sectionTitle(sec), sec.profile));
+        return;
+    }
+    // A preset of several (paper: functional, endurance) holds one per kind of section.
+    const auto &p = profiles.size() > 1 && sec.kind == vib::SectionKind::Endurance ? profiles[1] : profiles.front();
+    m_asd->setProfile(p);
+    const auto f = vibration::computeFigures(p, sec.plannedSeconds);
+    QString text = tr("<b>%1</b> — profile %2: %3 g rms (broadband %4 g rms), velocity %5 m/s rms, displacement %6 mm rms, "
+                      "%7 mm peak to peak (3σ)")
+                       .arg(sectionTitle(sec), p.name, vibration::formatFigure(f.grms), vibration::formatFigure(f.grmsBroadband),
+                            vibration::formatFigure(f.velocityRmsMPerS), vibration::formatFigure(f.displacementRmsM * 1e3),
+                            vibration::formatFigure(f.displacementPeakToPeakM * 1e3));
+    for (const auto &w : f.warnings)
+        text += QStringLiteral("<br><span style='color:#b00020'>%1</span>").arg(w.toHtmlEscaped());
+    m_figures->setText(text);
+}
+
+void TrackerPage::say(const QString &text, bool problem)
+{
+    m_lastMessage = problem ? text : QString();
+    m_message->setText(text);
+    m_message->setStyleSheet(problem ? QStringLiteral("QLabel { color: #b00020; font-weight: bold; }") : QString());
+}
+
+void TrackerPage::askAbort()
+{
+    QDialog d(this);
+    d.setWindowTitle(tr("Abort the run"));
+    auto *reason = new QComboBox(&d);
+    const std::vector<std::pair<vib::Reason, QString>> reasons{
+        {vib::Reason::Operator, tr("operator stop")},       {vib::Reason::ControlLoss, tr("control loss")},
+        {vib::Reason::AlarmLimit, tr("alarm limit")},       {vib::Reason::AbortLimit, tr("abort limit")},
+        {vib::Reason::GrmsLimit, tr("g-rms limit")},        {vib::Reason::DriveLimit, tr("drive limit")},
+        {vib::Reason::DisplacementLimit, tr("displacement limit")}, {vib::Reason::Interlock, tr("interlock or amplifier")},
+        {vib::Reason::PowerLoss, tr("power loss")},         {vib::Reason::Other, tr("other")}};
+    for (const auto &[r, label] : reasons)
+        reason->addItem(label, int(r));
+    auto *level = new QDoubleSpinBox(&d);
+    level->setRange(-40, 40);
+    level->setDecimals(1);
+    level->setSuffix(tr(" dB"));
+    level->setSpecialValueText(tr("not given"));
+    level->setMinimum(-40.1);
+    level->setValue(-40.1);
+    level->setToolTip(tr("For a limit: the excess over the profile (above it, an overtest that needs a decision)"));
+    auto *text = new QLineEdit(&d);
+    auto *form = new QFormLayout(&d);
+    form->addRow(tr("Reason"), reason);
+    form->addRow(tr("Level at the abort"), level);
+    form->addRow(tr("What happened"), text);
+    auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
+    form->addRow(box);
+    connect(box, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(box, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    if (d.exec() != QDialog::Accepted)
+        return;
+    const std::optional<double> db = level->value() < -40 ? std::nullopt : std::optional<double>(level->value());
+    abort(vib::Reason(reason->currentData().toInt()), db, text->text());
+}
+
+void TrackerPage::askNote()
+{
+    bool ok = false;
+    const QString text = QInputDialog::getText(this, tr("Note"), tr("Note for the vibration log:"), QLineEdit::Normal, {}, &ok);
+    if (ok && !text.trimmed().isEmpty())
+        note(text.trimmed());
+}
+
+void TrackerPage::askDecision()
+{
+    QDialog d(this);
+    d.setWindowTitle(tr("Engineering decision"));
+    auto *what = new QComboBox(&d);
+    what->addItem(tr("continue the section from its credited time"), QStringLiteral("continue"));
+    what->addItem(tr("repeat the section from the start"), QStringLiteral("repeat"));
+    what->addItem(tr("stop: a new unit is needed"), QStringLiteral("new-unit"));
+    auto *why = new QLineEdit(&d);
+    auto *form = new QFormLayout(&d);
+    form->addRow(tr("Decision"), what);
+    form->addRow(tr("Why (required)"), why);
+    auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
+    box->button(QDialogButtonBox::Ok)->setEnabled(false);
+    connect(why, &QLineEdit::textChanged, box, [box](const QString &t) { box->button(QDialogButtonBox::Ok)->setEnabled(!t.trimmed().isEmpty()); });
+    form->addRow(box);
+    connect(box, &QDialogButtonBox::accepted, &d, &QDialog::accept);
+    connect(box, &QDialogButtonBox::rejected, &d, &QDialog::reject);
+    if (d.exec() == QDialog::Accepted)
+        decide(QStringLiteral("%1: %2").arg(what->currentData().toString(), why->text().trimmed()));
+}
+
+} // namespace imulab::ui

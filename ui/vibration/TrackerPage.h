@@ -1,0 +1,104 @@
+#pragma once
+
+#include "procedure/Campaign.h"
+#include "procedure/vibration/Tracker.h"
+#include "procedure/vibration/VirtualShaker.h"
+
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QTimer;
+
+namespace imulab::ui {
+
+class AsdPlot;
+class LabDatabase;
+
+/// The vibration step of a campaign at the shaker: the nine sections as a timeline (axis × section)
+/// with their credited time, the running clock of the current run, large Start / Pause / Resume /
+/// Abort… / Note… buttons (and Decision… after an overtest), the event log, and the current section's
+/// profile with its figures. Every press is one event in the append-only log (procedure/vibration),
+/// checked against the schedule first; a refusal is said on the page, never in a dialog.
+///
+/// The virtual shaker stands in for the controller: it runs the plan at a time factor and logs what
+/// a controller would, on the schedule's own clock, which then runs ahead of the wall's (a demo).
+class TrackerPage : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit TrackerPage(LabDatabase *database, QWidget *parent = nullptr);
+    ~TrackerPage() override;
+
+    /// Shows the vibration step of campaign `sessionId`; false (and said) when it has none.
+    bool openSession(qint64 sessionId);
+    [[nodiscard]] qint64 session() const;
+
+    // What the buttons do, each one event at clock(); false with the reason shown on the page.
+    bool start();
+    bool pause();
+    bool resume();
+    bool abort(procedure::vibration::Reason reason, std::optional<double> levelDb, const QString &text);
+    bool note(const QString &text);
+    bool decide(const QString &text);
+
+    /// Runs the plan on the virtual shaker at `timeFactor` schedule seconds per wall-clock second.
+    void runVirtualShaker(double timeFactor, std::vector<procedure::vibration::Injection> injections = {});
+    void stopVirtualShaker();
+    [[nodiscard]] bool shakerRunning() const { return m_shaker != nullptr; }
+
+    /// Now on the schedule's clock: the wall's, or ahead of it once the virtual shaker has run.
+    [[nodiscard]] QDateTime clock() const;
+    [[nodiscard]] procedure::vibration::ScheduleState state() const;
+    [[nodiscard]] const std::vector<procedure::vibration::Event> &events() const;
+    /// The last refusal or failure shown, empty after a success.
+    [[nodiscard]] QString lastMessage() const { return m_lastMessage; }
+
+Q_SIGNALS:
+    /// An event was logged (the campaign page reloads).
+    void logged();
+
+private:
+    bool log(procedure::vibration::Event e);
+    /// The section a press acts on: the open run's, else the next one not complete.
+    [[nodiscard]] std::optional<int> target() const;
+    void tick();
+    void refresh();
+    void refreshLog();
+    void showProfile(int section);
+    void say(const QString &text, bool problem);
+    void askAbort();
+    void askNote();
+    void askDecision();
+
+    LabDatabase *m_database;
+    std::optional<procedure::Campaign> m_campaign;
+    int m_position = 0;
+    std::optional<procedure::vibration::Tracker> m_tracker;
+    std::unique_ptr<procedure::vibration::VirtualShaker> m_shaker;
+    double m_timeFactor = 1;
+    QDateTime m_shakerOrigin;   ///< the schedule's time when the virtual shaker started
+    QElapsedTimer m_shakerWall; ///< wall time since then
+    qint64 m_aheadMs = 0;       ///< how far the schedule's clock runs ahead of the wall's
+    int m_profileShown = -1;
+    QString m_lastMessage;
+
+    QLabel *m_title, *m_clock, *m_overall, *m_message, *m_warnings, *m_figures, *m_demo;
+    std::vector<QProgressBar *> m_bars;
+    QPushButton *m_start, *m_pause, *m_resume, *m_abort, *m_note, *m_decision, *m_virtual;
+    QDoubleSpinBox *m_factor;
+    QTableWidget *m_log;
+    AsdPlot *m_asd;
+    QTimer *m_timer;
+};
+
+} // namespace imulab::ui
