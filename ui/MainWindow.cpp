@@ -278,6 +278,7 @@ TrackerPage *MainWindow::openVibrationTracker(qint64 sessionId)
         tracker->setWindowFlag(Qt::Window);
         tracker->setAttribute(Qt::WA_DeleteOnClose);
         tracker->resize(1280, 860);
+        tracker->setBench(m_bench->recordPanel(), m_bench->devicePanel());
         connect(tracker, &TrackerPage::logged, m_campaign, &CampaignPage::reload);
     }
     if (tracker->session() != sessionId && !tracker->shakerRunning())

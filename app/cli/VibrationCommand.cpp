@@ -372,9 +372,9 @@ int run(const QCommandLineParser &p, Messages &messages)
     const QString action = p.positionalArguments().first();
     if (!kActions.contains(action))
         throw Failure::usage(tr("'%1' is not one of %2").arg(action, kActions.join(QStringLiteral(", "))));
-    messages.speakAs(QStringLiteral("vibration ") + action);
     if (action != QLatin1String("import") && p.positionalArguments().size() > 1)
         throw Failure::usage(tr("unexpected argument '%1'").arg(p.positionalArguments().at(1)));
+    messages.speakAs(QStringLiteral("vibration ") + action);
     if (action == QLatin1String("profile"))
         return runProfile(p, messages);
     if (action == QLatin1String("event"))

@@ -10,3 +10,6 @@ target_link_libraries(screenshot_campaign PRIVATE imulab_ui imulab_core Qt6::Tes
 # The vibration profile's ASD plot with a control spectrum.
 qt_add_executable(screenshot_asd asd_tour.cpp)
 target_link_libraries(screenshot_asd PRIVATE imulab_ui imulab_core Qt6::Test)
+# The vibration tracker page, on the virtual shaker.
+qt_add_executable(screenshot_tracker tracker_tour.cpp)
+target_link_libraries(screenshot_tracker PRIVATE imulab_ui imulab_core Qt6::Test)

@@ -317,8 +317,10 @@ private Q_SLOTS:
         QTest::mouseClick(child<QPushButton>(page, "campaignMarkDone"), Qt::LeftButton);
         QCOMPARE(statusOf(page, 2), store::StepStatus::Running);
         QVERIFY2(page.lastMessage().contains(QStringLiteral("no recording")), qPrintable(page.lastMessage()));
-        // The vibration has no bench tool yet (the tracker is to come).
+        // The vibration's bench tool is the tracker; the comparison has none.
         page.timeline()->selectRow(3);
+        QVERIFY(child<QPushButton>(page, "campaignBenchTool")->isEnabled());
+        page.timeline()->selectRow(7);
         QVERIFY(!child<QPushButton>(page, "campaignBenchTool")->isEnabled());
     }
 

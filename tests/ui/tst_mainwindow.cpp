@@ -7,6 +7,7 @@
 #include "devices/SerialPortsDialog.h"
 #include "procedure/CampaignPage.h"
 #include "units/UnitsBrowser.h"
+#include "vibration/TrackerPage.h"
 
 #include <QApplication>
 #include <QLineEdit>
@@ -119,6 +120,21 @@ private Q_SLOTS:
         auto *tabs = w.findChild<QTabWidget *>();
         QCOMPARE(tabs->currentWidget(), static_cast<QWidget *>(w.findChild<imulab::ui::BenchPage *>()));
         QCOMPARE(w.findChild<imulab::ui::RecordPanel *>()->unitSerial(), QStringLiteral("HW-77"));
+    }
+
+    void theVibrationStepOfTheCampaignTabOpensOneTrackerWindow()
+    {
+        imulab::ui::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto *campaign = w.findChild<imulab::ui::CampaignPage *>();
+        Q_EMIT campaign->benchToolRequested(7, QStringLiteral("HW-78"), 4, imulab::store::StepKind::Vibration);
+        Q_EMIT campaign->benchToolRequested(7, QStringLiteral("HW-78"), 4, imulab::store::StepKind::Vibration);
+        const auto trackers = w.findChildren<imulab::ui::TrackerPage *>();
+        QCOMPARE(trackers.size(), 1);
+        QVERIFY(trackers.first()->isVisible());
+        QVERIFY(trackers.first()->isWindow());
+        QVERIFY(trackers.first()->windowTitle().contains(QStringLiteral("campaign 7")));
     }
 
     void windowLayoutSurvivesARestart()

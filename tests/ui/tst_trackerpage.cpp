@@ -3,13 +3,20 @@
 // credited exact to the second, the interrupted one over two runs, the step done and the log on the
 // page; the operator's buttons log pause, resume, abort and note, an overtest waits for a decision
 // that the Decision button then records; a refused press is said on the page, not in a dialog.
+#include "acquisition/Recorder.h"
+#include "devices/DevicePanel.h"
+#include "devices/DeviceSettings.h"
+#include "devices/RecordPanel.h"
 #include "lab/LabDatabase.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignTemplate.h"
 #include "store/Database.h"
+#include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
 #include "vibration/TrackerPage.h"
 
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -109,6 +116,91 @@ private Q_SLOTS:
         QVERIFY(again.openSession(session));
         QCOMPARE(again.state().creditedSeconds, 1260.0);
         QVERIFY(!child<QPushButton>(again, QStringLiteral("trackerStart"))->isEnabled());
+    }
+
+    void stoppingTheVirtualShakerAbortsItsRunAndItGoesOnFromThere()
+    {
+        ui::LabDatabase db;
+        const qint64 session = makeCampaign(db, QStringLiteral("SHAKER-3"));
+        ui::TrackerPage page(&db);
+        QVERIFY(page.openSession(session));
+        page.runVirtualShaker(200);
+        QTRY_VERIFY_WITH_TIMEOUT(page.state().sections[1].creditedSeconds > 30, 20000); // into x endurance
+        page.setTimeFactor(1);
+        const double before = page.state().sections[1].creditedSeconds;
+        QTest::qWait(300);
+        QVERIFY(page.state().sections[1].creditedSeconds - before < 5); // at real time now
+        QTest::mouseClick(child<QPushButton>(page, QStringLiteral("trackerVirtual")), Qt::LeftButton); // stop
+        QVERIFY(!page.shakerRunning());
+        const auto &stop = page.events().back();
+        QCOMPARE(stop.type, vib::EventType::Abort);
+        QCOMPARE(stop.reason, vib::Reason::Operator);
+        QCOMPARE(page.state().sections[1].status, vib::SectionStatus::Interrupted);
+        const double credited = page.state().sections[1].creditedSeconds;
+        QTest::qWait(300);
+        QCOMPARE(page.state().sections[1].creditedSeconds, credited); // nothing accrues while stopped
+        page.runVirtualShaker(2000);
+        QTRY_VERIFY_WITH_TIMEOUT(!page.shakerRunning(), 20000);
+        QCOMPARE(page.state().sections[1].creditedSeconds, 300.0);
+        QCOMPARE(page.state().sections[1].runs, 2);
+        QCOMPARE(page.state().remainingSeconds, 0.0);
+    }
+
+    void functionalRunsRecordTheBenchDeviceLinkedToTheRun()
+    {
+        ui::LabDatabase db;
+        const qint64 session = makeCampaign(db, QStringLiteral("SHAKER-4"));
+        // One axis, 20 s sections, at × 10: each functional run records about 2 s of the virtual IMU.
+        QString error;
+        auto c = procedure::Campaign::open(*db.connection(), session, QStringLiteral("test"), &error);
+        QJsonObject plan = c->step(4)->parameters;
+        QJsonArray sections;
+        for (const char *kind : {"functional", "endurance", "functional"})
+            sections.append(QJsonObject{{QStringLiteral("axis"), QStringLiteral("x")}, {QStringLiteral("kind"), QLatin1String(kind)},
+                                        {QStringLiteral("duration_s"), 20.0}});
+        plan.insert(QStringLiteral("sections"), sections);
+        QVERIFY2(c->setParameters(4, plan, &error), qPrintable(error));
+        ui::DevicePanel device(&db);
+        ui::RecordPanel record(&db, &device);
+        ui::DeviceSettings s;
+        s.kind = ui::DeviceSettings::Kind::Virtual;
+        device.setSettings(s);
+        QVERIFY(device.connectDevice());
+        QTRY_VERIFY_WITH_TIMEOUT(device.isConnected(), 10000);
+        ui::TrackerPage page(&db);
+        page.setBench(&record, &device);
+        QVERIFY(page.openSession(session));
+        page.runVirtualShaker(10);
+        QTRY_VERIFY_WITH_TIMEOUT(!page.shakerRunning(), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(!record.recorder()->isRecording() && page.recordingInProgress() == 0, 10000);
+        device.disconnectDevice();
+        // Two recordings, one per functional run, in the vibration step, each naming its run.
+        store::RecordingFilter inSession;
+        inSession.sessionId = session;
+        auto recordings = store::RecordingRepository(*db.connection(), {}).list(inSession);
+        std::sort(recordings.begin(), recordings.end(), [](const store::Recording &a, const store::Recording &b) { return a.id < b.id; });
+        QCOMPARE(recordings.size(), std::size_t(2));
+        QStringList notes;
+        for (const auto &e : page.events())
+            if (e.type == vib::EventType::Note)
+                notes << e.text;
+        for (std::size_t i = 0; i < 2; ++i) {
+            const auto &r = recordings[i];
+            QCOMPARE(r.stepId.value_or(0), c->step(4)->id);
+            QCOMPARE(r.status, store::RecordingStatus::Complete);
+            QVERIFY(r.sampleCount > 0);
+            const QJsonObject link = r.source.value(QStringLiteral("vibration_run")).toObject();
+            QCOMPARE(link.value(QStringLiteral("axis")).toString(), QStringLiteral("x"));
+            QCOMPARE(link.value(QStringLiteral("section")).toString(), i == 0 ? QStringLiteral("functional-1") : QStringLiteral("functional-2"));
+            QCOMPARE(link.value(QStringLiteral("run")).toInt(), 1);
+            const qint64 startEvent = link.value(QStringLiteral("start_event")).toInteger();
+            const auto start = std::find_if(page.events().begin(), page.events().end(), [&](const vib::Event &e) { return e.id == startEvent; });
+            QVERIFY(start != page.events().end());
+            QCOMPARE(start->type, vib::EventType::Start);
+            QCOMPARE(vib::sectionName(start->section), link.value(QStringLiteral("section")).toString());
+            QVERIFY2(notes.contains(QStringLiteral("IMU recording %1 stored for run 1").arg(r.id)), qPrintable(notes.join('|')));
+        }
+        QCOMPARE(page.state().remainingSeconds, 0.0);
     }
 
     void theOperatorsButtonsLogTheirEvents()

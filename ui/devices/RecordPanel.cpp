@@ -20,6 +20,8 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QTimer>
+
+#include <utility>
 #include <QVBoxLayout>
 
 namespace imulab::ui {
@@ -165,6 +167,7 @@ void RecordPanel::setSession(qint64 sessionId, std::optional<store::StepKind> st
 
 bool RecordPanel::startRecording()
 {
+    const QString linkKey = std::exchange(m_linkKey, QString()); // for this start only, whatever happens
     QString error;
     const QString serial = m_unit->currentText().trimmed();
     if (!m_device->isConnected()) {
@@ -233,6 +236,10 @@ bool RecordPanel::startRecording()
         r.channels = store::Recording::channelsFor(channels);
     }
     r.notes = m_notes->text();
+    if (!linkKey.isEmpty()) {
+        r.source.insert(linkKey, m_link);
+        r.notes = m_linkNotes;
+    }
     if (!m_recorder->start(*m_database->connection(), r, m_device->source(), &error, rate)) {
         Q_EMIT problem(error);
         return false;
@@ -245,6 +252,13 @@ bool RecordPanel::startRecording()
     updateControls();
     Q_EMIT recordingStateChanged(true, m_recorder->recordingId());
     return true;
+}
+
+void RecordPanel::setNextRecordingLink(const QString &key, const QJsonObject &link, const QString &notes)
+{
+    m_linkKey = key;
+    m_link = link;
+    m_linkNotes = notes;
 }
 
 void RecordPanel::stopRecording()

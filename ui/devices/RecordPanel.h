@@ -36,6 +36,9 @@ public:
     [[nodiscard]] QString unitSerial() const;
     /// Chooses a session by id (0: a new one) and a step by kind (none: no step).
     void setSession(qint64 sessionId, std::optional<store::StepKind> stepKind = std::nullopt);
+    /// What the next recording belongs to beyond its step (a vibration run: `vibration_run` in its
+    /// source description) and its notes; used by the next startRecording() only.
+    void setNextRecordingLink(const QString &key, const QJsonObject &link, const QString &notes);
     [[nodiscard]] QString elapsedText() const;
     [[nodiscard]] QString sizeText() const;
 
@@ -58,6 +61,9 @@ private:
     DevicePanel *m_device;
     acquisition::Recorder *m_recorder;
     QJsonObject m_source;
+    QString m_linkKey;
+    QJsonObject m_link;
+    QString m_linkNotes;
     QComboBox *m_unit, *m_session, *m_step;
     QLineEdit *m_notes;
     QPushButton *m_record;

@@ -1,6 +1,9 @@
 #include "vibration/TrackerPage.h"
 
+#include "devices/DevicePanel.h"
+#include "devices/RecordPanel.h"
 #include "lab/LabDatabase.h"
+#include "acquisition/Recorder.h"
 #include "vibration/AsdPlot.h"
 
 #include "analysis/vibration/Presets.h"
@@ -8,6 +11,7 @@
 #include "store/Database.h"
 #include "units/Duration.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -22,6 +26,7 @@
 #include <QLoggingCategory>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QTimer>
@@ -63,6 +68,12 @@ QString statusText(vib::SectionStatus s)
     return {};
 }
 
+/// A duration on the timeline: whole seconds and up ("0 s", not "0 ms").
+QString barDuration(double seconds)
+{
+    return seconds < 0.5 ? TrackerPage::tr("0 s") : units::formatDuration(std::round(seconds));
+}
+
 QPushButton *bigButton(const QString &text, const QString &name, QWidget *parent)
 {
     auto *b = new QPushButton(text, parent);
@@ -73,6 +84,17 @@ QPushButton *bigButton(const QString &text, const QString &name, QWidget *parent
     f.setBold(true);
     b->setFont(f);
     return b;
+}
+
+vib::Event eventAt(const vib::Plan &plan, int section, vib::EventType type, const QDateTime &utc)
+{
+    vib::Event e;
+    e.utc = utc;
+    e.type = type;
+    e.operatorName = store::defaultActor();
+    e.axis = plan.sections[std::size_t(section)].axis;
+    e.section = plan.sections[std::size_t(section)].kind;
+    return e;
 }
 
 } // namespace
@@ -147,6 +169,10 @@ TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(paren
     m_factor->setValue(60);
     m_factor->setPrefix(QStringLiteral("× "));
     m_factor->setToolTip(tr("Schedule seconds per wall-clock second for the virtual shaker"));
+    connect(m_factor, &QDoubleSpinBox::valueChanged, this, [this](double f) {
+        if (shakerRunning())
+            setTimeFactor(f);
+    });
     m_virtual = new QPushButton(tr("Run on the virtual shaker"), this);
     m_virtual->setObjectName(QStringLiteral("trackerVirtual"));
     m_virtual->setToolTip(tr("No shaker: the virtual one runs the plan at full level and logs what a controller would"));
@@ -156,7 +182,15 @@ TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(paren
         else
             runVirtualShaker(m_factor->value());
     });
+    m_recordFunctional = new QCheckBox(tr("Record the IMU during functional sections"), this);
+    m_recordFunctional->setObjectName(QStringLiteral("trackerRecordFunctional"));
+    m_recordFunctional->setChecked(true);
+    m_recordFunctional->setEnabled(false);
+    m_recordFunctional->setToolTip(tr("From the bench device (Live tab): one recording per functional run, started and "
+                                      "stopped with it and linked to it; endurance sections record nothing"));
     auto *virtualRow = new QHBoxLayout;
+    virtualRow->addWidget(m_recordFunctional);
+    virtualRow->addSpacing(24);
     virtualRow->addWidget(new QLabel(tr("No shaker at hand:"), this));
     virtualRow->addWidget(m_virtual);
     virtualRow->addWidget(m_factor);
@@ -321,6 +355,7 @@ bool TrackerPage::log(vib::Event e)
     }
     if (m_shaker)
         m_shaker->logged(e);
+    followWithRecording(e);
     qCInfo(lcTracker).noquote() << "campaign" << session() << vib::axisName(e.axis) << vib::sectionName(e.section)
                                 << vib::eventTypeName(e.type) << e.utc.toString(Qt::ISODateWithMs);
     say(tr("Logged: %1 %2 at %3 (local time).")
@@ -344,18 +379,6 @@ bool TrackerPage::log(vib::Event e)
     return true;
 }
 
-namespace {
-vib::Event eventAt(const vib::Plan &plan, int section, vib::EventType type, const QDateTime &utc)
-{
-    vib::Event e;
-    e.utc = utc;
-    e.type = type;
-    e.operatorName = store::defaultActor();
-    e.axis = plan.sections[std::size_t(section)].axis;
-    e.section = plan.sections[std::size_t(section)].kind;
-    return e;
-}
-} // namespace
 
 bool TrackerPage::start()
 {
@@ -413,14 +436,98 @@ bool TrackerPage::decide(const QString &text)
     return log(e);
 }
 
+void TrackerPage::setBench(RecordPanel *record, DevicePanel *device)
+{
+    m_record = record;
+    m_device = device;
+    m_recordFunctional->setEnabled(record && device);
+    if (record)
+        connect(record->recorder(), &acquisition::Recorder::stopped, this, &TrackerPage::recordingStopped);
+}
+
+void TrackerPage::setRecordFunctional(bool on) { m_recordFunctional->setChecked(on); }
+
+void TrackerPage::followWithRecording(const vib::Event &e)
+{
+    if (!m_record || !m_device || !m_tracker)
+        return;
+    const int at = *m_tracker->plan().find(e.axis, e.section);
+    const bool closes = e.type == vib::EventType::Complete || e.type == vib::EventType::Abort || e.type == vib::EventType::DutFailure;
+    if (closes && at == m_recordingSection) {
+        m_recordingSection = -1;
+        m_recordingPending = false; // a run too short to have started recording
+        if (m_record->recorder()->isRecording())
+            m_record->stopRecording();
+        return;
+    }
+    if (e.type != vib::EventType::Start || e.section == vib::SectionKind::Endurance || !m_recordFunctional->isChecked())
+        return;
+    if (!m_device->isConnected()) {
+        say(tr("No device is connected at the bench: %1 runs without an IMU recording.")
+                .arg(sectionTitle(m_tracker->plan().sections[std::size_t(at)])),
+            true);
+        return;
+    }
+    m_recordingSection = at;
+    m_pendingLink = {{QStringLiteral("axis"), vib::axisName(e.axis)},
+                     {QStringLiteral("section"), vib::sectionName(e.section)},
+                     {QStringLiteral("run"), m_tracker->state(e.utc).sections[std::size_t(at)].runs},
+                     {QStringLiteral("start_event"), e.id}};
+    m_recordingPending = true;
+    if (!m_record->recorder()->isRecording())
+        startRunRecording(); // else once the last run's recording has stopped
+}
+
+void TrackerPage::startRunRecording()
+{
+    m_recordingPending = false;
+    m_record->setUnitSerial(m_campaign->unitSerial());
+    m_record->setSession(session(), store::StepKind::Vibration);
+    m_record->setNextRecordingLink(QStringLiteral("vibration_run"), m_pendingLink,
+                                   tr("vibration %1 %2, run %3")
+                                       .arg(m_pendingLink.value(QStringLiteral("axis")).toString(),
+                                            m_pendingLink.value(QStringLiteral("section")).toString())
+                                       .arg(m_pendingLink.value(QStringLiteral("run")).toInt()));
+    if (!m_record->startRecording()) {
+        say(tr("The IMU recording of this run could not start (see the Live tab)."), true);
+        m_recordingSection = -1;
+        return;
+    }
+    m_recordingId = m_record->recorder()->recordingId();
+    m_recordingLink = m_pendingLink;
+}
+
+void TrackerPage::recordingStopped(bool ok, const QString &message, qint64 recordingId)
+{
+    if (recordingId != m_recordingId || recordingId == 0)
+        return;
+    m_recordingId = 0;
+    const QJsonObject link = m_recordingLink;
+    if (m_tracker) {
+        // The log says which data belong to the run, next to the run's own events.
+        auto at = m_tracker->plan().find(*vib::parseAxis(link.value(QStringLiteral("axis")).toString()),
+                                         *vib::parseSection(link.value(QStringLiteral("section")).toString()));
+        auto e = eventAt(m_tracker->plan(), *at, vib::EventType::Note, std::max(clock(), m_tracker->state().sections[std::size_t(*at)].lastEvent));
+        e.operatorName = store::defaultActor();
+        e.text = ok ? tr("IMU recording %1 stored for run %2").arg(recordingId).arg(link.value(QStringLiteral("run")).toInt())
+                    : tr("IMU recording %1 of run %2 ended with a problem: %3").arg(recordingId).arg(link.value(QStringLiteral("run")).toInt()).arg(message);
+        QString error;
+        if (!m_tracker->log(e, &error))
+            say(tr("The note of recording %1 was not logged: %2").arg(recordingId).arg(error), true);
+        refreshLog();
+    }
+    if (m_recordingPending)
+        startRunRecording();
+}
+
 void TrackerPage::runVirtualShaker(double timeFactor, std::vector<vib::Injection> injections)
 {
     if (!m_tracker)
         return;
     m_shakerOrigin = clock();
     m_shakerWall.start();
-    m_timeFactor = std::max(1.0, timeFactor);
     m_shaker = std::make_unique<vib::VirtualShaker>(m_tracker->plan(), std::move(injections));
+    setTimeFactor(timeFactor);
     qCInfo(lcTracker) << "virtual shaker at" << m_timeFactor << "x for campaign" << session();
     tick();
 }
@@ -429,8 +536,28 @@ void TrackerPage::stopVirtualShaker()
 {
     if (!m_shaker)
         return;
-    m_aheadMs = QDateTime::currentDateTimeUtc().msecsTo(clock());
+    const QDateTime now = clock();
+    m_aheadMs = QDateTime::currentDateTimeUtc().msecsTo(now);
     m_shaker.reset();
+    if (const auto s = state(); s.current) {
+        auto e = eventAt(m_tracker->plan(), *s.current, vib::EventType::Abort, now);
+        e.operatorName = vib::VirtualShaker::operatorName();
+        e.reason = vib::Reason::Operator;
+        e.text = tr("the virtual shaker was stopped");
+        log(e);
+    }
+    refresh();
+}
+
+void TrackerPage::setTimeFactor(double timeFactor)
+{
+    if (m_shaker) {
+        m_shakerOrigin = clock();
+        m_shakerWall.restart();
+    }
+    m_timeFactor = std::max(1.0, timeFactor);
+    const QSignalBlocker quiet(m_factor);
+    m_factor->setValue(m_timeFactor);
     refresh();
 }
 
@@ -470,8 +597,10 @@ void TrackerPage::refresh()
         }
         const auto &sec = s.sections[std::size_t(*at)];
         bar->setValue(int(std::lround(1000 * std::min(1.0, sec.creditedSeconds / sec.section.plannedSeconds))));
-        bar->setFormat(tr("%1 of %2 · %3").arg(units::formatDuration(sec.creditedSeconds), units::formatDuration(sec.section.plannedSeconds),
-                                               statusText(sec.status)));
+        QString text = tr("%1 of %2 · %3").arg(barDuration(sec.creditedSeconds), barDuration(sec.section.plannedSeconds), statusText(sec.status));
+        if (sec.runs > 1)
+            text += tr(" · %1 runs").arg(sec.runs);
+        bar->setFormat(text);
         const bool current = s.current && *s.current == *at;
         bar->setStyleSheet(current ? QStringLiteral("QProgressBar { border: 2px solid #1565c0; }") : QString());
     }
@@ -490,8 +619,7 @@ void TrackerPage::refresh()
         m_clock->setText(at ? tr("Next: %1").arg(sectionTitle(s.sections[std::size_t(*at)].section)) : QString());
     }
     m_overall->setText(open ? tr("Credited %1 of %2, %3 left%4")
-                                  .arg(units::formatDuration(s.creditedSeconds), units::formatDuration(s.plannedSeconds),
-                                       units::formatDuration(s.remainingSeconds),
+                                  .arg(barDuration(s.creditedSeconds), barDuration(s.plannedSeconds), barDuration(s.remainingSeconds),
                                        s.eta ? tr("; ETA %1 (local time, on the schedule's clock)")
                                                    .arg(s.eta->toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
                                              : QString())
@@ -509,7 +637,6 @@ void TrackerPage::refresh()
     m_decision->setEnabled(s.pendingDecision.has_value());
     m_virtual->setEnabled(open && (m_shaker || (!s.stopped && s.remainingSeconds > 0)));
     m_virtual->setText(m_shaker ? tr("Stop the virtual shaker") : tr("Run on the virtual shaker"));
-    m_factor->setEnabled(!m_shaker);
     if (m_log->rowCount() != int(events().size()))
         refreshLog();
     const int shown = s.current.value_or(target().value_or(0));

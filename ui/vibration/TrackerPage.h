@@ -6,12 +6,14 @@
 
 #include <QDateTime>
 #include <QElapsedTimer>
+#include <QJsonObject>
 #include <QWidget>
 
 #include <memory>
 #include <optional>
 #include <vector>
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
@@ -22,7 +24,9 @@ class QTimer;
 namespace imulab::ui {
 
 class AsdPlot;
+class DevicePanel;
 class LabDatabase;
+class RecordPanel;
 
 /// The vibration step of a campaign at the shaker: the nine sections as a timeline (axis × section)
 /// with their credited time, the running clock of the current run, large Start / Pause / Resume /
@@ -39,6 +43,13 @@ public:
     explicit TrackerPage(LabDatabase *database, QWidget *parent = nullptr);
     ~TrackerPage() override;
 
+    /// The bench's recorder and device: functional sections then record the IMU, one recording per
+    /// run, linked to it (`vibration_run` in its source: axis, section, run, start_event).
+    void setBench(RecordPanel *record, DevicePanel *device);
+    /// Whether functional sections record the IMU (on by default; endurance sections never do).
+    void setRecordFunctional(bool on);
+    [[nodiscard]] qint64 recordingInProgress() const { return m_recordingId; }
+
     /// Shows the vibration step of campaign `sessionId`; false (and said) when it has none.
     bool openSession(qint64 sessionId);
     [[nodiscard]] qint64 session() const;
@@ -53,7 +64,11 @@ public:
 
     /// Runs the plan on the virtual shaker at `timeFactor` schedule seconds per wall-clock second.
     void runVirtualShaker(double timeFactor, std::vector<procedure::vibration::Injection> injections = {});
+    /// Stops the virtual shaker; a run it had going is aborted (an operator stop, an undertest that the
+    /// next run goes on from), so the log never claims shaker time that did not run.
     void stopVirtualShaker();
+    /// Changes the virtual shaker's speed from now on.
+    void setTimeFactor(double timeFactor);
     [[nodiscard]] bool shakerRunning() const { return m_shaker != nullptr; }
 
     /// Now on the schedule's clock: the wall's, or ahead of it once the virtual shaker has run.
@@ -76,6 +91,10 @@ private:
     void refreshLog();
     void showProfile(int section);
     void say(const QString &text, bool problem);
+    /// Starts or stops the bench recording that follows a functional section's run.
+    void followWithRecording(const procedure::vibration::Event &e);
+    void startRunRecording();
+    void recordingStopped(bool ok, const QString &message, qint64 recordingId);
     void askAbort();
     void askNote();
     void askDecision();
@@ -91,11 +110,19 @@ private:
     qint64 m_aheadMs = 0;       ///< how far the schedule's clock runs ahead of the wall's
     int m_profileShown = -1;
     QString m_lastMessage;
+    RecordPanel *m_record = nullptr;
+    DevicePanel *m_device = nullptr;
+    int m_recordingSection = -1;    ///< the section whose run is being recorded
+    qint64 m_recordingId = 0;
+    bool m_recordingPending = false; ///< a run to record once the last recording has stopped
+    QJsonObject m_pendingLink;   ///< the run the next recording is for
+    QJsonObject m_recordingLink; ///< the run the recording in progress is for
 
     QLabel *m_title, *m_clock, *m_overall, *m_message, *m_warnings, *m_figures, *m_demo;
     std::vector<QProgressBar *> m_bars;
     QPushButton *m_start, *m_pause, *m_resume, *m_abort, *m_note, *m_decision, *m_virtual;
     QDoubleSpinBox *m_factor;
+    QCheckBox *m_recordFunctional;
     QTableWidget *m_log;
     AsdPlot *m_asd;
     QTimer *m_timer;

@@ -81,7 +81,7 @@ std::optional<Tracker> Tracker::open(const store::Connection &db, qint64 stepId,
 
 bool Tracker::log(Event &e, QString *error)
 {
-    store::Transaction tx(m_db->db());
+    store::Transaction tx(*m_db);
     if (!tx.active())
         return failWith(error, tx.error());
     const std::size_t before = m_events.size();
@@ -94,7 +94,7 @@ bool Tracker::log(Event &e, QString *error)
 
 bool Tracker::logAll(std::vector<Event> &events, QString *error)
 {
-    store::Transaction tx(m_db->db());
+    store::Transaction tx(*m_db);
     if (!tx.active())
         return failWith(error, tx.error());
     const std::size_t before = m_events.size();

@@ -163,13 +163,20 @@ private Q_SLOTS:
         auto reopened = Campaign::open(*other, c.session().id, QStringLiteral("tech"), &error);
         QVERIFY(reopened);
         QCOMPARE(reopened->runningStep(), std::optional<int>(4));
-        QCOMPARE(reopened->step(4)->state.value(QStringLiteral("sections")).toArray().size(), 3);
+        // Three sections complete; the cancel stopped the fourth as an operator stop would (an undertest).
+        const QJsonArray sections = reopened->step(4)->state.value(QStringLiteral("sections")).toArray();
+        QCOMPARE(sections.size(), 9);
+        for (int i = 0; i < 3; ++i)
+            QCOMPARE(sections[i].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("complete"));
+        QCOMPARE(sections[3].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("interrupted"));
+        QCOMPARE(sections[3].toObject().value(QStringLiteral("interruptions")).toInt(), 1);
         QVERIFY(reopened->enduranceCredited() > 0.3 && reopened->enduranceCredited() < 0.4); // x endurance of three
         VirtualStepRunner again(*other, *reopened, unpaced());
         QVERIFY2(again.run(4, {}, &error), qPrintable(error));
         QCOMPARE(reopened->step(4)->status, StepStatus::Done);
         QCOMPARE(reopened->step(4)->state.value(QStringLiteral("credited_s")).toDouble(), 3 * (60.0 + 300.0 + 60.0));
         QCOMPARE(reopened->enduranceCredited(), 1.0);
+        QCOMPARE(reopened->step(4)->state.value(QStringLiteral("sections")).toArray()[3].toObject().value(QStringLiteral("runs")).toInt(), 2);
     }
 
     /// Quick campaign with step 2's static recording cut at about half of its time.
