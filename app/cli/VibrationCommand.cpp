@@ -41,7 +41,11 @@ QString details()
               "      (highest g-rms) section, with every section under \"profiles\". Without a profile\n"
               "      option: --preset paper.\n"
               "      --control compares a controller's control spectrum (CSV: f Hz, ASD g²/Hz) with one profile:\n"
-              "      dB per line against the alarm and abort lines, and the g-rms against its tolerance.\n")
+              "      dB per line against the alarm and abort lines, and the g-rms against its tolerance.\n"
+              "  profile --session ID [--store --section functional|endurance (--preset P | --asd … | --profile F)]\n"
+              "      The profiles a campaign's vibration step runs (functional, endurance), their sweeps per\n"
+              "      section from its plan. --store keeps the profile given as the step's own for those\n"
+              "      sections, until its first event is logged.\n")
                .arg(vib::presetNames().join(QStringLiteral(", "))) +
            scheduleDetails() +
            tr("\n"
@@ -320,8 +324,25 @@ QString controlText(const vib::ControlSpectrum &c, const vib::ControlComparison 
 int runProfile(const QCommandLineParser &p, const Messages &messages)
 {
     const bool asJson = json(p);
+    std::vector<vib::Profile> profiles;
+    if (p.isSet(QStringLiteral("session"))) {
+        std::optional<vib::Profile> toStore;
+        if (p.isSet(QStringLiteral("store"))) {
+            const auto given = profilesOf(p);
+            if (given.size() != 1 || !(p.isSet(QStringLiteral("asd")) || p.isSet(QStringLiteral("profile")) || p.isSet(QStringLiteral("preset"))))
+                throw Failure::usage(tr("--store keeps one profile: --preset paper-functional|paper-endurance, --asd or --profile"));
+            toStore = given.front();
+        } else if (p.isSet(QStringLiteral("asd")) || p.isSet(QStringLiteral("profile")) || p.isSet(QStringLiteral("preset"))) {
+            throw Failure::usage(tr("with --session the step's profiles are shown; to change them add --store --section"));
+        }
+        profiles = sessionProfiles(p, messages, toStore);
+    } else {
+        if (p.isSet(QStringLiteral("store")))
+            throw Failure::usage(tr("--store keeps a profile in a campaign's vibration step: --session ID"));
+        profiles = profilesOf(p);
+    }
     std::vector<Report> reports;
-    for (const auto &profile : profilesOf(p))
+    for (const auto &profile : profiles)
         reports.push_back(reportOf(profile, p));
     // The governing section: the highest overall level.
     const auto governing = std::max_element(reports.begin(), reports.end(),

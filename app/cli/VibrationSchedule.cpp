@@ -3,6 +3,7 @@
 #include "cli/StoreCli.h"
 #include "procedure/Campaign.h"
 #include "procedure/vibration/EventLogCsv.h"
+#include "procedure/vibration/StepProfiles.h"
 #include "procedure/vibration/Tracker.h"
 #include "store/Database.h"
 #include "units/Duration.h"
@@ -125,9 +126,13 @@ QString scheduleDetails()
 void addScheduleOptions(QCommandLineParser &p)
 {
     storecli::addDatabaseOption(p);
-    p.addOption({QStringLiteral("session"), tr("event, import, status: the campaign's session id."), tr("ID")});
+    p.addOption({QStringLiteral("session"), tr("event, import, status, profile: the campaign's session id."), tr("ID")});
     p.addOption({QStringLiteral("axis"), tr("event: the shaker axis, x, y or z."), tr("AXIS")});
-    p.addOption({QStringLiteral("section"), tr("event: functional-1, endurance or functional-2."), tr("SECTION")});
+    p.addOption({QStringLiteral("section"), tr("event: functional-1, endurance or functional-2; profile --store: functional or "
+                                               "endurance."),
+                 tr("SECTION")});
+    p.addOption({QStringLiteral("store"), tr("profile --session: keep the profile given (--preset, --asd, --profile) as the "
+                                             "step's own for --section.")});
     p.addOption({QStringLiteral("type"), tr("event: what happened (start, pause, resume, level, alarm, abort, complete, "
                                             "dut-failure, inspection, note, decision)."),
                  tr("TYPE")});
@@ -245,6 +250,37 @@ int runScheduleImport(const QCommandLineParser &p, const Messages &messages)
                           units::formatDuration(state.remainingSeconds)));
     finishIfCredited(campaign, position, state, messages);
     return Ok;
+}
+
+std::vector<::imulab::vibration::Profile> sessionProfiles(const QCommandLineParser &p, const Messages &messages,
+                                                         const std::optional<::imulab::vibration::Profile> &toStore)
+{
+    const auto db = storecli::open(p, messages);
+    auto [campaign, position] = vibrationStepOf(*db, p);
+    QString error;
+    if (toStore) {
+        const QString section = p.value(QStringLiteral("section"));
+        const vib::SectionKind kind = section == QLatin1String("endurance") ? vib::SectionKind::Endurance : vib::SectionKind::Functional1;
+        if (!QStringList{"functional", "functional-1", "functional-2", "endurance"}.contains(section))
+            throw Failure::usage(tr("--store needs --section functional or endurance: the sections the profile is for"));
+        // The log's credited time was run on the profile it has: it stays that one.
+        const auto tracker = openTracker(*db, campaign, position, p);
+        if (!tracker.events().empty())
+            throw Failure{tr("step %1 (vibration) has %2 logged events: its profile is no longer changed")
+                              .arg(position)
+                              .arg(tracker.events().size())};
+        if (!campaign.setParameters(position, vib::withSectionProfile(campaign.step(position)->parameters, kind, *toStore), &error))
+            throw Failure{error};
+        messages.say(tr("step %1 (vibration): the %2 sections run profile \"%3\"").arg(position).arg(vib::profileKey(kind), toStore->name));
+    }
+    std::vector<::imulab::vibration::Profile> out;
+    for (const auto kind : {vib::SectionKind::Functional1, vib::SectionKind::Endurance}) {
+        auto profile = vib::sectionProfile(campaign.step(position)->parameters, kind, &error);
+        if (!profile)
+            throw Failure{tr("step %1: %2").arg(position).arg(error)};
+        out.push_back(std::move(*profile));
+    }
+    return out;
 }
 
 int runScheduleStatus(const QCommandLineParser &p, const Messages &messages)

@@ -71,6 +71,44 @@ private Q_SLOTS:
             QCOMPARE(cli({"campaign", "step", m_session, n, "skip", "--reason", "done on the other bench"}).code, 0);
     }
 
+    /// `vibration profile --session`'s sections: name, g rms and section duration per profile.
+    QJsonArray stepProfiles()
+    {
+        const Run r = cli({"vibration", "profile", "--session", m_session, "--format", "json"});
+        return QJsonDocument::fromJson(r.out.toUtf8()).object().value(QStringLiteral("profiles")).toArray();
+    }
+
+    void aStepKeepsItsOwnProfileUntilItsFirstEvent()
+    {
+        // The quick template names the paper's preset: its two profiles, sweeps per section from the plan.
+        QJsonArray profiles = stepProfiles();
+        QCOMPARE(profiles.size(), 2);
+        QCOMPARE(profiles[0].toObject().value(QStringLiteral("profile")).toString(), QStringLiteral("paper-functional"));
+        QCOMPARE(profiles[0].toObject().value(QStringLiteral("section_duration_s")).toDouble(), 60.0);
+        QCOMPARE(profiles[1].toObject().value(QStringLiteral("profile")).toString(), QStringLiteral("paper-endurance"));
+        QCOMPARE(profiles[1].toObject().value(QStringLiteral("section_duration_s")).toDouble(), 300.0);
+        // The lab's own endurance profile, kept in the step.
+        const char *asd = "20:0.01,80:0.04,350:0.04,2000:0.007";
+        const Run alone = cli({"vibration", "profile", "--asd", asd, "--format", "json"});
+        const double grms = QJsonDocument::fromJson(alone.out.toUtf8()).object().value(QStringLiteral("grms")).toDouble();
+        QVERIFY(grms > 1);
+        QCOMPARE(cli({"vibration", "profile", "--session", m_session, "--store", "--asd", asd}).code, 2); // no --section
+        QCOMPARE(cli({"vibration", "profile", "--store", "--section", "endurance", "--asd", asd}).code, 2); // no --session
+        const Run kept = cli({"vibration", "profile", "--session", m_session, "--store", "--section", "endurance", "--asd", asd});
+        QVERIFY2(kept.code == 0, qPrintable(kept.err));
+        profiles = stepProfiles();
+        QCOMPARE(profiles[1].toObject().value(QStringLiteral("grms")).toDouble(), grms);
+        QCOMPARE(profiles[1].toObject().value(QStringLiteral("section_duration_s")).toDouble(), 300.0);
+        QCOMPARE(profiles[0].toObject().value(QStringLiteral("profile")).toString(), QStringLiteral("paper-functional"));
+        const Run show = cli({"campaign", "show", m_session, "--format", "json"});
+        const QJsonObject step = QJsonDocument::fromJson(show.out.toUtf8()).object().value(QStringLiteral("steps")).toArray()[3].toObject();
+        QVERIFY2(step.value(QStringLiteral("parameters")).toObject().value(QStringLiteral("profiles")).toObject().contains(QStringLiteral("endurance")),
+                 qPrintable(show.out));
+        // Back to the paper's endurance profile for the rest of this test.
+        QCOMPARE(cli({"vibration", "profile", "--session", m_session, "--store", "--section", "endurance", "--preset", "paper-endurance"}).code, 0);
+        QCOMPARE(stepProfiles()[1].toObject().value(QStringLiteral("profile")).toString(), QStringLiteral("paper-endurance"));
+    }
+
     void aLogWithBadRowsIsRefusedWholeWithTheirLines()
     {
         const Run r = import("# controller export\n"
@@ -135,6 +173,9 @@ private Q_SLOTS:
         QCOMPARE(rows[4].operatorName, QStringLiteral("anna"));
         QCOMPARE(rows[5].operatorName, QStringLiteral("bench-2")); // an empty operator cell: --operator
         QCOMPARE(rows[2].levelDb.value_or(99), -6.0);
+        // The credited time ran on the profile the step has: it is no longer changed.
+        const Run late = cli({"vibration", "profile", "--session", m_session, "--store", "--section", "functional", "--preset", "paper-endurance"});
+        QVERIFY2(late.code == 1 && late.err.contains(QStringLiteral("no longer changed")), qPrintable(late.err));
     }
 
     void aLogThatContradictsTheStoredOneIsRefused()

@@ -6,8 +6,8 @@
 #include "acquisition/Recorder.h"
 #include "vibration/AsdPlot.h"
 
-#include "analysis/vibration/Presets.h"
 #include "analysis/vibration/ProfileFigures.h"
+#include "procedure/vibration/StepProfiles.h"
 #include "store/Database.h"
 #include "units/Duration.h"
 
@@ -667,15 +667,15 @@ void TrackerPage::showProfile(int section)
 {
     m_profileShown = section;
     const vib::Section &sec = m_tracker->plan().sections[std::size_t(section)];
-    const auto profiles = vibration::preset(sec.profile);
-    if (profiles.empty()) {
-        m_figures->setText(tr("%1: profile \"%2\" is not a built-in one; its figures are not shown.").arg(sectionTitle(sec), sec.profile));
+    QString error;
+    const auto profile = vib::sectionProfile(m_campaign->step(m_position)->parameters, sec.kind, &error);
+    if (!profile) {
+        m_figures->setText(tr("%1: %2").arg(sectionTitle(sec), error));
         return;
     }
-    // A preset of several (paper: functional, endurance) holds one per kind of section.
-    const auto &p = profiles.size() > 1 && sec.kind == vib::SectionKind::Endurance ? profiles[1] : profiles.front();
+    const auto &p = *profile;
     m_asd->setProfile(p);
-    const auto f = vibration::computeFigures(p, sec.plannedSeconds);
+    const auto f = vibration::computeFigures(p);
     QString text = tr("<b>%1</b> — profile %2: %3 g rms (broadband %4 g rms), velocity %5 m/s rms, displacement %6 mm rms, "
                       "%7 mm peak to peak (3σ)")
                        .arg(sectionTitle(sec), p.name, vibration::formatFigure(f.grms), vibration::formatFigure(f.grmsBroadband),
