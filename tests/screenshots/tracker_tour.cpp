@@ -11,7 +11,10 @@
 #include "vibration/TrackerPage.h"
 
 #include <QApplication>
+#include <QFile>
 #include <QTemporaryDir>
+
+#include <cmath>
 
 using namespace imulab;
 namespace vib = imulab::procedure::vibration;
@@ -51,6 +54,21 @@ int main(int argc, char **argv)
     while (page.shakerRunning() && page.state().sections[4].creditedSeconds < 2.2 * 3600)
         shots::pause(20);
     page.setTimeFactor(1); // the run goes on at real time for the picture
+    // A control spectrum of the endurance run: the background with ripple, one dip below abort.
+    QFile control(tmp.filePath(QStringLiteral("control.csv")));
+    if (control.open(QIODevice::WriteOnly)) {
+        control.write("f_hz,asd_g2_per_hz\n");
+        for (double f = 15; f <= 2000; f *= 1.03) {
+            double level = 0.04 * std::pow(10.0, 0.1 * std::sin(f / 9.0));
+            if ((f > 50 && f < 54) || (f > 330 && f < 345) || (f > 1500 && f < 1520))
+                level = f < 60 ? 0.1 : 0.266;
+            if (f > 700 && f < 740)
+                level = 0.04 / 5.5;
+            control.write(QByteArray::number(f, 'g', 6) + ',' + QByteArray::number(level, 'g', 6) + '\n');
+        }
+        control.close();
+        page.showControlSpectrum(control.fileName());
+    }
     page.note(QStringLiteral("accelerometer cable re-routed away from the fixture"));
     shots::shoot(&page, dir, QStringLiteral("vibration-tracker.png"));
     page.setTimeFactor(20000);

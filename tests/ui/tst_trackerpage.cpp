@@ -13,8 +13,10 @@
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
+#include "vibration/AsdPlot.h"
 #include "vibration/TrackerPage.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QLabel>
@@ -201,6 +203,26 @@ private Q_SLOTS:
             QVERIFY2(notes.contains(QStringLiteral("IMU recording %1 stored for run 1").arg(r.id)), qPrintable(notes.join('|')));
         }
         QCOMPARE(page.state().remainingSeconds, 0.0);
+    }
+
+    void aControlSpectrumIsDrawnOverTheSectionsProfile()
+    {
+        ui::LabDatabase db;
+        const qint64 session = makeCampaign(db, QStringLiteral("SHAKER-5"));
+        ui::TrackerPage page(&db);
+        QVERIFY(page.openSession(session));
+        QVERIFY(!page.showControlSpectrum(m_dir.filePath(QStringLiteral("none.csv"))));
+        QVERIFY(page.lastMessage().contains(QStringLiteral("not read")));
+        // The paper's functional background, 7 dB low between 100 and 200 Hz: beyond abort there.
+        QFile f(m_dir.filePath(QStringLiteral("control.csv")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("f_hz,asd_g2_per_hz\n");
+        for (double hz = 20; hz <= 1900; hz *= 1.05)
+            f.write(QByteArray::number(hz) + ',' + QByteArray::number(hz > 100 && hz < 200 ? 0.04 / 5.0 : 0.04) + '\n');
+        f.close();
+        QVERIFY2(page.showControlSpectrum(f.fileName()), qPrintable(page.lastMessage()));
+        QVERIFY(page.asdPlot()->comparison());
+        QVERIFY(page.asdPlot()->comparison()->abortLines > 0);
     }
 
     void theOperatorsButtonsLogTheirEvents()

@@ -6,6 +6,7 @@
 #include "acquisition/Recorder.h"
 #include "vibration/AsdPlot.h"
 
+#include "analysis/vibration/ControlSpectrum.h"
 #include "analysis/vibration/ProfileFigures.h"
 #include "procedure/vibration/StepProfiles.h"
 #include "store/Database.h"
@@ -16,6 +17,8 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -209,11 +212,26 @@ TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(paren
     m_figures = new QLabel(this);
     m_figures->setWordWrap(true);
     m_figures->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_control = new QPushButton(tr("Control spectrum…"), this);
+    m_control->setObjectName(QStringLiteral("trackerControl"));
+    m_control->setToolTip(tr("Draw a control spectrum exported by the shaker controller (CSV: f in Hz, ASD in g²/Hz) over the "
+                             "section's profile"));
+    connect(m_control, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Control spectrum"), {}, tr("CSV files (*.csv *.txt);;All files (*)"));
+        if (!path.isEmpty())
+            showControlSpectrum(path);
+    });
+    m_controlText = new QLabel(this);
+    m_controlText->setWordWrap(true);
     auto *profileBox = new QWidget(this);
     auto *profileLayout = new QVBoxLayout(profileBox);
     profileLayout->setContentsMargins(0, 0, 0, 0);
     profileLayout->addWidget(m_asd, 1);
     profileLayout->addWidget(m_figures);
+    auto *controlRow = new QHBoxLayout;
+    controlRow->addWidget(m_control);
+    controlRow->addWidget(m_controlText, 1);
+    profileLayout->addLayout(controlRow);
 
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(m_log);
@@ -684,6 +702,33 @@ void TrackerPage::showProfile(int section)
     for (const auto &w : f.warnings)
         text += QStringLiteral("<br><span style='color:#b00020'>%1</span>").arg(w.toHtmlEscaped());
     m_figures->setText(text);
+}
+
+bool TrackerPage::showControlSpectrum(const QString &path)
+{
+    QString error;
+    const auto control = vibration::readControlSpectrum(path, &error);
+    if (!control) {
+        say(tr("The control spectrum was not read: %1").arg(error), true);
+        return false;
+    }
+    m_asd->setControl(control);
+    const auto &c = m_asd->comparison();
+    if (!c) {
+        say(tr("No profile is shown to compare the control spectrum with."), true);
+        return false;
+    }
+    m_controlText->setText(tr("%1: %2 g rms (tolerance %3–%4 g rms, %5); %6 lines beyond alarm, %7 beyond abort; worst %8 dB at "
+                              "%9 Hz")
+                               .arg(QFileInfo(path).fileName(), vibration::formatFigure(c->controlGrms),
+                                    vibration::formatFigure(c->grmsLowLimit), vibration::formatFigure(c->grmsHighLimit),
+                                    c->grmsWithin ? tr("within") : tr("outside"))
+                               .arg(c->alarmLines)
+                               .arg(c->abortLines)
+                               .arg(vibration::formatFigure(c->worstDeviationDb, 3), vibration::formatFigure(c->worstFrequencyHz)));
+    m_controlText->setStyleSheet(c->abortLines > 0 || !c->grmsWithin ? QStringLiteral("QLabel { color: #b00020; }") : QString());
+    say({}, false);
+    return true;
 }
 
 void TrackerPage::say(const QString &text, bool problem)

@@ -71,6 +71,11 @@ public:
     void setTimeFactor(double timeFactor);
     [[nodiscard]] bool shakerRunning() const { return m_shaker != nullptr; }
 
+    /// Draws a controller's control spectrum (CSV: f Hz, ASD g²/Hz) over the current section's profile
+    /// and says how many lines are beyond alarm and abort; false with the reason shown.
+    bool showControlSpectrum(const QString &path);
+    [[nodiscard]] const AsdPlot *asdPlot() const { return m_asd; }
+
     /// Now on the schedule's clock: the wall's, or ahead of it once the virtual shaker has run.
     [[nodiscard]] QDateTime clock() const;
     [[nodiscard]] procedure::vibration::ScheduleState state() const;
@@ -120,7 +125,8 @@ private:
 
     QLabel *m_title, *m_clock, *m_overall, *m_message, *m_warnings, *m_figures, *m_demo;
     std::vector<QProgressBar *> m_bars;
-    QPushButton *m_start, *m_pause, *m_resume, *m_abort, *m_note, *m_decision, *m_virtual;
+    QPushButton *m_start, *m_pause, *m_resume, *m_abort, *m_note, *m_decision, *m_virtual, *m_control;
+    QLabel *m_controlText;
     QDoubleSpinBox *m_factor;
     QCheckBox *m_recordFunctional;
     QTableWidget *m_log;
