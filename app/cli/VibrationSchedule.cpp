@@ -119,8 +119,9 @@ QString scheduleDetails()
               "      offset are UTC. Every row is checked as the event command checks one; a file with any bad\n"
               "      row is refused whole, each bad row named by its line, and nothing is stored.\n"
               "  status --session ID [--format text|json]\n"
-              "      Per section planned, credited and remaining time, status and runs; overall credited and\n"
-              "      remaining time, ETA at real time, and what waits for a decision.\n");
+              "      Per section planned, credited and remaining time, status and runs; per shaker axis (and the\n"
+              "      IMU axis it drives) and overall credited and remaining time, ETA at real time, and what\n"
+              "      waits for a decision.\n");
 }
 
 void addScheduleOptions(QCommandLineParser &p)
@@ -299,6 +300,13 @@ int runScheduleStatus(const QCommandLineParser &p, const Messages &messages)
                                     {QStringLiteral("status"), vib::sectionStatusName(sec.status)},
                                     {QStringLiteral("runs"), sec.runs},
                                     {QStringLiteral("interruptions"), sec.interruptions}});
+    QJsonArray axes;
+    for (const auto &a : s.axes)
+        axes.append(QJsonObject{{QStringLiteral("axis"), vib::axisName(a.axis)},
+                                {QStringLiteral("imu_axis"), tracker.plan().axisMapping.value(vib::axisName(a.axis)).toString()},
+                                {QStringLiteral("planned_s"), a.plannedSeconds},
+                                {QStringLiteral("credited_s"), a.creditedSeconds},
+                                {QStringLiteral("remaining_s"), a.remainingSeconds}});
     QJsonArray warnings;
     for (const auto &w : s.warnings)
         warnings.append(w);
@@ -310,6 +318,7 @@ int runScheduleStatus(const QCommandLineParser &p, const Messages &messages)
         const QJsonObject o{{QStringLiteral("session"), campaign.session().id},
                             {QStringLiteral("step"), position},
                             {QStringLiteral("sections"), sections},
+                            {QStringLiteral("axes"), axes},
                             {QStringLiteral("planned_s"), s.plannedSeconds},
                             {QStringLiteral("credited_s"), s.creditedSeconds},
                             {QStringLiteral("remaining_s"), s.remainingSeconds},

@@ -95,7 +95,10 @@ QJsonObject vibration(const Plan &p)
             sections.append(QJsonObject{{QStringLiteral("axis"), QLatin1String(a)},
                                         {QStringLiteral("kind"), QLatin1String(kind)},
                                         {QStringLiteral("duration_s"), seconds}});
-    return {{QStringLiteral("profile"), QStringLiteral("paper")}, {QStringLiteral("sections"), sections}};
+    const QJsonObject mapping{{QStringLiteral("x"), QStringLiteral("+x")}, {QStringLiteral("y"), QStringLiteral("+y")},
+                              {QStringLiteral("z"), QStringLiteral("+z")}};
+    return {{QStringLiteral("profile"), QStringLiteral("paper")}, {QStringLiteral("sections"), sections},
+            {QStringLiteral("axis_mapping"), mapping}};
 }
 
 QJsonObject comparison()

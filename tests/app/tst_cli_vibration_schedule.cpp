@@ -93,6 +93,13 @@ private Q_SLOTS:
         QCOMPARE(endurance.value(QStringLiteral("status")).toString(), QStringLiteral("complete"));
         QCOMPARE(endurance.value(QStringLiteral("runs")).toInt(), 3);
         QCOMPARE(s.value(QStringLiteral("credited_s")).toDouble(), 360.0);
+        const QJsonArray axes = s.value(QStringLiteral("axes")).toArray();
+        QCOMPARE(axes.size(), 3);
+        QCOMPARE(axes[0].toObject().value(QStringLiteral("axis")).toString(), QStringLiteral("x"));
+        QCOMPARE(axes[0].toObject().value(QStringLiteral("imu_axis")).toString(), QStringLiteral("+x"));
+        QCOMPARE(axes[0].toObject().value(QStringLiteral("credited_s")).toDouble(), 360.0);
+        QCOMPARE(axes[0].toObject().value(QStringLiteral("remaining_s")).toDouble(), 60.0);
+        QCOMPARE(axes[1].toObject().value(QStringLiteral("credited_s")).toDouble(), 0.0);
         QCOMPARE(s.value(QStringLiteral("remaining_s")).toDouble(), 3 * (60.0 + 300.0 + 60.0) - 360.0);
         QVERIFY(s.value(QStringLiteral("eta")).isString());
         // The campaign sees the credited endurance.

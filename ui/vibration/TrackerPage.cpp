@@ -132,7 +132,10 @@ TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(paren
     for (int c = 0; c < 3; ++c)
         grid->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(columns[c]), this), 0, c + 1, Qt::AlignHCenter);
     for (int r = 0; r < 3; ++r) {
-        grid->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(tr("%1 axis").arg(vib::axisName(vib::Axis(r)))), this), r + 1, 0);
+        auto *label = new QLabel(this);
+        label->setObjectName(QStringLiteral("trackerAxis%1").arg(vib::axisName(vib::Axis(r))));
+        grid->addWidget(label, r + 1, 0);
+        m_axisLabels.push_back(label);
         for (int c = 0; c < 3; ++c) {
             auto *bar = new QProgressBar(this);
             bar->setObjectName(QStringLiteral("trackerBar%1%2").arg(vib::axisName(vib::Axis(r))).arg(c));
@@ -604,6 +607,15 @@ void TrackerPage::refresh()
                           : tr("Vibration tracker — no campaign open"));
     m_demo->setVisible(m_shaker || m_aheadMs > 1000);
     m_demo->setText(m_shaker ? tr("virtual shaker × %1").arg(m_timeFactor) : tr("demo: the schedule's clock is ahead of the wall's"));
+    for (std::size_t r = 0; r < m_axisLabels.size(); ++r) {
+        const QString axis = vib::axisName(vib::Axis(r));
+        const auto progress = std::find_if(s.axes.begin(), s.axes.end(), [&](const vib::AxisProgress &a) { return a.axis == vib::Axis(r); });
+        QString text = QStringLiteral("<b>%1</b>").arg(tr("%1 axis").arg(axis));
+        if (open && progress != s.axes.end())
+            text += QStringLiteral("<br>") + tr("IMU %1 · %2 %").arg(m_tracker->plan().axisMapping.value(axis).toString(QStringLiteral("?")))
+                                                 .arg(std::floor(100 * progress->creditedSeconds / std::max(1e-9, progress->plannedSeconds)));
+        m_axisLabels[r]->setText(text);
+    }
     for (std::size_t i = 0; i < m_bars.size(); ++i) {
         QProgressBar *bar = m_bars[i];
         const auto at = open ? m_tracker->plan().find(vib::Axis(i / 3), vib::SectionKind(i % 3)) : std::nullopt;

@@ -125,6 +125,7 @@ private:
 
     QLabel *m_title, *m_clock, *m_overall, *m_message, *m_warnings, *m_figures, *m_demo;
     std::vector<QProgressBar *> m_bars;
+    std::vector<QLabel *> m_axisLabels;
     QPushButton *m_start, *m_pause, *m_resume, *m_abort, *m_note, *m_decision, *m_virtual, *m_control;
     QLabel *m_controlText;
     QDoubleSpinBox *m_factor;

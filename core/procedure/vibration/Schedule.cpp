@@ -47,8 +47,11 @@ class Replay
 public:
     explicit Replay(const Plan &plan) : m_plan(plan)
     {
-        for (const auto &s : plan.sections)
-            m_state.sections.push_back({s});
+        for (const auto &s : plan.sections) {
+            SectionState state;
+            state.section = s;
+            m_state.sections.push_back(state);
+        }
     }
 
     QString check(const Event &e) const
@@ -198,6 +201,15 @@ public:
             m_state.currentRunSeconds = std::max<qint64>(0, s.runStarted.msecsTo(now)) / 1e3;
         }
         for (const auto &s : m_state.sections) {
+            auto axis = std::find_if(m_state.axes.begin(), m_state.axes.end(), [&](const AxisProgress &a) { return a.axis == s.section.axis; });
+            if (axis == m_state.axes.end()) {
+                AxisProgress a;
+                a.axis = s.section.axis;
+                axis = m_state.axes.insert(m_state.axes.end(), a);
+            }
+            axis->plannedSeconds += s.section.plannedSeconds;
+            axis->creditedSeconds += std::min(s.creditedSeconds, s.section.plannedSeconds);
+            axis->remainingSeconds += s.remainingSeconds();
             m_state.plannedSeconds += s.section.plannedSeconds;
             m_state.creditedSeconds += std::min(s.creditedSeconds, s.section.plannedSeconds);
             m_state.remainingSeconds += s.remainingSeconds();
@@ -365,7 +377,17 @@ std::optional<Plan> Plan::fromJson(const QJsonObject &o, QString *error)
         return std::nullopt;
     };
     Plan p;
+    // Each shaker axis drives an IMU axis with a sign; unnamed ones drive their own (+x, +y, +z).
     p.axisMapping = o.value(QStringLiteral("axis_mapping")).toObject();
+    static const QStringList imuAxes{"+x", "-x", "+y", "-y", "+z", "-z"};
+    for (const char *axis : kAxes) {
+        const QString key = QLatin1String(axis);
+        if (!p.axisMapping.contains(key))
+            p.axisMapping.insert(key, QLatin1Char('+') + key);
+        else if (!imuAxes.contains(p.axisMapping.value(key).toString()))
+            return fail(tr("axis_mapping: shaker axis %1 drives '%2', not one of +x, -x, +y, -y, +z, -z")
+                            .arg(key, p.axisMapping.value(key).toString()));
+    }
     const QJsonArray list = o.value(QStringLiteral("sections")).toArray();
     if (list.isEmpty())
         return fail(tr("a vibration plan needs at least one section"));

@@ -93,9 +93,17 @@ struct SectionState
     [[nodiscard]] double remainingSeconds() const;
 };
 
+/// One shaker axis's share of the schedule.
+struct AxisProgress
+{
+    Axis axis = Axis::X;
+    double plannedSeconds = 0, creditedSeconds = 0, remainingSeconds = 0;
+};
+
 struct ScheduleState
 {
     std::vector<SectionState> sections; ///< in the plan's order
+    std::vector<AxisProgress> axes;     ///< the plan's axes, in their order
     double plannedSeconds = 0, creditedSeconds = 0, remainingSeconds = 0;
     std::optional<int> current;         ///< the section with an open run (running or paused)
     std::optional<int> pendingDecision; ///< a section stopped by an overtest or a DUT failure, undecided

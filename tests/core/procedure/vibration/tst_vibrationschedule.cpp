@@ -250,6 +250,39 @@ private Q_SLOTS:
         QVERIFY(refuse(plan, log, nothing).contains(QStringLiteral("no event 99")));
     }
 
+    void theAxisMappingDefaultsToTheSameAxisAndIsChecked()
+    {
+        QJsonObject o = Plan::paper().toJson();
+        o.remove(QStringLiteral("axis_mapping"));
+        QString error;
+        auto p = Plan::fromJson(o, &error);
+        QVERIFY2(p, qPrintable(error));
+        QCOMPARE(p->axisMapping.value(QStringLiteral("y")).toString(), QStringLiteral("+y"));
+        o.insert(QStringLiteral("axis_mapping"), QJsonObject{{QStringLiteral("x"), QStringLiteral("-z")}, {QStringLiteral("z"), QStringLiteral("+x")}});
+        p = Plan::fromJson(o, &error);
+        QVERIFY2(p, qPrintable(error));
+        QCOMPARE(p->axisMapping.value(QStringLiteral("x")).toString(), QStringLiteral("-z"));
+        QCOMPARE(p->axisMapping.value(QStringLiteral("y")).toString(), QStringLiteral("+y"));
+        o.insert(QStringLiteral("axis_mapping"), QJsonObject{{QStringLiteral("x"), QStringLiteral("sideways")}});
+        QVERIFY(!Plan::fromJson(o, &error));
+        QVERIFY2(error.contains(QStringLiteral("sideways")), qPrintable(error));
+    }
+
+    void perAxisProgressSumsItsSections()
+    {
+        const Plan plan = Plan::uniform(60, 300);
+        std::vector<Event> log;
+        QVERIFY(add(plan, log, at(0, EventType::Start)).isEmpty());
+        QVERIFY(add(plan, log, at(60, EventType::Complete)).isEmpty());
+        QVERIFY(add(plan, log, at(70, EventType::Start, Axis::X, SectionKind::Endurance)).isEmpty());
+        const ScheduleState s = replay(plan, log, kT0.addSecs(170));
+        QCOMPARE(s.axes.size(), std::size_t(3));
+        QCOMPARE(s.axes[0].creditedSeconds, 160.0);
+        QCOMPARE(s.axes[0].remainingSeconds, 420.0 - 160.0);
+        QCOMPARE(s.axes[1].creditedSeconds, 0.0);
+        QCOMPARE(s.axes[2].plannedSeconds, 420.0);
+    }
+
     void namesParseBack()
     {
         for (auto t : {EventType::Start, EventType::DutFailure, EventType::Decision})
