@@ -21,5 +21,6 @@ std::unique_ptr<Command> emulateCommand();
 std::unique_ptr<Command> recordCommand();
 std::unique_ptr<Command> campaignCommand();
 std::unique_ptr<Command> vibrationCommand();
+std::unique_ptr<Command> sinefitCommand();
 
 } // namespace imulab::cli

@@ -1,0 +1,237 @@
+#include "cli/Commands.h"
+#include "cli/Options.h"
+#include "cli/StoreCli.h"
+#include "cli/StoredRecording.h"
+
+#include "analysis/signal/SineFit.h"
+#include "analysis/signal/Windows.h"
+#include "model/SampleBlock.h"
+#include "text/Numbers.h"
+#include "text/TextTable.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+
+namespace imulab::cli {
+
+namespace {
+
+QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::SinefitCommand", s); }
+
+namespace sig = imulab::signaltest;
+
+QString details()
+{
+    return tr("IEEE Std 1057 sine fits of one column (paper §5.3 signal tests): the 3-parameter fit at a known\n"
+              "frequency (--model 3), the 4-parameter fit started from --freq or, without it, from the\n"
+              "interpolated DFT (--model 4), or the 3-parameter fit with a known linear sweep law (--model\n"
+              "chirp --f0 F0 --rate K --start T: f(t) = F0 + K·(t − T)).\n"
+              "Convention: y ≈ R·cos(2πf·t + θ) + C, t from the first sample; R, C and residuals in the\n"
+              "column's unit, f in Hz, θ in rad.\n"
+              "  --window S [--overlap 0..0.9]  fits windows of a whole number of cycles (nearest S s) and\n"
+              "      their stability: mean, cv, p2p, drift_per_min (% of the mean per minute).\n"
+              "  --harmonics H                  THD from a least-squares fit of H harmonics (default 5).\n"
+              "  --full-scale X                 ENOB for a full-scale range X in the column's unit.\n"
+              "A text table needs a time column (t, t_s, time or --time NAME) in s; a stored recording\n"
+              "(--db FILE --recording ID) names its channel (acc_x … gyro_z).\n\n"
+              "Example: imulab-cli sinefit run.csv --column acc_y --freq 6 --model 4 --window 2 --format json");
+}
+
+void addOptions(QCommandLineParser &p)
+{
+    p.addOptions({
+        {QStringLiteral("column"), tr("The column to fit, by name or 1-based position (a recording: acc_x … gyro_z)."), tr("C")},
+        {QStringLiteral("time"), tr("The time column of a text table, in s (default: t, t_s or time)."), tr("C")},
+        {QStringLiteral("freq"), tr("The frequency in Hz (model 3), or the 4-parameter fit's start."), tr("F")},
+        {QStringLiteral("model"), tr("3 (default with --freq), 4 (default without), or chirp."), tr("MODEL")},
+        {QStringLiteral("f0"), tr("chirp: the sweep's frequency at --start, Hz."), tr("F0")},
+        {QStringLiteral("rate"), tr("chirp: the sweep rate, Hz/s (negative sweeps down)."), tr("K")},
+        {QStringLiteral("start"), tr("chirp: the time of F0 on the record's clock, s (default: its first sample)."), tr("T")},
+        {QStringLiteral("window"), tr("Window length in s, rounded to whole cycles."), tr("S")},
+        {QStringLiteral("overlap"), tr("Window overlap, 0 to 0.9 (default 0)."), tr("O")},
+        {QStringLiteral("harmonics"), tr("Harmonics for THD, 2 to 50 (default 5)."), tr("H")},
+        {QStringLiteral("full-scale"), tr("Full-scale range for ENOB, in the column's unit."), tr("X")},
+        {QStringLiteral("format"), tr("json (default) or csv (the windows)."), tr("FORMAT"), QStringLiteral("json")},
+        outputOption(),
+    });
+    addStoredRecordingOptions(p);
+}
+
+struct Series
+{
+    QString source;
+    std::vector<double> t, y;
+};
+
+Series readSeries(const QCommandLineParser &p)
+{
+    const QString column = p.value(QStringLiteral("column"));
+    if (column.isEmpty())
+        throw Failure::usage(tr("--column C: the column to fit"));
+    Series s;
+    if (wantsStoredRecording(p)) {
+        const int c = valueChannelIndex(column.trimmed().toLatin1().constData());
+        if (c < 0)
+            throw Failure::usage(tr("--column: no channel '%1' (acc_x … gyro_z, temp)").arg(column));
+        auto stored = loadStoredRecording(p, valueChannelBit(c) | kTimeChannel);
+        s.source = stored.description;
+        s.t = std::move(stored.samples.t);
+        s.y = std::move(stored.samples.values(c));
+        return s;
+    }
+    const QString path = p.positionalArguments().value(0);
+    text::TextTableOptions o;
+    QString error;
+    auto table = text::readTextTable(path, o, &error);
+    if (!table)
+        throw Failure{error};
+    const int timeAt = p.isSet(QStringLiteral("time")) ? table->find(p.value(QStringLiteral("time")))
+                                                       : table->findAny({QStringLiteral("t"), QStringLiteral("t_s"), QStringLiteral("time")});
+    if (timeAt < 0)
+        throw Failure{tr("%1: no time column (t, t_s or time; or name it with --time)").arg(path)};
+    const int valueAt = table->find(column);
+    if (valueAt < 0)
+        throw Failure{tr("%1: no column '%2'").arg(path, column)};
+    if (!table->columns[std::size_t(timeAt)].numeric || !table->columns[std::size_t(valueAt)].numeric)
+        throw Failure{tr("%1: the time and value columns must hold numbers").arg(path)};
+    s.source = path;
+    s.t = std::move(table->columns[std::size_t(timeAt)].values);
+    s.y = std::move(table->columns[std::size_t(valueAt)].values);
+    for (std::size_t i = 1; i < s.t.size(); ++i)
+        if (!(s.t[i] > s.t[i - 1]))
+            throw Failure{tr("%1:%2: time does not increase").arg(path).arg(table->lineOfRow[i])};
+    return s;
+}
+
+QJsonValue finite(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
+
+QJsonObject windowJson(const sig::WindowFit &w)
+{
+    return {{QStringLiteral("t"), w.tStart},
+            {QStringLiteral("frequency"), w.fit.frequencyHz},
+            {QStringLiteral("amplitude"), w.fit.amplitude},
+            {QStringLiteral("phase"), w.fit.phaseRad},
+            {QStringLiteral("offset"), w.fit.offset},
+            {QStringLiteral("residual_rms"), w.fit.residualRms}};
+}
+
+int run(const QCommandLineParser &p, Messages &messages)
+{
+    const QString modelText = p.isSet(QStringLiteral("model")) ? p.value(QStringLiteral("model"))
+                              : p.isSet(QStringLiteral("freq")) ? QStringLiteral("3")
+                                                                : QStringLiteral("4");
+    const sig::Model model = modelText == QLatin1String("3")       ? sig::Model::ThreeParameter
+                             : modelText == QLatin1String("4")     ? sig::Model::FourParameter
+                             : modelText == QLatin1String("chirp") ? sig::Model::Chirp
+                                                                   : throw Failure::usage(tr("--model: 3, 4 or chirp, not '%1'").arg(modelText));
+    const QString format = choiceOption(p, QStringLiteral("format"), {"json", "csv"});
+    std::optional<double> freq;
+    if (p.isSet(QStringLiteral("freq")))
+        freq = numberOption(p, QStringLiteral("freq"), 1e-9, 1e9);
+    if (model == sig::Model::ThreeParameter && !freq)
+        throw Failure::usage(tr("--model 3 fits at a known frequency: --freq F"));
+    Series s = readSeries(p);
+    sig::ChirpLaw law;
+    if (model == sig::Model::Chirp) {
+        if (!p.isSet(QStringLiteral("f0")) || !p.isSet(QStringLiteral("rate")))
+            throw Failure::usage(tr("--model chirp needs the sweep law: --f0 F0 --rate K [--start T]"));
+        law.f0Hz = numberOption(p, QStringLiteral("f0"), 1e-9, 1e9);
+        law.rateHzPerS = numberOption(p, QStringLiteral("rate"), -1e9, 1e9);
+        law.startS = p.isSet(QStringLiteral("start")) ? numberOption(p, QStringLiteral("start"), -1e12, 1e12) : s.t.front();
+    }
+    QString error;
+    std::optional<sig::SineFit> fit;
+    switch (model) {
+    case sig::Model::ThreeParameter: fit = sig::fit3(s.t, s.y, *freq, &error); break;
+    case sig::Model::FourParameter: fit = sig::fit4(s.t, s.y, freq, &error); break;
+    case sig::Model::Chirp: fit = sig::fitChirp(s.t, s.y, law, &error); break;
+    }
+    if (!fit)
+        throw Failure{tr("%1: %2").arg(s.source, error)};
+    QJsonObject o{{QStringLiteral("source"), s.source},
+                  {QStringLiteral("model"), modelText},
+                  {QStringLiteral("samples"), qint64(s.t.size())},
+                  {QStringLiteral("frequency"), fit->frequencyHz},
+                  {QStringLiteral("amplitude"), fit->amplitude},
+                  {QStringLiteral("phase"), fit->phaseRad},
+                  {QStringLiteral("offset"), fit->offset},
+                  {QStringLiteral("residual_rms"), fit->residualRms},
+                  {QStringLiteral("sinad_db"), finite(sig::sinadDb(fit->amplitude, fit->residualRms))},
+                  {QStringLiteral("iterations"), fit->iterations}};
+    if (freq && model == sig::Model::FourParameter)
+        o.insert(QStringLiteral("frequency_error_ppm"), (fit->frequencyHz / *freq - 1) * 1e6);
+    const auto bits = p.isSet(QStringLiteral("full-scale"))
+                          ? sig::enob(numberOption(p, QStringLiteral("full-scale"), 1e-300, 1e300), fit->residualRms)
+                          : std::nullopt;
+    o.insert(QStringLiteral("enob"), bits ? QJsonValue(*bits) : QJsonValue(QJsonValue::Null));
+    if (model != sig::Model::Chirp) {
+        const int h = p.isSet(QStringLiteral("harmonics")) ? int(numberOption(p, QStringLiteral("harmonics"), 2, 50)) : 5;
+        const auto harmonics = sig::harmonics(s.t, s.y, fit->frequencyHz, h, &error);
+        if (!harmonics)
+            messages.say(tr("warning: no THD: %1").arg(error));
+        o.insert(QStringLiteral("thd"), harmonics ? QJsonValue(harmonics->thd) : QJsonValue(QJsonValue::Null));
+        if (harmonics)
+            o.insert(QStringLiteral("harmonics"), QJsonArray::fromVariantList([&] {
+                         QVariantList l;
+                         for (double r : harmonics->amplitudes)
+                             l << r;
+                         return l;
+                     }()));
+    } else {
+        o.insert(QStringLiteral("thd"), QJsonValue(QJsonValue::Null));
+    }
+    std::vector<sig::WindowFit> windows;
+    if (p.isSet(QStringLiteral("window"))) {
+        const double overlap = p.isSet(QStringLiteral("overlap")) ? numberOption(p, QStringLiteral("overlap"), 0, 0.9) : 0.0;
+        auto w = sig::windowFits(s.t, s.y, model, fit->frequencyHz, law, numberOption(p, QStringLiteral("window"), 1e-9, 1e9), overlap,
+                                 &error);
+        if (!w)
+            throw Failure{tr("%1: %2").arg(s.source, error)};
+        windows = std::move(*w);
+        QJsonArray list;
+        for (const auto &x : windows)
+            list.append(windowJson(x));
+        o.insert(QStringLiteral("windows"), list);
+        const auto st = sig::stability(windows);
+        o.insert(QStringLiteral("stability"), QJsonObject{{QStringLiteral("mean"), st.mean},
+                                                          {QStringLiteral("cv"), st.cv},
+                                                          {QStringLiteral("p2p"), st.peakToPeak},
+                                                          {QStringLiteral("drift_per_min"), st.driftPercentPerMin},
+                                                          {QStringLiteral("phase_drift_rad_per_min"), st.phaseDriftRadPerMin},
+                                                          {QStringLiteral("offset_std"), st.offsetStd}});
+    }
+    if (format == QLatin1String("csv")) {
+        if (windows.empty())
+            throw Failure::usage(tr("--format csv writes the windows: give --window S"));
+        QByteArray csv = "t,frequency,amplitude,phase,offset,residual_rms\n";
+        for (const auto &w : windows)
+            csv += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
+                       .arg(text::shortest(w.tStart), text::shortest(w.fit.frequencyHz), text::shortest(w.fit.amplitude),
+                            text::shortest(w.fit.phaseRad), text::shortest(w.fit.offset), text::shortest(w.fit.residualRms))
+                       .toUtf8();
+        storecli::writeOutput(p.value(QStringLiteral("output")), csv);
+        return Ok;
+    }
+    storecli::writeOutput(p.value(QStringLiteral("output")), QJsonDocument(o).toJson(QJsonDocument::Indented));
+    return Ok;
+}
+
+} // namespace
+
+/// `imulab-cli sinefit`: IEEE 1057 sine fits of a column, for the signal tests.
+std::unique_ptr<Command> sinefitCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("sinefit"), tr("IEEE 1057 sine fits (3- and 4-parameter, chirp), windows, THD, SINAD and ENOB"),
+                       tr("(INPUT | --db FILE --recording ID) --column C [--freq F] [--model 3|4|chirp] [--f0 F0 --rate K --start T] "
+                          "[--window S] [--overlap O] [--harmonics H] [--full-scale X] [--format json|csv] [-o FILE]"),
+                       {{QStringLiteral("INPUT"), tr("Text table with a time column."), tr("missing INPUT file (or --db FILE --recording ID)"),
+                         QStringLiteral("recording")}}},
+        Command::Parts{details, addOptions, run});
+}
+
+} // namespace imulab::cli

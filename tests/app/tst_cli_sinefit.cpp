@@ -1,0 +1,152 @@
+// imulab-cli sinefit, as the real binary: a 30 s, 100 Hz record of a 6.02 Hz sine with 1 %
+// second harmonic and noise, fitted 3-, 4-parameter and in 2 s windows (JSON keys of the issue, the
+// truth recovered, windows of whole cycles, the stability of a steady amplitude and of one that
+// drifts); a sweep fitted with its law; a stored recording; wrong command lines refused.
+#include "TestSupport.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <random>
+
+using Run = imulab::test::CliRun;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+class TestCliSinefit : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+    QString write(const QString &name, const std::function<double(double)> &y, double seconds = 30, double rate = 100)
+    {
+        const QString path = m_dir.filePath(name);
+        QFile f(path);
+        if (!f.open(QIODevice::WriteOnly))
+            qFatal("cannot write %s", qPrintable(path));
+        f.write("t_s,acc_x,acc_y\n");
+        for (int i = 0; i < int(seconds * rate); ++i) {
+            const double t = 100.0 + i / rate;
+            f.write(QByteArray::number(t, 'f', 4) + ",0.001," + QByteArray::number(y(t - 100.0), 'g', 12) + '\n');
+        }
+        return path;
+    }
+    static QJsonObject json(const Run &r) { return QJsonDocument::fromJson(r.out.toUtf8()).object(); }
+
+private Q_SLOTS:
+    void aSineIsFittedWithTheIssuesKeys()
+    {
+        std::mt19937_64 rng(7);
+        std::normal_distribution<double> noise(0, 0.002);
+        const QString path = write(QStringLiteral("sine.csv"), [&](double t) {
+            return 0.3 * std::cos(2 * kPi * 6.02 * t + 0.5) + 0.003 * std::cos(2 * kPi * 12.04 * t) + 0.01 + noise(rng);
+        });
+        Run r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--freq", "6", "--model", "4", "--window", "2",
+                                      "--full-scale", "4", "--format", "json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QJsonObject o = json(r);
+        for (const char *key : {"model", "frequency", "amplitude", "phase", "offset", "residual_rms", "sinad_db", "enob", "thd",
+                                "iterations", "windows", "stability"})
+            QVERIFY2(o.contains(QLatin1String(key)), key);
+        QCOMPARE(o.value(QStringLiteral("model")).toString(), QStringLiteral("4"));
+        QVERIFY(std::abs(o.value(QStringLiteral("frequency")).toDouble() - 6.02) < 1e-4);
+        QVERIFY(std::abs(o.value(QStringLiteral("amplitude")).toDouble() - 0.3) < 1e-3);
+        QVERIFY(std::abs(o.value(QStringLiteral("phase")).toDouble() - 0.5) < 1e-2);
+        QVERIFY(std::abs(o.value(QStringLiteral("offset")).toDouble() - 0.01) < 1e-3);
+        QVERIFY(std::abs(o.value(QStringLiteral("thd")).toDouble() - 0.01) < 1e-3);
+        QVERIFY(o.value(QStringLiteral("iterations")).toInt() >= 1);
+        QVERIFY(o.value(QStringLiteral("enob")).toDouble() > 5);
+        QVERIFY(std::abs(o.value(QStringLiteral("frequency_error_ppm")).toDouble() - (6.02 / 6 - 1) * 1e6) < 50);
+        // Windows of whole cycles: 12 cycles of 6.02 Hz, back to back.
+        const QJsonArray windows = o.value(QStringLiteral("windows")).toArray();
+        QCOMPARE(windows.size(), int(30 / (12 / 6.02)));
+        const double step = windows[1].toObject().value(QStringLiteral("t")).toDouble() - windows[0].toObject().value(QStringLiteral("t")).toDouble();
+        QVERIFY(std::abs(step - 12 / 6.02) < 1e-3);
+        QCOMPARE(windows[0].toObject().value(QStringLiteral("t")).toDouble(), 100.0);
+        const QJsonObject steady = o.value(QStringLiteral("stability")).toObject();
+        QVERIFY(std::abs(steady.value(QStringLiteral("mean")).toDouble() - 0.3) < 1e-3);
+        QVERIFY(steady.value(QStringLiteral("cv")).toDouble() < 0.01);
+        QVERIFY(std::abs(steady.value(QStringLiteral("drift_per_min")).toDouble()) < 0.5);
+        // The 3-parameter fit at the commanded frequency sees the 0.3 % frequency error as phase drift.
+        r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--freq", "6", "--window", "2"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        o = json(r);
+        QCOMPARE(o.value(QStringLiteral("model")).toString(), QStringLiteral("3"));
+        QVERIFY(std::abs(o.value(QStringLiteral("stability")).toObject().value(QStringLiteral("phase_drift_rad_per_min")).toDouble() -
+                         2 * kPi * 0.02 * 60) < 0.05);
+        // Without --freq: the 4-parameter fit from the DFT.
+        r = imulab::test::runCli({"sinefit", path, "--column", "3"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(std::abs(json(r).value(QStringLiteral("frequency")).toDouble() - 6.02) < 1e-4);
+        // CSV: the windows.
+        r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--freq", "6.02", "--window", "2", "--overlap", "0.5",
+                                  "--format", "csv"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.startsWith(QStringLiteral("t,frequency,amplitude,phase,offset,residual_rms\n")));
+        QVERIFY(r.out.count(QLatin1Char('\n')) > 25);
+    }
+
+    void aDriftingAmplitudeIsItsDrift()
+    {
+        // −3 % per minute of 0.3 g over 30 s.
+        const QString path = write(QStringLiteral("drift.csv"), [](double t) { return 0.3 * (1 - 0.03 * t / 60) * std::cos(2 * kPi * 8 * t); });
+        const Run r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--freq", "8", "--window", "1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject st = json(r).value(QStringLiteral("stability")).toObject();
+        QVERIFY2(std::abs(st.value(QStringLiteral("drift_per_min")).toDouble() + 3 * 0.3 / st.value(QStringLiteral("mean")).toDouble()) < 0.01,
+                 qPrintable(r.out));
+        QVERIFY(st.value(QStringLiteral("p2p")).toDouble() > 0.3 * 0.03 * 28.5 / 60); // 30 windows, centres 0.5 … 29.5 s
+    }
+
+    void aSweepIsFittedWithItsLaw()
+    {
+        // The paper's sweep: 5 → 10 Hz at 0.5 Hz/s, 0.3 g.
+        const QString path = write(QStringLiteral("sweep.csv"), [](double t) { return 0.3 * std::cos(2 * kPi * (5 * t + 0.25 * t * t)); }, 10);
+        const Run r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5",
+                                            "--window", "1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = json(r);
+        QVERIFY(std::abs(o.value(QStringLiteral("amplitude")).toDouble() - 0.3) < 1e-9);
+        const QJsonArray w = o.value(QStringLiteral("windows")).toArray();
+        QVERIFY(w.size() >= 8);
+        QVERIFY(w.last().toObject().value(QStringLiteral("frequency")).toDouble() > w.first().toObject().value(QStringLiteral("frequency")).toDouble() + 3);
+        for (const auto &x : w)
+            QVERIFY(std::abs(x.toObject().value(QStringLiteral("amplitude")).toDouble() - 0.3) < 1e-9);
+    }
+
+    void aStoredRecordingIsFitted()
+    {
+        const QString db = m_dir.filePath(QStringLiteral("lab.sqlite"));
+        const Run sim = imulab::test::runCli({"simulate", "--unit", "SF-1", "--duration", "20s", "--rate", "100", "--db", db});
+        QVERIFY2(sim.code == 0, qPrintable(sim.err));
+        const Run r = imulab::test::runCli({"sinefit", "--db", db, "--recording", sim.lastLine(), "--column", "acc_z", "--freq", "1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        // A static unit: the offset is gravity, the 1 Hz amplitude is noise-sized.
+        QVERIFY(std::abs(std::abs(json(r).value(QStringLiteral("offset")).toDouble()) - 9.8) < 0.1);
+        QVERIFY(json(r).value(QStringLiteral("amplitude")).toDouble() < 0.05);
+        QCOMPARE(imulab::test::runCli({"sinefit", "--db", db, "--recording", sim.lastLine(), "--column", "speed", "--freq", "1"}).code, 2);
+    }
+
+    void wrongCommandLinesAreRefused()
+    {
+        const QString path = write(QStringLiteral("short.csv"), [](double t) { return std::sin(t); }, 1);
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "3"}).code, 2);       // no --freq
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "5", "--freq", "1"}).code, 2);
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--freq", "1"}).code, 2);                               // no --column
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "chirp", "--f0", "1"}).code, 2);
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--freq", "1", "--format", "csv"}).code, 2);
+        const Run missing = imulab::test::runCli({"sinefit", path, "--column", "gyro_q", "--freq", "1"});
+        QCOMPARE(missing.code, 1);
+        QVERIFY2(missing.err.contains(QStringLiteral("gyro_q")), qPrintable(missing.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliSinefit)
+#include "tst_cli_sinefit.moc"
