@@ -42,7 +42,8 @@ add_custom_target(bench
   COMMAND bench_decoders
   COMMAND bench_acquisition
   COMMAND bench_record
-  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_stored_allan bench_decoders bench_acquisition bench_record
+  COMMAND bench_sinefit
+  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_stored_allan bench_decoders bench_acquisition bench_record bench_sinefit
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   COMMENT "Running imulab benchmarks (bench_allan --scale runs the 24 h x 1 kHz case separately)"
   USES_TERMINAL)
@@ -55,3 +56,6 @@ target_link_libraries(bench_stored_allan PRIVATE imulab_ui imulab_core)
 target_compile_definitions(bench_stored_allan PRIVATE IMULAB_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                                       IMULAB_CLI_PATH="$<TARGET_FILE:imulab-cli>")
 add_dependencies(bench_stored_allan imulab-cli)
+# The signal tests' sine fits: a 30 s, 100 Hz run with windows and THD; a 1 h, 1 kHz record.
+qt_add_executable(bench_sinefit bench_sinefit.cpp)
+target_link_libraries(bench_sinefit PRIVATE imulab_core)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <algorithm>
 #include <complex>
+#include <functional>
 #include <limits>
 
 namespace imulab::signaltest {
@@ -26,17 +27,56 @@ std::optional<T> failWith(QString *error, const QString &why)
     return std::nullopt;
 }
 
-/// Solves min |D x − y| by Householder QR; nullopt when D is rank-deficient (a frequency of zero,
-/// too few distinct times). The residual rms comes with it.
-std::optional<Eigen::VectorXd> solve(const Eigen::MatrixXd &d, const Eigen::VectorXd &y, double *residualRms)
+/// Fills rows [first, first + rows of `block`) of the design matrix.
+using RowFill = std::function<void(Eigen::Index first, Eigen::Ref<Eigen::MatrixXd> block)>;
+
+/// Solves min |D x − y| by Householder QR, the rows streamed in blocks (TSQR: the triangle of the
+/// rows so far is stacked on the next block and factored again), so a 3.6 M-sample record needs a
+/// few kilobytes, not a matrix of its size. Nullopt when D is rank-deficient (a frequency of zero,
+/// a harmonic at Nyquist, too few distinct times). The residual rms comes with it (|R(k, k)| of
+/// the augmented [D | y] is the residual norm).
+std::optional<Eigen::VectorXd> solve(Eigen::Index rows, Eigen::Index cols, const RowFill &fill, const std::vector<double> &y,
+                                     double *residualRms)
 {
-    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(d);
-    if (qr.rank() < d.cols())
+    constexpr Eigen::Index kBlock = 2048;
+    const Eigen::Index k = cols;
+    Eigen::MatrixXd work(k + 1 + kBlock, k + 1);
+    Eigen::Index have = 0; // rows of the triangle at the top of `work`
+    for (Eigen::Index first = 0; first < rows; first += kBlock) {
+        const Eigen::Index b = std::min(kBlock, rows - first);
+        fill(first, work.block(have, 0, b, k));
+        work.block(have, k, b, 1) = Eigen::Map<const Eigen::VectorXd>(y.data() + first, b);
+        const Eigen::HouseholderQR<Eigen::MatrixXd> qr(work.topRows(have + b));
+        const Eigen::Index r = std::min(have + b, k + 1);
+        work.topRows(r) = qr.matrixQR().topRows(r).triangularView<Eigen::Upper>();
+        have = r;
+    }
+    if (have < k)
         return std::nullopt;
-    Eigen::VectorXd x = qr.solve(y);
+    const auto triangle = work.topLeftCorner(k, k);
+    double largest = 0;
+    for (Eigen::Index i = 0; i < k; ++i)
+        largest = std::max(largest, std::abs(triangle(i, i)));
+    for (Eigen::Index i = 0; i < k; ++i)
+        if (!(std::abs(triangle(i, i)) > 1e-10 * largest))
+            return std::nullopt;
+    Eigen::VectorXd x = triangle.triangularView<Eigen::Upper>().solve(work.block(0, k, k, 1));
     if (residualRms)
-        *residualRms = std::sqrt((d * x - y).squaredNorm() / double(y.size()));
+        *residualRms = have > k ? std::abs(work(k, k)) / std::sqrt(double(rows)) : 0.0;
     return x;
+}
+
+/// The design [cos φ, sin φ, 1] of a 3-parameter fit at the phases `phase(i)`.
+RowFill sineRows(const std::function<double(Eigen::Index)> &phase)
+{
+    return [phase](Eigen::Index first, Eigen::Ref<Eigen::MatrixXd> block) {
+        for (Eigen::Index i = 0; i < block.rows(); ++i) {
+            const double ph = phase(first + i);
+            block(i, 0) = std::cos(ph);
+            block(i, 1) = std::sin(ph);
+            block(i, 2) = 1.0;
+        }
+    };
 }
 
 Eigen::VectorXd relativeTimes(const std::vector<double> &t)
@@ -85,19 +125,6 @@ double projection(const Eigen::VectorXd &t, const std::vector<double> &y, double
     return std::hypot(c, s);
 }
 
-/// The residual rms of the 3-parameter fit at `w` (the 4-parameter fit's cost).
-double residualAt(const Eigen::VectorXd &t, const std::vector<double> &y, double w)
-{
-    Eigen::MatrixXd d(t.size(), 3);
-    const Eigen::ArrayXd phase = (w * t).array();
-    d.col(0) = phase.cos().matrix();
-    d.col(1) = phase.sin().matrix();
-    d.col(2).setOnes();
-    double rms = std::numeric_limits<double>::infinity();
-    solve(d, vec(y), &rms);
-    return rms;
-}
-
 /// A, B, C at phase φ(t) → the fit's amplitude, phase and offset.
 SineFit fromComponents(double a, double b, double c, double frequencyHz, double residualRms)
 {
@@ -110,14 +137,11 @@ SineFit fromComponents(double a, double b, double c, double frequencyHz, double 
     return f;
 }
 
-std::optional<SineFit> fitPhase(const Eigen::VectorXd &phase, const std::vector<double> &y, double frequencyHz, QString *error)
+std::optional<SineFit> fitPhase(const std::function<double(Eigen::Index)> &phase, const std::vector<double> &y, double frequencyHz,
+                               QString *error)
 {
-    Eigen::MatrixXd d(phase.size(), 3);
-    d.col(0) = phase.array().cos().matrix();
-    d.col(1) = phase.array().sin().matrix();
-    d.col(2).setOnes();
     double rms = 0;
-    const auto x = solve(d, vec(y), &rms);
+    const auto x = solve(Eigen::Index(y.size()), 3, sineRows(phase), y, &rms);
     if (!x)
         return failWith<SineFit>(error, tr("the sine fit is singular at %1 Hz (too few distinct sample times, or f = 0)").arg(frequencyHz));
     return fromComponents((*x)[0], (*x)[1], (*x)[2], frequencyHz, rms);
@@ -131,7 +155,9 @@ std::optional<SineFit> fit3(const std::vector<double> &t, const std::vector<doub
         return failWith<SineFit>(error, why);
     if (!(frequencyHz > 0) || !std::isfinite(frequencyHz))
         return failWith<SineFit>(error, tr("the frequency must be a positive number of Hz, not %1").arg(frequencyHz));
-    return fitPhase(kTwoPi * frequencyHz * relativeTimes(t), y, frequencyHz, error);
+    const Eigen::VectorXd tr0 = relativeTimes(t);
+    const double w = kTwoPi * frequencyHz;
+    return fitPhase([&](Eigen::Index i) { return w * tr0[i]; }, y, frequencyHz, error);
 }
 
 std::optional<double> estimateFrequency(const std::vector<double> &t, const std::vector<double> &y, QString *error)
@@ -142,12 +168,12 @@ std::optional<double> estimateFrequency(const std::vector<double> &t, const std:
     if (!(period > 0))
         return failWith<double>(error, tr("the record has no duration"));
     // The samples on the grid of the median period (a gap stays zeros), Hann-windowed, mean removed,
-    // zero-padded to a power of two ≥ 4 × the grid (finer bins for the peak pick).
+    // zero-padded to a power of two ≥ 2 × the grid (finer bins for the peak pick).
     const std::size_t n = std::size_t(std::llround((t.back() - t.front()) / period)) + 1;
     if (n > (std::size_t(1) << 26))
         return failWith<double>(error, tr("the record spans too many sample periods for a DFT estimate; give a start frequency"));
     std::size_t m = 1;
-    while (m < 4 * n)
+    while (m < 2 * n)
         m <<= 1;
     const double rate = 1.0 / period;
     const double mean = vec(y).mean();
@@ -179,6 +205,7 @@ std::optional<SineFit> fit4(const std::vector<double> &t, const std::vector<doub
 {
     if (const QString why = checkInput(t, y, 5); !why.isEmpty())
         return failWith<SineFit>(error, why);
+    const bool given = startHz.has_value();
     if (!startHz) {
         startHz = estimateFrequency(t, y, error);
         if (!startHz)
@@ -189,12 +216,13 @@ std::optional<SineFit> fit4(const std::vector<double> &t, const std::vector<doub
     const double nyquist = 0.5 / medianPeriod(t);
     if (!(*startHz > 0) || *startHz >= nyquist)
         return failWith<SineFit>(error, tr("the start frequency %1 Hz is not within 0…%2 Hz").arg(*startHz).arg(nyquist));
-    // Within the DFT's resolution 1/T the cost has one minimum but flat shoulders: the periodogram's
-    // peak over ±1 bin, sampled at quarter bins, is where the iteration starts.
+    // Within the DFT's resolution 1/T the cost has one minimum but flat shoulders: from a start the
+    // caller gives, the periodogram's peak over ±1 bin, sampled at quarter bins, is where the
+    // iteration starts.
     const double mean = vec(y).mean(), bin = kTwoPi / span;
     double w = kTwoPi * *startHz, best = projection(tr0, y, mean, w);
     const double w0 = w;
-    for (int k = -4; k <= 4; ++k) {
+    for (int k = given ? -4 : 1; k <= (given ? 4 : 0); ++k) { // the interpolated DFT is closer than that already
         const double wk = w0 + 0.25 * k * bin;
         if (wk <= 0 || wk >= kTwoPi * nyquist)
             continue;
@@ -203,39 +231,54 @@ std::optional<SineFit> fit4(const std::vector<double> &t, const std::vector<doub
             w = wk;
         }
     }
-    auto start = fitPhase(w * tr0, y, w / kTwoPi, error);
+    auto start = fitPhase([&](Eigen::Index i) { return w * tr0[i]; }, y, w / kTwoPi, error);
     if (!start)
         return std::nullopt;
     double a = start->amplitude * std::cos(start->phaseRad), b = -start->amplitude * std::sin(start->phaseRad);
     double cost = start->residualRms;
-    Eigen::MatrixXd d(tr0.size(), 4);
     for (int it = 1; it <= maxIterations; ++it) {
-        const Eigen::ArrayXd phase = (w * tr0).array();
-        const Eigen::ArrayXd c = phase.cos(), s = phase.sin();
-        d.col(0) = c.matrix();
-        d.col(1) = s.matrix();
-        d.col(2).setOnes();
-        d.col(3) = ((-a * s + b * c) * tr0.array()).matrix();
-        const auto x = solve(d, vec(y), nullptr);
+        const auto x = solve(tr0.size(), 4,
+                             [&](Eigen::Index first, Eigen::Ref<Eigen::MatrixXd> block) {
+                                 for (Eigen::Index i = 0; i < block.rows(); ++i) {
+                                     const double ti = tr0[first + i], c = std::cos(w * ti), s = std::sin(w * ti);
+                                     block(i, 0) = c;
+                                     block(i, 1) = s;
+                                     block(i, 2) = 1.0;
+                                     block(i, 3) = (-a * s + b * c) * ti;
+                                 }
+                             },
+                             y, nullptr);
         if (!x)
             return failWith<SineFit>(error, tr("the 4-parameter fit became singular at %1 Hz").arg(w / kTwoPi));
-        // Gauss–Newton, its step bounded by half a bin and halved until the cost does not rise.
+        // Gauss–Newton, its step bounded by half a bin and halved until the cost does not rise; the
+        // 3-parameter fit that measures the cost is the next linearisation's A and B.
         double dw = std::clamp((*x)[3], -0.5 * bin, 0.5 * bin);
-        double next = residualAt(tr0, y, w + dw);
-        for (int halving = 0; halving < 30 && !(next <= cost * (1 + 1e-12)); ++halving) {
-            dw *= 0.5;
-            next = residualAt(tr0, y, w + dw);
+        std::optional<SineFit> at;
+        bool descended = false;
+        for (int halving = 0; halving <= 30 && !descended; ++halving) {
+            if (halving > 0)
+                dw *= 0.5;
+            const double wt = w + dw;
+            if (!(wt > 0) || wt / kTwoPi >= nyquist || !std::isfinite(wt))
+                continue;
+            at = fitPhase([&](Eigen::Index i) { return wt * tr0[i]; }, y, wt / kTwoPi, error);
+            if (!at)
+                return std::nullopt;
+            descended = at->residualRms <= cost * (1 + 1e-12);
         }
-        w += dw;
-        cost = std::min(cost, next);
-        if (!(w > 0) || w / kTwoPi >= nyquist || !std::isfinite(w))
+        if (at && !descended) { // no step lowers the cost: w is the minimum
+            at = fitPhase([&](Eigen::Index i) { return w * tr0[i]; }, y, w / kTwoPi, error);
+            if (at)
+                at->iterations = it;
+            return at;
+        }
+        if (!at)
             return failWith<SineFit>(error, tr("the 4-parameter fit left 0…%1 Hz (from a start at %2 Hz): give a closer start "
                                                "frequency")
                                                 .arg(nyquist)
                                                 .arg(*startHz));
-        auto at = fitPhase(w * tr0, y, w / kTwoPi, error); // A, B for the next linearisation
-        if (!at)
-            return std::nullopt;
+        w += dw;
+        cost = std::min(cost, at->residualRms);
         a = at->amplitude * std::cos(at->phaseRad);
         b = -at->amplitude * std::sin(at->phaseRad);
         if (std::abs(dw) <= 1e-12 * w) {
@@ -253,11 +296,10 @@ std::optional<SineFit> fitChirp(const std::vector<double> &t, const std::vector<
 {
     if (const QString why = checkInput(t, y, 3); !why.isEmpty())
         return failWith<SineFit>(error, why);
-    Eigen::VectorXd phase(Eigen::Index(t.size()));
-    for (std::size_t i = 0; i < t.size(); ++i) {
-        const double tau = t[i] - law.startS;
-        phase[Eigen::Index(i)] = kTwoPi * (law.f0Hz * tau + 0.5 * law.rateHzPerS * tau * tau);
-    }
+    const auto phase = [&](Eigen::Index i) {
+        const double tau = t[std::size_t(i)] - law.startS;
+        return kTwoPi * (law.f0Hz * tau + 0.5 * law.rateHzPerS * tau * tau);
+    };
     return fitPhase(phase, y, law.frequencyAt(0.5 * (t.front() + t.back())), error);
 }
 
@@ -274,15 +316,22 @@ std::optional<Harmonics> harmonics(const std::vector<double> &t, const std::vect
                                               .arg(frequencyHz)
                                               .arg(0.5 / medianPeriod(t)));
     const Eigen::VectorXd tr0 = relativeTimes(t);
-    Eigen::MatrixXd d(tr0.size(), 2 * count + 1);
-    d.col(0).setOnes();
-    for (int k = 1; k <= count; ++k) {
-        const Eigen::ArrayXd phase = (kTwoPi * k * frequencyHz * tr0).array();
-        d.col(2 * k - 1) = phase.cos().matrix();
-        d.col(2 * k) = phase.sin().matrix();
-    }
     Harmonics h;
-    const auto x = solve(d, vec(y), &h.residualRms);
+    const auto x = solve(tr0.size(), 2 * count + 1,
+                         [&](Eigen::Index first, Eigen::Ref<Eigen::MatrixXd> block) {
+                             for (Eigen::Index i = 0; i < block.rows(); ++i) {
+                                 block(i, 0) = 1.0;
+                                 const double ph = kTwoPi * frequencyHz * tr0[first + i];
+                                 // Harmonic k from k − 1 by one complex rotation, not two more trig calls.
+                                 const std::complex<double> step(std::cos(ph), std::sin(ph));
+                                 std::complex<double> z = step;
+                                 for (int k = 1; k <= count; ++k, z *= step) {
+                                     block(i, 2 * k - 1) = z.real();
+                                     block(i, 2 * k) = z.imag();
+                                 }
+                             }
+                         },
+                         y, &h.residualRms);
     if (!x)
         return failWith<Harmonics>(error, tr("the harmonic fit is singular: harmonic %1 of %2 Hz is at or above the Nyquist frequency, "
                                              "or the record is too short")

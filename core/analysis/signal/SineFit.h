@@ -32,8 +32,8 @@ std::optional<SineFit> fit3(const std::vector<double> &t, const std::vector<doub
 std::optional<SineFit> fit4(const std::vector<double> &t, const std::vector<double> &y, std::optional<double> startHz,
                             QString *error, int maxIterations = 100);
 
-/// The strongest sinusoid's frequency from the DFT of the record (at its mean rate, Hann window,
-/// zero-padded ×4), interpolated between bins; a start for fit4, within a fraction of the DFT's
+/// The strongest sinusoid's frequency from the DFT of the record (on the grid of its median period,
+/// Hann window, zero-padded ×2), interpolated between bins; a start for fit4, within a fraction of the DFT's
 /// resolution 1/T. Nullopt with why for too short or constant a record.
 std::optional<double> estimateFrequency(const std::vector<double> &t, const std::vector<double> &y, QString *error);
 
