@@ -31,6 +31,8 @@ ImuModel DamageModel::apply(const ImuModel &before) const
                 randomWalkFactor);
     damageTriad(after.gyro, gyroBiasShift, gyroScaleChange, gyroCrossChange, biasInstabilityFactor,
                 randomWalkFactor);
+    after.motion.secondHarmonic += motionHarmonic;
+    after.motion.modulationDepth += motionModulation;
     return after;
 }
 
@@ -45,6 +47,8 @@ DamageModel DamageModel::scaled(double fraction) const
     d.gyroCrossChange = gyroCrossChange * fraction;
     d.biasInstabilityFactor = 1.0 + (biasInstabilityFactor - 1.0) * fraction;
     d.randomWalkFactor = 1.0 + (randomWalkFactor - 1.0) * fraction;
+    d.motionHarmonic = motionHarmonic * fraction;
+    d.motionModulation = motionModulation * fraction;
     return d;
 }
 
@@ -63,6 +67,10 @@ DamageModel DamageModel::paperVibration()
     // higher with 10 % more random walk does that to the paper preset (416 → ~925 s).
     d.biasInstabilityFactor = 3.5;
     d.randomWalkFactor = 1.1;
+    // The paper judged the after-vibration waveforms by eye as less regular (Figs. 9–12): 2 % second
+    // harmonic and a 3 % slow amplitude modulation make that measurable.
+    d.motionHarmonic = 0.02;
+    d.motionModulation = 0.03;
     return d;
 }
 

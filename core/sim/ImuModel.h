@@ -61,6 +61,17 @@ struct ImuModel
     Eigen::Matrix3d gyroGSensitivity = Eigen::Matrix3d::Zero(); ///< (rad/s) per (m/s²)
     TemperatureModel temperature;
     double dropProbability = 0; ///< chance that a sample is lost on the link (its counter still advances)
+    /// How the accelerometers follow a vibration of the fixture (a signal test): a second-order
+    /// Butterworth low-pass at `bandwidthHz` (0: flat), and, as a damaged unit reads a sine less
+    /// regularly, a second harmonic (fraction of the fundamental) and an amplitude modulation
+    /// (depth, at `modulationHz`).
+    struct MotionResponse
+    {
+        double bandwidthHz = 0;
+        double secondHarmonic = 0;
+        double modulationDepth = 0;
+        double modulationHz = 0.2;
+    } motion;
 };
 
 /// What a vibration campaign does to a unit (paper §6): bias shifts, scale and cross-coupling changes,
@@ -75,6 +86,8 @@ struct DamageModel
     Eigen::Matrix3d gyroCrossChange = Eigen::Matrix3d::Zero();
     double biasInstabilityFactor = 1.0; ///< multiplies B
     double randomWalkFactor = 1.0;      ///< multiplies K
+    double motionHarmonic = 0;          ///< added to the second harmonic of a sensed vibration
+    double motionModulation = 0;        ///< added to its amplitude-modulation depth
 
     [[nodiscard]] ImuModel apply(const ImuModel &before) const;
     /// The changes the paper measured on its unit (Table 6, accelerometers): bias −4.9→−6.8, −4.4→−8.3,

@@ -25,6 +25,8 @@ ImuModel paperUnit()
     m.description = QStringLiteral("Resembles the AXIS-AIS402 of De Pasquale & Soma (2010): "
                                    "+/-2 g, 1/12 mg noise, +/-150 deg/s, 100 Hz");
     m.sampleRate = 100.0;
+    // The unit's 5 Hz bandwidth at 100 Hz: the 6 and 8 Hz signal-test runs read attenuated.
+    m.motion.bandwidthHz = 5.0;
 
     auto &a = m.accel;
     a.range = 2.0 * kG;

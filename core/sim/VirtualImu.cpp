@@ -76,6 +76,30 @@ Eigen::Vector3d VirtualImu::trueSpecificForce() const
     return f;
 }
 
+std::pair<double, double> VirtualImu::motionResponse(double frequencyHz) const
+{
+    const double fc = m_model.motion.bandwidthHz;
+    if (!(fc > 0))
+        return {1.0, 0.0};
+    const double r = frequencyHz / fc;
+    return {1.0 / std::sqrt(1.0 + r * r * r * r), std::atan2(std::sqrt(2.0) * r, 1.0 - r * r)};
+}
+
+Eigen::Vector3d VirtualImu::sensedSpecificForce() const
+{
+    Eigen::Vector3d f = m_q.conjugate() * Eigen::Vector3d(0, 0, m_env.gravity);
+    const double t = time();
+    const auto &m = m_model.motion;
+    for (const auto &s : m_vibration) {
+        const auto [gain, lag] = motionResponse(s.frequency);
+        const double ph = 2.0 * units::kPi * s.frequency * t + s.phase - lag;
+        const double envelope = 1.0 + m.modulationDepth * std::sin(2.0 * units::kPi * m.modulationHz * t);
+        // The harmonic arises in the sensing element, after the front end: a fraction of what it passes.
+        f[s.axis] += s.amplitude * envelope * gain * (std::sin(ph) + m.secondHarmonic * std::sin(2 * ph));
+    }
+    return f;
+}
+
 double VirtualImu::trueTemperature(double t) const
 {
     const auto &tm = m_model.temperature;
@@ -115,7 +139,7 @@ void VirtualImu::generate(std::size_t periods, SampleBlock &out)
 
     for (std::size_t i = 0; i < periods; ++i) {
         const double t = time();
-        const Eigen::Vector3d f = trueSpecificForce();
+        const Eigen::Vector3d f = sensedSpecificForce();
         const Eigen::Vector3d w = trueAngularRate();
 
         // Without a modelled temperature the unit sits at the reference temperature.

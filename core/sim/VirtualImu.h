@@ -60,6 +60,11 @@ public:
 
     /// The true specific force and angular rate at the current time (sensor frame, SI).
     [[nodiscard]] Eigen::Vector3d trueSpecificForce() const;
+    /// What the accelerometers' front end passes of it: gravity, and the vibration through the
+    /// model's motion response (ImuModel::MotionResponse).
+    [[nodiscard]] Eigen::Vector3d sensedSpecificForce() const;
+    /// The response's gain and phase lag (rad) at `frequencyHz`.
+    [[nodiscard]] std::pair<double, double> motionResponse(double frequencyHz) const;
     [[nodiscard]] Eigen::Vector3d trueAngularRate() const;
     [[nodiscard]] Eigen::Quaterniond orientation() const { return m_q; }
     /// Unit temperature at time t (before sensor noise), °C.

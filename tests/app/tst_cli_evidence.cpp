@@ -100,6 +100,9 @@ class TestCliEvidence : public QObject
             {"export", "--recording", "1", "--db", m_lab, "-o", "OUT"},
             {"allan", "--db", m_lab, "--recording", "1", "--taus", "all", "-o", "OUT"},
             {"export", "--session", "1", "--db", m_lab, "-o", "OUT"},
+            {"sinefit", m_csv, "--column", "acc_z", "--freq", "10", "--window", "0.2", "--overlap", "0.9", "--format", "csv", "-o", "OUT"},
+            {"sinefit", "--db", m_lab, "--recording", "1", "--column", "acc_x", "--freq", "10", "--window", "0.2", "--overlap", "0.9",
+             "-o", "OUT"},
         };
     }
     static QStringList withTarget(QStringList args, const QString &target)
@@ -145,6 +148,7 @@ private Q_SLOTS:
             {"export", "--recording", "1", "--db", "lab.sqlite", "-o", "OUT"},
             {"allan", "--db", "lab.sqlite", "--recording", "1", "-o", "OUT"},
             {"calibrate", "--db", "lab.sqlite", "--recording", "2", "-o", "OUT"},
+            {"sinefit", "--db", "lab.sqlite", "--recording", "1", "--column", "acc_x", "--freq", "2", "-o", "OUT"},
         };
         for (const auto &c : commands)
             for (const auto &s : spellings)

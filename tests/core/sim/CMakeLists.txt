@@ -1,3 +1,4 @@
 imulab_add_test(tst_virtualimu tst_virtualimu.cpp)
 imulab_add_test(tst_channelnoise tst_channelnoise.cpp)
 imulab_add_test(tst_modeloverrides tst_modeloverrides.cpp)
+imulab_add_test(tst_motionresponse tst_motionresponse.cpp)

@@ -76,8 +76,13 @@ private Q_SLOTS:
             QVERIFY(ResultRepository(a->db(), QStringLiteral("t")).correct(res.id, fix, QStringLiteral("tau grid"), &error));
             resultId = fix.id;
             // The vibration log of step 4: an event and the correction of it.
-            VibrationEventRow start{0, s.steps[3].id, QStringLiteral("2026-12-21T08:00:00.000Z"), QStringLiteral("tech"),
-                                    QStringLiteral("x"), QStringLiteral("endurance"), QStringLiteral("start")};
+            VibrationEventRow start;
+            start.stepId = s.steps[3].id;
+            start.utc = QStringLiteral("2026-12-21T08:00:00.000Z");
+            start.operatorName = QStringLiteral("tech");
+            start.axis = QStringLiteral("x");
+            start.section = QStringLiteral("endurance");
+            start.type = QStringLiteral("start");
             QVERIFY2(VibrationEventRepository(a->db(), QStringLiteral("t")).append(start, &error), qPrintable(error));
             VibrationEventRow fixed = start;
             fixed.utc = QStringLiteral("2026-12-21T08:05:00.000Z");
