@@ -260,6 +260,7 @@ int run(const QCommandLineParser &p, Messages &messages)
     std::signal(SIGPIPE, SIG_IGN);
 
     sim::VirtualImu imu(setup.model, setup.env, setup.seed);
+    imu.setVibration(setup.excitation);
     const double rate = setup.model.sampleRate;
     const auto blockPeriods = std::max<std::size_t>(1, std::size_t(std::ceil(rate * 0.01))); // 10 ms frames
     const auto start = std::chrono::steady_clock::now();

@@ -77,6 +77,7 @@ Acquisition simulatedAcquisition(const QCommandLineParser &p, double duration)
     if (setup.sequence.dwells.size() > 1)
         throw Failure::usage(tr("--sequence: record --sim holds one position; simulate writes sequences"));
     auto sim = std::make_unique<io::SimulatedSource>(setup.model, setup.env, setup.seed);
+    sim->setVibration(setup.excitation);
     if (!setup.sequence.dwells.empty())
         sim->setPose(setup.sequence.dwells.front().pose);
     sim->setSpeed(1); // a live device: real time

@@ -60,7 +60,8 @@ int simulateIntoStore(const QCommandLineParser &p, const sim::ImuModel &model, s
                                                                                  : p.value(QStringLiteral("position")) + QLatin1Char(':') +
                                                                                        p.value(QStringLiteral("duration"))},
                 {QStringLiteral("tilt_deg"), p.value(QStringLiteral("tilt")).toDouble()},
-                {QStringLiteral("overrides"), p.values(QStringLiteral("set")).join(QLatin1Char(' '))}};
+                {QStringLiteral("overrides"), p.values(QStringLiteral("set")).join(QLatin1Char(' '))},
+                {QStringLiteral("excite"), p.values(QStringLiteral("excite")).join(QLatin1Char(' '))}};
     store::RecordingRepository recordings(*c, store::defaultActor());
     if (!unit || !recordings.create(r, &error))
         throw Failure{error};
@@ -129,6 +130,7 @@ int run(const QCommandLineParser &p, Messages &messages)
         if (p.isSet(QStringLiteral("output")))
             throw Failure::usage(tr("give -o FILE or --unit SERIAL, not both"));
         sim::VirtualImu imu(*model, env, seed);
+        imu.setVibration(setup.excitation);
         return simulateIntoStore(p, *model, imu, seq, seed, messages);
     }
 
@@ -143,6 +145,7 @@ int run(const QCommandLineParser &p, Messages &messages)
     QElapsedTimer timer;
     timer.start();
     sim::VirtualImu imu(*model, env, seed);
+    imu.setVibration(setup.excitation);
     std::uint64_t rows = 0;
     QString writeError;
     {

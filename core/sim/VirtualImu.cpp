@@ -72,8 +72,43 @@ Eigen::Vector3d VirtualImu::trueSpecificForce() const
     Eigen::Vector3d f = m_q.conjugate() * Eigen::Vector3d(0, 0, m_env.gravity);
     const double t = time();
     for (const auto &s : m_vibration)
-        f[s.axis] += s.amplitude * std::sin(2.0 * units::kPi * s.frequency * t + s.phase);
+        f[s.axis] += s.amplitude * std::sin(s.phaseAt(t));
     return f;
+}
+
+double SineMotion::frequencyAt(double t) const
+{
+    const double tau = t - sweepStartS;
+    if (sweepRateHzPerS <= 0 || tau <= 0)
+        return frequency;
+    const double half = std::abs(sweepToHz - frequency) / sweepRateHzPerS, sign = sweepToHz >= frequency ? 1.0 : -1.0;
+    if (tau <= half)
+        return frequency + sign * sweepRateHzPerS * tau;
+    if (!sweepBack)
+        return sweepToHz;
+    return tau <= 2 * half ? sweepToHz - sign * sweepRateHzPerS * (tau - half) : frequency;
+}
+
+double SineMotion::phaseAt(double t) const
+{
+    // 2π ∫ f dt, piece by piece: the sweep up, the sweep back, then the frequency it ends on.
+    const double tau = t - sweepStartS;
+    const double twoPi = 2.0 * units::kPi;
+    if (sweepRateHzPerS <= 0 || tau <= 0)
+        return twoPi * frequency * t + phase;
+    const double k = (sweepToHz >= frequency ? 1.0 : -1.0) * sweepRateHzPerS;
+    const double half = std::abs(sweepToHz - frequency) / sweepRateHzPerS;
+    const double before = twoPi * frequency * sweepStartS + phase;
+    if (tau <= half)
+        return before + twoPi * (frequency * tau + 0.5 * k * tau * tau);
+    const double up = twoPi * (frequency * half + 0.5 * k * half * half);
+    const double rest = tau - half;
+    if (!sweepBack)
+        return before + up + twoPi * sweepToHz * rest;
+    if (rest <= half)
+        return before + up + twoPi * (sweepToHz * rest - 0.5 * k * rest * rest);
+    const double down = twoPi * (sweepToHz * half - 0.5 * k * half * half);
+    return before + up + down + twoPi * frequency * (rest - half);
 }
 
 std::pair<double, double> VirtualImu::motionResponse(double frequencyHz) const
@@ -91,8 +126,9 @@ Eigen::Vector3d VirtualImu::sensedSpecificForce() const
     const double t = time();
     const auto &m = m_model.motion;
     for (const auto &s : m_vibration) {
-        const auto [gain, lag] = motionResponse(s.frequency);
-        const double ph = 2.0 * units::kPi * s.frequency * t + s.phase - lag;
+        // A sweep is slow against the band's settling: the response at the instantaneous frequency.
+        const auto [gain, lag] = motionResponse(s.frequencyAt(t));
+        const double ph = s.phaseAt(t) - lag;
         const double envelope = 1.0 + m.modulationDepth * std::sin(2.0 * units::kPi * m.modulationHz * t);
         // The harmonic arises in the sensing element, after the front end: a fraction of what it passes.
         f[s.axis] += s.amplitude * envelope * gain * (std::sin(ph) + m.secondHarmonic * std::sin(2 * ph));

@@ -20,13 +20,23 @@ struct Environment
     static Environment torino(); ///< the paper's laboratory: 45.06° N, 240 m, normal gravity
 };
 
-/// A sinusoidal linear acceleration of the fixture along a sensor axis (a shaker, a signal test).
+/// A sinusoidal linear acceleration of the fixture along a sensor axis (a shaker, a signal test):
+/// amplitude·sin(phaseAt(t)). With a sweep rate it is a linear sweep from `frequency` to `sweepToHz`
+/// starting at `sweepStartS` (and back again with `sweepBack`, as the paper's 5 → 10 → 5 Hz run),
+/// then it stays at the frequency it ended on.
 struct SineMotion
 {
     int axis = 0;          ///< 0 = x, 1 = y, 2 = z (sensor frame)
     double amplitude = 0;  ///< m/s², peak
     double frequency = 0;  ///< Hz
     double phase = 0;      ///< rad
+    double sweepRateHzPerS = 0;
+    double sweepToHz = 0;
+    bool sweepBack = false;
+    double sweepStartS = 0;
+
+    [[nodiscard]] double frequencyAt(double t) const;
+    [[nodiscard]] double phaseAt(double t) const; ///< rad, the argument of the sine
 };
 
 /// The virtual 6-axis MEMS IMU on a fixture. Deterministic for a given model, environment and seed.

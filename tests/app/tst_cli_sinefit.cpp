@@ -134,6 +134,39 @@ private Q_SLOTS:
         QCOMPARE(imulab::test::runCli({"sinefit", "--db", db, "--recording", sim.lastLine(), "--column", "speed", "--freq", "1"}).code, 2);
     }
 
+    void theVirtualUnitOnAShakerReadsThroughItsBandwidth()
+    {
+        // simulate --excite: 0.3 g at 6 Hz along y on the paper's unit (5 Hz bandwidth).
+        const QString sine = m_dir.filePath(QStringLiteral("excited.csv"));
+        Run r = imulab::test::runCli({"simulate", "--duration", "30s", "--excite", "y:sine:0.3g:6Hz", "-o", sine});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = imulab::test::runCli({"sinefit", sine, "--column", "acc_y", "--freq", "6", "--window", "2"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const double gain = 1 / std::sqrt(1 + std::pow(6.0 / 5.0, 4));
+        QVERIFY2(std::abs(json(r).value(QStringLiteral("amplitude")).toDouble() / (0.3 * 9.80665) - gain) < 5e-3, qPrintable(r.out));
+        QVERIFY(json(r).value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv")).toDouble() < 0.01);
+        // The other axes see no motion beyond the unit's cross-coupling.
+        r = imulab::test::runCli({"sinefit", sine, "--column", "acc_x", "--freq", "6"});
+        QVERIFY(json(r).value(QStringLiteral("amplitude")).toDouble() < 0.01 * 0.3 * 9.80665);
+        // A sweep 5 → 10 → 5 Hz at 0.5 Hz/s: fitted with its law, the amplitude falls as the frequency rises.
+        const QString sweep = m_dir.filePath(QStringLiteral("sweep-sim.csv"));
+        r = imulab::test::runCli({"simulate", "--duration", "20s", "--excite", "y:chirp:0.3g:5Hz:10Hz:0.5", "-o", sweep});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = imulab::test::runCli({"sinefit", sweep, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5", "--window", "1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray w = json(r).value(QStringLiteral("windows")).toArray();
+        QVERIFY(w.size() >= 8);
+        QVERIFY(w[7].toObject().value(QStringLiteral("amplitude")).toDouble() < 0.7 * w[0].toObject().value(QStringLiteral("amplitude")).toDouble());
+        // A damaged unit reads the same sine with a 2 % second harmonic.
+        r = imulab::test::runCli({"simulate", "--duration", "30s", "--damaged", "--excite", "y:sine:0.3g:1.5Hz", "-o", sine});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = imulab::test::runCli({"sinefit", sine, "--column", "acc_y", "--freq", "1.5"});
+        QVERIFY2(std::abs(json(r).value(QStringLiteral("thd")).toDouble() - 0.02) < 3e-3, qPrintable(r.out));
+        for (const char *bad : {"w:sine:0.3g:6Hz", "y:sine:-1g:6Hz", "y:square:0.3g:6Hz", "y:chirp:0.3g:5Hz:5Hz:0.5", "y:chirp:0.3g:5Hz:10Hz",
+                                "y:sine:0.3g"})
+            QCOMPARE(imulab::test::runCli({"simulate", "--duration", "1s", "--excite", bad}).code, 2);
+    }
+
     void wrongCommandLinesAreRefused()
     {
         const QString path = write(QStringLiteral("short.csv"), [](double t) { return std::sin(t); }, 1);

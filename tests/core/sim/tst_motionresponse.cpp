@@ -62,6 +62,22 @@ private Q_SLOTS:
         QVERIFY(std::abs(std::remainder(fit->phaseRad - (-M_PI / 2 - lag), 2 * M_PI)) < 5e-3);
     }
 
+    void aSweepsPhaseIsTheIntegralOfItsFrequency()
+    {
+        sim::SineMotion m{1, 1.0, 5.0, 0.3, 0.5, 10.0, true, 2.0}; // 5 → 10 → 5 Hz at 0.5 Hz/s from t = 2 s
+        QCOMPARE(m.frequencyAt(1.0), 5.0);
+        QCOMPARE(m.frequencyAt(12.0), 10.0);
+        QCOMPARE(m.frequencyAt(17.0), 7.5);
+        QCOMPARE(m.frequencyAt(30.0), 5.0);
+        for (double t = 0.05; t < 30; t += 0.37) {
+            const double h = 1e-5, slope = (m.phaseAt(t + h) - m.phaseAt(t - h)) / (2 * h);
+            QVERIFY2(std::abs(slope - 2 * M_PI * m.frequencyAt(t)) < 1e-4, qPrintable(QStringLiteral("t = %1 s").arg(t)));
+        }
+        m.sweepBack = false;
+        QCOMPARE(m.frequencyAt(25.0), 10.0);
+        QVERIFY(std::abs((m.phaseAt(25 + 1e-5) - m.phaseAt(25 - 1e-5)) / 2e-5 - 2 * M_PI * 10) < 1e-4);
+    }
+
     void aDamagedUnitReadsASineLessRegularly()
     {
         const auto before = *sim::preset(QStringLiteral("paper"));
