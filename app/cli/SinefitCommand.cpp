@@ -81,6 +81,11 @@ Series readSeries(const QCommandLineParser &p)
         s.source = stored.description;
         s.t = std::move(stored.samples.t);
         s.y = std::move(stored.samples.values(c));
+        if (s.t.size() < 3)
+            throw Failure{tr("%1 holds %2 samples of %3: too few to fit").arg(s.source).arg(s.t.size()).arg(column)};
+        for (std::size_t i = 1; i < s.t.size(); ++i)
+            if (!(s.t[i] > s.t[i - 1]))
+                throw Failure{tr("%1: time does not increase at sample %2").arg(s.source).arg(i + 1)};
         return s;
     }
     const QString path = p.positionalArguments().value(0);
@@ -101,6 +106,8 @@ Series readSeries(const QCommandLineParser &p)
     s.source = path;
     s.t = std::move(table->columns[std::size_t(timeAt)].values);
     s.y = std::move(table->columns[std::size_t(valueAt)].values);
+    if (s.t.size() < 3)
+        throw Failure{tr("%1 holds %2 rows: too few to fit").arg(path).arg(s.t.size())};
     for (std::size_t i = 1; i < s.t.size(); ++i)
         if (!(s.t[i] > s.t[i - 1]))
             throw Failure{tr("%1:%2: time does not increase").arg(path).arg(table->lineOfRow[i])};

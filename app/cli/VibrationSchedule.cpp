@@ -193,8 +193,11 @@ int runScheduleEvent(const QCommandLineParser &p, const Messages &messages)
     }
     const auto db = storecli::open(p, messages);
     auto [campaign, position] = vibrationStepOf(*db, p);
-    startStepFor(campaign, position, e.type);
     auto tracker = openTracker(*db, campaign, position, p);
+    // Checked against the log before anything changes: a refused event does not start the step.
+    if (const QString why = vib::refuse(tracker.plan(), tracker.events(), e); !why.isEmpty())
+        throw Failure{why};
+    startStepFor(campaign, position, e.type);
     QString error;
     if (!tracker.log(e, &error))
         throw Failure{error};
@@ -221,25 +224,16 @@ int runScheduleImport(const QCommandLineParser &p, const Messages &messages)
     const QByteArray csv = file.readAll();
     const auto db = storecli::open(p, messages);
     auto [campaign, position] = vibrationStepOf(*db, p);
-    const bool running = campaign.step(position)->status == store::StepStatus::Running;
-    std::vector<vib::Event> logged;
-    std::optional<vib::Plan> plan;
     QString error;
-    if (running) {
-        const auto tracker = openTracker(*db, campaign, position, p);
-        logged = tracker.events();
-        plan = tracker.plan();
-    } else if (!(plan = vib::planOfStep(campaign.step(position)->parameters, &error))) {
-        throw Failure{tr("step %1: %2").arg(position).arg(error)};
-    }
-    auto read = vib::readEventLog(csv, *plan, logged, actor(p));
+    // Every row checked against the log as it stands (a step not running may still hold events).
+    auto tracker = openTracker(*db, campaign, position, p);
+    auto read = vib::readEventLog(csv, tracker.plan(), tracker.events(), actor(p));
     if (!read.errors.isEmpty()) {
         for (const auto &e : read.errors)
             messages.say(tr("%1: %2").arg(args[1], e));
         throw Failure{tr("%1: %n bad row(s); nothing was imported", nullptr, int(read.errors.size())).arg(args[1])};
     }
     startStepFor(campaign, position, read.events.front().type);
-    auto tracker = openTracker(*db, campaign, position, p);
     if (!tracker.logAll(read.events, &error))
         throw Failure{tr("%1: %2; nothing was imported").arg(args[1], error)};
     const auto state = tracker.state(read.events.back().utc);
@@ -329,7 +323,7 @@ int runScheduleStatus(const QCommandLineParser &p, const Messages &messages)
         out << QJsonDocument(o).toJson(QJsonDocument::Indented);
     } else {
         for (const auto &sec : s.sections)
-            out << QStringLiteral("%1  %2 of %3 credited, %4 left, %5, %6 runs\n")
+            out << tr("%1  %2 of %3 credited, %4 left, %5, %6 runs\n")
                        .arg(sectionTitle(sec.section).leftJustified(16), units::formatDuration(sec.creditedSeconds),
                             units::formatDuration(sec.section.plannedSeconds), units::formatDuration(sec.remainingSeconds()),
                             vib::sectionStatusName(sec.status))

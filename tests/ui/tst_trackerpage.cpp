@@ -152,13 +152,14 @@ private Q_SLOTS:
     {
         ui::LabDatabase db;
         const qint64 session = makeCampaign(db, QStringLiteral("SHAKER-4"));
-        // One axis, 20 s sections, at × 10: each functional run records about 2 s of the virtual IMU.
+        // 20 s sections at × 10: each functional run records about 2 s of the virtual IMU.
         QString error;
         auto c = procedure::Campaign::open(*db.connection(), session, QStringLiteral("test"), &error);
         QJsonObject plan = c->step(4)->parameters;
         QJsonArray sections;
-        for (const char *kind : {"functional", "endurance", "functional"})
-            sections.append(QJsonObject{{QStringLiteral("axis"), QStringLiteral("x")}, {QStringLiteral("kind"), QLatin1String(kind)},
+        // y's functional run follows x's at once: its recording starts while x's is still stopping.
+        for (const auto &[axis, kind] : {std::pair{"x", "functional"}, {"x", "endurance"}, {"x", "functional"}, {"y", "functional"}})
+            sections.append(QJsonObject{{QStringLiteral("axis"), QLatin1String(axis)}, {QStringLiteral("kind"), QLatin1String(kind)},
                                         {QStringLiteral("duration_s"), 20.0}});
         plan.insert(QStringLiteral("sections"), sections);
         QVERIFY2(c->setParameters(4, plan, &error), qPrintable(error));
@@ -176,24 +177,25 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(!page.shakerRunning(), 30000);
         QTRY_VERIFY_WITH_TIMEOUT(!record.recorder()->isRecording() && page.recordingInProgress() == 0, 10000);
         device.disconnectDevice();
-        // Two recordings, one per functional run, in the vibration step, each naming its run.
+        // Three recordings, one per functional run, in the vibration step, each naming its run.
         store::RecordingFilter inSession;
         inSession.sessionId = session;
         auto recordings = store::RecordingRepository(*db.connection(), {}).list(inSession);
         std::sort(recordings.begin(), recordings.end(), [](const store::Recording &a, const store::Recording &b) { return a.id < b.id; });
-        QCOMPARE(recordings.size(), std::size_t(2));
+        QCOMPARE(recordings.size(), std::size_t(3));
         QStringList notes;
         for (const auto &e : page.events())
             if (e.type == vib::EventType::Note)
                 notes << e.text;
-        for (std::size_t i = 0; i < 2; ++i) {
+        const QStringList axes{"x", "x", "y"}, kinds{"functional-1", "functional-2", "functional-1"};
+        for (std::size_t i = 0; i < 3; ++i) {
             const auto &r = recordings[i];
             QCOMPARE(r.stepId.value_or(0), c->step(4)->id);
             QCOMPARE(r.status, store::RecordingStatus::Complete);
             QVERIFY(r.sampleCount > 0);
             const QJsonObject link = r.source.value(QStringLiteral("vibration_run")).toObject();
-            QCOMPARE(link.value(QStringLiteral("axis")).toString(), QStringLiteral("x"));
-            QCOMPARE(link.value(QStringLiteral("section")).toString(), i == 0 ? QStringLiteral("functional-1") : QStringLiteral("functional-2"));
+            QCOMPARE(link.value(QStringLiteral("axis")).toString(), axes[int(i)]);
+            QCOMPARE(link.value(QStringLiteral("section")).toString(), kinds[int(i)]);
             QCOMPARE(link.value(QStringLiteral("run")).toInt(), 1);
             const qint64 startEvent = link.value(QStringLiteral("start_event")).toInteger();
             const auto start = std::find_if(page.events().begin(), page.events().end(), [&](const vib::Event &e) { return e.id == startEvent; });

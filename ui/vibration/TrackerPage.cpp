@@ -47,7 +47,9 @@ namespace {
 
 QString sectionTitle(const vib::Section &s)
 {
-    const QString kind = s.kind == vib::SectionKind::Endurance ? TrackerPage::tr("endurance") : TrackerPage::tr("functional");
+    const QString kind = s.kind == vib::SectionKind::Endurance     ? TrackerPage::tr("endurance")
+                         : s.kind == vib::SectionKind::Functional1 ? TrackerPage::tr("functional (before)")
+                                                                   : TrackerPage::tr("functional (after)");
     return TrackerPage::tr("%1 %2").arg(vib::axisName(s.axis), kind);
 }
 
@@ -257,6 +259,19 @@ TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(paren
     layout->addLayout(virtualRow);
     layout->addWidget(split, 1);
 
+    // Another lab file opened: what this page holds refers to the old connection.
+    if (m_database)
+        connect(m_database, &LabDatabase::opened, this, [this] {
+            m_shaker.reset();
+            m_tracker.reset();
+            m_campaign.reset();
+            m_recordingSection = -1;
+            m_recordingPending = false;
+            m_recordingId = 0;
+            m_log->setRowCount(0);
+            say(tr("Another lab database was opened: open the campaign again from its Campaign tab."), true);
+            refresh();
+        });
     m_timer = new QTimer(this);
     m_timer->setInterval(200);
     connect(m_timer, &QTimer::timeout, this, &TrackerPage::tick);
@@ -270,6 +285,13 @@ qint64 TrackerPage::session() const { return m_campaign ? m_campaign->session().
 bool TrackerPage::openSession(qint64 sessionId)
 {
     stopVirtualShaker();
+    // A run's recording belongs to the campaign it was started for: stopped here, its note not logged
+    // into another campaign.
+    if (m_record && m_recordingSection >= 0 && m_record->recorder()->isRecording())
+        m_record->stopRecording();
+    m_recordingSection = -1;
+    m_recordingPending = false;
+    m_recordingId = 0;
     m_tracker.reset();
     m_campaign.reset();
     if (!m_database || !m_database->connection()) {
@@ -354,7 +376,21 @@ bool TrackerPage::log(vib::Event e)
         say(error, true);
         return false;
     }
-    if (m_campaign->step(m_position)->status != store::StepStatus::Running) {
+    // The log as it stands now (imulab-cli may have logged since), and the event checked against it
+    // before anything changes: a refused event must not start the step.
+    const store::Step *step = m_campaign->step(m_position);
+    auto fresh = vib::Tracker::open(*m_database->connection(), step->id, step->parameters, store::defaultActor(), &error);
+    if (!fresh) {
+        say(error, true);
+        return false;
+    }
+    m_tracker = std::move(fresh);
+    if (const QString why = vib::refuse(m_tracker->plan(), m_tracker->events(), e); !why.isEmpty()) {
+        say(tr("Not logged: %1").arg(why), true);
+        refresh();
+        return false;
+    }
+    if (step->status != store::StepStatus::Running) {
         if (e.type != vib::EventType::Start) {
             say(tr("The vibration step has not started: its first event is a start."), true);
             return false;
@@ -374,15 +410,13 @@ bool TrackerPage::log(vib::Event e)
         refresh();
         return false;
     }
-    if (m_shaker)
-        m_shaker->logged(e);
-    followWithRecording(e);
     qCInfo(lcTracker).noquote() << "campaign" << session() << vib::axisName(e.axis) << vib::sectionName(e.section)
                                 << vib::eventTypeName(e.type) << e.utc.toString(Qt::ISODateWithMs);
     say(tr("Logged: %1 %2 at %3 (local time).")
             .arg(sectionTitle(m_tracker->plan().sections[std::size_t(*m_tracker->plan().find(e.axis, e.section))]),
                  vib::eventTypeName(e.type), e.utc.toLocalTime().toString(QStringLiteral("HH:mm:ss"))),
         false);
+    followWithRecording(e); // after "Logged", so a recording problem stays on the page
     const auto s = m_tracker->state(e.utc);
     if (std::all_of(s.sections.begin(), s.sections.end(),
                     [](const vib::SectionState &x) { return x.status == vib::SectionStatus::Complete; })) {
@@ -403,6 +437,7 @@ bool TrackerPage::log(vib::Event e)
 
 bool TrackerPage::start()
 {
+    flushShaker(); // the controller's events due before this press come first
     const auto at = target();
     if (!at) {
         say(tr("Every section is complete."), true);
@@ -415,18 +450,21 @@ bool TrackerPage::start()
 
 bool TrackerPage::pause()
 {
+    flushShaker(); // the controller's events due before this press come first
     const auto at = target();
     return at && log(eventAt(m_tracker->plan(), *at, vib::EventType::Pause, clock()));
 }
 
 bool TrackerPage::resume()
 {
+    flushShaker(); // the controller's events due before this press come first
     const auto at = target();
     return at && log(eventAt(m_tracker->plan(), *at, vib::EventType::Resume, clock()));
 }
 
 bool TrackerPage::abort(vib::Reason reason, std::optional<double> levelDb, const QString &text)
 {
+    flushShaker();
     const auto at = target();
     if (!at)
         return false;
@@ -439,6 +477,7 @@ bool TrackerPage::abort(vib::Reason reason, std::optional<double> levelDb, const
 
 bool TrackerPage::note(const QString &text)
 {
+    flushShaker(); // the controller's events due before this press come first
     const auto at = target();
     auto e = eventAt(m_tracker ? m_tracker->plan() : vib::Plan::paper(), at.value_or(0), vib::EventType::Note, clock());
     e.text = text;
@@ -447,6 +486,7 @@ bool TrackerPage::note(const QString &text)
 
 bool TrackerPage::decide(const QString &text)
 {
+    flushShaker(); // the controller's events due before this press come first
     const auto s = state();
     if (!s.pendingDecision) {
         say(tr("Nothing waits for a decision."), true);
@@ -495,7 +535,7 @@ void TrackerPage::followWithRecording(const vib::Event &e)
                      {QStringLiteral("run"), m_tracker->state(e.utc).sections[std::size_t(at)].runs},
                      {QStringLiteral("start_event"), e.id}};
     m_recordingPending = true;
-    if (!m_record->recorder()->isRecording())
+    if (!m_record->recorder()->isRecording() && !m_record->recorder()->isStopping())
         startRunRecording(); // else once the last run's recording has stopped
 }
 
@@ -546,6 +586,7 @@ void TrackerPage::runVirtualShaker(double timeFactor, std::vector<vib::Injection
     if (!m_tracker)
         return;
     m_shakerOrigin = clock();
+    m_shakerBegin = m_shakerOrigin;
     m_shakerWall.start();
     m_shaker = std::make_unique<vib::VirtualShaker>(m_tracker->plan(), std::move(injections));
     setTimeFactor(timeFactor);
@@ -555,6 +596,9 @@ void TrackerPage::runVirtualShaker(double timeFactor, std::vector<vib::Injection
 
 void TrackerPage::stopVirtualShaker()
 {
+    if (!m_shaker)
+        return;
+    flushShaker();
     if (!m_shaker)
         return;
     const QDateTime now = clock();
@@ -572,6 +616,7 @@ void TrackerPage::stopVirtualShaker()
 
 void TrackerPage::setTimeFactor(double timeFactor)
 {
+    flushShaker(); // what fell due at the old speed is logged at its own time
     if (m_shaker) {
         m_shakerOrigin = clock();
         m_shakerWall.restart();
@@ -584,25 +629,38 @@ void TrackerPage::setTimeFactor(double timeFactor)
 
 void TrackerPage::tick()
 {
+    flushShaker();
+    refresh();
+}
+
+void TrackerPage::flushShaker()
+{
     if (m_shaker && m_tracker) {
         const QDateTime now = clock();
         // Each event the shaker has due, in order, through log() (the step starts and ends there).
-        for (auto e = m_shaker->next(m_tracker->events(), m_shakerOrigin); m_shaker && e && e->utc <= now;
-             e = m_shaker ? m_shaker->next(m_tracker->events(), m_shakerOrigin) : std::nullopt) {
+        for (auto e = m_shaker->next(m_tracker->events(), m_shakerBegin); m_shaker && e && e->utc <= now;
+             e = m_shaker ? m_shaker->next(m_tracker->events(), m_shakerBegin) : std::nullopt) {
             e->operatorName = vib::VirtualShaker::operatorName();
             if (!log(*e)) {
-                stopVirtualShaker();
+                const QString why = m_lastMessage;
+                m_shaker.reset(); // its run is left as the log has it; the reason stays on the page
+                m_aheadMs = QDateTime::currentDateTimeUtc().msecsTo(now);
+                say(tr("The virtual shaker stopped: %1").arg(why), true);
                 break;
             }
+            if (m_shaker)
+                m_shaker->logged(*e);
         }
     }
-    refresh();
 }
 
 void TrackerPage::refresh()
 {
     const bool open = m_tracker.has_value();
     const auto s = state();
+    const bool complete = open && std::all_of(s.sections.begin(), s.sections.end(),
+                                              [](const vib::SectionState &x) { return x.status == vib::SectionStatus::Complete; });
+    const bool writable = m_database && !m_database->isReadOnly();
     m_title->setText(open ? tr("Vibration tracker — campaign %1, unit %2, step %3").arg(session()).arg(m_campaign->unitSerial()).arg(m_position)
                           : tr("Vibration tracker — no campaign open"));
     m_demo->setVisible(m_shaker || m_aheadMs > 1000);
@@ -640,8 +698,10 @@ void TrackerPage::refresh()
                              .arg(sectionTitle(sec.section))
                              .arg(sec.runs)
                              .arg(clockText(s.currentRunSeconds), clockText(sec.remainingSeconds())));
-    } else if (open && s.remainingSeconds <= 0) {
+    } else if (open && complete) {
         m_clock->setText(tr("Schedule complete"));
+    } else if (open && s.stopped) {
+        m_clock->setText(tr("Stopped: the engineering decision calls for a new unit"));
     } else if (open && s.pendingDecision) {
         m_clock->setText(tr("Stopped: %1 waits for a decision").arg(sectionTitle(s.sections[std::size_t(*s.pendingDecision)].section)));
     } else {
@@ -659,13 +719,13 @@ void TrackerPage::refresh()
     const bool running = s.current && s.sections[std::size_t(*s.current)].status == vib::SectionStatus::Running;
     const bool paused = s.current && s.sections[std::size_t(*s.current)].status == vib::SectionStatus::Paused;
     const bool canStart = open && !s.current && !s.pendingDecision && !s.stopped && target().has_value();
-    m_start->setEnabled(canStart && !m_shaker);
-    m_pause->setEnabled(running);
-    m_resume->setEnabled(paused);
-    m_abort->setEnabled(running || paused);
-    m_note->setEnabled(open);
-    m_decision->setEnabled(s.pendingDecision.has_value());
-    m_virtual->setEnabled(open && (m_shaker || (!s.stopped && s.remainingSeconds > 0)));
+    m_start->setEnabled(writable && canStart && !m_shaker);
+    m_pause->setEnabled(writable && running);
+    m_resume->setEnabled(writable && paused);
+    m_abort->setEnabled(writable && (running || paused));
+    m_note->setEnabled(writable && open);
+    m_decision->setEnabled(writable && s.pendingDecision.has_value());
+    m_virtual->setEnabled(writable && open && (m_shaker || (!s.stopped && !complete)));
     m_virtual->setText(m_shaker ? tr("Stop the virtual shaker") : tr("Run on the virtual shaker"));
     if (m_log->rowCount() != int(events().size()))
         refreshLog();

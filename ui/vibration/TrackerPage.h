@@ -92,6 +92,8 @@ private:
     /// The section a press acts on: the open run's, else the next one not complete.
     [[nodiscard]] std::optional<int> target() const;
     void tick();
+    /// Logs what the virtual shaker has due up to now, before anything else is logged.
+    void flushShaker();
     void refresh();
     void refreshLog();
     void showProfile(int section);
@@ -110,7 +112,8 @@ private:
     std::optional<procedure::vibration::Tracker> m_tracker;
     std::unique_ptr<procedure::vibration::VirtualShaker> m_shaker;
     double m_timeFactor = 1;
-    QDateTime m_shakerOrigin;   ///< the schedule's time when the virtual shaker started
+    QDateTime m_shakerOrigin;   ///< the schedule's time at the last start or change of speed
+    QDateTime m_shakerBegin;    ///< the schedule's time when the virtual shaker started
     QElapsedTimer m_shakerWall; ///< wall time since then
     qint64 m_aheadMs = 0;       ///< how far the schedule's clock runs ahead of the wall's
     int m_profileShown = -1;

@@ -76,6 +76,10 @@ std::optional<std::vector<WindowFit>> windowFits(const std::vector<double> &t, c
             }
             if (!fit)
                 return fail(tr("the window at %1 s: %2").arg(start).arg(why));
+            // A window's θ is at its own first sample: referred to the record's first sample, every
+            // window of a steady sine has the same phase (a chirp's law is on the record's clock already).
+            if (model != Model::Chirp)
+                fit->phaseRad = std::remainder(fit->phaseRad - 2 * M_PI * fit->frequencyHz * (wt.front() - t.front()), 2 * M_PI);
             out.push_back({start, start + 0.5 * length, *fit});
         }
         start += length * (1 - overlap);

@@ -10,7 +10,8 @@ namespace imulab::signaltest {
 enum class Model { ThreeParameter, FourParameter, Chirp };
 
 /// One window of a record: its start time (the record's clock) and its fit. A 3-parameter window
-/// is fitted at the record's frequency, a 4-parameter one from it, a chirp window with the law.
+/// is fitted at the record's frequency, a 4-parameter one from it, a chirp window with the law; its
+/// phase refers to the record's first sample, so a steady sine has the same phase in every window.
 struct WindowFit
 {
     double tStart = 0;

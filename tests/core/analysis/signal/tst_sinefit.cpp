@@ -4,6 +4,7 @@
 // DFT estimate alone; the chirp fit is exact on clean data and unbiased where a fit at the centre
 // frequency is not; THD of a known harmonic; bad input is a clear error, not a number.
 #include "analysis/signal/SineFit.h"
+#include "analysis/signal/Windows.h"
 
 #include <QTest>
 
@@ -138,6 +139,27 @@ private Q_SLOTS:
         const auto centre = fit3(wt, wy, chirp->frequencyHz, &error);
         QVERIFY(centre);
         QVERIFY2(std::abs(centre->amplitude / 0.6 - 1) > 1e-3, qPrintable(QString::number(centre->amplitude, 'g', 10)));
+    }
+
+    void windowsOfASteadySineShareItsPhase()
+    {
+        // Three cycles per window, overlapping by half (a step of 1.5 cycles), sampled off the window
+        // edges: every window's phase is the record's.
+        std::vector<double> t, y;
+        for (int i = 0; i < 2000; ++i) {
+            t.push_back(3.0 + i / 100.0);
+            y.push_back(0.2 * std::cos(2 * kPi * 6.3 * (t.back() - 3.0) + 1.1));
+        }
+        QString error;
+        for (Model m : {Model::ThreeParameter, Model::FourParameter}) {
+            const auto w = windowFits(t, y, m, 6.3, {}, 3 / 6.3, 0.5, &error);
+            QVERIFY2(w, qPrintable(error));
+            QVERIFY(w->size() > 20);
+            for (const auto &x : *w)
+                QVERIFY2(std::abs(std::remainder(x.fit.phaseRad - 1.1, 2 * kPi)) < 1e-8,
+                         qPrintable(QStringLiteral("window at %1 s: %2 rad").arg(x.tStart).arg(x.fit.phaseRad)));
+            QVERIFY(std::abs(stability(*w).phaseDriftRadPerMin) < 1e-6);
+        }
     }
 
     void theThdOfAKnownHarmonicIsItsRatio()
