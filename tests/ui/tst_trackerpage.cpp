@@ -225,6 +225,11 @@ private Q_SLOTS:
         QVERIFY2(page.showControlSpectrum(f.fileName()), qPrintable(page.lastMessage()));
         QVERIFY(page.asdPlot()->comparison());
         QVERIFY(page.asdPlot()->comparison()->abortLines > 0);
+        // Measured on x functional's profile: gone once the page shows the endurance section's.
+        page.runVirtualShaker(1000);
+        QTRY_VERIFY_WITH_TIMEOUT(page.state().sections[1].status == vib::SectionStatus::Running, 10000);
+        page.stopVirtualShaker();
+        QTRY_VERIFY_WITH_TIMEOUT(!page.asdPlot()->comparison(), 5000);
     }
 
     void theOperatorsButtonsLogTheirEvents()

@@ -764,6 +764,12 @@ void TrackerPage::showProfile(int section)
         return;
     }
     const auto &p = *profile;
+    // A control spectrum was measured on the section it was imported for: not compared with another.
+    if (m_asd->comparison() && p.name != m_controlProfile) {
+        m_asd->setControl(std::nullopt);
+        m_controlText->clear();
+    }
+    m_shownProfileName = p.name;
     m_asd->setProfile(p);
     const auto f = vibration::computeFigures(p);
     QString text = tr("<b>%1</b> — profile %2: %3 g rms (broadband %4 g rms), velocity %5 m/s rms, displacement %6 mm rms, "
@@ -785,6 +791,7 @@ bool TrackerPage::showControlSpectrum(const QString &path)
         return false;
     }
     m_asd->setControl(control);
+    m_controlProfile = m_shownProfileName;
     const auto &c = m_asd->comparison();
     if (!c) {
         say(tr("No profile is shown to compare the control spectrum with."), true);

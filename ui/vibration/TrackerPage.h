@@ -117,6 +117,8 @@ private:
     QElapsedTimer m_shakerWall; ///< wall time since then
     qint64 m_aheadMs = 0;       ///< how far the schedule's clock runs ahead of the wall's
     int m_profileShown = -1;
+    QString m_shownProfileName; ///< the profile on the plot
+    QString m_controlProfile;   ///< the profile the control spectrum shown was compared with
     QString m_lastMessage;
     RecordPanel *m_record = nullptr;
     DevicePanel *m_device = nullptr;
