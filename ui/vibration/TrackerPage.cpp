@@ -1,10 +1,9 @@
 #include "vibration/TrackerPage.h"
 
-#include "devices/DevicePanel.h"
-#include "devices/RecordPanel.h"
 #include "lab/LabDatabase.h"
-#include "acquisition/Recorder.h"
 #include "vibration/AsdPlot.h"
+#include "vibration/EventDialogs.h"
+#include "vibration/RunRecorder.h"
 
 #include "analysis/vibration/ControlSpectrum.h"
 #include "analysis/vibration/ProfileFigures.h"
@@ -259,15 +258,16 @@ TrackerPage::TrackerPage(LabDatabase *database, QWidget *parent) : QWidget(paren
     layout->addLayout(virtualRow);
     layout->addWidget(split, 1);
 
+    m_runs = new RunRecorder(this);
+    connect(m_runs, &RunRecorder::stored, this, &TrackerPage::runRecorded);
+    connect(m_runs, &RunRecorder::problem, this, [this](const QString &m) { say(m, true); });
     // Another lab file opened: what this page holds refers to the old connection.
     if (m_database)
         connect(m_database, &LabDatabase::opened, this, [this] {
             m_shaker.reset();
             m_tracker.reset();
             m_campaign.reset();
-            m_recordingSection = -1;
-            m_recordingPending = false;
-            m_recordingId = 0;
+            m_runs->drop();
             m_log->setRowCount(0);
             say(tr("Another lab database was opened: open the campaign again from its Campaign tab."), true);
             refresh();
@@ -287,11 +287,7 @@ bool TrackerPage::openSession(qint64 sessionId)
     stopVirtualShaker();
     // A run's recording belongs to the campaign it was started for: stopped here, its note not logged
     // into another campaign.
-    if (m_record && m_recordingSection >= 0 && m_record->recorder()->isRecording())
-        m_record->stopRecording();
-    m_recordingSection = -1;
-    m_recordingPending = false;
-    m_recordingId = 0;
+    m_runs->drop();
     m_tracker.reset();
     m_campaign.reset();
     if (!m_database || !m_database->connection()) {
@@ -499,86 +495,56 @@ bool TrackerPage::decide(const QString &text)
 
 void TrackerPage::setBench(RecordPanel *record, DevicePanel *device)
 {
-    m_record = record;
-    m_device = device;
-    m_recordFunctional->setEnabled(record && device);
-    if (record)
-        connect(record->recorder(), &acquisition::Recorder::stopped, this, &TrackerPage::recordingStopped);
+    m_runs->setBench(record, device);
+    m_recordFunctional->setEnabled(m_runs->hasBench());
 }
 
 void TrackerPage::setRecordFunctional(bool on) { m_recordFunctional->setChecked(on); }
 
+qint64 TrackerPage::recordingInProgress() const { return m_runs->recordingInProgress(); }
+
 void TrackerPage::followWithRecording(const vib::Event &e)
 {
-    if (!m_record || !m_device || !m_tracker)
+    if (!m_runs->hasBench() || !m_tracker)
         return;
-    const int at = *m_tracker->plan().find(e.axis, e.section);
     const bool closes = e.type == vib::EventType::Complete || e.type == vib::EventType::Abort || e.type == vib::EventType::DutFailure;
-    if (closes && at == m_recordingSection) {
-        m_recordingSection = -1;
-        m_recordingPending = false; // a run too short to have started recording
-        if (m_record->recorder()->isRecording())
-            m_record->stopRecording();
+    if (closes) {
+        m_runs->endRun(vib::axisName(e.axis), vib::sectionName(e.section));
         return;
     }
     if (e.type != vib::EventType::Start || e.section == vib::SectionKind::Endurance || !m_recordFunctional->isChecked())
         return;
-    if (!m_device->isConnected()) {
+    const int at = *m_tracker->plan().find(e.axis, e.section);
+    if (!m_runs->deviceConnected()) {
         say(tr("No device is connected at the bench: %1 runs without an IMU recording.")
                 .arg(sectionTitle(m_tracker->plan().sections[std::size_t(at)])),
             true);
         return;
     }
-    m_recordingSection = at;
-    m_pendingLink = {{QStringLiteral("axis"), vib::axisName(e.axis)},
-                     {QStringLiteral("section"), vib::sectionName(e.section)},
-                     {QStringLiteral("run"), m_tracker->state(e.utc).sections[std::size_t(at)].runs},
-                     {QStringLiteral("start_event"), e.id}};
-    m_recordingPending = true;
-    if (!m_record->recorder()->isRecording() && !m_record->recorder()->isStopping())
-        startRunRecording(); // else once the last run's recording has stopped
+    m_runs->startRun({{QStringLiteral("axis"), vib::axisName(e.axis)},
+                      {QStringLiteral("section"), vib::sectionName(e.section)},
+                      {QStringLiteral("run"), m_tracker->state(e.utc).sections[std::size_t(at)].runs},
+                      {QStringLiteral("start_event"), e.id}},
+                     m_campaign->unitSerial(), session());
 }
 
-void TrackerPage::startRunRecording()
+void TrackerPage::runRecorded(qint64 recordingId, const QJsonObject &link, bool ok, const QString &message)
 {
-    m_recordingPending = false;
-    m_record->setUnitSerial(m_campaign->unitSerial());
-    m_record->setSession(session(), store::StepKind::Vibration);
-    m_record->setNextRecordingLink(QStringLiteral("vibration_run"), m_pendingLink,
-                                   tr("vibration %1 %2, run %3")
-                                       .arg(m_pendingLink.value(QStringLiteral("axis")).toString(),
-                                            m_pendingLink.value(QStringLiteral("section")).toString())
-                                       .arg(m_pendingLink.value(QStringLiteral("run")).toInt()));
-    if (!m_record->startRecording()) {
-        say(tr("The IMU recording of this run could not start (see the Live tab)."), true);
-        m_recordingSection = -1;
+    if (!m_tracker)
         return;
-    }
-    m_recordingId = m_record->recorder()->recordingId();
-    m_recordingLink = m_pendingLink;
-}
-
-void TrackerPage::recordingStopped(bool ok, const QString &message, qint64 recordingId)
-{
-    if (recordingId != m_recordingId || recordingId == 0)
+    // The log says which data belong to the run, next to the run's own events.
+    const auto at = m_tracker->plan().find(vib::parseAxis(link.value(QStringLiteral("axis")).toString()).value_or(vib::Axis::X),
+                                           vib::parseSection(link.value(QStringLiteral("section")).toString()).value_or(vib::SectionKind::Functional1));
+    if (!at)
         return;
-    m_recordingId = 0;
-    const QJsonObject link = m_recordingLink;
-    if (m_tracker) {
-        // The log says which data belong to the run, next to the run's own events.
-        auto at = m_tracker->plan().find(*vib::parseAxis(link.value(QStringLiteral("axis")).toString()),
-                                         *vib::parseSection(link.value(QStringLiteral("section")).toString()));
-        auto e = eventAt(m_tracker->plan(), *at, vib::EventType::Note, std::max(clock(), m_tracker->state().sections[std::size_t(*at)].lastEvent));
-        e.operatorName = store::defaultActor();
-        e.text = ok ? tr("IMU recording %1 stored for run %2").arg(recordingId).arg(link.value(QStringLiteral("run")).toInt())
-                    : tr("IMU recording %1 of run %2 ended with a problem: %3").arg(recordingId).arg(link.value(QStringLiteral("run")).toInt()).arg(message);
-        QString error;
-        if (!m_tracker->log(e, &error))
-            say(tr("The note of recording %1 was not logged: %2").arg(recordingId).arg(error), true);
-        refreshLog();
-    }
-    if (m_recordingPending)
-        startRunRecording();
+    auto e = eventAt(m_tracker->plan(), *at, vib::EventType::Note, std::max(clock(), m_tracker->state().sections[std::size_t(*at)].lastEvent));
+    const int run = link.value(QStringLiteral("run")).toInt();
+    e.text = ok ? tr("IMU recording %1 stored for run %2").arg(recordingId).arg(run)
+                : tr("IMU recording %1 of run %2 ended with a problem: %3").arg(recordingId).arg(run).arg(message);
+    QString error;
+    if (!m_tracker->log(e, &error))
+        say(tr("The note of recording %1 was not logged: %2").arg(recordingId).arg(error), true);
+    refreshLog();
 }
 
 void TrackerPage::runVirtualShaker(double timeFactor, std::vector<vib::Injection> injections)
@@ -819,38 +785,8 @@ void TrackerPage::say(const QString &text, bool problem)
 
 void TrackerPage::askAbort()
 {
-    QDialog d(this);
-    d.setWindowTitle(tr("Abort the run"));
-    auto *reason = new QComboBox(&d);
-    const std::vector<std::pair<vib::Reason, QString>> reasons{
-        {vib::Reason::Operator, tr("operator stop")},       {vib::Reason::ControlLoss, tr("control loss")},
-        {vib::Reason::AlarmLimit, tr("alarm limit")},       {vib::Reason::AbortLimit, tr("abort limit")},
-        {vib::Reason::GrmsLimit, tr("g-rms limit")},        {vib::Reason::DriveLimit, tr("drive limit")},
-        {vib::Reason::DisplacementLimit, tr("displacement limit")}, {vib::Reason::Interlock, tr("interlock or amplifier")},
-        {vib::Reason::PowerLoss, tr("power loss")},         {vib::Reason::Other, tr("other")}};
-    for (const auto &[r, label] : reasons)
-        reason->addItem(label, int(r));
-    auto *level = new QDoubleSpinBox(&d);
-    level->setRange(-40, 40);
-    level->setDecimals(1);
-    level->setSuffix(tr(" dB"));
-    level->setSpecialValueText(tr("not given"));
-    level->setMinimum(-40.1);
-    level->setValue(-40.1);
-    level->setToolTip(tr("For a limit: the excess over the profile (above it, an overtest that needs a decision)"));
-    auto *text = new QLineEdit(&d);
-    auto *form = new QFormLayout(&d);
-    form->addRow(tr("Reason"), reason);
-    form->addRow(tr("Level at the abort"), level);
-    form->addRow(tr("What happened"), text);
-    auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
-    form->addRow(box);
-    connect(box, &QDialogButtonBox::accepted, &d, &QDialog::accept);
-    connect(box, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-    if (d.exec() != QDialog::Accepted)
-        return;
-    const std::optional<double> db = level->value() < -40 ? std::nullopt : std::optional<double>(level->value());
-    abort(vib::Reason(reason->currentData().toInt()), db, text->text());
+    if (const auto a = askAbortDetails(this))
+        abort(a->reason, a->levelDb, a->text);
 }
 
 void TrackerPage::askNote()
@@ -863,24 +799,8 @@ void TrackerPage::askNote()
 
 void TrackerPage::askDecision()
 {
-    QDialog d(this);
-    d.setWindowTitle(tr("Engineering decision"));
-    auto *what = new QComboBox(&d);
-    what->addItem(tr("continue the section from its credited time"), QStringLiteral("continue"));
-    what->addItem(tr("repeat the section from the start"), QStringLiteral("repeat"));
-    what->addItem(tr("stop: a new unit is needed"), QStringLiteral("new-unit"));
-    auto *why = new QLineEdit(&d);
-    auto *form = new QFormLayout(&d);
-    form->addRow(tr("Decision"), what);
-    form->addRow(tr("Why (required)"), why);
-    auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
-    box->button(QDialogButtonBox::Ok)->setEnabled(false);
-    connect(why, &QLineEdit::textChanged, box, [box](const QString &t) { box->button(QDialogButtonBox::Ok)->setEnabled(!t.trimmed().isEmpty()); });
-    form->addRow(box);
-    connect(box, &QDialogButtonBox::accepted, &d, &QDialog::accept);
-    connect(box, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-    if (d.exec() == QDialog::Accepted)
-        decide(QStringLiteral("%1: %2").arg(what->currentData().toString(), why->text().trimmed()));
+    if (const auto d = askDecisionText(this))
+        decide(*d);
 }
 
 } // namespace imulab::ui

@@ -27,6 +27,7 @@ class AsdPlot;
 class DevicePanel;
 class LabDatabase;
 class RecordPanel;
+class RunRecorder;
 
 /// The vibration step of a campaign at the shaker: the nine sections as a timeline (axis × section)
 /// with their credited time, the running clock of the current run, large Start / Pause / Resume /
@@ -48,7 +49,7 @@ public:
     void setBench(RecordPanel *record, DevicePanel *device);
     /// Whether functional sections record the IMU (on by default; endurance sections never do).
     void setRecordFunctional(bool on);
-    [[nodiscard]] qint64 recordingInProgress() const { return m_recordingId; }
+    [[nodiscard]] qint64 recordingInProgress() const;
 
     /// Shows the vibration step of campaign `sessionId`; false (and said) when it has none.
     bool openSession(qint64 sessionId);
@@ -100,8 +101,8 @@ private:
     void say(const QString &text, bool problem);
     /// Starts or stops the bench recording that follows a functional section's run.
     void followWithRecording(const procedure::vibration::Event &e);
-    void startRunRecording();
-    void recordingStopped(bool ok, const QString &message, qint64 recordingId);
+    /// Notes a run's stored recording in the log.
+    void runRecorded(qint64 recordingId, const QJsonObject &link, bool ok, const QString &message);
     void askAbort();
     void askNote();
     void askDecision();
@@ -120,13 +121,7 @@ private:
     QString m_shownProfileName; ///< the profile on the plot
     QString m_controlProfile;   ///< the profile the control spectrum shown was compared with
     QString m_lastMessage;
-    RecordPanel *m_record = nullptr;
-    DevicePanel *m_device = nullptr;
-    int m_recordingSection = -1;    ///< the section whose run is being recorded
-    qint64 m_recordingId = 0;
-    bool m_recordingPending = false; ///< a run to record once the last recording has stopped
-    QJsonObject m_pendingLink;   ///< the run the next recording is for
-    QJsonObject m_recordingLink; ///< the run the recording in progress is for
+    RunRecorder *m_runs;
 
     QLabel *m_title, *m_clock, *m_overall, *m_message, *m_warnings, *m_figures, *m_demo;
     std::vector<QProgressBar *> m_bars;

@@ -1,6 +1,5 @@
 #include "procedure/vibration/VirtualShaker.h"
 
-#include "procedure/vibration/Tracker.h"
 
 #include <QCoreApplication>
 
@@ -106,18 +105,6 @@ void VirtualShaker::logged(const Event &e)
         m_down = m_injections[*m_firing].downSeconds;
     }
     m_firing.reset();
-}
-
-int advance(VirtualShaker &shaker, Tracker &tracker, const QDateTime &begin, const QDateTime &until, QString *error)
-{
-    int n = 0;
-    for (auto e = shaker.next(tracker.events(), begin); e && e->utc <= until; e = shaker.next(tracker.events(), begin)) {
-        if (!tracker.log(*e, error))
-            return -1;
-        shaker.logged(*e);
-        ++n;
-    }
-    return n;
 }
 
 } // namespace imulab::procedure::vibration

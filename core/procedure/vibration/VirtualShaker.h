@@ -52,10 +52,4 @@ private:
     double m_down = 0;                   ///< before the next start: the last injected abort's down time
 };
 
-class Tracker;
-
-/// Logs through `tracker` every event `shaker` has due up to `until` (its clock starting at `begin`
-/// for an empty log); the number logged, or -1 with the tracker's reason.
-int advance(VirtualShaker &shaker, Tracker &tracker, const QDateTime &begin, const QDateTime &until, QString *error);
-
 } // namespace imulab::procedure::vibration
