@@ -1,5 +1,7 @@
 #include "procedure/Campaign.h"
 
+#include "procedure/StepParameters.h"
+
 #include "store/Database.h"
 #include "units/Duration.h"
 #include "store/Keywords.h"
@@ -234,6 +236,10 @@ bool Campaign::setParameters(int position, const QJsonObject &parameters, QStrin
     const store::Step *s = existing(position, error);
     if (!s)
         return false;
+    // A started step's refusal is the store's ("has started"), whatever the values.
+    if (const QStringList problems = checkStepParameters(s->kind, parameters);
+        s->status == store::StepStatus::Pending && !problems.isEmpty())
+        return failWith(error, tr("step %1 (%2): %3").arg(position).arg(stepTitle(s->kind), problems.join(QStringLiteral("; "))));
     return store::SessionRepository(*m_db, m_actor).setStepParameters(s->id, parameters, error) && reload(error);
 }
 

@@ -1,5 +1,7 @@
 #include "procedure/CampaignTemplate.h"
 
+#include "procedure/StepParameters.h"
+
 #include <QCoreApplication>
 #include <QJsonArray>
 
@@ -61,7 +63,7 @@ QJsonObject sweep(const QString &axis, double g)
             {QStringLiteral("f1_hz"), 5.0},
             {QStringLiteral("f2_hz"), 10.0},
             {QStringLiteral("rate_hz_per_s"), 0.5},
-            {QStringLiteral("duration_s"), 2 * (10.0 - 5.0) / 0.5}};
+            {QStringLiteral("duration_s"), sweepSeconds(5.0, 10.0, 0.5)}};
 }
 
 QJsonObject signalTests(const Plan &p)

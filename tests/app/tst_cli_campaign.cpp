@@ -95,6 +95,13 @@ private Q_SLOTS:
         r = cli({"campaign", "edit", id, "remove", "9"}, "custom.sqlite");
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QCOMPARE(cli({"campaign", "edit", id, "add", "2", "coffee"}, "custom.sqlite").code, 2);
+        // A typo or a value out of range is refused with what is wrong, and nothing is stored.
+        r = cli({"campaign", "step", id, "3", "set", "--param", "duration=3600"}, "custom.sqlite");
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("no parameter 'duration'")), qPrintable(r.err));
+        r = cli({"campaign", "step", id, "3", "set", "--param", "rate_hz=0", "--param", "face=up"}, "custom.sqlite");
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(QStringLiteral("rate_hz = 0 Hz")) && r.err.contains(QStringLiteral("face = 'up'")), qPrintable(r.err));
         r = cli({"campaign", "step", id, "3", "set", "--param", "duration_s=3600", "--param", "face=\"-z\""}, "custom.sqlite");
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.err.contains(QStringLiteral("1 h 1 min")), qPrintable(r.err)); // 1 min warm-up + 1 h
