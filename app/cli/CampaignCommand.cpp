@@ -331,27 +331,25 @@ int runEdit(const QCommandLineParser &p, const Messages &messages)
     const qint64 id = sessionArgument(p);
     const int position = stepNumber(args[2]);
     const auto db = storecli::open(p, messages);
-    const auto c = openCampaign(*db, id, actorOf(p));
-    store::SessionRepository sessions(*db, actorOf(p));
+    auto c = openCampaign(*db, id, actorOf(p));
     QString error;
     bool ok = false;
     if (add) {
         const auto kind = store::fromKeyword<store::StepKind>(args[3]);
         if (!kind)
             throw Failure::usage(tr("'%1' is not one of %2").arg(args[3], store::keywords<store::StepKind>().join(QStringLiteral(", "))));
-        ok = sessions.insertStep(id, position, *kind, procedure::defaultParameters(*kind, c.session().templateName), &error).has_value();
+        ok = c.addStep(position, *kind, &error);
     } else if (remove) {
-        ok = sessions.removeStep(id, position, &error);
+        ok = c.removeStep(position, &error);
     } else {
-        ok = sessions.moveStep(id, position, stepNumber(args[3]), &error);
+        ok = c.moveStep(position, stepNumber(args[3]), &error);
     }
     if (!ok)
         throw Failure{error};
-    const auto after = openCampaign(*db, id, actorOf(p));
     QStringList kinds;
-    for (const auto &s : after.steps())
+    for (const auto &s : c.steps())
         kinds << QStringLiteral("%1 %2").arg(s.position).arg(store::keyword(s.kind));
-    messages.say(tr("campaign %1 now has %2 steps: %3").arg(id).arg(after.steps().size()).arg(kinds.join(QStringLiteral(", "))));
+    messages.say(tr("campaign %1 now has %2 steps: %3").arg(id).arg(c.steps().size()).arg(kinds.join(QStringLiteral(", "))));
     return Ok;
 }
 

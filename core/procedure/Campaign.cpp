@@ -243,6 +243,26 @@ bool Campaign::setParameters(int position, const QJsonObject &parameters, QStrin
     return store::SessionRepository(*m_db, m_actor).setStepParameters(s->id, parameters, error) && reload(error);
 }
 
+bool Campaign::addStep(int position, store::StepKind kind, QString *error)
+{
+    return store::SessionRepository(*m_db, m_actor)
+               .insertStep(m_session.id, position, kind, defaultParameters(kind, m_session.templateName), error)
+               .has_value() &&
+           reload(error);
+}
+
+bool Campaign::removeStep(int position, QString *error)
+{
+    return existing(position, error) && store::SessionRepository(*m_db, m_actor).removeStep(m_session.id, position, error) &&
+           reload(error);
+}
+
+bool Campaign::moveStep(int from, int to, QString *error)
+{
+    return existing(from, error) && existing(to, error) &&
+           store::SessionRepository(*m_db, m_actor).moveStep(m_session.id, from, to, error) && reload(error);
+}
+
 bool Campaign::setState(int position, const QJsonObject &state, QString *error)
 {
     const store::Step *s = existing(position, error);

@@ -60,6 +60,11 @@ public:
     bool skip(int position, const QString &reason, QString *error);
     /// Replaces the parameters of a pending step.
     bool setParameters(int position, const QJsonObject &parameters, QString *error);
+    /// A custom plan: a step of `kind` with its template's default parameters inserted at
+    /// `position`, a step removed, or moved to `to`; only among steps that have not started.
+    bool addStep(int position, store::StepKind kind, QString *error);
+    bool removeStep(int position, QString *error);
+    bool moveStep(int from, int to, QString *error);
     /// Notes what the running step has done so far (for resume).
     bool setState(int position, const QJsonObject &state, QString *error);
 

@@ -1,6 +1,7 @@
 // The Campaign tab at three moments of a quick campaign on the virtual IMU: just made, with the
 // vibration running (a demo pace of ×50), and run up to the comparison; then a second campaign whose
-// static recording was stopped half-way (the interruption banner), and the calibration result window.
+// static recording was stopped half-way (the interruption banner), the calibration result window,
+// and the step editor.
 // A tool, not a test:
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/screenshots/screenshot_campaign OUTPUT_DIR
 #include "MainWindow.h"
@@ -10,6 +11,7 @@
 #include "calibration/CalibrationResultView.h"
 #include "procedure/CampaignPage.h"
 #include "procedure/CampaignTimeline.h"
+#include "procedure/StepEditorDialog.h"
 
 #include <QApplication>
 #include <QDir>
@@ -60,6 +62,14 @@ int main(int argc, char **argv)
     if (!page->createCampaign(QStringLiteral("AIS-0042"), QStringLiteral("quick")))
         return 1;
     shoot(&window, out, QStringLiteral("campaign-start.png"));
+    {
+        // The signal-test step's parameters, as Parameters… shows them.
+        const store::Step *signal = page->campaign()->step(3);
+        ui::StepEditorDialog editor(3, signal->kind, signal->parameters, QStringLiteral("quick"), &window);
+        editor.show();
+        editor.table()->selectRow(2);
+        shoot(&editor, out, QStringLiteral("step-editor.png"));
+    }
 
     // The characterisation before, unpaced; then the vibration at a demo pace.
     auto *factor = page->findChild<QDoubleSpinBox *>(QStringLiteral("campaignTimeFactor"));

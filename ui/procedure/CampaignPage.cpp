@@ -9,6 +9,7 @@
 #include "procedure/CampaignRunJob.h"
 #include "procedure/CampaignTimeline.h"
 #include "procedure/InterruptionBar.h"
+#include "procedure/PlanEditBar.h"
 #include "procedure/VirtualStepRunner.h"
 #include "store/Database.h"
 #include "store/ResultRepository.h"
@@ -294,6 +295,19 @@ void CampaignPage::buildLayout()
     stepRow->addWidget(m_done);
     stepRow->addWidget(m_status, 1);
     column->addLayout(stepRow);
+    auto *planRow = new QHBoxLayout;
+    m_plan = new PlanEditBar(this);
+    connect(m_plan, &PlanEditBar::changed, this, [this](const QString &what, int select) {
+        reload();
+        if (select > 0)
+            m_timeline->selectRow(select - 1);
+        say(what);
+    });
+    connect(m_plan, &PlanEditBar::problem, this, [this](const QString &message) { say(message, true); });
+    planRow->addWidget(new QLabel(tr("Plan, before a step starts:"), this));
+    planRow->addWidget(m_plan);
+    planRow->addStretch(1);
+    column->addLayout(planRow);
     updateDemoNote();
 }
 
@@ -542,6 +556,8 @@ void CampaignPage::updateActions()
     m_benchTool->setEnabled(idle && hasBenchTool(s->kind) && s->status != store::StepStatus::Done &&
                             s->status != store::StepStatus::Skipped);
     m_done->setEnabled(idle && s->status == store::StepStatus::Running);
+    if (m_plan)
+        m_plan->setTarget(m_campaign ? &*m_campaign : nullptr, position, writable && !running);
 }
 
 bool CampaignPage::hasBenchTool(store::StepKind kind)

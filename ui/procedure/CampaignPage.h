@@ -27,6 +27,7 @@ namespace imulab::ui {
 
 class CampaignTimeline;
 class InterruptionBar;
+class PlanEditBar;
 class DevicePanel;
 class RecordPanel;
 class LabDatabase;
@@ -59,6 +60,8 @@ public:
     [[nodiscard]] QString lastMessage() const { return m_lastMessage; }
     /// Replaces the reason dialog (tests).
     void setReasonPrompt(ReasonPrompt prompt) { m_prompt = std::move(prompt); }
+    /// The row that edits the plan (parameters, custom steps).
+    [[nodiscard]] PlanEditBar *planEditor() const { return m_plan; }
 
     /// Runs the next step (or continues the running one); asks for a reason when it is out of order.
     bool runNext();
@@ -141,6 +144,7 @@ private:
     QLabel *m_demoNote = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_runStatus = nullptr;
+    PlanEditBar *m_plan = nullptr;
     CampaignTimeline *m_timeline = nullptr;
     InterruptionBar *m_interruption = nullptr;
     QPushButton *m_skip = nullptr;
