@@ -53,17 +53,18 @@ QJsonObject sine(const QString &axis, double g, double hz, double seconds)
             {QStringLiteral("duration_s"), seconds}};
 }
 
-QJsonObject sweep(const QString &axis, double g)
+QJsonObject sweep(const QString &axis, double g, bool up)
 {
-    // 5 → 10 Hz then 10 → 5 Hz at 0.5 Hz/s: 10 s each way.
-    return {{QStringLiteral("name"), QStringLiteral("sweep %1 %2 g 5-10-5 Hz").arg(axis).arg(g)},
+    // 5 → 10 Hz, then 10 → 5 Hz, at 0.5 Hz/s: two runs of 10 s (the paper's Fig. 9 a and b).
+    const double from = up ? 5.0 : 10.0, to = up ? 10.0 : 5.0;
+    return {{QStringLiteral("name"), QStringLiteral("sweep %1 %2 g %3-%4 Hz").arg(axis).arg(g).arg(from).arg(to)},
             {QStringLiteral("kind"), QStringLiteral("sweep")},
             {QStringLiteral("axis"), axis},
             {QStringLiteral("amplitude_g"), g},
-            {QStringLiteral("f1_hz"), 5.0},
-            {QStringLiteral("f2_hz"), 10.0},
+            {QStringLiteral("f1_hz"), from},
+            {QStringLiteral("f2_hz"), to},
             {QStringLiteral("rate_hz_per_s"), 0.5},
-            {QStringLiteral("duration_s"), sweepSeconds(5.0, 10.0, 0.5)}};
+            {QStringLiteral("duration_s"), sweepSeconds(from, to, 0.5)}};
 }
 
 QJsonObject signalTests(const Plan &p)
@@ -78,11 +79,12 @@ QJsonObject signalTests(const Plan &p)
             for (double hz : {1.5, 2.0})
                 runs.append(sine(axis, 0.02, hz, p.sineDuration)); // low frequency
             for (double g : {0.3, 0.6})
-                runs.append(sweep(axis, g));
+                for (bool up : {true, false})
+                    runs.append(sweep(axis, g, up));
         } else {
             runs.append(sine(axis, 0.3, 6.0, p.sineDuration));
             runs.append(sine(axis, 0.02, 2.0, p.sineDuration));
-            runs.append(sweep(axis, 0.3));
+            runs.append(sweep(axis, 0.3, true));
         }
     }
     return {{QStringLiteral("runs"), runs}};

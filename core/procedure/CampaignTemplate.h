@@ -15,7 +15,8 @@ namespace imulab::procedure {
 ///  - six_position[_after]: dwell_s (per face), transition_s, faces ["+x", …];
 ///  - static_allan[_after]: warmup_s, duration_s, rate_hz, face;
 ///  - signal_tests[_after]: runs [{name, kind sine|sweep, axis, amplitude_g, frequency_hz | f1_hz, f2_hz,
-///    rate_hz_per_s, duration_s}];
+///    rate_hz_per_s, duration_s}] (a sweep goes once from f1 to f2: the paper's ten runs per axis are
+///    four sines at 0.3/0.6 g and 6/8 Hz, two at 0.02 g and 1.5/2 Hz, and 5 → 10 and 10 → 5 Hz at 0.3 and 0.6 g);
 ///  - vibration: profile, sections [{axis, kind functional|endurance, duration_s}];
 ///  - comparison: c (the bias-instability region factor), gravity_window_s.
 struct StepPlan

@@ -145,7 +145,7 @@ void checkSignalTests(const QJsonObject &o, QStringList *problems)
             else if (f1 > 0 && f2 > 0 && rate > 0) {
                 const double planned = sweepSeconds(f1, f2, rate), d = r.value(QStringLiteral("duration_s")).toDouble();
                 if (std::fabs(d - planned) > 1e-3)
-                    rc.say(tr("duration_s = %1 s, but %2 → %3 → %2 Hz at %4 Hz/s takes %5 s")
+                    rc.say(tr("duration_s = %1 s, but %2 → %3 Hz at %4 Hz/s takes %5 s")
                                .arg(d).arg(f1).arg(f2).arg(rate).arg(planned));
             }
         } else if (kind == QLatin1String("sine")) {
@@ -192,7 +192,7 @@ void checkComparison(const QJsonObject &o, QStringList *problems)
 
 } // namespace
 
-double sweepSeconds(double f1Hz, double f2Hz, double rateHzPerS) { return 2 * std::fabs(f2Hz - f1Hz) / rateHzPerS; }
+double sweepSeconds(double f1Hz, double f2Hz, double rateHzPerS) { return std::fabs(f2Hz - f1Hz) / rateHzPerS; }
 
 QStringList checkStepParameters(StepKind kind, const QJsonObject &parameters)
 {

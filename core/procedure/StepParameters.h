@@ -12,7 +12,7 @@ namespace imulab::procedure {
 /// command line (dwel_s) is not stored beside the value it meant to change.
 QStringList checkStepParameters(store::StepKind kind, const QJsonObject &parameters);
 
-/// A sweep run's duration: up from f1 to f2 and back at `rate` (Hz/s).
+/// A sweep run's duration: from f1 to f2 (up or down) at `rate` (Hz/s).
 double sweepSeconds(double f1Hz, double f2Hz, double rateHzPerS);
 
 } // namespace imulab::procedure

@@ -1,5 +1,7 @@
 #include "procedure/VirtualStepRunner.h"
 
+#include "procedure/SignalRun.h"
+
 #include "analysis/calibration/Position.h"
 #include "analysis/calibration/SixPosition.h"
 #include "procedure/AllanJob.h"
@@ -40,7 +42,6 @@ bool failWith(QString *error, const QString &message)
     return false;
 }
 
-int axisIndex(const QString &axis) { return axis == QLatin1String("y") ? 1 : axis == QLatin1String("z") ? 2 : 0; }
 
 constexpr std::size_t kBlockPeriods = 100; ///< samples generated at a time (a second at 100 Hz)
 
@@ -358,35 +359,24 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
         imu.setPose(sim::Pose{});
         QJsonObject source = sourceOf(*model, seed, m_options.timeFactor, m_campaign.enduranceCredited());
         source.insert(QStringLiteral("signal_test"), r);
+        const auto run = SignalRun::fromJson(r, error);
+        if (!run)
+            return false;
         VirtualRecording rec(m_db, m_campaign, step, *model, source, r.value(QStringLiteral("name")).toString());
         if (!rec.start(error))
             return false;
-        const int axis = axisIndex(r.value(QStringLiteral("axis")).toString());
-        const double amplitude = r.value(QStringLiteral("amplitude_g")).toDouble() * units::kStandardGravity;
-        const bool isSweep = r.value(QStringLiteral("kind")).toString() == QLatin1String("sweep");
-        const double f1 = r.value(QLatin1String(isSweep ? "f1_hz" : "frequency_hz")).toDouble();
-        const double f2 = r.value(QStringLiteral("f2_hz")).toDouble(f1);
-        const double rate = r.value(QStringLiteral("rate_hz_per_s")).toDouble();
-        // A sweep goes f1 → f2 → f1 at `rate`, in steps of a tenth of a second with the phase carried on.
-        const double stepSeconds = 0.1;
-        const auto periodsPerStep = static_cast<std::size_t>(std::max(1.0, std::round(stepSeconds * model->sampleRate)));
-        double phase = 0, f = f1, t = 0;
+        imu.setVibration({run->motion(imu.time())});
+        // In pieces of a tenth of a second, for progress and pace; the motion itself is exact.
+        const auto piece = static_cast<std::size_t>(std::max(1.0, std::round(0.1 * model->sampleRate)));
+        const auto samples = static_cast<std::size_t>(std::llround(seconds * model->sampleRate));
         SampleBlock b;
         bool ok = true;
-        while (ok && t < seconds - 1e-9) {
-            double next = f1;
-            if (isSweep) {
-                const double half = (f2 - f1) / std::max(rate, 1e-9);
-                next = t < half ? f1 + rate * t : f2 - rate * (t - half);
-            }
-            phase += 2 * units::kPi * (f - next) * imu.time();
-            f = next;
-            imu.setVibration({sim::SineMotion{axis, amplitude, f, phase}});
+        for (std::size_t done = 0; ok && done < samples; done += piece) {
+            const std::size_t n = std::min(piece, samples - done);
             b.clear();
-            imu.generate(periodsPerStep, b);
+            imu.generate(n, b);
             ok = rec.append(b);
-            t += double(periodsPerStep) / model->sampleRate;
-            bench += double(periodsPerStep) / model->sampleRate;
+            bench += double(n) / model->sampleRate;
             pace(bench);
             if (progress && !progress(bench / total, r.value(QStringLiteral("name")).toString())) {
                 rec.interrupt(tr("the step was stopped during this run"));

@@ -108,13 +108,13 @@ private Q_SLOTS:
         const int sweep = firstRowOfKind(*t, QStringLiteral("sweep"));
         QVERIFY(sweep >= 0);
         const int rate = column(*t, QStringLiteral("Sweep rate (Hz/s)")), duration = column(*t, QStringLiteral("Duration"));
-        QCOMPARE(t->item(sweep, duration)->text(), QStringLiteral("20 s"));
+        QCOMPARE(t->item(sweep, duration)->text(), QStringLiteral("10 s"));
         QCOMPARE(t->item(sweep, rate)->text(), QLocale().toString(0.5)); // a rate, not a duration
         QVERIFY(!(t->item(sweep, duration)->flags() & Qt::ItemIsEditable)); // it follows the law
         t->item(sweep, rate)->setText(QStringLiteral("1"));
-        QCOMPARE(t->item(sweep, duration)->text(), QStringLiteral("10 s"));
+        QCOMPARE(t->item(sweep, duration)->text(), QStringLiteral("5 s"));
         QVERIFY2(d.problems().isEmpty(), qPrintable(d.problems().join(QLatin1Char('\n'))));
-        QCOMPARE(d.parameters().value(QStringLiteral("runs")).toArray().at(sweep).toObject().value(QStringLiteral("duration_s")).toDouble(), 10.0);
+        QCOMPARE(d.parameters().value(QStringLiteral("runs")).toArray().at(sweep).toObject().value(QStringLiteral("duration_s")).toDouble(), 5.0);
 
         // A sine run too short to tell its stability, then a copy with a name of its own.
         const int sine = firstRowOfKind(*t, QStringLiteral("sine"));
@@ -137,7 +137,7 @@ private Q_SLOTS:
 
         // A sine made a sweep gets a sweep's cells, and its duration from the law.
         qobject_cast<QComboBox *>(t->cellWidget(sine, column(*t, QStringLiteral("Kind"))))->setCurrentText(QStringLiteral("sweep"));
-        QTRY_COMPARE(t->item(sine, duration)->text(), QStringLiteral("20 s"));
+        QTRY_COMPARE(t->item(sine, duration)->text(), QStringLiteral("10 s"));
         const QJsonObject made = d.parameters().value(QStringLiteral("runs")).toArray().at(sine).toObject();
         QCOMPARE(made.value(QStringLiteral("f1_hz")).toDouble(), 5.0);
         QVERIFY(!made.contains(QStringLiteral("frequency_hz")));

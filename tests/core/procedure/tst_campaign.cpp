@@ -66,8 +66,9 @@ private Q_SLOTS:
         QCOMPARE(t->steps[3].kind, store::StepKind::Vibration);
         QCOMPARE(plannedSeconds(t->steps[3].kind, t->steps[3].parameters), 18 * 3600.0); // 9 runs, 18 h
         QCOMPARE(t->steps[3].parameters.value(QStringLiteral("sections")).toArray().size(), 9);
-        // §5.3 per axis: stability at 0.3 and 0.6 g, 6 and 8 Hz; 0.02 g at 1.5 and 2 Hz; two sweeps.
-        QCOMPARE(t->steps[2].parameters.value(QStringLiteral("runs")).toArray().size(), 3 * 8);
+        // §5.3 per axis: stability at 0.3 and 0.6 g, 6 and 8 Hz; 0.02 g at 1.5 and 2 Hz; the sweeps up
+        // and down at 0.3 and 0.6 g: ten runs.
+        QCOMPARE(t->steps[2].parameters.value(QStringLiteral("runs")).toArray().size(), 3 * 10);
         QCOMPARE(t->steps.back().kind, store::StepKind::Comparison);
         QVERIFY(!campaignTemplate(QStringLiteral("nonsense")));
     }

@@ -102,6 +102,19 @@ private Q_SLOTS:
         QVERIFY(mentions(checkStepParameters(StepKind::SignalTests, {{QStringLiteral("runs"), QJsonArray{}}}), QStringLiteral("no run")));
     }
 
+    void thePapersTenRunsPerAxis()
+    {
+        const QJsonArray runs = defaultParameters(StepKind::SignalTests).value(QStringLiteral("runs")).toArray();
+        QCOMPARE(runs.size(), 30);
+        QStringList x;
+        for (const auto &r : runs)
+            if (r.toObject().value(QStringLiteral("axis")).toString() == QLatin1String("x"))
+                x << r.toObject().value(QStringLiteral("name")).toString();
+        QCOMPARE(x, (QStringList{"sine x 0.3 g 6 Hz", "sine x 0.3 g 8 Hz", "sine x 0.6 g 6 Hz", "sine x 0.6 g 8 Hz",
+                                 "sine x 0.02 g 1.5 Hz", "sine x 0.02 g 2 Hz", "sweep x 0.3 g 5-10 Hz", "sweep x 0.3 g 10-5 Hz",
+                                 "sweep x 0.6 g 5-10 Hz", "sweep x 0.6 g 10-5 Hz"}));
+    }
+
     void aSweepsDurationFollowsItsLaw()
     {
         const QJsonObject signal = defaultParameters(StepKind::SignalTests);
@@ -112,9 +125,9 @@ private Q_SLOTS:
                 at = i;
         QVERIFY(at >= 0);
         QJsonObject sweep = runs[at].toObject();
-        QCOMPARE(sweep.value(QStringLiteral("duration_s")).toDouble(), 20.0); // the paper's 5 → 10 → 5 Hz at 0.5 Hz/s
+        QCOMPARE(sweep.value(QStringLiteral("duration_s")).toDouble(), 10.0); // the paper's 5 → 10 Hz at 0.5 Hz/s
         sweep[QStringLiteral("rate_hz_per_s")] = 1.0;
-        QVERIFY(mentions(checkStepParameters(StepKind::SignalTests, withRun(signal, at, sweep)), QStringLiteral("takes 10 s")));
+        QVERIFY(mentions(checkStepParameters(StepKind::SignalTests, withRun(signal, at, sweep)), QStringLiteral("takes 5 s")));
         sweep[QStringLiteral("duration_s")] = sweepSeconds(5, 10, 1);
         QVERIFY(checkStepParameters(StepKind::SignalTests, withRun(signal, at, sweep)).isEmpty());
         sweep[QStringLiteral("f2_hz")] = 5.0;

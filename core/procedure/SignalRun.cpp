@@ -1,0 +1,235 @@
+#include "procedure/SignalRun.h"
+
+#include "procedure/StepParameters.h"
+#include "units/Duration.h"
+#include "units/Units.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+
+namespace imulab::procedure {
+
+namespace {
+
+QString tr(const char *s) { return QCoreApplication::translate("imulab::procedure::SignalRun", s); }
+
+bool failWith(QString *error, const QString &message)
+{
+    if (error)
+        *error = message;
+    return false;
+}
+
+constexpr const char *kAxisNames[] = {"x", "y", "z"};
+
+/// Sweep windows: about a second each, half overlapping; short enough that the frequency moves
+/// by only the rate × 1 s inside one.
+constexpr double kSweepWindowS = 1.0;
+
+std::vector<double> slice(const std::vector<double> &v, std::size_t from, std::size_t to)
+{
+    return {v.begin() + std::ptrdiff_t(from), v.begin() + std::ptrdiff_t(to)};
+}
+
+} // namespace
+
+std::optional<SignalRun> SignalRun::fromJson(const QJsonObject &o, QString *error)
+{
+    // The step's own check says what is wrong with a run, in its words.
+    const QStringList problems =
+        checkStepParameters(store::StepKind::SignalTests, {{QStringLiteral("runs"), QJsonArray{o}}});
+    SignalRun r;
+    r.name = o.value(QStringLiteral("name")).toString();
+    r.kind = o.value(QStringLiteral("kind")).toString() == QLatin1String("sweep") ? Kind::Sweep : Kind::Sine;
+    r.axis = int(QStringList{"x", "y", "z"}.indexOf(o.value(QStringLiteral("axis")).toString()));
+    r.amplitude = o.value(QStringLiteral("amplitude_g")).toDouble() * units::kStandardGravity;
+    r.frequencyHz = o.value(QStringLiteral("frequency_hz")).toDouble();
+    r.f1Hz = o.value(QStringLiteral("f1_hz")).toDouble();
+    r.f2Hz = o.value(QStringLiteral("f2_hz")).toDouble();
+    r.rateHzPerS = o.value(QStringLiteral("rate_hz_per_s")).toDouble();
+    r.durationS = o.value(QStringLiteral("duration_s")).toDouble();
+    // Campaigns planned before sweeps went one way hold f1 → f2 → f1 in twice the time.
+    r.sweepBack = r.kind == Kind::Sweep && r.rateHzPerS > 0 && r.f1Hz != r.f2Hz &&
+                  std::fabs(r.durationS - 2 * sweepSeconds(r.f1Hz, r.f2Hz, r.rateHzPerS)) < 1e-3;
+    QStringList left;
+    for (const QString &p : problems)
+        if (!(r.sweepBack && p.contains(QStringLiteral("duration_s"))))
+            left << p.section(QStringLiteral(": "), 1); // without "run 1: "
+    if (!left.isEmpty()) {
+        failWith(error, tr("run '%1': %2").arg(r.name, left.join(QStringLiteral("; "))));
+        return std::nullopt;
+    }
+    return r;
+}
+
+QString SignalRun::instruction() const
+{
+    const double g = amplitude / units::kStandardGravity;
+    const QString level = tr("%1 g peak (%2 m/s²)").arg(g, 0, 'g', 4).arg(amplitude, 0, 'f', 3);
+    const QString along = QLatin1String(kAxisNames[std::clamp(axis, 0, 2)]);
+    if (kind == Kind::Sine)
+        return tr("Sine along %1: %2 at %3 Hz, for %4").arg(along, level).arg(frequencyHz, 0, 'g', 6).arg(units::formatDuration(durationS));
+    return sweepBack ? tr("Linear sweep along %1: %2, %3 → %4 → %3 Hz at %5 Hz/s (%6)")
+                           .arg(along, level)
+                           .arg(f1Hz, 0, 'g', 6)
+                           .arg(f2Hz, 0, 'g', 6)
+                           .arg(rateHzPerS, 0, 'g', 6)
+                           .arg(units::formatDuration(durationS))
+                     : tr("Linear sweep along %1: %2, %3 → %4 Hz at %5 Hz/s (%6)")
+                           .arg(along, level)
+                           .arg(f1Hz, 0, 'g', 6)
+                           .arg(f2Hz, 0, 'g', 6)
+                           .arg(rateHzPerS, 0, 'g', 6)
+                           .arg(units::formatDuration(durationS));
+}
+
+sim::SineMotion SignalRun::motion(double t0) const
+{
+    sim::SineMotion m;
+    m.axis = axis;
+    m.amplitude = amplitude;
+    m.frequency = kind == Kind::Sine ? frequencyHz : f1Hz;
+    // The phase makes the motion start at zero crossing at t0 (as a shaker starts).
+    if (kind == Kind::Sweep) {
+        m.sweepRateHzPerS = rateHzPerS;
+        m.sweepToHz = f2Hz;
+        m.sweepBack = sweepBack;
+        m.sweepStartS = t0;
+    }
+    m.phase = -2 * units::kPi * m.frequency * t0;
+    return m;
+}
+
+std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const SampleBlock &b, QString *error)
+{
+    namespace sig = signaltest;
+    const QString axis = QLatin1String(kAxisNames[std::clamp(run.axis, 0, 2)]);
+    const auto fail = [&](const QString &why) -> std::optional<SignalRunFigures> {
+        failWith(error, tr("run '%1': %2").arg(run.name, why));
+        return std::nullopt;
+    };
+    const std::vector<double> &t = b.t, &y = b.acc[std::size_t(std::clamp(run.axis, 0, 2))];
+    const double span = t.size() > 1 ? t.back() - t.front() : 0;
+    const double lowest = run.kind == SignalRun::Kind::Sine ? run.frequencyHz : std::min(run.f1Hz, run.f2Hz);
+    if (t.size() < 16 || y.size() != t.size() || span * lowest < 3)
+        return fail(tr("%1 samples over %2 are too few for a fit at %3 Hz (three cycles at least)")
+                        .arg(t.size())
+                        .arg(units::formatDuration(span))
+                        .arg(lowest));
+    SignalRunFigures f;
+    QString why;
+    if (run.kind == SignalRun::Kind::Sine) {
+        const auto fit = sig::fit4(t, y, run.frequencyHz, &why);
+        if (!fit)
+            return fail(tr("no steady sine near %1 Hz on axis %2: %3").arg(run.frequencyHz).arg(axis, why));
+        f.fit = *fit;
+        f.frequencyErrorPpm = (fit->frequencyHz - run.frequencyHz) / run.frequencyHz * 1e6;
+        if (const auto h = sig::harmonics(t, y, fit->frequencyHz, 5, &why))
+            f.thd = h->thd;
+        const auto w = sig::windowFits(t, y, sig::Model::ThreeParameter, fit->frequencyHz, {}, std::max(1.0, 5 / fit->frequencyHz), 0, &why);
+        if (w)
+            f.windows = *w;
+        for (int k = 0; k < 3; ++k)
+            if (k != run.axis)
+                if (const auto other = sig::fit3(t, b.acc[std::size_t(k)], fit->frequencyHz, &why))
+                    f.crossAxis[std::size_t(k)] = other->amplitude / std::max(fit->amplitude, 1e-300);
+    } else {
+        // Windows of about a second, each fitted from its own DFT estimate: no trigger needed to
+        // know where the sweep started.
+        const double step = kSweepWindowS / 2;
+        std::array<double, 3> cross{};
+        int crossCount = 0;
+        for (double from = t.front(); from + kSweepWindowS <= t.back() + 1e-9; from += step) {
+            const auto lo = std::size_t(std::lower_bound(t.begin(), t.end(), from) - t.begin());
+            const auto hi = std::size_t(std::lower_bound(t.begin(), t.end(), from + kSweepWindowS) - t.begin());
+            if (hi - lo < 16)
+                continue;
+            const auto tw = slice(t, lo, hi), yw = slice(y, lo, hi);
+            const auto start = sig::estimateFrequency(tw, yw, &why);
+            const auto fit = start ? sig::fit4(tw, yw, *start, &why) : std::nullopt;
+            if (!fit || fit->frequencyHz < 0.5 * lowest || fit->frequencyHz > 2 * std::max(run.f1Hz, run.f2Hz))
+                continue; // before the sweep began, or after it ended
+            f.windows.push_back({tw.front(), 0.5 * (tw.front() + tw.back()), *fit});
+            for (int k = 0; k < 3; ++k)
+                if (k != run.axis)
+                    if (const auto other = sig::fit3(tw, slice(b.acc[std::size_t(k)], lo, hi), fit->frequencyHz, &why))
+                        cross[std::size_t(k)] += other->amplitude / std::max(fit->amplitude, 1e-300);
+            ++crossCount;
+        }
+        if (f.windows.size() < 3)
+            return fail(tr("no sweep between %1 and %2 Hz on axis %3 (%4 windows of 1 s fitted)")
+                            .arg(run.f1Hz)
+                            .arg(run.f2Hz)
+                            .arg(axis)
+                            .arg(f.windows.size()));
+        double lo = 1e300, hi = 0, sum = 0, fsum = 0, rsum = 0;
+        for (const auto &w : f.windows) {
+            lo = std::min(lo, w.fit.amplitude);
+            hi = std::max(hi, w.fit.amplitude);
+            sum += w.fit.amplitude;
+            fsum += w.fit.frequencyHz;
+            rsum += w.fit.residualRms * w.fit.residualRms;
+        }
+        const double n = double(f.windows.size());
+        f.fit.amplitude = sum / n;
+        f.fit.frequencyHz = fsum / n;
+        f.fit.residualRms = std::sqrt(rsum / n);
+        f.flatnessDb = 20 * std::log10(hi / lo);
+        for (int k = 0; k < 3; ++k)
+            f.crossAxis[std::size_t(k)] = cross[std::size_t(k)] / crossCount;
+    }
+    f.amplitudeErrorPercent = (f.fit.amplitude - run.amplitude) / run.amplitude * 100;
+    f.sinadDb = sig::sinadDb(f.fit.amplitude, f.fit.residualRms);
+    if (f.sinadDb < 0)
+        return fail(tr("the unit did not see the motion on axis %1: %2 m/s² fitted under %3 m/s² rms of noise")
+                        .arg(axis)
+                        .arg(f.fit.amplitude, 0, 'g', 3)
+                        .arg(f.fit.residualRms, 0, 'g', 3));
+    f.stability = sig::stability(f.windows);
+    return f;
+}
+
+QJsonObject SignalRunFigures::toJson(const SignalRun &run) const
+{
+    QJsonArray list;
+    for (const auto &w : windows)
+        list.append(QJsonObject{{QStringLiteral("t"), w.tCentre},
+                                {QStringLiteral("frequency"), w.fit.frequencyHz},
+                                {QStringLiteral("amplitude"), w.fit.amplitude}});
+    QJsonObject o{{QStringLiteral("name"), run.name},
+                  {QStringLiteral("kind"), run.kind == SignalRun::Kind::Sine ? QStringLiteral("sine") : QStringLiteral("sweep")},
+                  {QStringLiteral("axis"), QLatin1String(kAxisNames[std::clamp(run.axis, 0, 2)])},
+                  {QStringLiteral("commanded_amplitude"), run.amplitude},
+                  {QStringLiteral("amplitude"), fit.amplitude},
+                  {QStringLiteral("amplitude_error_percent"), amplitudeErrorPercent},
+                  {QStringLiteral("frequency"), fit.frequencyHz},
+                  {QStringLiteral("residual_rms"), fit.residualRms},
+                  {QStringLiteral("sinad_db"), sinadDb},
+                  {QStringLiteral("stability"),
+                   QJsonObject{{QStringLiteral("mean"), stability.mean},
+                               {QStringLiteral("cv"), stability.cv},
+                               {QStringLiteral("p2p"), stability.peakToPeak},
+                               {QStringLiteral("drift_per_min"), stability.driftPercentPerMin}}},
+                  {QStringLiteral("cross_axis"), QJsonObject{{QStringLiteral("x"), crossAxis[0]},
+                                                             {QStringLiteral("y"), crossAxis[1]},
+                                                             {QStringLiteral("z"), crossAxis[2]}}},
+                  {QStringLiteral("windows"), list}};
+    if (run.kind == SignalRun::Kind::Sine) {
+        o.insert(QStringLiteral("commanded_frequency"), run.frequencyHz);
+        o.insert(QStringLiteral("frequency_error_ppm"), frequencyErrorPpm);
+        o.insert(QStringLiteral("phase"), fit.phaseRad);
+        o.insert(QStringLiteral("offset"), fit.offset);
+        o.insert(QStringLiteral("thd"), thd);
+    } else {
+        o.insert(QStringLiteral("f1"), run.f1Hz);
+        o.insert(QStringLiteral("f2"), run.f2Hz);
+        o.insert(QStringLiteral("rate"), run.rateHzPerS);
+        o.insert(QStringLiteral("flatness_db"), flatnessDb);
+    }
+    return o;
+}
+
+} // namespace imulab::procedure

@@ -1,0 +1,139 @@
+// A signal-test run (paper §5.3) read by the virtual unit and measured: the commanded motion seen
+// through the unit's 5 Hz front end, the amplitude error the model predicts, the cross-axis ratio
+// its cross-coupling gives, a sweep's flatness from the response at its ends, a damaged unit's
+// harmonics and modulation, and no figures for a unit that saw no motion.
+#include "procedure/CampaignTemplate.h"
+#include "procedure/SignalRun.h"
+#include "sim/Presets.h"
+#include "sim/VirtualImu.h"
+#include "units/Units.h"
+
+#include <QJsonArray>
+#include <QTest>
+
+#include <cmath>
+
+using namespace imulab;
+using procedure::SignalRun;
+
+namespace {
+
+QJsonObject sineRun(const char *axis, double g, double hz, double seconds)
+{
+    return {{"name", "t"}, {"kind", "sine"}, {"axis", axis}, {"amplitude_g", g}, {"frequency_hz", hz}, {"duration_s", seconds}};
+}
+
+SampleBlock record(const sim::ImuModel &model, const SignalRun &run, std::uint64_t seed = 7, bool move = true)
+{
+    sim::VirtualImu imu(model, sim::Environment::torino(), seed);
+    imu.setPose(sim::Pose{});
+    if (move)
+        imu.setVibration({run.motion(imu.time())});
+    SampleBlock b;
+    imu.generate(std::size_t(std::llround(run.durationS * model.sampleRate)), b);
+    return b;
+}
+
+} // namespace
+
+class TestSignalRun : public QObject
+{
+    Q_OBJECT
+    sim::ImuModel m_paper = *sim::preset(QStringLiteral("paper"));
+
+private Q_SLOTS:
+    void everyPaperRunReadsAndSaysWhatToSet()
+    {
+        for (const auto &v : procedure::defaultParameters(store::StepKind::SignalTests).value(QStringLiteral("runs")).toArray()) {
+            QString error;
+            QVERIFY2(SignalRun::fromJson(v.toObject(), &error), qPrintable(error));
+        }
+        QString error;
+        const auto sine = SignalRun::fromJson(sineRun("y", 0.3, 6, 30), &error);
+        QVERIFY2(sine, qPrintable(error));
+        QCOMPARE(sine->instruction(), QStringLiteral("Sine along y: 0.3 g peak (2.942 m/s²) at 6 Hz, for 30 s"));
+        QVERIFY(!SignalRun::fromJson(sineRun("w", 0.3, 6, 30), &error));
+        QVERIFY2(error.contains(QStringLiteral("axis = 'w'")), qPrintable(error));
+    }
+
+    void aSineIsReadThroughTheUnitsFrontEnd()
+    {
+        QString error;
+        for (double hz : {2.0, 6.0, 8.0}) {
+            const auto run = SignalRun::fromJson(sineRun("z", 0.3, hz, 30), &error);
+            const auto f = procedure::analyseSignalRun(*run, record(m_paper, *run), &error);
+            QVERIFY2(f, qPrintable(error));
+            sim::VirtualImu imu(m_paper, sim::Environment::torino(), 1);
+            const double gain = imu.motionResponse(hz).first;
+            const double scale = m_paper.accel.sensitivity(2, 2);
+            // What the model predicts, to the noise of a 30 s fit.
+            QVERIFY2(std::fabs(f->fit.amplitude / (run->amplitude * gain * scale) - 1) < 2e-3,
+                     qPrintable(QStringLiteral("%1 Hz: %2 vs %3").arg(hz).arg(f->fit.amplitude).arg(run->amplitude * gain * scale)));
+            QVERIFY(std::fabs(f->frequencyErrorPpm) < 100);
+            QVERIFY(double(f->windows.size()) >= std::floor(30 / std::max(1.0, 5 / hz)) - 1); // whole cycles, about 1 s or 5 cycles
+            QVERIFY2(f->stability.cv < 2e-3, qPrintable(QString::number(f->stability.cv)));
+            QCOMPARE(f->crossAxis[2], 0.0);
+            if (hz > 5)
+                QVERIFY(f->amplitudeErrorPercent < -10); // past the 5 Hz bandwidth
+        }
+    }
+
+    void theCrossAxisRatioIsTheUnitsCrossCoupling()
+    {
+        sim::ImuModel m = m_paper;
+        m.accel.sensitivity(1, 0) = 0.01; // y reads 1 % of x
+        QString error;
+        const auto run = SignalRun::fromJson(sineRun("x", 0.6, 2, 30), &error);
+        const auto f = procedure::analyseSignalRun(*run, record(m, *run), &error);
+        QVERIFY2(f, qPrintable(error));
+        QVERIFY2(std::fabs(f->crossAxis[1] - 0.01 / m.accel.sensitivity(0, 0)) < 1e-3, qPrintable(QString::number(f->crossAxis[1])));
+    }
+
+    void aSweepsAmplitudeFollowsTheResponseAcrossItsBand()
+    {
+        QString error;
+        const auto run = SignalRun::fromJson({{"name", "s"}, {"kind", "sweep"}, {"axis", "y"}, {"amplitude_g", 0.3},
+                                              {"f1_hz", 5.0}, {"f2_hz", 10.0}, {"rate_hz_per_s", 0.5}, {"duration_s", 10.0}},
+                                             &error);
+        QVERIFY2(run, qPrintable(error));
+        const auto f = procedure::analyseSignalRun(*run, record(m_paper, *run), &error);
+        QVERIFY2(f, qPrintable(error));
+        QVERIFY(f->windows.size() >= 15);
+        for (std::size_t i = 1; i < f->windows.size(); ++i)
+            QVERIFY(f->windows[i].fit.frequencyHz > f->windows[i - 1].fit.frequencyHz);
+        sim::VirtualImu imu(m_paper, sim::Environment::torino(), 1);
+        // The windows span about 5.25 … 9.75 Hz (their centres).
+        const double first = f->windows.front().fit.frequencyHz, last = f->windows.back().fit.frequencyHz;
+        const double expected = 20 * std::log10(imu.motionResponse(first).first / imu.motionResponse(last).first);
+        QVERIFY2(std::fabs(f->flatnessDb - expected) < 0.3, qPrintable(QStringLiteral("%1 vs %2 dB").arg(f->flatnessDb).arg(expected)));
+    }
+
+    void aDamagedUnitReadsTheSineLessCleanly()
+    {
+        QString error;
+        const auto run = SignalRun::fromJson(sineRun("z", 0.3, 2, 30), &error);
+        const auto before = procedure::analyseSignalRun(*run, record(m_paper, *run), &error);
+        const auto after =
+            procedure::analyseSignalRun(*run, record(sim::DamageModel::paperVibration().apply(m_paper), *run), &error);
+        QVERIFY2(before && after, qPrintable(error));
+        QVERIFY2(after->thd > 10 * before->thd, qPrintable(QStringLiteral("%1 vs %2").arg(after->thd).arg(before->thd)));
+        QVERIFY2(after->stability.cv > 5 * before->stability.cv,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(after->stability.cv).arg(before->stability.cv)));
+    }
+
+    void noMotionGivesNoFigures()
+    {
+        QString error;
+        const auto run = SignalRun::fromJson(sineRun("x", 0.02, 1.5, 30), &error);
+        QVERIFY(!procedure::analyseSignalRun(*run, record(m_paper, *run, 7, false), &error));
+        QVERIFY2(error.contains(QStringLiteral("did not see the motion")) || error.contains(QStringLiteral("no steady sine")),
+                 qPrintable(error));
+        SampleBlock tooShort = record(m_paper, *run);
+        tooShort.t.resize(10);
+        QVERIFY(!procedure::analyseSignalRun(*run, tooShort, &error));
+        QVERIFY2(error.contains(QStringLiteral("too few")), qPrintable(error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSignalRun)
+#include "tst_signalrun.moc"
