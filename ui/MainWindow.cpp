@@ -17,6 +17,7 @@
 #include "review/ReviewView.h"
 #include "units/UnitsBrowser.h"
 #include "vibration/TrackerPage.h"
+#include "procedure/SignalTestPage.h"
 #include "procedure/DemoBuilder.h"
 #include "lab/LabDatabase.h"
 
@@ -289,6 +290,25 @@ TrackerPage *MainWindow::openVibrationTracker(qint64 sessionId)
     return tracker;
 }
 
+SignalTestPage *MainWindow::openSignalTests(qint64 sessionId, int position)
+{
+    auto *page = findChild<SignalTestPage *>();
+    if (!page) {
+        page = new SignalTestPage(m_database, this);
+        page->setWindowFlag(Qt::Window);
+        page->setAttribute(Qt::WA_DeleteOnClose);
+        page->resize(1280, 860);
+        page->setBench(m_bench->recordPanel(), m_bench->devicePanel());
+        connect(page, &SignalTestPage::recorded, m_campaign, &CampaignPage::reload);
+    }
+    if ((page->session() != sessionId || page->position() != position) && !page->isRecording())
+        page->openStep(sessionId, position);
+    page->setWindowTitle(tr("Signal tests — campaign %1, step %2").arg(sessionId).arg(position));
+    page->show();
+    page->raise();
+    return page;
+}
+
 void MainWindow::openBenchTool(qint64 sessionId, const QString &serial, int position, store::StepKind kind)
 {
     if (kind == store::StepKind::SixPosition || kind == store::StepKind::SixPositionAfter) {
@@ -303,6 +323,10 @@ void MainWindow::openBenchTool(qint64 sessionId, const QString &serial, int posi
     }
     if (kind == store::StepKind::Vibration) {
         openVibrationTracker(sessionId);
+        return;
+    }
+    if (kind == store::StepKind::SignalTests || kind == store::StepKind::SignalTestsAfter) {
+        openSignalTests(sessionId, position);
         return;
     }
     // A recording step: the Live tab's recorder, bound to the step; the device is the bench's.

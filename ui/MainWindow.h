@@ -21,6 +21,7 @@ class LabDatabase;
 class NoticeBar;
 class ReviewView;
 class TrackerPage;
+class SignalTestPage;
 class SixPositionWizard;
 class UnitsBrowser;
 
@@ -57,6 +58,8 @@ private:
     SixPositionWizard *openSixPositionWizard(const QString &unitSerial);
     /// The vibration tracker window, showing campaign `sessionId`.
     TrackerPage *openVibrationTracker(qint64 sessionId);
+    /// The signal-test window for step `position` of campaign `sessionId` (one per main window).
+    SignalTestPage *openSignalTests(qint64 sessionId, int position);
     /// The Campaign tab's bench step: the wizard, the vibration tracker or the Live tab's recorder, bound to it.
     void openBenchTool(qint64 sessionId, const QString &serial, int position, store::StepKind kind);
     void showSerialPorts();

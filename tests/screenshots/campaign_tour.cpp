@@ -1,7 +1,7 @@
 // The Campaign tab at three moments of a quick campaign on the virtual IMU: just made, with the
 // vibration running (a demo pace of ×50), and run up to the comparison; then a second campaign whose
 // static recording was stopped half-way (the interruption banner), the calibration result window,
-// and the step editor.
+// the step editor, and a third unit's signal tests at the bench with the virtual device.
 // A tool, not a test:
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/screenshots/screenshot_campaign OUTPUT_DIR
 #include "MainWindow.h"
@@ -10,12 +10,19 @@
 #include "Translations.h"
 #include "calibration/CalibrationResultView.h"
 #include "procedure/CampaignPage.h"
+#include "procedure/Campaign.h"
+#include "lab/LabDatabase.h"
 #include "procedure/CampaignTimeline.h"
 #include "procedure/StepEditorDialog.h"
+#include "procedure/SignalTestPage.h"
+#include "devices/DevicePanel.h"
+#include "devices/DeviceSettings.h"
 
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QTableWidget>
 #include <QElapsedTimer>
 #include <QProgressBar>
 #include <QSettings>
@@ -112,5 +119,42 @@ int main(int argc, char **argv)
     if (!waitFor([page] { return !page->isRunning(); }, 60000))
         return 7;
     shoot(&window, out, QStringLiteral("campaign-interrupted.png"));
+
+    // A third unit's signal tests at the bench, with the virtual device: three short runs, measured.
+    if (!page->createCampaign(QStringLiteral("AIS-0044"), QStringLiteral("quick")))
+        return 8;
+    {
+        QString error;
+        auto c = procedure::Campaign::open(*window.findChild<ui::LabDatabase *>()->connection(), page->currentSession(),
+                                           QStringLiteral("screenshots"), &error);
+        const QJsonArray runs{
+            QJsonObject{{"name", "sine z 0.3 g 2 Hz"}, {"kind", "sine"}, {"axis", "z"}, {"amplitude_g", 0.3}, {"frequency_hz", 2.0}, {"duration_s", 6.0}},
+            QJsonObject{{"name", "sine z 0.3 g 8 Hz"}, {"kind", "sine"}, {"axis", "z"}, {"amplitude_g", 0.3}, {"frequency_hz", 8.0}, {"duration_s", 6.0}},
+            QJsonObject{{"name", "sweep z 0.3 g 5-10 Hz"}, {"kind", "sweep"}, {"axis", "z"}, {"amplitude_g", 0.3}, {"f1_hz", 5.0},
+                        {"f2_hz", 10.0}, {"rate_hz_per_s", 1.0}, {"duration_s", 5.0}}};
+        if (!c || !c->setParameters(3, {{"runs", runs}}, &error))
+            return 9;
+        page->reload();
+    }
+    auto *device = window.findChild<ui::DevicePanel *>();
+    ui::DeviceSettings settings;
+    settings.kind = ui::DeviceSettings::Kind::Virtual;
+    device->setSettings(settings);
+    if (!device->connectDevice())
+        return 10;
+    page->openBenchTool(3, QStringLiteral("signal tests first, for the screenshots"));
+    auto *signal = window.findChild<ui::SignalTestPage *>();
+    if (!signal)
+        return 11;
+    signal->resize(1400, 900);
+    for (int run = 0; run < 3; ++run) {
+        if (!signal->startRun(run) || !waitFor([signal] { return !signal->isRecording(); }, 30000))
+            return 12;
+    }
+    signal->runTable()->selectRow(1);
+    shoot(signal, out, QStringLiteral("signal-tests-sine.png"));
+    signal->runTable()->selectRow(2);
+    shoot(signal, out, QStringLiteral("signal-tests-sweep.png"));
+    device->disconnectDevice();
     return 0;
 }

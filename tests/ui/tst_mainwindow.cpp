@@ -8,6 +8,7 @@
 #include "procedure/CampaignPage.h"
 #include "units/UnitsBrowser.h"
 #include "vibration/TrackerPage.h"
+#include "procedure/SignalTestPage.h"
 
 #include <QApplication>
 #include <QLineEdit>
@@ -135,6 +136,21 @@ private Q_SLOTS:
         QVERIFY(trackers.first()->isVisible());
         QVERIFY(trackers.first()->isWindow());
         QVERIFY(trackers.first()->windowTitle().contains(QStringLiteral("campaign 7")));
+    }
+
+    void aSignalTestStepOpensOneSignalTestWindow()
+    {
+        imulab::ui::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto *campaign = w.findChild<imulab::ui::CampaignPage *>();
+        Q_EMIT campaign->benchToolRequested(5, QStringLiteral("HW-79"), 3, imulab::store::StepKind::SignalTests);
+        Q_EMIT campaign->benchToolRequested(5, QStringLiteral("HW-79"), 7, imulab::store::StepKind::SignalTestsAfter);
+        const auto pages = w.findChildren<imulab::ui::SignalTestPage *>();
+        QCOMPARE(pages.size(), 1);
+        QVERIFY(pages.first()->isVisible());
+        QVERIFY(pages.first()->isWindow());
+        QVERIFY(pages.first()->windowTitle().contains(QStringLiteral("step 7")));
     }
 
     void windowLayoutSurvivesARestart()

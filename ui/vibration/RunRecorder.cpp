@@ -3,7 +3,6 @@
 #include "acquisition/Recorder.h"
 #include "devices/DevicePanel.h"
 #include "devices/RecordPanel.h"
-#include "store/Entities.h"
 
 namespace imulab::ui {
 
@@ -19,8 +18,21 @@ bool RunRecorder::deviceConnected() const { return m_device && m_device->isConne
 
 void RunRecorder::startRun(const QJsonObject &link, const QString &unitSerial, qint64 sessionId)
 {
+    startStepRun(store::StepKind::Vibration, QStringLiteral("vibration_run"), link,
+                 tr("vibration %1 %2, run %3")
+                     .arg(link.value(QStringLiteral("axis")).toString(), link.value(QStringLiteral("section")).toString())
+                     .arg(link.value(QStringLiteral("run")).toInt()),
+                 unitSerial, sessionId);
+}
+
+void RunRecorder::startStepRun(store::StepKind kind, const QString &linkKey, const QJsonObject &link, const QString &notes,
+                               const QString &unitSerial, qint64 sessionId)
+{
     if (!hasBench())
         return;
+    m_kind = kind;
+    m_linkKey = linkKey;
+    m_notes = notes;
     m_active = link;
     m_serial = unitSerial;
     m_session = sessionId;
@@ -33,6 +45,13 @@ void RunRecorder::endRun(const QString &axis, const QString &section)
 {
     if (m_active.isEmpty() || m_active.value(QStringLiteral("axis")).toString() != axis ||
         m_active.value(QStringLiteral("section")).toString() != section)
+        return;
+    endStepRun();
+}
+
+void RunRecorder::endStepRun()
+{
+    if (m_active.isEmpty())
         return;
     m_active = {};
     m_pending = false; // a run too short to have started recording
@@ -53,12 +72,8 @@ void RunRecorder::startPending()
 {
     m_pending = false;
     m_record->setUnitSerial(m_serial);
-    m_record->setSession(m_session, store::StepKind::Vibration);
-    m_record->setNextRecordingLink(QStringLiteral("vibration_run"), m_active,
-                                   tr("vibration %1 %2, run %3")
-                                       .arg(m_active.value(QStringLiteral("axis")).toString(),
-                                            m_active.value(QStringLiteral("section")).toString())
-                                       .arg(m_active.value(QStringLiteral("run")).toInt()));
+    m_record->setSession(m_session, m_kind);
+    m_record->setNextRecordingLink(m_linkKey, m_active, m_notes);
     if (!m_record->startRecording()) {
         Q_EMIT problem(tr("The IMU recording of this run could not start (see the Live tab)."));
         m_active = {};

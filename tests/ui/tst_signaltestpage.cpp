@@ -1,0 +1,118 @@
+// A signal-test step at the bench with the virtual device: each run recorded for its planned time
+// while the virtual unit is shaken as it commands, measured at once (the amplitude its 5 Hz front end
+// lets through, a sweep's windows), remembered in the step so a new page resumes with the figures
+// read back from the store; nothing records before the step runs or without a device.
+#include "devices/DevicePanel.h"
+#include "devices/DeviceSettings.h"
+#include "devices/RecordPanel.h"
+#include "lab/LabDatabase.h"
+#include "procedure/Campaign.h"
+#include "procedure/CampaignTemplate.h"
+#include "procedure/SignalTestPage.h"
+#include "sim/Presets.h"
+#include "sim/VirtualImu.h"
+#include "store/Database.h"
+#include "store/RecordingRepository.h"
+#include "store/UnitRepository.h"
+#include "units/Units.h"
+
+#include <QJsonArray>
+#include <QPushButton>
+#include <QSettings>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace imulab;
+
+namespace {
+
+QJsonObject shortPlan()
+{
+    return {{"runs", QJsonArray{QJsonObject{{"name", "sine z 0.3 g 2 Hz"}, {"kind", "sine"}, {"axis", "z"}, {"amplitude_g", 0.3},
+                                            {"frequency_hz", 2.0}, {"duration_s", 5.0}},
+                                QJsonObject{{"name", "sweep y 0.3 g 5-7 Hz"}, {"kind", "sweep"}, {"axis", "y"}, {"amplitude_g", 0.3},
+                                            {"f1_hz", 5.0}, {"f2_hz", 7.0}, {"rate_hz_per_s", 1.0}, {"duration_s", 2.0}}}}};
+}
+
+} // namespace
+
+class TestSignalTestPage : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+private Q_SLOTS:
+    void initTestCase() { QSettings().clear(); }
+
+    void eachRunIsRecordedShakenAndMeasuredAndThePageResumes()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("signal.sqlite"));
+        ui::LabDatabase db;
+        QVERIFY(db.open(path));
+        QString error;
+        QVERIFY2(store::UnitRepository(*db.connection(), QStringLiteral("t")).findOrAdd(QStringLiteral("SIG-1"), &error), qPrintable(error));
+        auto plan = *procedure::campaignTemplate(QStringLiteral("quick"));
+        const auto session = procedure::Campaign::create(*db.connection(), QStringLiteral("SIG-1"), plan, QStringLiteral("t"), &error);
+        QVERIFY2(session, qPrintable(error));
+        auto c = procedure::Campaign::open(*db.connection(), *session, QStringLiteral("t"), &error);
+        QVERIFY2(c && c->setParameters(3, shortPlan(), &error), qPrintable(error));
+
+        ui::DevicePanel device(&db);
+        ui::RecordPanel record(&db, &device);
+        ui::SignalTestPage page(&db);
+        page.setBench(&record, &device);
+        QVERIFY(page.openStep(*session, 3));
+        QCOMPARE(page.runTable()->rowCount(), 2);
+        QVERIFY(page.runTable()->item(0, 2)->text().contains(QStringLiteral("0.3 g peak (2.942 m/s²) at 2 Hz")));
+        // Not before the step runs, and not without a device.
+        QVERIFY(!page.startRun(0));
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("start it from the Campaign tab")), qPrintable(page.lastMessage()));
+        QVERIFY2(c->start(3, QStringLiteral("signal tests first, for the test"), &error), qPrintable(error));
+        QVERIFY(page.openStep(*session, 3));
+        QVERIFY(!page.startRun(0));
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("connect the unit")), qPrintable(page.lastMessage()));
+
+        ui::DeviceSettings s;
+        s.kind = ui::DeviceSettings::Kind::Virtual;
+        device.setSettings(s);
+        QVERIFY(device.connectDevice());
+        QTRY_VERIFY(page.findChild<QPushButton *>(QStringLiteral("signalStart"))->isEnabled());
+        QVERIFY(page.startRun(0));
+        QVERIFY(page.isRecording());
+        QTRY_VERIFY_WITH_TIMEOUT(!page.isRecording(), 20000);
+        const auto *sine = page.figures(0);
+        QVERIFY2(sine, qPrintable(page.lastMessage()));
+        // The virtual unit's front end at 2 Hz, its scale factor on z: what the shaker's 0.3 g becomes.
+        const auto model = *sim::preset(QStringLiteral("paper"));
+        const double expected = 0.3 * units::kStandardGravity * sim::VirtualImu(model, sim::Environment::torino(), 1).motionResponse(2).first *
+                                model.accel.sensitivity(2, 2);
+        QVERIFY2(std::fabs(sine->fit.amplitude / expected - 1) < 5e-3,
+                 qPrintable(QStringLiteral("%1 vs %2 m/s²").arg(sine->fit.amplitude).arg(expected)));
+        QVERIFY(std::fabs(sine->frequencyErrorPpm) < 1000);
+        QVERIFY(page.runTable()->item(0, 3)->text().startsWith(QStringLiteral("recording ")));
+        QCOMPARE(page.runTable()->currentRow(), 1); // the next run is selected
+
+        QVERIFY(page.startRun());
+        QTRY_VERIFY_WITH_TIMEOUT(!page.isRecording(), 20000);
+        const auto *sweep = page.figures(1);
+        QVERIFY2(sweep, qPrintable(page.lastMessage()));
+        QVERIFY(sweep->windows.size() >= 3);
+        QVERIFY(page.lastMessage().contains(QStringLiteral("All runs are recorded")));
+        device.disconnectDevice();
+
+        // Each recording is the step's, linked to its run; a new page reads them back.
+        c->reload(&error);
+        const auto recordings = c->recordings(3, &error);
+        QCOMPARE(recordings.size(), std::size_t(2));
+        QCOMPARE(recordings[1].source.value(QStringLiteral("signal_test")).toObject().value(QStringLiteral("run")).toInt(), 2);
+        ui::SignalTestPage again(&db);
+        QVERIFY(again.openStep(*session, 3));
+        QVERIFY(again.figures(0) && again.figures(1));
+        QCOMPARE(again.figures(0)->fit.amplitude, sine->fit.amplitude);
+        QVERIFY(again.lastMessage().contains(QStringLiteral("All 2 runs are recorded")));
+    }
+};
+
+QTEST_MAIN(TestSignalTestPage)
+#include "tst_signaltestpage.moc"

@@ -1,0 +1,486 @@
+#include "procedure/SignalTestPage.h"
+
+#include "acquisition/Recorder.h"
+#include "devices/DevicePanel.h"
+#include "devices/RecordPanel.h"
+#include "io/SimulatedSource.h"
+#include "lab/LabDatabase.h"
+#include "procedure/CampaignTemplate.h"
+#include "store/Database.h"
+#include "store/Keywords.h"
+#include "store/RecordingReader.h"
+#include "store/Sql.h"
+#include "units/Duration.h"
+#include "units/Units.h"
+#include "vibration/RunRecorder.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonArray>
+#include <QLabel>
+#include <QLoggingCategory>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <qcustomplot.h>
+
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcSignalTests, "imulab.ui.signaltests")
+
+namespace imulab::ui {
+
+namespace {
+
+enum Column { Number, Name, Setting, State, Amplitude, Error, Cv, Thd, Cross, ColumnCount };
+
+constexpr double kG = units::kStandardGravity;
+const char *const kStateKey = "run_recordings"; ///< the step's state: run index → recording id
+
+QString percent(double fraction, int decimals = 2) { return QStringLiteral("%1 %").arg(fraction * 100, 0, 'f', decimals); }
+
+} // namespace
+
+SignalTestPage::SignalTestPage(LabDatabase *database, QWidget *parent)
+    : QWidget(parent), m_database(database), m_recorder(new RunRecorder(this)), m_timer(new QTimer(this))
+{
+    setObjectName(QStringLiteral("signalTestPage"));
+    m_timer->setSingleShot(true);
+    connect(m_timer, &QTimer::timeout, this, &SignalTestPage::stopRun);
+    connect(m_recorder, &RunRecorder::stored, this, &SignalTestPage::runStored);
+    connect(m_recorder, &RunRecorder::problem, this, [this](const QString &m) { say(m, true); });
+    buildLayout();
+    updateActions();
+}
+
+SignalTestPage::~SignalTestPage()
+{
+    if (isRecording())
+        stopRun();
+}
+
+void SignalTestPage::setBench(RecordPanel *record, DevicePanel *device)
+{
+    m_record = record;
+    m_device = device;
+    m_recorder->setBench(record, device);
+    if (device)
+        connect(device, &DevicePanel::stateChanged, this, &SignalTestPage::updateActions);
+    updateActions();
+}
+
+void SignalTestPage::buildLayout()
+{
+    auto *column = new QVBoxLayout(this);
+    m_title = new QLabel(this);
+    m_title->setObjectName(QStringLiteral("signalTitle"));
+    m_title->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: bold;"));
+    column->addWidget(m_title);
+    auto *controls = new QHBoxLayout;
+    m_instruction = new QLabel(this);
+    m_instruction->setObjectName(QStringLiteral("signalInstruction"));
+    m_instruction->setWordWrap(true);
+    m_instruction->setStyleSheet(QStringLiteral("font-size: 13pt; padding: 6px; background: #eef4fb; border: 1px solid #9bb8d9;"));
+    m_start = new QPushButton(tr("Start run"), this);
+    m_start->setObjectName(QStringLiteral("signalStart"));
+    m_start->setMinimumHeight(44);
+    m_start->setToolTip(tr("Start the shaker as shown, then this: the bench device is recorded for the run's planned time"));
+    m_stop = new QPushButton(tr("Stop"), this);
+    m_stop->setObjectName(QStringLiteral("signalStop"));
+    m_stop->setMinimumHeight(44);
+    m_stop->setToolTip(tr("Stop this run's recording now; it is kept and measured"));
+    connect(m_start, &QPushButton::clicked, this, [this] { startRun(); });
+    connect(m_stop, &QPushButton::clicked, this, &SignalTestPage::stopRun);
+    controls->addWidget(m_instruction, 1);
+    controls->addWidget(m_start);
+    controls->addWidget(m_stop);
+    column->addLayout(controls);
+    m_status = new QLabel(this);
+    m_status->setObjectName(QStringLiteral("signalStatus"));
+    m_status->setWordWrap(true);
+    column->addWidget(m_status);
+
+    auto *split = new QSplitter(Qt::Vertical, this);
+    m_table = new QTableWidget(0, ColumnCount, split);
+    m_table->setObjectName(QStringLiteral("signalRuns"));
+    m_table->setHorizontalHeaderLabels({tr("#"), tr("Run"), tr("Set on the shaker"), tr("State"), tr("Amplitude (g)"),
+                                        tr("Error vs commanded"), tr("Amplitude CV"), tr("THD"), tr("Cross-axis (max)")});
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->horizontalHeader()->setSectionResizeMode(Setting, QHeaderView::Stretch);
+    m_table->verticalHeader()->setVisible(false);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    connect(m_table, &QTableWidget::itemSelectionChanged, this, [this] {
+        showRun(m_table->currentRow());
+        updateActions();
+    });
+    auto *lower = new QWidget(split);
+    auto *row = new QHBoxLayout(lower);
+    row->setContentsMargins(0, 0, 0, 0);
+    m_figuresText = new QLabel(lower);
+    m_figuresText->setObjectName(QStringLiteral("signalFigures"));
+    m_figuresText->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_figuresText->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    m_figuresText->setMinimumWidth(300);
+    m_plot = new QCustomPlot(lower);
+    m_plot->setObjectName(QStringLiteral("signalPlot"));
+    m_plot->setMinimumHeight(260);
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->legend->setVisible(true);
+    row->addWidget(m_figuresText);
+    row->addWidget(m_plot, 1);
+    split->addWidget(m_table);
+    split->addWidget(lower);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 2);
+    column->addWidget(split, 1);
+}
+
+bool SignalTestPage::openStep(qint64 sessionId, int position)
+{
+    if (isRecording()) {
+        say(tr("Run %1 is being recorded: stop it before another step opens.").arg(m_recordingRun + 1), true);
+        return false;
+    }
+    QString error;
+    auto c = procedure::Campaign::open(*m_database->connection(), sessionId, store::defaultActor(), &error);
+    const store::Step *s = c ? c->step(position) : nullptr;
+    if (!s || (s->kind != store::StepKind::SignalTests && s->kind != store::StepKind::SignalTestsAfter)) {
+        say(s ? tr("Step %1 is not a signal-test step.").arg(position) : error, true);
+        return false;
+    }
+    std::vector<procedure::SignalRun> runs;
+    for (const auto &v : s->parameters.value(QStringLiteral("runs")).toArray()) {
+        auto run = procedure::SignalRun::fromJson(v.toObject(), &error);
+        if (!run) {
+            say(tr("Step %1 cannot run: %2").arg(position).arg(error), true);
+            return false;
+        }
+        runs.push_back(std::move(*run));
+    }
+    m_campaign = std::move(c);
+    m_position = position;
+    m_runs = std::move(runs);
+    m_figures.clear();
+    m_samples.clear();
+    m_failures.clear();
+    m_title->setText(tr("Step %1: %2 · unit %3 · campaign %4")
+                         .arg(position)
+                         .arg(procedure::stepTitle(s->kind), m_campaign->unitSerial())
+                         .arg(sessionId));
+    // What was recorded before (another shift, a restart) is measured again from the store.
+    const QJsonObject done = runRecordings();
+    for (auto it = done.begin(); it != done.end(); ++it)
+        measure(it.key().toInt(), qint64(it.value().toDouble()));
+    fillTable();
+    const int next = nextPending();
+    m_table->selectRow(next >= 0 ? next : 0);
+    say(next >= 0 ? tr("%1 of %2 runs recorded.").arg(done.size()).arg(m_runs.size())
+                  : tr("All %1 runs are recorded: mark step %2 done in the Campaign tab.").arg(m_runs.size()).arg(position));
+    updateActions();
+    return true;
+}
+
+QJsonObject SignalTestPage::runRecordings() const
+{
+    const store::Step *s = m_campaign ? m_campaign->step(m_position) : nullptr;
+    return s ? s->state.value(QLatin1String(kStateKey)).toObject() : QJsonObject{};
+}
+
+const procedure::SignalRunFigures *SignalTestPage::figures(int index) const
+{
+    const auto it = m_figures.find(index);
+    return it == m_figures.end() ? nullptr : &it->second;
+}
+
+int SignalTestPage::nextPending() const
+{
+    const QJsonObject done = runRecordings();
+    for (int i = 0; i < int(m_runs.size()); ++i)
+        if (!done.contains(QString::number(i)))
+            return i;
+    return -1;
+}
+
+void SignalTestPage::fillTable()
+{
+    const QJsonObject done = runRecordings();
+    m_table->setRowCount(int(m_runs.size()));
+    for (int i = 0; i < int(m_runs.size()); ++i) {
+        const auto &run = m_runs[std::size_t(i)];
+        const auto *f = figures(i);
+        QString state = tr("pending");
+        if (i == m_recordingRun)
+            state = tr("recording…");
+        else if (done.contains(QString::number(i)))
+            state = m_failures.count(i) ? tr("recording %1: no figures").arg(done.value(QString::number(i)).toInteger())
+                                        : tr("recording %1").arg(done.value(QString::number(i)).toInteger());
+        const double cross = f ? std::max({f->crossAxis[0], f->crossAxis[1], f->crossAxis[2]}) : 0;
+        const QStringList cells{QString::number(i + 1),
+                                run.name,
+                                run.instruction(),
+                                state,
+                                f ? QString::number(f->fit.amplitude / kG, 'f', 4) : QString(),
+                                f ? QStringLiteral("%1 %").arg(f->amplitudeErrorPercent, 0, 'f', 2) : QString(),
+                                f && run.kind == procedure::SignalRun::Kind::Sine ? percent(f->stability.cv, 3) : QString(),
+                                f && run.kind == procedure::SignalRun::Kind::Sine ? percent(f->thd) : QString(),
+                                f ? percent(cross) : QString()};
+        for (int c = 0; c < ColumnCount; ++c) {
+            auto *item = new QTableWidgetItem(cells[c]);
+            if (c == State && m_failures.count(i))
+                item->setToolTip(m_failures.at(i));
+            m_table->setItem(i, c, item);
+        }
+    }
+}
+
+bool SignalTestPage::startRun(int index)
+{
+    if (index < 0)
+        index = m_table->currentRow() >= 0 ? m_table->currentRow() : nextPending();
+    const store::Step *s = m_campaign ? m_campaign->step(m_position) : nullptr;
+    const auto refuse = [this](const QString &why) {
+        say(why, true);
+        return false;
+    };
+    if (!s || index < 0 || index >= int(m_runs.size()))
+        return refuse(tr("No run to record."));
+    if (isRecording())
+        return refuse(tr("Run %1 is being recorded.").arg(m_recordingRun + 1));
+    if (s->status != store::StepStatus::Running)
+        return refuse(tr("Step %1 is %2: start it from the Campaign tab (Open bench tool).").arg(m_position).arg(store::keyword(s->status)));
+    if (!m_recorder->hasBench() || !m_recorder->deviceConnected())
+        return refuse(tr("No device is connected: connect the unit in the Live tab first."));
+    const auto &run = m_runs[std::size_t(index)];
+    QJsonObject link = s->parameters.value(QStringLiteral("runs")).toArray().at(index).toObject();
+    link.insert(QStringLiteral("run"), index + 1);
+    m_recordingRun = index;
+    setShaking(run);
+    m_recorder->startStepRun(s->kind, QStringLiteral("signal_test"), link, tr("signal test, run %1: %2").arg(index + 1).arg(run.name),
+                             m_campaign->unitSerial(), m_campaign->session().id);
+    if (!m_recorder->recordingInProgress() && !m_record->recorder()->isStopping()) {
+        m_recordingRun = -1;
+        setShaking(std::nullopt);
+        updateActions();
+        return false; // the recorder said why
+    }
+    // The run's planned time (a virtual device runs at real time too).
+    m_timer->start(int(std::ceil(run.durationS * 1000)));
+    fillTable();
+    say(tr("Recording run %1 for %2: %3").arg(index + 1).arg(units::formatDuration(run.durationS), run.instruction()));
+    updateActions();
+    return true;
+}
+
+void SignalTestPage::stopRun()
+{
+    m_timer->stop();
+    if (isRecording())
+        m_recorder->endStepRun();
+}
+
+void SignalTestPage::setShaking(const std::optional<procedure::SignalRun> &run)
+{
+    // The virtual unit is shaken as the run commands; a real one by the shaker the technician set.
+    auto *source = m_device ? qobject_cast<io::SimulatedSource *>(m_device->source()) : nullptr;
+    if (!source)
+        return;
+    QMetaObject::invokeMethod(source, [source, run] {
+        source->setVibration(run ? std::vector<sim::SineMotion>{run->motion(source->imu().time())} : std::vector<sim::SineMotion>{});
+    });
+}
+
+void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok, const QString &message)
+{
+    const int index = m_recordingRun;
+    m_recordingRun = -1;
+    setShaking(std::nullopt);
+    if (index < 0 || !m_campaign)
+        return;
+    if (!ok)
+        say(tr("Run %1: the recording ended with a problem: %2").arg(index + 1).arg(message), true);
+    QString error;
+    QJsonObject state = m_campaign->step(m_position)->state;
+    QJsonObject done = state.value(QLatin1String(kStateKey)).toObject();
+    done.insert(QString::number(index), recordingId);
+    state.insert(QLatin1String(kStateKey), done);
+    if (!m_campaign->setState(m_position, state, &error))
+        say(tr("Run %1 was recorded (recording %2), but the step could not note it: %3").arg(index + 1).arg(recordingId).arg(error), true);
+    Q_EMIT recorded(recordingId);
+    const bool measured = measure(index, recordingId);
+    fillTable();
+    const int next = nextPending();
+    m_table->selectRow(measured && next >= 0 ? next : index);
+    showRun(index);
+    if (measured) {
+        const auto &f = m_figures.at(index);
+        say(tr("Run %1 recorded (recording %2): %3 g, %4 against the commanded %5 g.%6")
+                .arg(index + 1)
+                .arg(recordingId)
+                .arg(f.fit.amplitude / kG, 0, 'f', 4)
+                .arg(QStringLiteral("%1 %").arg(f.amplitudeErrorPercent, 0, 'f', 2))
+                .arg(m_runs[std::size_t(index)].amplitude / kG, 0, 'g', 4)
+                .arg(next >= 0 ? tr(" Next: run %1.").arg(next + 1)
+                               : tr(" All runs are recorded: mark step %1 done in the Campaign tab.").arg(m_position)));
+    }
+    updateActions();
+}
+
+bool SignalTestPage::measure(int index, qint64 recordingId)
+{
+    if (index < 0 || index >= int(m_runs.size()))
+        return false;
+    QString error;
+    auto block = store::readRecording(*m_database->connection(), recordingId, &error, nullptr, kAccChannels | kTimeChannel);
+    std::optional<procedure::SignalRunFigures> f;
+    if (block)
+        f = procedure::analyseSignalRun(m_runs[std::size_t(index)], *block, &error);
+    m_figures.erase(index);
+    m_failures.erase(index);
+    if (!f) {
+        m_failures[index] = error;
+        say(tr("Run %1 (recording %2) gives no figures: %3").arg(index + 1).arg(recordingId).arg(error), true);
+        return false;
+    }
+    m_figures[index] = std::move(*f);
+    m_samples[index] = std::move(*block);
+    return true;
+}
+
+void SignalTestPage::showRun(int index)
+{
+    m_plot->clearGraphs();
+    m_plot->clearItems();
+    if (index < 0 || index >= int(m_runs.size())) {
+        m_instruction->clear();
+        m_figuresText->clear();
+        m_plot->replot();
+        return;
+    }
+    const auto &run = m_runs[std::size_t(index)];
+    m_instruction->setText(tr("Run %1 of %2 — %3").arg(index + 1).arg(m_runs.size()).arg(run.instruction()));
+    const auto *f = figures(index);
+    if (!f) {
+        m_figuresText->setText(m_failures.count(index) ? tr("<b>No figures</b><br>%1").arg(m_failures.at(index).toHtmlEscaped())
+                                                       : tr("Not recorded yet."));
+        m_plot->replot();
+        return;
+    }
+    const char *axes[] = {"x", "y", "z"};
+    QString html = tr("<table>"
+                      "<tr><td>Amplitude</td><td align=right>%1 g</td></tr>"
+                      "<tr><td>Commanded</td><td align=right>%2 g</td></tr>"
+                      "<tr><td>Error</td><td align=right>%3 %</td></tr>"
+                      "<tr><td>Frequency</td><td align=right>%4 Hz</td></tr>")
+                       .arg(f->fit.amplitude / kG, 0, 'f', 5)
+                       .arg(run.amplitude / kG, 0, 'g', 4)
+                       .arg(f->amplitudeErrorPercent, 0, 'f', 3)
+                       .arg(f->fit.frequencyHz, 0, 'f', 4);
+    if (run.kind == procedure::SignalRun::Kind::Sine)
+        html += tr("<tr><td>Frequency error</td><td align=right>%1 ppm</td></tr>"
+                   "<tr><td>THD</td><td align=right>%2 %</td></tr>")
+                    .arg(f->frequencyErrorPpm, 0, 'f', 0)
+                    .arg(f->thd * 100, 0, 'f', 3);
+    else
+        html += tr("<tr><td>Flatness</td><td align=right>%1 dB</td></tr>").arg(f->flatnessDb, 0, 'f', 2);
+    html += tr("<tr><td>SINAD</td><td align=right>%1 dB</td></tr>").arg(f->sinadDb, 0, 'f', 1);
+    if (run.kind == procedure::SignalRun::Kind::Sine) // a sweep's amplitude follows the response, not time
+        html += tr("<tr><td>Amplitude CV</td><td align=right>%1 %</td></tr>"
+                   "<tr><td>Peak-to-peak</td><td align=right>%2 mg</td></tr>"
+                   "<tr><td>Drift</td><td align=right>%3 %/min</td></tr>")
+                    .arg(f->stability.cv * 100, 0, 'f', 3)
+                    .arg(f->stability.peakToPeak / kG * 1000, 0, 'f', 3)
+                    .arg(f->stability.driftPercentPerMin, 0, 'f', 3);
+    for (int k = 0; k < 3; ++k)
+        if (k != run.axis)
+            html += tr("<tr><td>Cross-axis %1</td><td align=right>%2 %</td></tr>").arg(QLatin1String(axes[k])).arg(f->crossAxis[std::size_t(k)] * 100, 0, 'f', 3);
+    m_figuresText->setText(html + QStringLiteral("</table>"));
+
+    const SampleBlock &b = m_samples.at(index);
+    const auto &y = b.acc[std::size_t(run.axis)];
+    if (run.kind == procedure::SignalRun::Kind::Sine) {
+        // The waveform, the fitted sine and what is left, in g, over the first seconds (the paper's detail view).
+        QVector<double> t, v, fit, residual;
+        const double t0 = b.t.front(), w = 2 * units::kPi * f->fit.frequencyHz;
+        for (std::size_t i = 0; i < b.t.size(); ++i) {
+            const double model = f->fit.amplitude * std::cos(w * (b.t[i] - t0) + f->fit.phaseRad) + f->fit.offset;
+            t << b.t[i] - t0;
+            v << y[i] / kG;
+            fit << model / kG;
+            residual << (y[i] - model) / kG * 1000;
+        }
+        auto *samples = m_plot->addGraph();
+        samples->setName(tr("axis %1, samples").arg(QLatin1String(axes[run.axis])));
+        samples->setData(t, v, true);
+        samples->setLineStyle(QCPGraph::lsNone);
+        samples->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+        auto *fitted = m_plot->addGraph();
+        fitted->setName(tr("fitted sine"));
+        fitted->setData(t, fit, true);
+        fitted->setPen(QPen(QColor(0xd0, 0x40, 0x20), 1.5));
+        auto *left = m_plot->addGraph(m_plot->xAxis, m_plot->yAxis2);
+        left->setName(tr("residual (mg, right)"));
+        left->setData(t, residual, true);
+        left->setPen(QPen(QColor(0x80, 0x80, 0x80)));
+        m_plot->yAxis2->setVisible(true);
+        m_plot->yAxis2->setLabel(tr("residual (mg)"));
+        m_plot->xAxis->setLabel(tr("time in the run (s)"));
+        m_plot->yAxis->setLabel(tr("acceleration (g)"));
+        m_plot->rescaleAxes();
+        m_plot->yAxis->scaleRange(1.1, m_plot->yAxis->range().center());
+        m_plot->xAxis->setRange(0, std::min(t.back(), std::max(2.0, 4 / f->fit.frequencyHz)));
+    } else {
+        // Amplitude against frequency, window by window, with the commanded level.
+        QVector<double> fr, amp;
+        for (const auto &w : f->windows) {
+            fr << w.fit.frequencyHz;
+            amp << w.fit.amplitude / kG;
+        }
+        auto *measured = m_plot->addGraph();
+        measured->setName(tr("amplitude per 1 s window"));
+        measured->setData(fr, amp);
+        measured->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 6));
+        auto *commanded = m_plot->addGraph();
+        commanded->setName(tr("commanded"));
+        commanded->setData({std::min(run.f1Hz, run.f2Hz), std::max(run.f1Hz, run.f2Hz)}, {run.amplitude / kG, run.amplitude / kG});
+        commanded->setPen(QPen(QColor(0xd0, 0x40, 0x20), 1.5, Qt::DashLine));
+        m_plot->yAxis2->setVisible(false);
+        m_plot->xAxis->setLabel(tr("frequency (Hz)"));
+        m_plot->yAxis->setLabel(tr("amplitude (g)"));
+        m_plot->rescaleAxes();
+        m_plot->yAxis->setRange(0, 1.15 * std::max(run.amplitude / kG, *std::max_element(amp.begin(), amp.end())));
+    }
+    m_plot->replot();
+}
+
+void SignalTestPage::updateActions()
+{
+    const store::Step *s = m_campaign ? m_campaign->step(m_position) : nullptr;
+    const bool connected = m_recorder->hasBench() && m_recorder->deviceConnected();
+    const int row = m_table->currentRow();
+    m_start->setEnabled(s && s->status == store::StepStatus::Running && connected && !isRecording() && row >= 0);
+    m_stop->setEnabled(isRecording());
+    const bool again = row >= 0 && runRecordings().contains(QString::number(row));
+    m_start->setText(row < 0 ? tr("Start run") : again ? tr("Record run %1 again").arg(row + 1) : tr("Start run %1").arg(row + 1));
+    if (s && !connected)
+        m_start->setToolTip(tr("Connect the unit in the Live tab first"));
+}
+
+void SignalTestPage::say(const QString &message, bool isProblem)
+{
+    m_lastMessage = message;
+    m_status->setText(message);
+    m_status->setStyleSheet(isProblem ? QStringLiteral("color: #b00020;") : QString());
+    if (isProblem) {
+        qCWarning(lcSignalTests) << message;
+        Q_EMIT problem(message);
+    } else {
+        qCInfo(lcSignalTests) << message;
+    }
+}
+
+} // namespace imulab::ui
