@@ -31,8 +31,8 @@ QJsonObject shortPlan()
 {
     return {{"runs", QJsonArray{QJsonObject{{"name", "sine z 0.3 g 2 Hz"}, {"kind", "sine"}, {"axis", "z"}, {"amplitude_g", 0.3},
                                             {"frequency_hz", 2.0}, {"duration_s", 5.0}},
-                                QJsonObject{{"name", "sweep y 0.3 g 5-7 Hz"}, {"kind", "sweep"}, {"axis", "y"}, {"amplitude_g", 0.3},
-                                            {"f1_hz", 5.0}, {"f2_hz", 7.0}, {"rate_hz_per_s", 1.0}, {"duration_s", 2.0}}}}};
+                                QJsonObject{{"name", "sweep y 0.3 g 5-8 Hz"}, {"kind", "sweep"}, {"axis", "y"}, {"amplitude_g", 0.3},
+                                            {"f1_hz", 5.0}, {"f2_hz", 8.0}, {"rate_hz_per_s", 1.0}, {"duration_s", 3.0}}}}};
 }
 
 } // namespace

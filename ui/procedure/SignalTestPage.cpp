@@ -268,8 +268,9 @@ bool SignalTestPage::startRun(int index)
         updateActions();
         return false; // the recorder said why
     }
-    // The run's planned time (a virtual device runs at real time too).
-    m_timer->start(int(std::ceil(run.durationS * 1000)));
+    // The run's planned time (a virtual device runs at real time too), and a quarter second for the
+    // recording's own start: a run is measured whole or it is cut short at the end.
+    m_timer->start(int(std::ceil(run.durationS * 1000)) + 250);
     fillTable();
     say(tr("Recording run %1 for %2: %3").arg(index + 1).arg(units::formatDuration(run.durationS), run.instruction()));
     updateActions();
