@@ -192,6 +192,75 @@ std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const Sam
     return f;
 }
 
+namespace {
+
+/// A sweep's amplitude at `hz`, linear between its windows; nullopt outside them.
+std::optional<double> amplitudeAt(const std::vector<signaltest::WindowFit> &windows, double hz)
+{
+    for (std::size_t i = 1; i < windows.size(); ++i) {
+        const auto &a = windows[i - 1].fit, &b = windows[i].fit;
+        const double lo = std::min(a.frequencyHz, b.frequencyHz), hi = std::max(a.frequencyHz, b.frequencyHz);
+        if (hz < lo || hz > hi || hi == lo)
+            continue;
+        return a.amplitude + (b.amplitude - a.amplitude) * (hz - a.frequencyHz) / (b.frequencyHz - a.frequencyHz);
+    }
+    return std::nullopt;
+}
+
+bool same(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)); }
+
+} // namespace
+
+QString SignalComparison::describe() const
+{
+    const QString along = QLatin1String(kAxisNames[std::clamp(axis, 0, 2)]);
+    switch (kind) {
+    case Kind::Linearity:
+        return tr("linearity %1 (%2 / %3): %4 %").arg(along, second, first).arg(value * 100, 0, 'f', 3);
+    case Kind::FrequencyDependence:
+        return tr("frequency dependence %1 (%2 / %3): %4 dB").arg(along, second, first).arg(value, 0, 'f', 2);
+    case Kind::Hysteresis:
+        return tr("up/down hysteresis %1 (%2, %3): %4 dB at most").arg(along, first, second).arg(value, 0, 'f', 2);
+    }
+    return {};
+}
+
+std::vector<SignalComparison> compareSignalRuns(const std::vector<SignalRun> &runs,
+                                                const std::vector<const SignalRunFigures *> &figures)
+{
+    std::vector<SignalComparison> out;
+    const std::size_t n = std::min(runs.size(), figures.size());
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const SignalRun &a = runs[i], &b = runs[j];
+            const SignalRunFigures *fa = figures[i], *fb = figures[j];
+            if (!fa || !fb || a.axis != b.axis || a.kind != b.kind)
+                continue;
+            if (a.kind == SignalRun::Kind::Sine) {
+                if (same(a.frequencyHz, b.frequencyHz) && !same(a.amplitude, b.amplitude)) {
+                    const bool up = a.amplitude < b.amplitude;
+                    const auto &lo = up ? *fa : *fb, &hi = up ? *fb : *fa;
+                    const auto &rl = up ? a : b, &rh = up ? b : a;
+                    out.push_back({SignalComparison::Kind::Linearity, a.axis, rl.name, rh.name,
+                                   (hi.fit.amplitude / lo.fit.amplitude) / (rh.amplitude / rl.amplitude) - 1});
+                } else if (same(a.amplitude, b.amplitude) && !same(a.frequencyHz, b.frequencyHz)) {
+                    const bool up = a.frequencyHz < b.frequencyHz;
+                    const auto &lo = up ? *fa : *fb, &hi = up ? *fb : *fa;
+                    out.push_back({SignalComparison::Kind::FrequencyDependence, a.axis, up ? a.name : b.name, up ? b.name : a.name,
+                                   20 * std::log10(hi.fit.amplitude / lo.fit.amplitude)});
+                }
+            } else if (same(a.amplitude, b.amplitude) && same(a.f1Hz, b.f2Hz) && same(a.f2Hz, b.f1Hz)) {
+                double worst = -1;
+                for (const auto &w : fa->windows)
+                    if (const auto other = amplitudeAt(fb->windows, w.fit.frequencyHz))
+                        worst = std::max(worst, std::fabs(20 * std::log10(w.fit.amplitude / *other)));
+                if (worst >= 0)
+                    out.push_back({SignalComparison::Kind::Hysteresis, a.axis, a.name, b.name, worst});
+            }
+        }
+    return out;
+}
+
 QJsonObject SignalRunFigures::toJson(const SignalRun &run) const
 {
     QJsonArray list;

@@ -57,4 +57,20 @@ struct SignalRunFigures
 /// commanded: "the unit did not see the motion").
 std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const SampleBlock &b, QString *error);
 
+/// What a step's runs show taken together (paper §5.3), for each pair of runs that differ in one
+/// thing only: linearity (two levels of a sine, same axis and frequency: the ratio of the measured
+/// amplitudes to that of the commanded ones, − 1), frequency dependence (two frequencies, same axis
+/// and level: the measured amplitude's change, dB) and a sweep's up/down hysteresis (the same band
+/// both ways: the largest difference of the amplitude at the same frequency, dB).
+struct SignalComparison
+{
+    enum class Kind { Linearity, FrequencyDependence, Hysteresis } kind = Kind::Linearity;
+    int axis = 0;
+    QString first, second; ///< the runs' names
+    double value = 0;      ///< Linearity: a fraction; the others: dB
+    [[nodiscard]] QString describe() const; ///< "linearity z, 0.3 → 0.6 g: +0.12 %"
+};
+std::vector<SignalComparison> compareSignalRuns(const std::vector<SignalRun> &runs,
+                                                const std::vector<const SignalRunFigures *> &figures);
+
 } // namespace imulab::procedure

@@ -1,6 +1,8 @@
 #include "procedure/VirtualStepRunner.h"
 
+#include "procedure/SignalResults.h"
 #include "procedure/SignalRun.h"
+#include "store/RecordingReader.h"
 
 #include "analysis/calibration/Position.h"
 #include "analysis/calibration/SixPosition.h"
@@ -388,6 +390,11 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
             return false;
         if (!ok)
             return failWith(error, tr("the recording of run %1 could not be written").arg(i + 1));
+        // Measured as the bench window measures a run, from what was stored.
+        const auto stored = store::readRecording(m_db, rec.id(), error, nullptr, kAccChannels | kTimeChannel);
+        const auto figures = stored ? analyseSignalRun(*run, *stored, error) : std::nullopt;
+        if (!figures || !saveSignalTestResult(m_db, m_campaign, step.position, rec.id(), r, *run, *figures, error))
+            return false;
         recorded.append(rec.id());
         state.insert(QStringLiteral("recordings"), recorded);
         state.insert(QStringLiteral("runs_done"), recorded.size());

@@ -71,6 +71,8 @@ bool migrate(const Engine &engine, const QSqlDatabase &db, const QString &path, 
             if (!s.exec())
                 return failed(s.error());
         }
+        if (step.after && !step.after(db, &e))
+            return failed(e);
         if (!engine.setSchemaVersion(db, step.version, &e) || !tx.commit(&e))
             return failed(e);
         if (existing)

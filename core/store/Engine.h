@@ -131,6 +131,10 @@ public:
     /// `name` names what they create.
     [[nodiscard]] virtual QStringList refusal(const QString &name, const QString &table, Change change,
                                               const QString &message) const = 0;
+    /// Replaces the CHECK clause `from` of `table` with `to`, one that every stored row meets (a list
+    /// of allowed values grown), inside the migration's transaction; false with why.
+    virtual bool replaceCheck(const QSqlDatabase &db, const QString &table, const QString &from, const QString &to,
+                              QString *error) const = 0;
 
     // ---- the whole database
 

@@ -52,6 +52,7 @@ constexpr Spelling<SegmentKind> kSegmentKind[] = {
 constexpr Spelling<ResultKind> kResultKind[] = {
     {ResultKind::Calibration, "calibration"},
     {ResultKind::Allan, "allan"},
+    {ResultKind::SignalTest, "signal_test"},
 };
 
 template <typename E, std::size_t N>

@@ -244,7 +244,12 @@ QStringList version4(const Engine &engine)
     return out;
 }
 
-constexpr int kCurrentVersion = 4;
+// Version 5: signal-test results (issue 17): the results' kind may be 'signal_test', one run's
+// figures (the run's plan in parameters, the figures in coefficients, its recording as input).
+const char *const kResultKindsBefore5 = "CHECK(kind IN ('calibration', 'allan'))";
+const char *const kResultKinds5 = "CHECK(kind IN ('calibration', 'allan', 'signal_test'))";
+
+constexpr int kCurrentVersion = 5;
 
 } // namespace
 
@@ -256,6 +261,10 @@ std::vector<Migration> migrations(const Engine &engine)
         {2, QStringLiteral("campaigns: the session's template, each step's parameters, operator, reason and state"), version2()},
         {3, QStringLiteral("a SHA-256 digest per chunk column, so a read checks only the channels it takes"), version3(engine)},
         {4, QStringLiteral("the vibration tracker's append-only event log"), version4(engine)},
+        {5, QStringLiteral("signal-test results"), {}, [&engine](const QSqlDatabase &db, QString *error) {
+             return engine.replaceCheck(db, QStringLiteral("results"), QLatin1String(kResultKindsBefore5),
+                                        QLatin1String(kResultKinds5), error);
+         }},
     };
     Q_ASSERT(steps.back().version == kCurrentVersion);
     return steps;

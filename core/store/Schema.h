@@ -1,8 +1,10 @@
 #pragma once
 
+#include <QSqlDatabase>
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <vector>
 
 namespace imulab::store {
@@ -16,6 +18,9 @@ struct Migration
     int version;
     QString description;
     QStringList statements;
+    /// What the engine does after the statements, in the same transaction (a constraint it cannot
+    /// alter with a statement); empty for most steps.
+    std::function<bool(const QSqlDatabase &db, QString *error)> after = {};
 };
 
 /// Every schema step, oldest first, in `engine`'s dialect. The last one's version is the schema this build

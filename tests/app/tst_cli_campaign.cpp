@@ -142,6 +142,13 @@ private Q_SLOTS:
                 QVERIFY2(s.value(QStringLiteral("results")).toArray().size() == 1, qPrintable(kind));
         }
         QCOMPARE(steps[2].toObject().value(QStringLiteral("recordings")).toArray().size(), 9); // 3 runs × 3 axes
+        // Each signal-test run is measured: one signal_test result per run, before and after.
+        for (int i : {2, 6}) {
+            const QJsonArray results = steps[i].toObject().value(QStringLiteral("results")).toArray();
+            QCOMPARE(results.size(), 9);
+            for (const auto &v : results)
+                QCOMPARE(v.toObject().value(QStringLiteral("kind")).toString(), QStringLiteral("signal_test"));
+        }
         QCOMPARE(steps[3].toObject().value(QStringLiteral("state")).toObject().value(QStringLiteral("credited_s")).toDouble(),
                  3 * (60.0 + 300.0 + 60.0));
         QCOMPARE(steps[7].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("pending"));

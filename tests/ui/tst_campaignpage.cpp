@@ -25,6 +25,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <map>
+
 using namespace imulab;
 
 class TestCampaignPage : public QObject
@@ -96,6 +98,46 @@ class TestCampaignPage : public QObject
 
 private Q_SLOTS:
     void initTestCase() { QSettings().clear(); }
+
+    void thePapersSignalRunsBeforeAndAfterTheVibrationShowTheDamage()
+    {
+        // The paper template's signal tests (ten runs per axis) on the virtual IMU, the vibration
+        // between them run in full; the characterisation steps are skipped to keep it short.
+        ui::LabDatabase db;
+        QVERIFY(db.open(freshPath()));
+        ui::CampaignPage page(&db);
+        const qint64 session = makeCampaign(page, QStringLiteral("PAPER-SIG"), QStringLiteral("paper"));
+        QVERIFY2(session > 0, qPrintable(page.lastMessage()));
+        for (int position : {1, 2, 5, 6})
+            QVERIFY(page.skipStep(position, QStringLiteral("signal tests only, for this test")));
+        child<QDoubleSpinBox>(page, "campaignTimeFactor")->setValue(0);
+        QVERIFY(page.runAll());
+        QTRY_VERIFY_WITH_TIMEOUT(!page.isRunning(), 240000);
+        for (int position : {3, 4, 7})
+            QVERIFY2(statusOf(page, position) == store::StepStatus::Done, qPrintable(page.lastMessage()));
+        const auto signalResults = [&](int position) {
+            std::map<QString, QJsonObject> byRun;
+            for (const auto &r : page.campaign()->results(position))
+                if (r.kind == store::ResultKind::SignalTest)
+                    byRun[r.parameters.value(QStringLiteral("run")).toObject().value(QStringLiteral("name")).toString()] = r.coefficients;
+            return byRun;
+        };
+        const auto before = signalResults(3), after = signalResults(7);
+        QCOMPARE(before.size(), std::size_t(30));
+        QCOMPARE(after.size(), std::size_t(30));
+        // The damaged unit reads every low-frequency sine with more harmonics and a less steady amplitude.
+        for (const char *name : {"sine x 0.02 g 1.5 Hz", "sine y 0.02 g 2 Hz", "sine z 0.3 g 6 Hz"}) {
+            const QJsonObject b = before.at(QLatin1String(name)), a = after.at(QLatin1String(name));
+            QVERIFY2(a.value(QStringLiteral("thd")).toDouble() > 5 * b.value(QStringLiteral("thd")).toDouble(), name);
+            QVERIFY2(a.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv")).toDouble() >
+                         2 * b.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv")).toDouble(),
+                     name);
+        }
+        // The 5 Hz front end: 8 Hz reads lower than 6 Hz, before and after alike.
+        for (const auto *runs : {&before, &after})
+            QVERIFY(runs->at(QStringLiteral("sine z 0.3 g 8 Hz")).value(QStringLiteral("amplitude")).toDouble() <
+                    runs->at(QStringLiteral("sine z 0.3 g 6 Hz")).value(QStringLiteral("amplitude")).toDouble());
+    }
 
     void runAllRunsTheQuickCampaignUpToTheComparisonAndAReopenedPageResumesIt()
     {

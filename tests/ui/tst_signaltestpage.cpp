@@ -8,6 +8,7 @@
 #include "lab/LabDatabase.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignTemplate.h"
+#include "procedure/SignalResults.h"
 #include "procedure/SignalTestPage.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
@@ -99,17 +100,41 @@ private Q_SLOTS:
         QVERIFY2(sweep, qPrintable(page.lastMessage()));
         QVERIFY(sweep->windows.size() >= 3);
         QVERIFY(page.lastMessage().contains(QStringLiteral("All runs are recorded")));
+
+        // Each run's figures are the step's results; a run recorded again supersedes its own.
+        const auto signalResults = [&] {
+            std::vector<store::Result> out;
+            for (const auto &r : c->results(3, &error))
+                if (r.kind == store::ResultKind::SignalTest)
+                    out.push_back(r);
+            return out;
+        };
+        QVERIFY(c->reload(&error));
+        auto stored = signalResults();
+        QCOMPARE(stored.size(), std::size_t(2));
+        QCOMPARE(stored[0].coefficients.value(QStringLiteral("amplitude")).toDouble(), sine->fit.amplitude);
+        QCOMPARE(stored[1].parameters.value(QStringLiteral("run")).toObject().value(QStringLiteral("kind")).toString(),
+                 QStringLiteral("sweep"));
+        QVERIFY(page.startRun(0));
+        QTRY_VERIFY_WITH_TIMEOUT(!page.isRecording(), 20000);
+        QVERIFY(c->reload(&error));
+        stored = signalResults();
+        QCOMPARE(stored.size(), std::size_t(3));
+        QCOMPARE(stored[2].supersedes, std::optional<qint64>(stored[0].id));
+        QVERIFY(procedure::currentSignalTestResult(*c, 3, QStringLiteral("sine z 0.3 g 2 Hz"))->id == stored[2].id);
+        const double amplitude = page.figures(0)->fit.amplitude;
+        QCOMPARE(stored[2].coefficients.value(QStringLiteral("amplitude")).toDouble(), amplitude);
         device.disconnectDevice();
 
         // Each recording is the step's, linked to its run; a new page reads them back.
         c->reload(&error);
         const auto recordings = c->recordings(3, &error);
-        QCOMPARE(recordings.size(), std::size_t(2));
+        QCOMPARE(recordings.size(), std::size_t(3));
         QCOMPARE(recordings[1].source.value(QStringLiteral("signal_test")).toObject().value(QStringLiteral("run")).toInt(), 2);
         ui::SignalTestPage again(&db);
         QVERIFY(again.openStep(*session, 3));
         QVERIFY(again.figures(0) && again.figures(1));
-        QCOMPARE(again.figures(0)->fit.amplitude, sine->fit.amplitude);
+        QCOMPARE(again.figures(0)->fit.amplitude, amplitude); // the run's latest recording
         QVERIFY(again.lastMessage().contains(QStringLiteral("All 2 runs are recorded")));
     }
 };

@@ -52,7 +52,12 @@ QColor nextTint()
 
 QString resultKindName(store::ResultKind kind)
 {
-    return kind == store::ResultKind::Calibration ? CampaignTimeline::tr("calibration") : CampaignTimeline::tr("Allan");
+    switch (kind) {
+    case store::ResultKind::Calibration: return CampaignTimeline::tr("calibration");
+    case store::ResultKind::Allan: return CampaignTimeline::tr("Allan");
+    case store::ResultKind::SignalTest: return CampaignTimeline::tr("signal test");
+    }
+    return {};
 }
 
 QTableWidgetItem *cell(const QString &text, const QString &tip = {})

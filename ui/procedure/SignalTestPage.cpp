@@ -6,6 +6,7 @@
 #include "io/SimulatedSource.h"
 #include "lab/LabDatabase.h"
 #include "procedure/CampaignTemplate.h"
+#include "procedure/SignalResults.h"
 #include "store/Database.h"
 #include "store/Keywords.h"
 #include "store/RecordingReader.h"
@@ -118,6 +119,10 @@ void SignalTestPage::buildLayout()
         showRun(m_table->currentRow());
         updateActions();
     });
+    m_across = new QLabel(this);
+    m_across->setObjectName(QStringLiteral("signalAcross"));
+    m_across->setWordWrap(true);
+    m_across->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto *lower = new QWidget(split);
     auto *row = new QHBoxLayout(lower);
     row->setContentsMargins(0, 0, 0, 0);
@@ -133,7 +138,12 @@ void SignalTestPage::buildLayout()
     m_plot->legend->setVisible(true);
     row->addWidget(m_figuresText);
     row->addWidget(m_plot, 1);
-    split->addWidget(m_table);
+    auto *upper = new QWidget(split);
+    auto *upperColumn = new QVBoxLayout(upper);
+    upperColumn->setContentsMargins(0, 0, 0, 0);
+    upperColumn->addWidget(m_table, 1);
+    upperColumn->addWidget(m_across);
+    split->addWidget(upper);
     split->addWidget(lower);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 2);
@@ -236,6 +246,19 @@ void SignalTestPage::fillTable()
             m_table->setItem(i, c, item);
         }
     }
+    m_across->setText(acrossRuns());
+}
+
+QString SignalTestPage::acrossRuns() const
+{
+    std::vector<const procedure::SignalRunFigures *> measured;
+    for (int i = 0; i < int(m_runs.size()); ++i)
+        measured.push_back(figures(i));
+    QStringList lines;
+    for (const auto &c : procedure::compareSignalRuns(m_runs, measured))
+        lines << c.describe();
+    return lines.isEmpty() ? tr("Across runs: nothing to compare yet (two levels, two frequencies or a sweep both ways).")
+                           : tr("Across runs: %1.").arg(lines.join(QStringLiteral("; ")));
 }
 
 bool SignalTestPage::startRun(int index)
@@ -311,8 +334,15 @@ void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok,
     state.insert(QLatin1String(kStateKey), done);
     if (!m_campaign->setState(m_position, state, &error))
         say(tr("Run %1 was recorded (recording %2), but the step could not note it: %3").arg(index + 1).arg(recordingId).arg(error), true);
-    Q_EMIT recorded(recordingId);
     const bool measured = measure(index, recordingId);
+    if (measured) {
+        const QJsonObject plan = m_campaign->step(m_position)->parameters.value(QStringLiteral("runs")).toArray().at(index).toObject();
+        if (!procedure::saveSignalTestResult(*m_database->connection(), *m_campaign, m_position, recordingId, plan,
+                                             m_runs[std::size_t(index)], m_figures.at(index), &error))
+            say(tr("Run %1's figures could not be stored: %2").arg(index + 1).arg(error), true);
+        m_campaign->reload(&error);
+    }
+    Q_EMIT recorded(recordingId);
     fillTable();
     const int next = nextPending();
     m_table->selectRow(measured && next >= 0 ? next : index);

@@ -47,6 +47,8 @@ public:
     /// The figures of run `index` (0-based), when it has been recorded and measured.
     [[nodiscard]] const procedure::SignalRunFigures *figures(int index) const;
     [[nodiscard]] QString lastMessage() const { return m_lastMessage; }
+    /// The runs compared pair by pair (linearity, frequency dependence, hysteresis), one line.
+    [[nodiscard]] QString acrossRuns() const;
 
     /// Records run `index` (the selected or next one with -1) for its planned time.
     bool startRun(int index = -1);
@@ -83,7 +85,7 @@ private:
     int m_recordingRun = -1;
     QString m_lastMessage;
 
-    QLabel *m_title, *m_instruction, *m_figuresText, *m_status;
+    QLabel *m_title, *m_instruction, *m_figuresText, *m_status, *m_across;
     QPushButton *m_start, *m_stop;
     QTableWidget *m_table;
     QCustomPlot *m_plot;

@@ -235,12 +235,21 @@ void SqliteEngine::closing(const QSqlDatabase &db, const QString &location, bool
 
 QString SqliteEngine::beginWrite() const { return QStringLiteral("BEGIN IMMEDIATE"); }
 
+namespace {
+
+/// The connection's own SQLite handle, or nullptr when Qt does not give one.
+sqlite3 *handleOf(const QSqlDatabase &db)
+{
+    const QVariant h = db.driver() ? db.driver()->handle() : QVariant();
+    return h.isValid() && qstrcmp(h.typeName(), "sqlite3*") == 0 ? *static_cast<sqlite3 *const *>(h.constData()) : nullptr;
+}
+
+} // namespace
+
 bool SqliteEngine::scanChunks(const QSqlDatabase &db, qint64 recordingId, qint64 fromSeq, bool columnDigests,
                               const std::function<bool(const ChunkRow &)> &visit, QString *error) const
 {
-    const QVariant h = db.driver() ? db.driver()->handle() : QVariant();
-    sqlite3 *handle = h.isValid() && qstrcmp(h.typeName(), "sqlite3*") == 0 ? *static_cast<sqlite3 *const *>(h.constData())
-                                                                              : nullptr;
+    sqlite3 *handle = handleOf(db);
     if (!handle)
         return Engine::scanChunks(db, recordingId, fromSeq, columnDigests, visit, error);
     // The same statement the generic scan runs, on the connection's own handle: sqlite3_column_blob
@@ -303,6 +312,47 @@ QStringList SqliteEngine::refusal(const QString &name, const QString &table, Cha
     quoted.replace(QLatin1Char('\''), QStringLiteral("''"));
     return {QStringLiteral("CREATE TRIGGER %1 BEFORE %2 ON %3 BEGIN SELECT RAISE(ABORT, '%4'); END")
                 .arg(name, change == Change::Update ? QStringLiteral("UPDATE") : QStringLiteral("DELETE"), table, quoted)};
+}
+
+bool SqliteEngine::replaceCheck(const QSqlDatabase &db, const QString &table, const QString &from, const QString &to,
+                                QString *error) const
+{
+    // SQLite cannot alter a constraint; its documented way for a CHECK that only relaxes (no stored
+    // row can fail it) is to edit the table's CREATE statement in sqlite_schema and bump
+    // schema_version, so every connection re-reads it (sqlite.org/lang_altertable.html, §7).
+    QString e;
+    const QVariant version = pragma(db, QStringLiteral("PRAGMA schema_version"), &e);
+    if (!version.isValid())
+        return fail(error, e);
+    Statement sql(db, QStringLiteral("SELECT sql FROM sqlite_schema WHERE type = 'table' AND name = ?"));
+    if (!sql.exec({table}) || !sql.next())
+        return fail(error, sql.error().isEmpty() ? tr("no table %1").arg(table) : sql.error());
+    QString create = sql.value(0).toString();
+    if (create.count(from) != 1)
+        return fail(error, tr("table %1: its CHECK clause '%2' is not there once").arg(table, from));
+    create.replace(from, to);
+    const auto run = [&](const QString &statement) {
+        Statement s(db, statement);
+        return s.exec() || fail(error, s.error());
+    };
+    // A connection in defensive mode (a build may make it the default) may not write sqlite_schema: the
+    // defence is lifted for this edit only, on this connection, and put back whatever happens.
+    sqlite3 *handle = handleOf(db);
+    int defensive = 0;
+    if (handle)
+        sqlite3_db_config(handle, SQLITE_DBCONFIG_DEFENSIVE, -1, &defensive);
+    if (handle && defensive)
+        sqlite3_db_config(handle, SQLITE_DBCONFIG_DEFENSIVE, 0, nullptr);
+    const auto edit = [&] { // prepared once writable_schema is on, or SQLite refuses it then
+        Statement s(db, QStringLiteral("UPDATE sqlite_schema SET sql = ? WHERE type = 'table' AND name = ?"));
+        return s.exec({create, table}) || fail(error, s.error());
+    };
+    const bool ok = run(QStringLiteral("PRAGMA writable_schema = ON")) && edit() &&
+                    run(QStringLiteral("PRAGMA schema_version = %1").arg(version.toLongLong() + 1));
+    run(QStringLiteral("PRAGMA writable_schema = OFF"));
+    if (handle && defensive)
+        sqlite3_db_config(handle, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
+    return ok;
 }
 
 QString SqliteEngine::integrityCheck(const QSqlDatabase &db) const

@@ -38,6 +38,8 @@ public:
                     const std::function<bool(const ChunkRow &)> &visit, QString *error) const override;
 
     [[nodiscard]] QString columnType(Column type) const override;
+    bool replaceCheck(const QSqlDatabase &db, const QString &table, const QString &from, const QString &to,
+                      QString *error) const override;
     [[nodiscard]] QStringList refusal(const QString &name, const QString &table, Change change,
                                       const QString &message) const override;
 

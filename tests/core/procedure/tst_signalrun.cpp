@@ -121,6 +121,61 @@ private Q_SLOTS:
                  qPrintable(QStringLiteral("%1 vs %2").arg(after->stability.cv).arg(before->stability.cv)));
     }
 
+    void runsComparedPairByPair()
+    {
+        QString error;
+        std::vector<SignalRun> runs;
+        for (const auto &o : {sineRun("z", 0.3, 2, 30), sineRun("z", 0.6, 2, 30), sineRun("z", 0.3, 6, 30), sineRun("z", 0.3, 8, 30),
+                              sineRun("x", 0.3, 8, 30)}) {
+            QJsonObject named = o;
+            named[QStringLiteral("name")] = QStringLiteral("%1 %2 g %3 Hz").arg(o.value("axis").toString()).arg(o.value("amplitude_g").toDouble()).arg(o.value("frequency_hz").toDouble());
+            runs.push_back(*SignalRun::fromJson(named, &error));
+        }
+        for (bool up : {true, false})
+            runs.push_back(*SignalRun::fromJson({{"name", up ? "up" : "down"}, {"kind", "sweep"}, {"axis", "z"}, {"amplitude_g", 0.3},
+                                                 {"f1_hz", up ? 5.0 : 10.0}, {"f2_hz", up ? 10.0 : 5.0}, {"rate_hz_per_s", 0.5},
+                                                 {"duration_s", 10.0}},
+                                                &error));
+        std::vector<procedure::SignalRunFigures> figures;
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const auto f = procedure::analyseSignalRun(runs[i], record(m_paper, runs[i], 11 + i), &error);
+            QVERIFY2(f, qPrintable(error));
+            figures.push_back(*f);
+        }
+        std::vector<const procedure::SignalRunFigures *> pointers;
+        for (const auto &f : figures)
+            pointers.push_back(&f);
+        const auto found = procedure::compareSignalRuns(runs, pointers);
+        const auto one = [&](procedure::SignalComparison::Kind kind) {
+            std::vector<procedure::SignalComparison> out;
+            for (const auto &c : found)
+                if (c.kind == kind)
+                    out.push_back(c);
+            return out;
+        };
+        // 0.3 and 0.6 g at 2 Hz: the virtual unit is linear.
+        const auto linear = one(procedure::SignalComparison::Kind::Linearity);
+        QCOMPARE(linear.size(), std::size_t(1));
+        QVERIFY2(std::fabs(linear[0].value) < 1e-3, qPrintable(linear[0].describe()));
+        QCOMPARE(linear[0].first, QStringLiteral("z 0.3 g 2 Hz"));
+        // 2, 6 and 8 Hz at 0.3 g on z (not x's 8 Hz): three pairs, the 6 → 8 Hz one as the front end says.
+        const auto frequency = one(procedure::SignalComparison::Kind::FrequencyDependence);
+        QCOMPARE(frequency.size(), std::size_t(3));
+        sim::VirtualImu imu(m_paper, sim::Environment::torino(), 1);
+        const double expected = 20 * std::log10(imu.motionResponse(8).first / imu.motionResponse(6).first);
+        bool seen = false;
+        for (const auto &c : frequency)
+            if (c.first == QLatin1String("z 0.3 g 6 Hz") && c.second == QLatin1String("z 0.3 g 8 Hz")) {
+                seen = true;
+                QVERIFY2(std::fabs(c.value - expected) < 0.02, qPrintable(QStringLiteral("%1 vs %2 dB").arg(c.value).arg(expected)));
+            }
+        QVERIFY(seen);
+        // The same band up and down: the amplitude depends on the frequency, not the direction.
+        const auto hysteresis = one(procedure::SignalComparison::Kind::Hysteresis);
+        QCOMPARE(hysteresis.size(), std::size_t(1));
+        QVERIFY2(hysteresis[0].value < 0.3, qPrintable(hysteresis[0].describe()));
+    }
+
     void noMotionGivesNoFigures()
     {
         QString error;

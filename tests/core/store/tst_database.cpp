@@ -11,6 +11,7 @@
 #include "store/sqlite/SqliteEngine.h"
 
 #include <QDir>
+#include <QJsonObject>
 #include <QFile>
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -76,6 +77,9 @@ void buildAtVersion(const QString &path, int version)
             break;
         for (const auto &sql : m.statements)
             QVERIFY2(f.exec(sql), qPrintable(sql));
+        QString error;
+        if (m.after)
+            QVERIFY2(m.after(f.db(), &error), qPrintable(error));
         QVERIFY(f.exec(QStringLiteral("PRAGMA user_version = %1").arg(m.version)));
     }
     if (version >= 1)
@@ -233,6 +237,38 @@ private Q_SLOTS:
             QCOMPARE(backup.value(QStringLiteral("PRAGMA user_version")).toInt(), version);
             QVERIFY(UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("OLD-1")));
         }
+    }
+
+    void versionFiveLetsResultsBeSignalTestsAndStillRefusesOtherKinds()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("v4.sqlite"));
+        buildAtVersion(path, 4);
+        {
+            RawFile f(path); // a version 4 file refuses the kind
+            QVERIFY(!f.exec(QStringLiteral("INSERT INTO results(kind, unit_id, parameters, coefficients, inputs_hash, "
+                                           "software_version, created_at, created_by) VALUES('signal_test', 1, '{}', '{}', "
+                                           "'', '', '', '')")));
+        }
+        QString error;
+        auto c = Connection::open(path, {}, &error);
+        QVERIFY2(c, qPrintable(error));
+        const auto unit = UnitRepository(c->db(), QStringLiteral("t")).bySerial(QStringLiteral("OLD-1"));
+        QVERIFY(unit);
+        Result r;
+        r.kind = ResultKind::SignalTest;
+        r.unitId = unit->id;
+        r.parameters = {{QStringLiteral("run"), QJsonObject{{QStringLiteral("name"), QStringLiteral("sine z 0.3 g 6 Hz")}}}};
+        const auto id = ResultRepository(c->db(), QStringLiteral("t")).add(r, &error);
+        QVERIFY2(id, qPrintable(error));
+        QCOMPARE(ResultRepository(c->db(), QStringLiteral("t")).byId(*id)->kind, ResultKind::SignalTest);
+        QCOMPARE(c->integrityCheck(), QStringLiteral("ok"));
+        c.reset();
+        RawFile f(path); // the CHECK is still there for anything else, on a connection opened afresh
+        QVERIFY(!f.exec(QStringLiteral("INSERT INTO results(kind, unit_id, parameters, coefficients, inputs_hash, "
+                                       "software_version, created_at, created_by) VALUES('coffee', 1, '{}', '{}', '', '', '', '')")));
+        QVERIFY(f.value(QStringLiteral("SELECT sql FROM sqlite_schema WHERE name = 'results'")).toString().contains(
+            QStringLiteral("'calibration', 'allan', 'signal_test'")));
     }
 
     void theReleasedVersionOneFixtureOpensUnchanged()

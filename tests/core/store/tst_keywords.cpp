@@ -1,11 +1,12 @@
 // The statuses and kinds of the lab database: each enum value has the one spelling released files
 // hold (and imulab-cli prints), reads back to itself, and a spelling that is none of them is refused
 // with a message naming it. The spellings are the ones the schema's CHECK lists allow.
+#include "store/Database.h"
 #include "store/Keywords.h"
-#include "store/Schema.h"
-#include "store/sqlite/SqliteEngine.h"
+#include "store/Sql.h"
 
 #include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <utility>
@@ -43,7 +44,8 @@ const Spellings<RecordingStatus> kRecording = {{RecordingStatus::Recording, "rec
 const Spellings<SegmentKind> kSegment = {{SegmentKind::Position, "position"}, {SegmentKind::Gap, "gap"},
                                          {SegmentKind::Burst, "burst"},       {SegmentKind::Excluded, "excluded"},
                                          {SegmentKind::Disturbed, "disturbed"}, {SegmentKind::Withdrawn, "withdrawn"}};
-const Spellings<ResultKind> kResult = {{ResultKind::Calibration, "calibration"}, {ResultKind::Allan, "allan"}};
+const Spellings<ResultKind> kResult = {
+    {ResultKind::Calibration, "calibration"}, {ResultKind::Allan, "allan"}, {ResultKind::SignalTest, "signal_test"}};
 
 template <typename E>
 void checkRoundTrips(const Spellings<E> &expected)
@@ -68,22 +70,26 @@ void checkRefused(const Spellings<E> &expected)
 }
 
 /// The values a CHECK(column IN ('a', 'b')) of `table` in the SQLite schema allows, in order.
+/// The values a CHECK(column IN (…)) of `table` allows in a lab database made by this build (every
+/// migration applied, including those that alter a constraint).
 QStringList checkList(const QString &table, const QString &column)
 {
-    for (const auto &m : migrations(sqlite::engine()))
-        for (const auto &sql : m.statements) {
-            if (!sql.startsWith(QStringLiteral("CREATE TABLE %1(").arg(table)))
-                continue;
-            const QRegularExpression in(QStringLiteral("\\b%1 TEXT[^,]*CHECK\\(%1 IN \\(([^)]*)\\)\\)").arg(column));
-            const auto match = in.match(sql);
-            if (!match.hasMatch())
-                return {};
-            QStringList values;
-            for (QString v : match.captured(1).split(QLatin1Char(',')))
-                values << v.trimmed().remove(QLatin1Char('\''));
-            return values;
-        }
-    return {};
+    QTemporaryDir dir;
+    QString error;
+    const auto c = Connection::open(dir.filePath(QStringLiteral("k.sqlite")), {}, &error);
+    if (!c)
+        return {error};
+    Statement q(c->db(), QStringLiteral("SELECT sql FROM sqlite_schema WHERE type = 'table' AND name = ?"));
+    if (!q.exec({table}) || !q.next())
+        return {};
+    const QRegularExpression in(QStringLiteral("\\b%1 TEXT[^,]*CHECK\\(%1 IN \\(([^)]*)\\)\\)").arg(column));
+    const auto match = in.match(q.value(0).toString());
+    if (!match.hasMatch())
+        return {};
+    QStringList values;
+    for (QString v : match.captured(1).split(QLatin1Char(',')))
+        values << v.trimmed().remove(QLatin1Char('\''));
+    return values;
 }
 
 } // namespace
@@ -136,5 +142,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_APPLESS_MAIN(TestKeywords)
+QTEST_GUILESS_MAIN(TestKeywords)
 #include "tst_keywords.moc"
