@@ -12,6 +12,7 @@
 #include "sim/PoseSequence.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
+#include "text/Numbers.h"
 #include "units/Duration.h"
 #include "units/Gravity.h"
 #include "units/Units.h"
@@ -22,6 +23,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 namespace imulab::cli {
 
@@ -108,9 +110,39 @@ QString details()
               "         imulab-cli simulate --unit AIS-0042 --db lab.sqlite --duration 12h --seed 7");
 }
 
+/// The reference accelerometer beside the virtual unit on the shaker (its own 1 kHz clock, no
+/// front end, no gravity: a piezoelectric one), as mV at `mvPerG`, with 0.5 mg rms of noise.
+void writeReference(const QString &path, const std::vector<sim::SineMotion> &motion, double seconds, double mvPerG,
+                    std::uint64_t seed, Messages &messages)
+{
+    if (motion.empty())
+        throw Failure::usage(tr("--reference needs a motion to read: --excite AXIS:sine:A:F or AXIS:chirp:…"));
+    constexpr double kRate = 1000;
+    std::mt19937_64 gen(seed ^ 0x5eedULL);
+    std::normal_distribution<double> noise(0, 0.5e-3 * mvPerG); // 0.5 mg
+    const int axis = motion.front().axis;
+    QByteArray csv = "t,ref_mv\n";
+    const auto n = static_cast<std::size_t>(std::llround(seconds * kRate));
+    csv.reserve(qsizetype(n * 24));
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = double(i) / kRate;
+        double a = 0;
+        for (const auto &m : motion)
+            if (m.axis == axis)
+                a += m.amplitude * std::sin(m.phaseAt(t));
+        csv += text::shortest(t).toLatin1() + ',' + QByteArray::number(a / units::kStandardGravity * mvPerG + noise(gen), 'f', 4) + '\n';
+    }
+    storecli::writeOutput(path, csv);
+    messages.say(tr("the reference accelerometer (axis %1, %2 mV/g, 1 kHz): %3").arg(QLatin1Char("xyz"[axis])).arg(mvPerG).arg(path));
+}
+
 void addOptions(QCommandLineParser &p)
 {
     addSimOptions(p, QStringLiteral("60s"));
+    p.addOption({QStringLiteral("reference"),
+                 tr("Also write the reference accelerometer beside the unit (along the first --excite axis) to FILE: t, ref_mv at 1 kHz."),
+                 tr("FILE")});
+    p.addOption({QStringLiteral("reference-sensitivity"), tr("The reference's sensitivity, mV/g (default 100)."), tr("MV_PER_G")});
     p.addOption(outputOption());
     p.addOption({QStringLiteral("unit"), tr("Store the recording in the lab database for the unit with this serial."), tr("SERIAL")});
     storecli::addDatabaseOption(p);
@@ -126,6 +158,12 @@ int run(const QCommandLineParser &p, Messages &messages)
 
     if (p.isSet(QStringLiteral("db")) && !p.isSet(QStringLiteral("unit")))
         throw Failure::usage(tr("--db needs --unit SERIAL"));
+    if (p.isSet(QStringLiteral("reference"))) {
+        const double mvPerG = p.isSet(QStringLiteral("reference-sensitivity"))
+                                  ? numberOption(p, QStringLiteral("reference-sensitivity"), 1e-6, 1e6)
+                                  : 100.0;
+        writeReference(p.value(QStringLiteral("reference")), setup.excitation, seq.totalDuration(), mvPerG, seed, messages);
+    }
     if (p.isSet(QStringLiteral("unit"))) {
         if (p.isSet(QStringLiteral("output")))
             throw Failure::usage(tr("give -o FILE or --unit SERIAL, not both"));

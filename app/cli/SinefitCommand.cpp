@@ -3,13 +3,16 @@
 #include "cli/StoreCli.h"
 #include "cli/StoredRecording.h"
 
+#include "analysis/signal/Reference.h"
 #include "analysis/signal/SineFit.h"
 #include "analysis/signal/Windows.h"
 #include "model/SampleBlock.h"
 #include "text/Numbers.h"
 #include "text/TextTable.h"
+#include "units/Units.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -36,6 +39,11 @@ QString details()
               "      their stability: mean, cv, p2p, drift_per_min (% of the mean per minute).\n"
               "  --harmonics H                  THD from a least-squares fit of H harmonics (default 5).\n"
               "  --full-scale X                 ENOB for a full-scale range X in the column's unit.\n"
+              "  --reference COLUMN|FILE[:COLUMN] [--reference-sensitivity MV_PER_G]\n"
+              "      the reference accelerometer beside the IMU, a column of the input or a CSV with its own\n"
+              "      time column t (any rate, its own start): reference {amplitude, amplitude_error (IMU/ref - 1),\n"
+              "      phase_diff (rad, IMU - ref), delay_s (IMU after ref)}; with a chirp also transfer\n"
+              "      [{f, gain, phase, coherence}]: H1 = Gxy/Gxx on 2.56 s segments over the sweep.\n"
               "A text table needs a time column (t, t_s, time or --time NAME) in s; a stored recording\n"
               "(--db FILE --recording ID) names its channel (acc_x … gyro_z).\n\n"
               "Example: imulab-cli sinefit run.csv --column acc_y --freq 6 --model 4 --window 2 --format json");
@@ -55,6 +63,10 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("overlap"), tr("Window overlap, 0 to 0.9 (default 0)."), tr("O")},
         {QStringLiteral("harmonics"), tr("Harmonics for THD, 2 to 50 (default 5)."), tr("H")},
         {QStringLiteral("full-scale"), tr("Full-scale range for ENOB, in the column's unit."), tr("X")},
+        {QStringLiteral("reference"), tr("The reference accelerometer: a COLUMN of the input, or FILE[:COLUMN] on its own clock."),
+         tr("REF")},
+        {QStringLiteral("reference-sensitivity"), tr("The reference's values are mV at this many mV/g (default: the column's unit)."),
+         tr("MV_PER_G")},
         {QStringLiteral("format"), tr("json (default) or csv (the windows)."), tr("FORMAT"), QStringLiteral("json")},
         outputOption(),
     });
@@ -112,6 +124,52 @@ Series readSeries(const QCommandLineParser &p)
         if (!(s.t[i] > s.t[i - 1]))
             throw Failure{tr("%1:%2: time does not increase").arg(path).arg(table->lineOfRow[i])};
     return s;
+}
+
+/// The reference accelerometer's record, in the IMU column's unit (m/s²): a column of the input
+/// (its time base), or a CSV file of its own; mV at --reference-sensitivity mV/g when given.
+Series readReference(const QCommandLineParser &p, const Series &imu)
+{
+    const QString spec = p.value(QStringLiteral("reference"));
+    Series r;
+    const auto fromTable = [&](const QString &path, QString column, bool sameClock) {
+        QString error;
+        auto table = text::readTextTable(path, {}, &error);
+        if (!table)
+            throw Failure{error};
+        const int timeAt = table->findAny({QStringLiteral("t"), QStringLiteral("t_s"), QStringLiteral("time")});
+        if (timeAt < 0)
+            throw Failure{tr("%1: the reference needs a time column (t, t_s or time)").arg(path)};
+        if (column.isEmpty())
+            for (std::size_t i = 0; i < table->columns.size() && column.isEmpty(); ++i)
+                if (int(i) != timeAt && table->columns[i].numeric)
+                    column = table->columns[i].name;
+        const int at = table->find(column);
+        if (at < 0 || !table->columns[std::size_t(at)].numeric)
+            throw Failure{tr("%1: no numeric reference column '%2'").arg(path, column)};
+        r.source = sameClock ? tr("column %1").arg(column) : tr("%1, column %2").arg(path, column);
+        r.t = std::move(table->columns[std::size_t(timeAt)].values);
+        r.y = std::move(table->columns[std::size_t(at)].values);
+    };
+    if (!wantsStoredRecording(p) && !QFileInfo(spec).isFile() && !spec.contains(QLatin1Char(':'))) {
+        fromTable(p.positionalArguments().value(0), spec, true); // a column of the input
+    } else {
+        const int colon = spec.lastIndexOf(QLatin1Char(':'));
+        const bool named = colon > 0 && !QFileInfo(spec).isFile();
+        const QString path = named ? spec.left(colon) : spec;
+        if (!QFileInfo(path).isFile())
+            throw Failure::usage(tr("--reference: '%1' is neither a column of %2 nor a file").arg(path, imu.source));
+        fromTable(path, named ? spec.mid(colon + 1) : QString(), false);
+    }
+    for (std::size_t i = 1; i < r.t.size(); ++i)
+        if (!(r.t[i] > r.t[i - 1]))
+            throw Failure{tr("the reference (%1): time does not increase at row %2").arg(r.source).arg(i + 1)};
+    if (p.isSet(QStringLiteral("reference-sensitivity"))) {
+        const double mvPerG = numberOption(p, QStringLiteral("reference-sensitivity"), 1e-9, 1e9);
+        for (double &v : r.y)
+            v *= units::kStandardGravity / mvPerG;
+    }
+    return r;
 }
 
 QJsonValue finite(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
@@ -211,6 +269,32 @@ int run(const QCommandLineParser &p, Messages &messages)
                                                           {QStringLiteral("phase_drift_rad_per_min"), st.phaseDriftRadPerMin},
                                                           {QStringLiteral("offset_std"), st.offsetStd}});
     }
+    if (p.isSet(QStringLiteral("reference"))) {
+        const Series ref = readReference(p, s);
+        const auto c = sig::compareWithReference(*fit, s.t.front(), model, law, ref.t, ref.y, &error);
+        if (!c)
+            throw Failure{tr("%1: %2").arg(s.source, error)};
+        QJsonObject r{{QStringLiteral("source"), ref.source},
+                      {QStringLiteral("amplitude"), c->reference.amplitude},
+                      {QStringLiteral("amplitude_error"), c->amplitudeError},
+                      {QStringLiteral("phase_diff"), c->phaseDiffRad},
+                      {QStringLiteral("delay_s"), c->delayS}};
+        if (model == sig::Model::Chirp) {
+            const double ends[] = {law.frequencyAt(s.t.front()), law.frequencyAt(s.t.back())};
+            const auto h = sig::transferFunction(s.t, s.y, ref.t, ref.y, 2.56, std::min(ends[0], ends[1]), std::max(ends[0], ends[1]),
+                                                 &error);
+            if (!h)
+                throw Failure{tr("%1: the transfer function: %2").arg(s.source, error)};
+            QJsonArray list;
+            for (const auto &x : *h)
+                list.append(QJsonObject{{QStringLiteral("f"), x.frequencyHz},
+                                        {QStringLiteral("gain"), x.gain},
+                                        {QStringLiteral("phase"), x.phaseRad},
+                                        {QStringLiteral("coherence"), x.coherence}});
+            r.insert(QStringLiteral("transfer"), list);
+        }
+        o.insert(QStringLiteral("reference"), r);
+    }
     if (format == QLatin1String("csv")) {
         if (windows.empty())
             throw Failure::usage(tr("--format csv writes the windows: give --window S"));
@@ -235,7 +319,8 @@ std::unique_ptr<Command> sinefitCommand()
     return std::make_unique<Command>(
         Command::About{QStringLiteral("sinefit"), tr("IEEE 1057 sine fits (3- and 4-parameter, chirp), windows, THD, SINAD and ENOB"),
                        tr("(INPUT | --db FILE --recording ID) --column C [--freq F] [--model 3|4|chirp] [--f0 F0 --rate K --start T] "
-                          "[--window S] [--overlap O] [--harmonics H] [--full-scale X] [--format json|csv] [-o FILE]"),
+                          "[--window S] [--overlap O] [--harmonics H] [--full-scale X] [--reference COLUMN|FILE[:COLUMN] "
+                          "[--reference-sensitivity MV_PER_G]] [--format json|csv] [-o FILE]"),
                        {{QStringLiteral("INPUT"), tr("Text table with a time column."), tr("missing INPUT file (or --db FILE --recording ID)"),
                          QStringLiteral("recording")}}},
         Command::Parts{details, addOptions, run});

@@ -167,6 +167,51 @@ private Q_SLOTS:
             QCOMPARE(imulab::test::runCli({"simulate", "--duration", "1s", "--excite", bad}).code, 2);
     }
 
+    void theReferenceAccelerometerGivesTheUnitsGainAndLag()
+    {
+        // The virtual unit at 2 Hz with the reference beside it (1 kHz, 100 mV/g, its own file): the
+        // IMU reads what its 5 Hz second-order Butterworth passes, late by that filter's phase.
+        const QString run = m_dir.filePath(QStringLiteral("ref-run.csv")), ref = m_dir.filePath(QStringLiteral("ref.csv"));
+        Run r = imulab::test::runCli({"simulate", "--duration", "30s", "--excite", "z:sine:0.3g:2Hz", "--reference", ref, "-o", run});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = imulab::test::runCli({"sinefit", run, "--column", "acc_z", "--freq", "2", "--model", "4", "--reference", ref,
+                                  "--reference-sensitivity", "100"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = json(r).value(QStringLiteral("reference")).toObject();
+        for (const char *key : {"amplitude_error", "phase_diff", "delay_s", "amplitude"})
+            QVERIFY2(o.contains(QLatin1String(key)), key);
+        const double x = 2.0 / 5.0, gain = 1 / std::sqrt(1 + std::pow(x, 4)), lag = std::atan2(std::sqrt(2.0) * x, 1 - x * x);
+        QVERIFY2(std::abs(o.value(QStringLiteral("amplitude")).toDouble() - 0.3 * 9.80665) < 2e-3, qPrintable(r.out));
+        // The unit's own scale factor on z (paper preset, Table 6: −0.05 %) is within the 0.2 %.
+        QVERIFY2(std::abs(o.value(QStringLiteral("amplitude_error")).toDouble() - (gain - 1)) < 2e-3, qPrintable(r.out));
+        QVERIFY2(std::abs(o.value(QStringLiteral("delay_s")).toDouble() - lag / (2 * kPi * 2)) < 2e-4, qPrintable(r.out));
+        // A sweep: H1 over the band has the filter's gain, with a coherence near one.
+        const QString sweep = m_dir.filePath(QStringLiteral("ref-sweep.csv")), sweepRef = m_dir.filePath(QStringLiteral("ref-sweep-ref.csv"));
+        r = imulab::test::runCli({"simulate", "--duration", "10s", "--excite", "y:chirp:0.3g:5Hz:10Hz:0.5:up", "--reference", sweepRef,
+                                  "-o", sweep});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = imulab::test::runCli({"sinefit", sweep, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5", "--reference",
+                                  sweepRef + QStringLiteral(":ref_mv"), "--reference-sensitivity", "100"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray h = json(r).value(QStringLiteral("reference")).toObject().value(QStringLiteral("transfer")).toArray();
+        QVERIFY(h.size() >= 5);
+        for (const auto &v : h) {
+            const QJsonObject p = v.toObject();
+            const double f = p.value(QStringLiteral("f")).toDouble(), g = 1 / std::sqrt(1 + std::pow(f / 5.0, 4));
+            if (f < 5.5 || f > 9.5) // a segment at the sweep's ends holds only part of its frequency
+                continue;
+            QVERIFY2(p.value(QStringLiteral("coherence")).toDouble() > 0.98, qPrintable(QString::number(f)));
+            QVERIFY2(std::abs(p.value(QStringLiteral("gain")).toDouble() / g - 1) < 0.05,
+                     qPrintable(QStringLiteral("%1 Hz: %2 vs %3").arg(f).arg(p.value(QStringLiteral("gain")).toDouble()).arg(g)));
+        }
+        // A reference column of the same file, and one that is not there.
+        QCOMPARE(imulab::test::runCli({"sinefit", run, "--column", "acc_z", "--freq", "2", "--reference", "acc_z"}).code, 0);
+        const Run none = imulab::test::runCli({"sinefit", run, "--column", "acc_z", "--freq", "2", "--reference", "nothing"});
+        QCOMPARE(none.code, 1); // as for a --column the file lacks
+        QVERIFY2(none.err.contains(QStringLiteral("no numeric reference column 'nothing'")), qPrintable(none.err));
+        QCOMPARE(imulab::test::runCli({"simulate", "--duration", "1s", "--reference", ref}).code, 2); // nothing shakes it
+    }
+
     void wrongCommandLinesAreRefused()
     {
         const QString path = write(QStringLiteral("short.csv"), [](double t) { return std::sin(t); }, 1);

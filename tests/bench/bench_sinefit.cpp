@@ -1,6 +1,8 @@
 // The signal-test analysis at the sizes of the issue (2 cores): a 30 s, 100 Hz run (the paper's) with
-// the 4-parameter fit from the DFT, 2 s windows, THD (5 harmonics) — target under 50 ms — and a
-// 1 h, 1 kHz record, the same without windows — target under 2 s. Median of repeated runs.
+// the 4-parameter fit from the DFT, 2 s windows, THD (5 harmonics) and the reference accelerometer
+// (a 1 kHz record of its own fitted at the IMU's frequency) — target under 50 ms — and a 1 h, 1 kHz
+// record, the same without windows or reference — target under 2 s. Median of repeated runs.
+#include "analysis/signal/Reference.h"
 #include "analysis/signal/SineFit.h"
 #include "analysis/signal/Windows.h"
 
@@ -29,7 +31,12 @@ void record(double seconds, double rate, std::vector<double> &t, std::vector<dou
     }
 }
 
-double analyse(const std::vector<double> &t, const std::vector<double> &y, bool windows)
+struct Reference
+{
+    std::vector<double> t, y;
+};
+
+double analyse(const std::vector<double> &t, const std::vector<double> &y, bool windows, const Reference *ref = nullptr)
 {
     QElapsedTimer clock;
     clock.start();
@@ -48,6 +55,10 @@ double analyse(const std::vector<double> &t, const std::vector<double> &y, bool 
         }
         stability(*w);
     }
+    if (ref && !compareWithReference(*f, t.front(), Model::FourParameter, {}, ref->t, ref->y, &error)) {
+        std::fprintf(stderr, "bench_sinefit: %s\n", qPrintable(error));
+        std::exit(1);
+    }
     return double(clock.nsecsElapsed()) / 1e9;
 }
 
@@ -63,10 +74,13 @@ int main()
 {
     std::vector<double> t, y;
     record(30, 100, t, y);
+    Reference ref;
+    record(30, 1000, ref.t, ref.y);
     std::vector<double> small;
     for (int i = 0; i < 21; ++i)
-        small.push_back(analyse(t, y, true));
-    std::printf("30 s at 100 Hz, fit4 from the DFT + THD(5) + 2 s windows (fit4 each): median %.1f ms (target < 50 ms)\n",
+        small.push_back(analyse(t, y, true, &ref));
+    std::printf("30 s at 100 Hz, fit4 from the DFT + THD(5) + 2 s windows (fit4 each) + a 1 kHz reference: median %.1f ms "
+                "(target < 50 ms)\n",
                 median(small) * 1e3);
     record(3600, 1000, t, y);
     std::vector<double> large;
