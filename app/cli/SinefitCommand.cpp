@@ -39,6 +39,8 @@ QString details()
               "      their stability: mean, cv, p2p, drift_per_min (% of the mean per minute).\n"
               "  --harmonics H                  THD from a least-squares fit of H harmonics (default 5).\n"
               "  --full-scale X                 ENOB for a full-scale range X in the column's unit.\n"
+              "  Always: thd_n (residual rms / (R/sqrt 2)), nrmse (residual rms / the record's range) and\n"
+              "      peak_residual (the largest |y - fit|: clipping or a shock shows there first).\n"
               "  --reference COLUMN|FILE[:COLUMN] [--reference-sensitivity MV_PER_G]\n"
               "      the reference accelerometer beside the IMU, a column of the input or a CSV with its own\n"
               "      time column t (any rate, its own start): reference {amplitude, amplitude_error (IMU/ref - 1),\n"
@@ -227,6 +229,10 @@ int run(const QCommandLineParser &p, Messages &messages)
                   {QStringLiteral("residual_rms"), fit->residualRms},
                   {QStringLiteral("sinad_db"), finite(sig::sinadDb(fit->amplitude, fit->residualRms))},
                   {QStringLiteral("iterations"), fit->iterations}};
+    const auto left = sig::residualFigures(s.t, s.y, *fit, model == sig::Model::Chirp ? &law : nullptr);
+    o.insert(QStringLiteral("thd_n"), left.thdPlusNoise);
+    o.insert(QStringLiteral("nrmse"), left.nrmse);
+    o.insert(QStringLiteral("peak_residual"), left.peak);
     if (freq && model == sig::Model::FourParameter)
         o.insert(QStringLiteral("frequency_error_ppm"), (fit->frequencyHz / *freq - 1) * 1e6);
     const auto bits = p.isSet(QStringLiteral("full-scale"))

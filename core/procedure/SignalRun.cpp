@@ -126,6 +126,7 @@ std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const Sam
         if (!fit)
             return fail(tr("no steady sine near %1 Hz on axis %2: %3").arg(run.frequencyHz).arg(axis, why));
         f.fit = *fit;
+        f.residual = sig::residualFigures(t, y, *fit);
         f.frequencyErrorPpm = (fit->frequencyHz - run.frequencyHz) / run.frequencyHz * 1e6;
         if (const auto h = sig::harmonics(t, y, fit->frequencyHz, 5, &why))
             f.thd = h->thd;
@@ -292,6 +293,9 @@ QJsonObject SignalRunFigures::toJson(const SignalRun &run) const
         o.insert(QStringLiteral("phase"), fit.phaseRad);
         o.insert(QStringLiteral("offset"), fit.offset);
         o.insert(QStringLiteral("thd"), thd);
+        o.insert(QStringLiteral("thd_n"), residual.thdPlusNoise);
+        o.insert(QStringLiteral("nrmse"), residual.nrmse);
+        o.insert(QStringLiteral("peak_residual"), residual.peak);
     } else {
         o.insert(QStringLiteral("f1"), run.f1Hz);
         o.insert(QStringLiteral("f2"), run.f2Hz);

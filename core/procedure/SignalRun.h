@@ -45,6 +45,7 @@ struct SignalRunFigures
     double frequencyErrorPpm = 0;     ///< a sine's fitted frequency against the commanded one
     double thd = 0;                   ///< a sine's, 5 harmonics by least squares
     double sinadDb = 0;
+    signaltest::ResidualFigures residual; ///< a sine's THD+N, NRMSE and peak residual
     signaltest::Stability stability;  ///< over windows of whole cycles (about 1 s)
     std::vector<signaltest::WindowFit> windows;
     std::array<double, 3> crossAxis{}; ///< other axes' amplitude at the run's frequency / the excited one's (0 for itself)

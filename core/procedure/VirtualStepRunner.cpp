@@ -398,6 +398,10 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
         recorded.append(rec.id());
         state.insert(QStringLiteral("recordings"), recorded);
         state.insert(QStringLiteral("runs_done"), recorded.size());
+        // Run index → recording, as the bench's signal-test window notes them.
+        QJsonObject byRun = state.value(QStringLiteral("run_recordings")).toObject();
+        byRun.insert(QString::number(i), rec.id());
+        state.insert(QStringLiteral("run_recordings"), byRun);
         if (!m_campaign.setState(step.position, state, error))
             return false;
     }

@@ -53,7 +53,7 @@ private Q_SLOTS:
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QJsonObject o = json(r);
         for (const char *key : {"model", "frequency", "amplitude", "phase", "offset", "residual_rms", "sinad_db", "enob", "thd",
-                                "iterations", "windows", "stability"})
+                                "iterations", "windows", "stability", "thd_n", "nrmse", "peak_residual"})
             QVERIFY2(o.contains(QLatin1String(key)), key);
         QCOMPARE(o.value(QStringLiteral("model")).toString(), QStringLiteral("4"));
         QVERIFY(std::abs(o.value(QStringLiteral("frequency")).toDouble() - 6.02) < 1e-4);

@@ -97,6 +97,18 @@ int main(int argc, char **argv)
     if (!waitFor([page] { return !page->isRunning(); }, 240000))
         return 4;
     shoot(&window, out, QStringLiteral("campaign-complete.png"));
+    {
+        // The signal tests after the vibration, each run beside the same run before it.
+        ui::SignalTestPage after(window.findChild<ui::LabDatabase *>());
+        after.resize(1400, 900);
+        if (!after.openStep(page->currentSession(), 7))
+            return 13;
+        after.show();
+        after.runTable()->selectRow(0);
+        shoot(&after, out, QStringLiteral("signal-tests-after.png"));
+        after.runTable()->selectRow(2);
+        shoot(&after, out, QStringLiteral("signal-tests-after-sweep.png"));
+    }
 
     // The calibration result of step 1 in its own window.
     page->timeline()->selectRow(0);

@@ -10,6 +10,7 @@
 #include "procedure/Campaign.h"
 #include "procedure/CampaignPage.h"
 #include "procedure/CampaignTimeline.h"
+#include "procedure/SignalTestPage.h"
 #include "store/Database.h"
 #include "store/Entities.h"
 
@@ -22,6 +23,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -137,6 +139,20 @@ private Q_SLOTS:
         for (const auto *runs : {&before, &after})
             QVERIFY(runs->at(QStringLiteral("sine z 0.3 g 8 Hz")).value(QStringLiteral("amplitude")).toDouble() <
                     runs->at(QStringLiteral("sine z 0.3 g 6 Hz")).value(QStringLiteral("amplitude")).toDouble());
+        // The signal-test window of the after step shows each run beside the same run before.
+        ui::SignalTestPage window(&db);
+        QVERIFY2(window.openStep(session, 7), qPrintable(window.lastMessage()));
+        const int beforeColumn = 5;
+        QCOMPARE(window.runTable()->horizontalHeaderItem(beforeColumn)->text(), QStringLiteral("Before vibration"));
+        QVERIFY(!window.runTable()->isColumnHidden(beforeColumn));
+        for (int row = 0; row < window.runTable()->rowCount(); ++row)
+            QVERIFY2(window.runTable()->item(row, beforeColumn)->text().contains(QStringLiteral(" g (now ")),
+                     qPrintable(window.runTable()->item(row, beforeColumn)->text()));
+        window.runTable()->selectRow(0);
+        QVERIFY(window.findChild<QLabel *>(QStringLiteral("signalFigures"))->text().contains(QStringLiteral("Before the vibration")));
+        ui::SignalTestPage beforeWindow(&db);
+        QVERIFY(beforeWindow.openStep(session, 3));
+        QVERIFY(beforeWindow.runTable()->isColumnHidden(beforeColumn));
     }
 
     void runAllRunsTheQuickCampaignUpToTheComparisonAndAReopenedPageResumesIt()

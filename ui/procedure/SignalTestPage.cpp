@@ -36,7 +36,7 @@ namespace imulab::ui {
 
 namespace {
 
-enum Column { Number, Name, Setting, State, Amplitude, Error, Cv, Thd, Cross, ColumnCount };
+enum Column { Number, Name, Setting, State, Amplitude, Before, Error, Cv, Thd, Cross, ColumnCount };
 
 constexpr double kG = units::kStandardGravity;
 const char *const kStateKey = "run_recordings"; ///< the step's state: run index → recording id
@@ -108,7 +108,7 @@ void SignalTestPage::buildLayout()
     m_table = new QTableWidget(0, ColumnCount, split);
     m_table->setObjectName(QStringLiteral("signalRuns"));
     m_table->setHorizontalHeaderLabels({tr("#"), tr("Run"), tr("Set on the shaker"), tr("State"), tr("Amplitude (g)"),
-                                        tr("Error vs commanded"), tr("Amplitude CV"), tr("THD"), tr("Cross-axis (max)")});
+                                        tr("Before vibration"), tr("Error vs commanded"), tr("Amplitude CV"), tr("THD"), tr("Cross-axis (max)")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setSectionResizeMode(Setting, QHeaderView::Stretch);
     m_table->verticalHeader()->setVisible(false);
@@ -178,6 +178,15 @@ bool SignalTestPage::openStep(qint64 sessionId, int position)
     m_figures.clear();
     m_samples.clear();
     m_failures.clear();
+    m_before.clear();
+    // An after step shows each run beside the same run before the vibration (its stored result).
+    if (s->kind == store::StepKind::SignalTestsAfter)
+        for (const auto &step : m_campaign->steps())
+            if (step.kind == store::StepKind::SignalTests)
+                for (const auto &run : m_runs)
+                    if (const auto r = procedure::currentSignalTestResult(*m_campaign, step.position, run.name))
+                        m_before[run.name] = r->coefficients;
+    m_table->setColumnHidden(Before, s->kind != store::StepKind::SignalTestsAfter);
     m_title->setText(tr("Step %1: %2 · unit %3 · campaign %4")
                          .arg(position)
                          .arg(procedure::stepTitle(s->kind), m_campaign->unitSerial())
@@ -235,6 +244,7 @@ void SignalTestPage::fillTable()
                                 run.instruction(),
                                 state,
                                 f ? QString::number(f->fit.amplitude / kG, 'f', 4) : QString(),
+                                beforeText(i),
                                 f ? QStringLiteral("%1 %").arg(f->amplitudeErrorPercent, 0, 'f', 2) : QString(),
                                 f && run.kind == procedure::SignalRun::Kind::Sine ? percent(f->stability.cv, 3) : QString(),
                                 f && run.kind == procedure::SignalRun::Kind::Sine ? percent(f->thd) : QString(),
@@ -247,6 +257,17 @@ void SignalTestPage::fillTable()
         }
     }
     m_across->setText(acrossRuns());
+}
+
+QString SignalTestPage::beforeText(int index) const
+{
+    const auto it = m_before.find(m_runs[std::size_t(index)].name);
+    if (it == m_before.end())
+        return m_table->isColumnHidden(Before) ? QString() : tr("not measured");
+    const double before = it->second.value(QStringLiteral("amplitude")).toDouble();
+    const auto *f = figures(index);
+    return f && before > 0 ? tr("%1 g (now %2 %)").arg(before / kG, 0, 'f', 4).arg((f->fit.amplitude / before - 1) * 100, 0, 'f', 2)
+                           : tr("%1 g").arg(before / kG, 0, 'f', 4);
 }
 
 QString SignalTestPage::acrossRuns() const
@@ -413,9 +434,13 @@ void SignalTestPage::showRun(int index)
                        .arg(f->fit.frequencyHz, 0, 'f', 4);
     if (run.kind == procedure::SignalRun::Kind::Sine)
         html += tr("<tr><td>Frequency error</td><td align=right>%1 ppm</td></tr>"
-                   "<tr><td>THD</td><td align=right>%2 %</td></tr>")
+                   "<tr><td>THD</td><td align=right>%2 %</td></tr>"
+                   "<tr><td>THD+N</td><td align=right>%3 %</td></tr>"
+                   "<tr><td>Peak residual</td><td align=right>%4 mg</td></tr>")
                     .arg(f->frequencyErrorPpm, 0, 'f', 0)
-                    .arg(f->thd * 100, 0, 'f', 3);
+                    .arg(f->thd * 100, 0, 'f', 3)
+                    .arg(f->residual.thdPlusNoise * 100, 0, 'f', 3)
+                    .arg(f->residual.peak / kG * 1000, 0, 'f', 3);
     else
         html += tr("<tr><td>Flatness</td><td align=right>%1 dB</td></tr>").arg(f->flatnessDb, 0, 'f', 2);
     html += tr("<tr><td>SINAD</td><td align=right>%1 dB</td></tr>").arg(f->sinadDb, 0, 'f', 1);
@@ -429,6 +454,20 @@ void SignalTestPage::showRun(int index)
     for (int k = 0; k < 3; ++k)
         if (k != run.axis)
             html += tr("<tr><td>Cross-axis %1</td><td align=right>%2 %</td></tr>").arg(QLatin1String(axes[k])).arg(f->crossAxis[std::size_t(k)] * 100, 0, 'f', 3);
+    if (const auto b = m_before.find(run.name); b != m_before.end()) {
+        const QJsonObject &o = b->second;
+        html += tr("<tr><td colspan=2><b>Before the vibration</b></td></tr>"
+                   "<tr><td>Amplitude</td><td align=right>%1 g</td></tr>")
+                    .arg(o.value(QStringLiteral("amplitude")).toDouble() / kG, 0, 'f', 5);
+        if (run.kind == procedure::SignalRun::Kind::Sine)
+            html += tr("<tr><td>THD</td><td align=right>%1 %</td></tr>"
+                       "<tr><td>Amplitude CV</td><td align=right>%2 %</td></tr>")
+                        .arg(o.value(QStringLiteral("thd")).toDouble() * 100, 0, 'f', 3)
+                        .arg(o.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv")).toDouble() * 100, 0, 'f', 3);
+        else
+            html += tr("<tr><td>Flatness</td><td align=right>%1 dB</td></tr>")
+                        .arg(o.value(QStringLiteral("flatness_db")).toDouble(), 0, 'f', 2);
+    }
     m_figuresText->setText(html + QStringLiteral("</table>"));
 
     const SampleBlock &b = m_samples.at(index);
@@ -461,6 +500,18 @@ void SignalTestPage::showRun(int index)
         m_plot->yAxis2->setLabel(tr("residual (mg)"));
         m_plot->xAxis->setLabel(tr("time in the run (s)"));
         m_plot->yAxis->setLabel(tr("acceleration (g)"));
+        if (const auto b = m_before.find(run.name); b != m_before.end()) {
+            // The envelope the unit read before the vibration, about this run's offset.
+            const double a = b->second.value(QStringLiteral("amplitude")).toDouble() / kG, c = f->fit.offset / kG;
+            for (double level : {c + a, c - a}) {
+                auto *line = m_plot->addGraph();
+                line->setData({t.front(), t.back()}, {level, level});
+                line->setPen(QPen(QColor(0x30, 0x80, 0x30), 1.2, Qt::DashLine));
+                line->setName(tr("before the vibration: ± amplitude"));
+                if (level != c + a)
+                    line->removeFromLegend();
+            }
+        }
         m_plot->rescaleAxes();
         m_plot->yAxis->scaleRange(1.1, m_plot->yAxis->range().center());
         m_plot->xAxis->setRange(0, std::min(t.back(), std::max(2.0, 4 / f->fit.frequencyHz)));
@@ -479,6 +530,19 @@ void SignalTestPage::showRun(int index)
         commanded->setName(tr("commanded"));
         commanded->setData({std::min(run.f1Hz, run.f2Hz), std::max(run.f1Hz, run.f2Hz)}, {run.amplitude / kG, run.amplitude / kG});
         commanded->setPen(QPen(QColor(0xd0, 0x40, 0x20), 1.5, Qt::DashLine));
+        if (const auto b = m_before.find(run.name); b != m_before.end()) {
+            QVector<double> bf, ba;
+            for (const auto &v : b->second.value(QStringLiteral("windows")).toArray()) {
+                bf << v.toObject().value(QStringLiteral("frequency")).toDouble();
+                ba << v.toObject().value(QStringLiteral("amplitude")).toDouble() / kG;
+            }
+            auto *earlier = m_plot->addGraph();
+            earlier->setName(tr("before the vibration"));
+            earlier->setData(bf, ba);
+            earlier->setPen(QPen(QColor(0x30, 0x80, 0x30)));
+            earlier->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, 6));
+            amp += ba;
+        }
         m_plot->yAxis2->setVisible(false);
         m_plot->xAxis->setLabel(tr("frequency (Hz)"));
         m_plot->yAxis->setLabel(tr("amplitude (g)"));

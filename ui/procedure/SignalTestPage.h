@@ -29,7 +29,9 @@ class RunRecorder;
 /// sweep's flatness) with its waveform and fit, or a sweep's amplitude against frequency. With the
 /// virtual device, the virtual unit is shaken as the run commands. Each run's recording is linked to
 /// it (`signal_test` in its source) and remembered in the step's state, so the page resumes after a
-/// restart; a run recorded again replaces it there (the old recording stays in the store).
+/// restart; a run recorded again replaces it there (the old recording stays in the store). In an
+/// *after* step each run stands beside the same run before the vibration: its amplitude and change in
+/// the list, its figures, and its envelope or sweep in the plot.
 class SignalTestPage : public QWidget
 {
     Q_OBJECT
@@ -70,6 +72,7 @@ private:
     void updateActions();
     [[nodiscard]] int nextPending() const;
     [[nodiscard]] QJsonObject runRecordings() const;
+    [[nodiscard]] QString beforeText(int index) const;
 
     LabDatabase *m_database;
     RecordPanel *m_record = nullptr;
@@ -82,6 +85,7 @@ private:
     std::map<int, procedure::SignalRunFigures> m_figures;
     std::map<int, SampleBlock> m_samples; ///< what the plot draws, per run measured
     std::map<int, QString> m_failures;    ///< a run whose recording gave no figures, and why
+    std::map<QString, QJsonObject> m_before; ///< an after step's runs: the same run's figures before the vibration
     int m_recordingRun = -1;
     QString m_lastMessage;
 

@@ -360,4 +360,31 @@ std::optional<double> enob(double fullScaleRange, double residualRms)
     return std::log2(fullScaleRange / (residualRms * std::sqrt(12.0)));
 }
 
+ResidualFigures residualFigures(const std::vector<double> &t, const std::vector<double> &y, const SineFit &fit, const ChirpLaw *law)
+{
+    ResidualFigures r;
+    if (t.empty() || t.size() != y.size())
+        return r;
+    const double twoPi = 2 * std::acos(-1.0);
+    double sum = 0, lo = y.front(), hi = y.front();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        double phase;
+        if (law) {
+            const double tau = t[i] - law->startS;
+            phase = twoPi * (law->f0Hz * tau + 0.5 * law->rateHzPerS * tau * tau);
+        } else {
+            phase = twoPi * fit.frequencyHz * (t[i] - t.front());
+        }
+        const double e = y[i] - (fit.amplitude * std::cos(phase + fit.phaseRad) + fit.offset);
+        sum += e * e;
+        r.peak = std::max(r.peak, std::fabs(e));
+        lo = std::min(lo, y[i]);
+        hi = std::max(hi, y[i]);
+    }
+    const double rms = std::sqrt(sum / double(t.size()));
+    r.thdPlusNoise = fit.amplitude > 0 ? rms / (fit.amplitude / std::sqrt(2.0)) : 0;
+    r.nrmse = hi > lo ? rms / (hi - lo) : 0;
+    return r;
+}
+
 } // namespace imulab::signaltest

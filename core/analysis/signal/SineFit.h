@@ -62,6 +62,18 @@ struct Harmonics
 std::optional<Harmonics> harmonics(const std::vector<double> &t, const std::vector<double> &y, double frequencyHz, int count,
                                    QString *error);
 
+/// What a fit leaves, sample by sample (y − the fitted sine; a chirp's with its `law`): THD+N, all
+/// that is not the fundamental against it, residual rms/(R/√2); the NRMSE, residual rms over the
+/// record's range (max − min); and the peak residual, where clipping or a shock shows first.
+struct ResidualFigures
+{
+    double thdPlusNoise = 0;
+    double nrmse = 0;
+    double peak = 0; ///< the data's unit
+};
+ResidualFigures residualFigures(const std::vector<double> &t, const std::vector<double> &y, const SineFit &fit,
+                                const ChirpLaw *law = nullptr);
+
 /// SINAD = 20·log10((R/√2)/residual rms), dB (infinite for a zero residual).
 double sinadDb(double amplitude, double residualRms);
 /// ENOB = log2(FSR/(residual rms·√12)) for a full-scale range FSR in the data's unit; nullopt for a

@@ -182,6 +182,38 @@ private Q_SLOTS:
         QVERIFY(!enob(0, 1e-3));
     }
 
+    void whatTheFitLeavesIsThdPlusNoiseAndItsPeak()
+    {
+        // A 1 % second harmonic and no noise: THD+N is the harmonic; one clipped sample is the peak.
+        std::vector<double> t, y;
+        for (int i = 0; i < 3000; ++i) {
+            t.push_back(i / 100.0);
+            y.push_back(0.5 * std::cos(2 * kPi * 6 * t.back() + 0.4) + 0.005 * std::cos(2 * kPi * 12 * t.back()) + 9.8);
+        }
+        QString error;
+        auto fit = fit3(t, y, 6, &error);
+        QVERIFY2(fit, qPrintable(error));
+        auto left = residualFigures(t, y, *fit);
+        QVERIFY2(std::abs(left.thdPlusNoise - 0.01) < 1e-6, qPrintable(QString::number(left.thdPlusNoise)));
+        QVERIFY(std::abs(left.peak - 0.005) < 1e-4);
+        QVERIFY(std::abs(left.nrmse - (0.005 / std::sqrt(2.0)) / (y.empty() ? 1 : (*std::max_element(y.begin(), y.end()) -
+                                                                                      *std::min_element(y.begin(), y.end())))) < 1e-5);
+        y[1500] = 10.0; // clipped at the top of the range
+        fit = fit3(t, y, 6, &error);
+        left = residualFigures(t, y, *fit);
+        QVERIFY2(left.peak > 0.1, qPrintable(QString::number(left.peak)));
+        // A chirp's residual is taken with its law: none on a clean sweep.
+        std::vector<double> tc, yc;
+        const ChirpLaw law{5, 0.5, 0};
+        for (int i = 0; i < 1000; ++i) {
+            tc.push_back(i / 100.0);
+            yc.push_back(0.3 * std::cos(2 * kPi * (5 * tc.back() + 0.25 * tc.back() * tc.back()) + 0.1));
+        }
+        const auto chirp = fitChirp(tc, yc, law, &error);
+        QVERIFY2(chirp, qPrintable(error));
+        QVERIFY(residualFigures(tc, yc, *chirp, &law).peak < 1e-9);
+    }
+
     void badInputIsAClearError()
     {
         QString error;
