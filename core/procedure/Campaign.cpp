@@ -424,9 +424,15 @@ std::vector<store::Result> Campaign::results(int position, QString *error) const
 
 std::optional<store::Result> Campaign::currentResult(int position, store::ResultKind kind) const
 {
+    return currentResult(position, kind, [](const store::Result &) { return true; });
+}
+
+std::optional<store::Result> Campaign::currentResult(int position, store::ResultKind kind,
+                                                     const std::function<bool(const store::Result &)> &which) const
+{
     const auto all = results(position);
     for (auto it = all.rbegin(); it != all.rend(); ++it) {
-        if (it->kind != kind)
+        if (it->kind != kind || !which(*it))
             continue;
         const bool superseded = std::any_of(all.begin(), all.end(), [&](const store::Result &r) { return r.supersedes == it->id; });
         if (!superseded)

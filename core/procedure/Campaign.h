@@ -6,6 +6,7 @@
 #include <QDateTime>
 #include <QString>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -98,6 +99,9 @@ public:
     [[nodiscard]] std::vector<store::Result> results(int position, QString *error = nullptr) const;
     /// The step's current (not superseded) result of `kind`, if any.
     [[nodiscard]] std::optional<store::Result> currentResult(int position, store::ResultKind kind) const;
+    /// The same among the results `which` accepts (one of a step's several signal-test runs).
+    [[nodiscard]] std::optional<store::Result> currentResult(int position, store::ResultKind kind,
+                                                             const std::function<bool(const store::Result &)> &which) const;
 
     /// Where the campaign stands, for a list and the campaign page.
     struct Progress

@@ -7,7 +7,6 @@
 
 #include <QCoreApplication>
 
-#include <algorithm>
 
 namespace imulab::procedure {
 
@@ -17,15 +16,9 @@ QString tr(const char *s) { return QCoreApplication::translate("imulab::procedur
 
 std::optional<store::Result> currentSignalTestResult(const Campaign &campaign, int position, const QString &runName)
 {
-    const auto all = campaign.results(position);
-    for (auto it = all.rbegin(); it != all.rend(); ++it) {
-        if (it->kind != store::ResultKind::SignalTest ||
-            it->parameters.value(QStringLiteral("run")).toObject().value(QStringLiteral("name")).toString() != runName)
-            continue;
-        if (std::none_of(all.begin(), all.end(), [&](const store::Result &r) { return r.supersedes == it->id; }))
-            return *it;
-    }
-    return std::nullopt;
+    return campaign.currentResult(position, store::ResultKind::SignalTest, [&](const store::Result &r) {
+        return r.parameters.value(QStringLiteral("run")).toObject().value(QStringLiteral("name")).toString() == runName;
+    });
 }
 
 std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Campaign &campaign, int position,

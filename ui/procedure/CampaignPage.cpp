@@ -260,7 +260,8 @@ void CampaignPage::buildLayout()
                         tr("Mark the running step failed, with a reason"), this);
     m_benchTool = makeButton(tr("Open bench tool"), QStringLiteral("campaignBenchTool"),
                              tr("Do the selected step at the bench with the connected device: the six-position wizard, "
-                                "or the Live tab's recorder, bound to this unit, campaign and step"),
+                                "the signal-test window, the vibration tracker, or the Live tab's recorder, bound to this unit, "
+                                "campaign and step"),
                              this);
     m_done = makeButton(tr("Mark done"), QStringLiteral("campaignMarkDone"),
                         tr("The running step was done at the bench: its recordings (and, for a static recording, its "

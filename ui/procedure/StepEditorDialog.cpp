@@ -80,6 +80,15 @@ QString textOf(const QJsonValue &v, bool duration)
     return v.toString();
 }
 
+/// Whether a run of this kind (sweep or sine) has the column `key`: a sine has no sweep law, a
+/// sweep no single frequency.
+bool runHas(const QString &key, bool sweep)
+{
+    if (sweep)
+        return key != QLatin1String("frequency_hz");
+    return key != QLatin1String("f1_hz") && key != QLatin1String("f2_hz") && key != QLatin1String("rate_hz_per_s");
+}
+
 QComboBox *choice(const QStringList &items, const QString &current, QWidget *parent)
 {
     auto *box = new QComboBox(parent);
@@ -244,9 +253,7 @@ void StepEditorDialog::fillTable(const QJsonArray &rows)
                 m_table->setCellWidget(r, c, box);
                 continue;
             }
-            const bool notHere = (sweep && key == QLatin1String("frequency_hz")) ||
-                                 (!sweep && (key == QLatin1String("f1_hz") || key == QLatin1String("f2_hz") ||
-                                             key == QLatin1String("rate_hz_per_s")));
+            const bool notHere = m_tableKey == QLatin1String("runs") && !runHas(key, sweep);
             auto *item = new QTableWidgetItem(notHere ? QString() : textOf(o.value(key), isDuration(key)));
             if (notHere || (sweep && key == QLatin1String("duration_s"))) {
                 item->setFlags(item->flags() & ~Qt::ItemIsEditable);
@@ -276,9 +283,7 @@ QJsonArray StepEditorDialog::tableRows() const
             const QTableWidgetItem *item = m_table->item(r, c);
             if (!item)
                 continue;
-            if (m_tableKey == QLatin1String("runs") &&
-                ((sweep && key == QLatin1String("frequency_hz")) ||
-                 (!sweep && (key == QLatin1String("f1_hz") || key == QLatin1String("f2_hz") || key == QLatin1String("rate_hz_per_s")))))
+            if (m_tableKey == QLatin1String("runs") && !runHas(key, sweep))
                 continue;
             o.insert(key, key == QLatin1String("name") ? QJsonValue(item->text().trimmed()) : numberOf(item->text(), isDuration(key)));
         }
