@@ -17,6 +17,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 
 namespace imulab::cli {
@@ -32,7 +33,8 @@ QString details()
     return tr("IEEE Std 1057 sine fits of one column (paper §5.3 signal tests): the 3-parameter fit at a known\n"
               "frequency (--model 3), the 4-parameter fit started from --freq or, without it, from the\n"
               "interpolated DFT (--model 4), or the 3-parameter fit with a known linear sweep law (--model\n"
-              "chirp --f0 F0 --rate K --start T: f(t) = F0 + K·(t − T)).\n"
+              "chirp --f0 F0 --rate K --start T: f(t) = F0 + K·(t − T)); with --f1 only the sweep itself is fitted, and\n"
+              "--start auto finds where it began when no trigger says so (JSON start, start_estimated).\n"
               "Convention: y ≈ R·cos(2πf·t + θ) + C, t from the first sample; R, C and residuals in the\n"
               "column's unit, f in Hz, θ in rad.\n"
               "  --window S [--overlap 0..0.9]  fits windows of a whole number of cycles (nearest S s) and\n"
@@ -60,7 +62,11 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("model"), tr("3 (default with --freq), 4 (default without), or chirp."), tr("MODEL")},
         {QStringLiteral("f0"), tr("chirp: the sweep's frequency at --start, Hz."), tr("F0")},
         {QStringLiteral("rate"), tr("chirp: the sweep rate, Hz/s (negative sweeps down)."), tr("K")},
-        {QStringLiteral("start"), tr("chirp: the time of F0 on the record's clock, s (default: its first sample)."), tr("T")},
+        {QStringLiteral("start"), tr("chirp: the time of F0 on the record's clock, s (default: its first sample), or auto: "
+                                     "searched for in the record (needs --f1)."),
+         tr("T")},
+        {QStringLiteral("f1"), tr("chirp: the sweep's last frequency, Hz; only the sweep, from --start for (F1 − F0)/K, is fitted."),
+         tr("F1")},
         {QStringLiteral("window"), tr("Window length in s, rounded to whole cycles."), tr("S")},
         {QStringLiteral("overlap"), tr("Window overlap, 0 to 0.9 (default 0)."), tr("O")},
         {QStringLiteral("harmonics"), tr("Harmonics for THD, 2 to 50 (default 5)."), tr("H")},
@@ -80,6 +86,15 @@ struct Series
     QString source;
     std::vector<double> t, y;
 };
+
+/// Keeps the samples with t in [span.first, span.second].
+void keepSpan(Series &s, std::pair<double, double> span)
+{
+    const auto lo = std::size_t(std::lower_bound(s.t.begin(), s.t.end(), span.first) - s.t.begin());
+    const auto hi = std::size_t(std::upper_bound(s.t.begin(), s.t.end(), span.second) - s.t.begin());
+    s.t = std::vector<double>(s.t.begin() + std::ptrdiff_t(lo), s.t.begin() + std::ptrdiff_t(hi));
+    s.y = std::vector<double>(s.y.begin() + std::ptrdiff_t(lo), s.y.begin() + std::ptrdiff_t(hi));
+}
 
 Series readSeries(const QCommandLineParser &p)
 {
@@ -203,12 +218,35 @@ int run(const QCommandLineParser &p, Messages &messages)
         throw Failure::usage(tr("--model 3 fits at a known frequency: --freq F"));
     Series s = readSeries(p);
     sig::ChirpLaw law;
+    std::optional<std::pair<double, double>> sweepSpan; // with --f1: the sweep's span on the record's clock
+    bool startEstimated = false;
     if (model == sig::Model::Chirp) {
         if (!p.isSet(QStringLiteral("f0")) || !p.isSet(QStringLiteral("rate")))
             throw Failure::usage(tr("--model chirp needs the sweep law: --f0 F0 --rate K [--start T]"));
         law.f0Hz = numberOption(p, QStringLiteral("f0"), 1e-9, 1e9);
         law.rateHzPerS = numberOption(p, QStringLiteral("rate"), -1e9, 1e9);
-        law.startS = p.isSet(QStringLiteral("start")) ? numberOption(p, QStringLiteral("start"), -1e12, 1e12) : s.t.front();
+        const bool automatic = p.value(QStringLiteral("start")) == QLatin1String("auto");
+        if (automatic && !p.isSet(QStringLiteral("f1")))
+            throw Failure::usage(tr("--start auto searches the record for the sweep: give its last frequency, --f1 F1"));
+        law.startS = automatic ? 0 : p.isSet(QStringLiteral("start")) ? numberOption(p, QStringLiteral("start"), -1e12, 1e12) : s.t.front();
+        if (p.isSet(QStringLiteral("f1"))) {
+            const double f1 = numberOption(p, QStringLiteral("f1"), 1e-9, 1e9), duration = (f1 - law.f0Hz) / law.rateHzPerS;
+            if (!(duration > 0))
+                throw Failure::usage(tr("--f1 %1 Hz is not reached from --f0 %2 Hz at --rate %3 Hz/s").arg(f1).arg(law.f0Hz).arg(law.rateHzPerS));
+            QString why;
+            if (automatic) {
+                const auto start = sig::estimateChirpStart(s.t, s.y, law.f0Hz, law.rateHzPerS, duration, &why);
+                if (!start)
+                    throw Failure{tr("%1: the sweep's start: %2").arg(s.source, why)};
+                law.startS = *start;
+            }
+            sweepSpan = {law.startS, law.startS + duration};
+            keepSpan(s, *sweepSpan);
+            if (s.t.size() < 16)
+                throw Failure{tr("%1: only %2 samples between %3 and %4 s, where the sweep is").arg(s.source).arg(s.t.size())
+                                  .arg(sweepSpan->first).arg(sweepSpan->second)};
+        }
+        startEstimated = automatic;
     }
     QString error;
     std::optional<sig::SineFit> fit;
@@ -229,6 +267,10 @@ int run(const QCommandLineParser &p, Messages &messages)
                   {QStringLiteral("residual_rms"), fit->residualRms},
                   {QStringLiteral("sinad_db"), finite(sig::sinadDb(fit->amplitude, fit->residualRms))},
                   {QStringLiteral("iterations"), fit->iterations}};
+    if (model == sig::Model::Chirp) {
+        o.insert(QStringLiteral("start"), law.startS);
+        o.insert(QStringLiteral("start_estimated"), startEstimated);
+    }
     const auto left = sig::residualFigures(s.t, s.y, *fit, model == sig::Model::Chirp ? &law : nullptr);
     o.insert(QStringLiteral("thd_n"), left.thdPlusNoise);
     o.insert(QStringLiteral("nrmse"), left.nrmse);
@@ -276,7 +318,9 @@ int run(const QCommandLineParser &p, Messages &messages)
                                                           {QStringLiteral("offset_std"), st.offsetStd}});
     }
     if (p.isSet(QStringLiteral("reference"))) {
-        const Series ref = readReference(p, s);
+        Series ref = readReference(p, s);
+        if (sweepSpan)
+            keepSpan(ref, *sweepSpan);
         const auto c = sig::compareWithReference(*fit, s.t.front(), model, law, ref.t, ref.y, &error);
         if (!c)
             throw Failure{tr("%1: %2").arg(s.source, error)};
@@ -324,7 +368,7 @@ std::unique_ptr<Command> sinefitCommand()
 {
     return std::make_unique<Command>(
         Command::About{QStringLiteral("sinefit"), tr("IEEE 1057 sine fits (3- and 4-parameter, chirp), windows, THD, SINAD and ENOB"),
-                       tr("(INPUT | --db FILE --recording ID) --column C [--freq F] [--model 3|4|chirp] [--f0 F0 --rate K --start T] "
+                       tr("(INPUT | --db FILE --recording ID) --column C [--freq F] [--model 3|4|chirp] [--f0 F0 --rate K --start T|auto [--f1 F1]] "
                           "[--window S] [--overlap O] [--harmonics H] [--full-scale X] [--reference COLUMN|FILE[:COLUMN] "
                           "[--reference-sensitivity MV_PER_G]] [--format json|csv] [-o FILE]"),
                        {{QStringLiteral("INPUT"), tr("Text table with a time column."), tr("missing INPUT file (or --db FILE --recording ID)"),

@@ -138,27 +138,31 @@ std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const Sam
                 if (const auto other = sig::fit3(t, b.acc[std::size_t(k)], fit->frequencyHz, &why))
                     f.crossAxis[std::size_t(k)] = other->amplitude / std::max(fit->amplitude, 1e-300);
     } else {
-        // Windows of about a second, each fitted from its own DFT estimate: no trigger needed to
-        // know where the sweep started.
-        const double step = kSweepWindowS / 2;
+        // Where the sweep began is estimated (the technician starts the shaker by hand, there is no
+        // trigger); then windows of about a second are fitted with the sweep's law, which has no
+        // bias where a sine fitted at a window's centre frequency reads 1 % low (doc §8).
+        const double sign = run.f2Hz >= run.f1Hz ? 1.0 : -1.0, oneWay = sweepSeconds(run.f1Hz, run.f2Hz, run.rateHzPerS);
+        const auto start = sig::estimateChirpStart(t, y, run.f1Hz, sign * run.rateHzPerS, oneWay, &why);
+        if (!start)
+            return fail(tr("no sweep from %1 to %2 Hz on axis %3: %4").arg(run.f1Hz).arg(run.f2Hz).arg(axis, why));
+        f.sweepStartS = *start;
+        std::vector<sig::ChirpLaw> legs{{run.f1Hz, sign * run.rateHzPerS, *start}};
+        if (run.sweepBack)
+            legs.push_back({run.f2Hz, -sign * run.rateHzPerS, *start + oneWay});
         std::array<double, 3> cross{};
-        int crossCount = 0;
-        for (double from = t.front(); from + kSweepWindowS <= t.back() + 1e-9; from += step) {
-            const auto lo = std::size_t(std::lower_bound(t.begin(), t.end(), from) - t.begin());
-            const auto hi = std::size_t(std::lower_bound(t.begin(), t.end(), from + kSweepWindowS) - t.begin());
-            if (hi - lo < 16)
-                continue;
-            const auto tw = slice(t, lo, hi), yw = slice(y, lo, hi);
-            const auto start = sig::estimateFrequency(tw, yw, &why);
-            const auto fit = start ? sig::fit4(tw, yw, *start, &why) : std::nullopt;
-            if (!fit || fit->frequencyHz < 0.5 * lowest || fit->frequencyHz > 2 * std::max(run.f1Hz, run.f2Hz))
-                continue; // before the sweep began, or after it ended
-            f.windows.push_back({tw.front(), 0.5 * (tw.front() + tw.back()), *fit});
+        for (const auto &law : legs) {
+            const auto lo = std::size_t(std::lower_bound(t.begin(), t.end(), law.startS) - t.begin());
+            const auto hi = std::size_t(std::upper_bound(t.begin(), t.end(), law.startS + oneWay) - t.begin());
+            const auto tl = slice(t, lo, hi), yl = slice(y, lo, hi);
+            const auto w = sig::windowFits(tl, yl, sig::Model::Chirp, run.f1Hz, law, kSweepWindowS, 0.5, &why);
+            const auto whole = sig::fitChirp(tl, yl, law, &why);
+            if (!w || !whole)
+                return fail(tr("the sweep from %1 Hz on axis %2 cannot be fitted: %3").arg(law.f0Hz).arg(axis, why));
+            f.windows.insert(f.windows.end(), w->begin(), w->end());
             for (int k = 0; k < 3; ++k)
                 if (k != run.axis)
-                    if (const auto other = sig::fit3(tw, slice(b.acc[std::size_t(k)], lo, hi), fit->frequencyHz, &why))
-                        cross[std::size_t(k)] += other->amplitude / std::max(fit->amplitude, 1e-300);
-            ++crossCount;
+                    if (const auto other = sig::fitChirp(tl, slice(b.acc[std::size_t(k)], lo, hi), law, &why))
+                        cross[std::size_t(k)] += other->amplitude / std::max(whole->amplitude, 1e-300) / double(legs.size());
         }
         if (f.windows.size() < 3)
             return fail(tr("no sweep between %1 and %2 Hz on axis %3 (%4 windows of 1 s fitted)")
@@ -179,8 +183,7 @@ std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const Sam
         f.fit.frequencyHz = fsum / n;
         f.fit.residualRms = std::sqrt(rsum / n);
         f.flatnessDb = 20 * std::log10(hi / lo);
-        for (int k = 0; k < 3; ++k)
-            f.crossAxis[std::size_t(k)] = cross[std::size_t(k)] / crossCount;
+        f.crossAxis = cross;
     }
     f.amplitudeErrorPercent = (f.fit.amplitude - run.amplitude) / run.amplitude * 100;
     f.sinadDb = sig::sinadDb(f.fit.amplitude, f.fit.residualRms);
@@ -298,6 +301,7 @@ QJsonObject SignalRunFigures::toJson(const SignalRun &run) const
         o.insert(QStringLiteral("peak_residual"), residual.peak);
     } else {
         o.insert(QStringLiteral("f1"), run.f1Hz);
+        o.insert(QStringLiteral("sweep_start"), sweepStartS);
         o.insert(QStringLiteral("f2"), run.f2Hz);
         o.insert(QStringLiteral("rate"), run.rateHzPerS);
         o.insert(QStringLiteral("flatness_db"), flatnessDb);

@@ -50,6 +50,7 @@ struct SignalRunFigures
     std::vector<signaltest::WindowFit> windows;
     std::array<double, 3> crossAxis{}; ///< other axes' amplitude at the run's frequency / the excited one's (0 for itself)
     double flatnessDb = 0;             ///< a sweep's: 20·log10(max/min window amplitude)
+    double sweepStartS = 0;            ///< a sweep's start, estimated (the recording's clock, s)
     /// A sweep's windows: their fitted frequency and amplitude, in time order.
     [[nodiscard]] QJsonObject toJson(const SignalRun &run) const;
 };

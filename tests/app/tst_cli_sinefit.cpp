@@ -1,7 +1,7 @@
 // imulab-cli sinefit, as the real binary: a 30 s, 100 Hz record of a 6.02 Hz sine with 1 %
 // second harmonic and noise, fitted 3-, 4-parameter and in 2 s windows (JSON keys of the issue, the
 // truth recovered, windows of whole cycles, the stability of a steady amplitude and of one that
-// drifts); a sweep fitted with its law; a stored recording; wrong command lines refused.
+// drifts); a sweep fitted with its law, and found in a longer record without a trigger; a stored recording; wrong command lines refused.
 #include "TestSupport.h"
 
 #include <QFile>
@@ -119,6 +119,34 @@ private Q_SLOTS:
         QVERIFY(w.last().toObject().value(QStringLiteral("frequency")).toDouble() > w.first().toObject().value(QStringLiteral("frequency")).toDouble() + 3);
         for (const auto &x : w)
             QVERIFY(std::abs(x.toObject().value(QStringLiteral("amplitude")).toDouble() - 0.3) < 1e-9);
+    }
+
+    void aSweepStartedByHandIsFoundInTheRecord()
+    {
+        // The shaker starts 4.2 s into a 20 s record and stops after its 10 s; nothing marks it.
+        const QString path = write(QStringLiteral("late-sweep.csv"), [](double t) {
+            const double tau = t - 4.2;
+            return tau >= 0 && tau <= 10 ? 0.3 * std::cos(2 * kPi * (5 * tau + 0.25 * tau * tau)) : 0.0;
+        }, 20);
+        Run r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5",
+                                      "--start", "auto", "--f1", "10", "--window", "1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QJsonObject o = json(r);
+        QVERIFY2(std::abs(o.value(QStringLiteral("start")).toDouble() - 104.2) < 1e-4, qPrintable(r.out.left(400)));
+        QCOMPARE(o.value(QStringLiteral("start_estimated")).toBool(), true);
+        QVERIFY(std::abs(o.value(QStringLiteral("amplitude")).toDouble() - 0.3) < 1e-4);
+        QVERIFY(o.value(QStringLiteral("samples")).toInt() <= 1001);
+        for (const auto &x : o.value(QStringLiteral("windows")).toArray())
+            QVERIFY(std::abs(x.toObject().value(QStringLiteral("amplitude")).toDouble() - 0.3) < 1e-3);
+        // Taken from the first sample, as without --start, the same record reads nothing like 0.3.
+        r = imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(std::abs(json(r).value(QStringLiteral("amplitude")).toDouble() - 0.3) > 0.1);
+        QCOMPARE(json(r).value(QStringLiteral("start_estimated")).toBool(true), false);
+        // auto needs the sweep's end; an end the law never reaches is refused.
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5", "--start", "auto"}).code, 2);
+        QCOMPARE(imulab::test::runCli({"sinefit", path, "--column", "acc_y", "--model", "chirp", "--f0", "5", "--rate", "0.5", "--start", "auto",
+                                       "--f1", "4"}).code, 2);
     }
 
     void aStoredRecordingIsFitted()

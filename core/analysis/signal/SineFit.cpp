@@ -303,6 +303,86 @@ std::optional<SineFit> fitChirp(const std::vector<double> &t, const std::vector<
     return fitPhase(phase, y, law.frequencyAt(0.5 * (t.front() + t.back())), error);
 }
 
+std::optional<double> estimateChirpStart(const std::vector<double> &t, const std::vector<double> &y, double f0Hz,
+                                         double rateHzPerS, double durationS, QString *error)
+{
+    if (const QString why = checkInput(t, y, 16); !why.isEmpty())
+        return failWith<double>(error, why);
+    if (!(durationS > 0) || !(rateHzPerS != 0) || !(f0Hz > 0))
+        return failWith<double>(error, tr("a sweep needs a start frequency, a rate and a duration"));
+    // The sweep may stick out of the record by a tenth of its length at either end.
+    const double first = t.front() - 0.1 * durationS, last = t.back() - 0.9 * durationS;
+    if (last < first)
+        return failWith<double>(error, tr("a record of %1 s cannot hold a sweep of %2 s").arg(t.back() - t.front()).arg(durationS));
+    const auto span = [&](double start) {
+        const auto lo = std::size_t(std::lower_bound(t.begin(), t.end(), start) - t.begin());
+        const auto hi = std::size_t(std::upper_bound(t.begin(), t.end(), start + durationS) - t.begin());
+        return std::pair{lo, hi};
+    };
+    const auto phaseAt = [&](double time, double start) {
+        const double tau = time - start;
+        return kTwoPi * (f0Hz * tau + 0.5 * rateHzPerS * tau * tau);
+    };
+    // Coarse: the projection on the law over the candidate's span, mean removed.
+    const auto projectionAt = [&](double start) {
+        const auto [lo, hi] = span(start);
+        if (hi < lo + 16)
+            return 0.0;
+        double mean = 0;
+        for (std::size_t i = lo; i < hi; ++i)
+            mean += y[i];
+        mean /= double(hi - lo);
+        double c = 0, s = 0;
+        for (std::size_t i = lo; i < hi; ++i) {
+            const double ph = phaseAt(t[i], start);
+            c += (y[i] - mean) * std::cos(ph);
+            s += (y[i] - mean) * std::sin(ph);
+        }
+        return 2 * std::hypot(c, s) / double(hi - lo);
+    };
+    const double step = 0.25 / (std::fabs(rateHzPerS) * durationS);
+    double best = first, bestScore = -1;
+    for (double start = first; start <= last + 1e-12; start += step)
+        if (const double score = projectionAt(start); score > bestScore) {
+            bestScore = score;
+            best = start;
+        }
+    // Fine: the chirp fit's residual on a fixed set of samples, which is smooth in the start: the
+    // candidate's span less the search radius at each end, so that every sample is inside the sweep
+    // (one outside would pull the fit); twice, the second time on the refined span.
+    double radius = step;
+    std::optional<SineFit> fit;
+    for (int pass = 0; pass < 2; ++pass, radius = step / 4) {
+        const auto lo = std::size_t(std::lower_bound(t.begin(), t.end(), best + radius) - t.begin());
+        const auto hi = std::size_t(std::upper_bound(t.begin(), t.end(), best + durationS - radius) - t.begin());
+        if (hi < lo + 16)
+            return failWith<double>(error, tr("too few samples in the sweep's span"));
+        const std::vector<double> ts(t.begin() + std::ptrdiff_t(lo), t.begin() + std::ptrdiff_t(hi));
+        const std::vector<double> ys(y.begin() + std::ptrdiff_t(lo), y.begin() + std::ptrdiff_t(hi));
+        const auto fitness = [&](double start) { // least squares: the start that leaves the least
+            const auto f = fitChirp(ts, ys, ChirpLaw{f0Hz, rateHzPerS, start}, nullptr);
+            return f ? -f->residualRms : -1e300;
+        };
+        constexpr double kGolden = 0.6180339887498949;
+        double a = best - radius, b = best + radius;
+        double c = b - kGolden * (b - a), d = a + kGolden * (b - a), fc = fitness(c), fd = fitness(d);
+        while (b - a > 1e-9 * std::max(1.0, std::fabs(best))) {
+            if (fc > fd) {
+                b = d, d = c, fd = fc;
+                c = b - kGolden * (b - a), fc = fitness(c);
+            } else {
+                a = c, c = d, fc = fd;
+                d = a + kGolden * (b - a), fd = fitness(d);
+            }
+        }
+        best = 0.5 * (a + b);
+        fit = fitChirp(ts, ys, ChirpLaw{f0Hz, rateHzPerS, best}, nullptr);
+    }
+    if (!fit || fit->amplitude / std::sqrt(2.0) < fit->residualRms)
+        return failWith<double>(error, tr("no sweep from %1 Hz at %2 Hz/s stands above the noise").arg(f0Hz).arg(rateHzPerS));
+    return best;
+}
+
 std::optional<Harmonics> harmonics(const std::vector<double> &t, const std::vector<double> &y, double frequencyHz, int count,
                                    QString *error)
 {

@@ -51,6 +51,14 @@ struct ChirpLaw
 /// τ = t − start. Its θ is relative to φ; `frequencyHz` is the law's at the record's middle.
 std::optional<SineFit> fitChirp(const std::vector<double> &t, const std::vector<double> &y, const ChirpLaw &law, QString *error);
 
+/// Where a sweep of known f0 and signed rate began when no trigger says so: the start S (on the
+/// record's clock) whose law, fitted over the sweep's own span [S, S + duration], explains the most
+/// amplitude. A scan in steps of a quarter of the main lobe's half-width 1/(|rate|·duration), then a
+/// golden-section search for the chirp fit's least residual. Nullopt with why when the record cannot
+/// hold the whole sweep (a tenth of it may fall outside) or no sweep shows above the noise.
+std::optional<double> estimateChirpStart(const std::vector<double> &t, const std::vector<double> &y, double f0Hz,
+                                         double rateHzPerS, double durationS, QString *error);
+
 /// The multi-harmonic least-squares fit at a known fundamental: R_k for k = 1…H, and THD =
 /// √(Σ_{k≥2} R_k²)/R_1 (least squares, not an FFT: no leakage on a non-integer number of cycles).
 struct Harmonics

@@ -1,6 +1,7 @@
 // A signal-test run (paper §5.3) read by the virtual unit and measured: the commanded motion seen
 // through the unit's 5 Hz front end, the amplitude error the model predicts, the cross-axis ratio
-// its cross-coupling gives, a sweep's flatness from the response at its ends, a damaged unit's
+// its cross-coupling gives, a sweep found without a trigger and read window by window through the
+// response, its flatness from the response at its ends, a damaged unit's
 // harmonics and modulation, and no figures for a unit that saw no motion.
 #include "procedure/CampaignTemplate.h"
 #include "procedure/SignalRun.h"
@@ -96,13 +97,30 @@ private Q_SLOTS:
                                               {"f1_hz", 5.0}, {"f2_hz", 10.0}, {"rate_hz_per_s", 0.5}, {"duration_s", 10.0}},
                                              &error);
         QVERIFY2(run, qPrintable(error));
-        const auto f = procedure::analyseSignalRun(*run, record(m_paper, *run), &error);
+        // The shaker starts 2.5 s into the recording and nothing says so: the start is estimated.
+        sim::VirtualImu shaken(m_paper, sim::Environment::torino(), 7);
+        shaken.setPose(sim::Pose{});
+        const double started = shaken.time() + 2.5;
+        shaken.setVibration({run->motion(started)});
+        SampleBlock b;
+        shaken.generate(std::size_t(std::llround((run->durationS + 4) * m_paper.sampleRate)), b);
+        const auto f = procedure::analyseSignalRun(*run, b, &error);
         QVERIFY2(f, qPrintable(error));
+        // The unit reads the sweep late by its front end's group delay (the lag's slope mid-band).
+        const double groupDelay = (shaken.motionResponse(7.6).second - shaken.motionResponse(7.4).second) / (2 * units::kPi * 0.2);
+        QVERIFY2(std::fabs(f->sweepStartS - started - groupDelay) < 0.005,
+                 qPrintable(QStringLiteral("%1 s late, group delay %2 s").arg(f->sweepStartS - started).arg(groupDelay)));
         QVERIFY(f->windows.size() >= 15);
         for (std::size_t i = 1; i < f->windows.size(); ++i)
             QVERIFY(f->windows[i].fit.frequencyHz > f->windows[i - 1].fit.frequencyHz);
         sim::VirtualImu imu(m_paper, sim::Environment::torino(), 1);
         // The windows span about 5.25 … 9.75 Hz (their centres).
+        // Each window reads the motion through the front end, without the centre-frequency fit's bias.
+        for (const auto &w : f->windows) {
+            const double expected = run->amplitude * imu.motionResponse(w.fit.frequencyHz).first;
+            QVERIFY2(std::fabs(w.fit.amplitude / expected - 1) < 0.01,
+                     qPrintable(QStringLiteral("%1 Hz: %2 vs %3").arg(w.fit.frequencyHz).arg(w.fit.amplitude).arg(expected)));
+        }
         const double first = f->windows.front().fit.frequencyHz, last = f->windows.back().fit.frequencyHz;
         const double expected = 20 * std::log10(imu.motionResponse(first).first / imu.motionResponse(last).first);
         QVERIFY2(std::fabs(f->flatnessDb - expected) < 0.3, qPrintable(QStringLiteral("%1 vs %2 dB").arg(f->flatnessDb).arg(expected)));

@@ -2,7 +2,7 @@
 // noise on an uneven time base with a gap, the 3- and 4-parameter fits recover the truth with an rms
 // error within twice the Cramér–Rao bound over 200 trials; the 4-parameter fit converges from the
 // DFT estimate alone; the chirp fit is exact on clean data and unbiased where a fit at the centre
-// frequency is not; THD of a known harmonic; bad input is a clear error, not a number.
+// frequency is not; the sweep's start is found without a trigger; THD of a known harmonic; bad input is a clear error, not a number.
 #include "analysis/signal/SineFit.h"
 #include "analysis/signal/Windows.h"
 
@@ -139,6 +139,51 @@ private Q_SLOTS:
         const auto centre = fit3(wt, wy, chirp->frequencyHz, &error);
         QVERIFY(centre);
         QVERIFY2(std::abs(centre->amplitude / 0.6 - 1) > 1e-3, qPrintable(QString::number(centre->amplitude, 'g', 10)));
+    }
+
+    void theSweepStartIsFoundWithoutATrigger()
+    {
+        // The record runs before and after the sweep (a shaker started by hand); up and down,
+        // clean and noisy, the estimated start finds where the law fits.
+        for (const double rate : {0.5, -0.5}) {
+            const double f0 = rate > 0 ? 5.0 : 10.0, start = 3.37, duration = 10.0;
+            for (const double sigma : {0.0, 0.02}) {
+                std::mt19937_64 rng(7);
+                std::normal_distribution<double> noise(0.0, 1.0);
+                std::vector<double> t, y;
+                for (int i = 0; i < 1800; ++i) {
+                    const double ti = 20.0 + i / 100.0, tau = ti - 20.0 - start;
+                    t.push_back(ti);
+                    const double motion = tau >= 0 && tau <= duration ? 0.3 * std::cos(2 * kPi * (f0 * tau + 0.5 * rate * tau * tau)) : 0.0;
+                    y.push_back(motion + 0.01 + sigma * noise(rng));
+                }
+                QString error;
+                const auto found = estimateChirpStart(t, y, f0, rate, duration, &error);
+                QVERIFY2(found, qPrintable(error));
+                const double tolerance = sigma == 0 ? 1e-6 : 2e-3;
+                QVERIFY2(std::abs(*found - (20.0 + start)) < tolerance, qPrintable(QString::number(*found - 20.0 - start, 'g', 6)));
+                // Without its start the chirp fit would be wrong; with the estimate it reads the amplitude.
+                std::vector<double> wt, wy;
+                for (std::size_t i = 0; i < t.size(); ++i)
+                    if (t[i] >= *found + 2 && t[i] < *found + 3)
+                        wt.push_back(t[i]), wy.push_back(y[i]);
+                const auto fit = fitChirp(wt, wy, ChirpLaw{f0, rate, *found}, &error);
+                QVERIFY(fit);
+                QVERIFY2(std::abs(fit->amplitude / 0.3 - 1) < (sigma == 0 ? 1e-6 : 0.02), qPrintable(QString::number(fit->amplitude)));
+            }
+        }
+        // Noise alone, and a record shorter than the sweep, are errors.
+        std::mt19937_64 rng(3);
+        std::normal_distribution<double> noise(0.0, 0.1);
+        std::vector<double> t, y;
+        for (int i = 0; i < 1500; ++i)
+            t.push_back(i / 100.0), y.push_back(noise(rng));
+        QString error;
+        QVERIFY(!estimateChirpStart(t, y, 5.0, 0.5, 10.0, &error));
+        QVERIFY2(error.contains(QLatin1String("noise")), qPrintable(error));
+        QVERIFY(!estimateChirpStart(std::vector<double>(t.begin(), t.begin() + 500), std::vector<double>(y.begin(), y.begin() + 500), 5.0, 0.5,
+                                    10.0, &error));
+        QVERIFY2(error.contains(QLatin1String("cannot hold")), qPrintable(error));
     }
 
     void windowsOfASteadySineShareItsPhase()
