@@ -4,6 +4,7 @@
 #include "cli/StoreCli.h"
 
 #include "io/CsvSampleWriter.h"
+#include "io/WavFile.h"
 #include "platform/OutputFile.h"
 #include "store/RecordingRepository.h"
 #include "store/RecordingWriter.h"
@@ -117,30 +118,45 @@ void writeReference(const QString &path, const std::vector<sim::SineMotion> &mot
 {
     if (motion.empty())
         throw Failure::usage(tr("--reference needs a motion to read: --excite AXIS:sine:A:F or AXIS:chirp:…"));
-    constexpr double kRate = 1000;
+    constexpr double kRate = 1000, kWavFullScaleV = 10; // a DAQ's ±10 V input
     std::mt19937_64 gen(seed ^ 0x5eedULL);
     std::normal_distribution<double> noise(0, 0.5e-3 * mvPerG); // 0.5 mg
     const int axis = motion.front().axis;
+    const bool wav = path.endsWith(QLatin1String(".wav"), Qt::CaseInsensitive);
     QByteArray csv = "t,ref_mv\n";
+    io::WavRecord record{kRate, 32, true, {{}}};
     const auto n = static_cast<std::size_t>(std::llround(seconds * kRate));
-    csv.reserve(qsizetype(n * 24));
+    if (wav)
+        record.channels.front().reserve(n);
+    else
+        csv.reserve(qsizetype(n * 24));
     for (std::size_t i = 0; i < n; ++i) {
         const double t = double(i) / kRate;
         double a = 0;
         for (const auto &m : motion)
             if (m.axis == axis)
                 a += m.amplitude * std::sin(m.phaseAt(t));
-        csv += text::shortest(t).toLatin1() + ',' + QByteArray::number(a / units::kStandardGravity * mvPerG + noise(gen), 'f', 4) + '\n';
+        const double mv = a / units::kStandardGravity * mvPerG + noise(gen);
+        if (wav)
+            record.channels.front().push_back(mv / (kWavFullScaleV * 1000));
+        else
+            csv += text::shortest(t).toLatin1() + ',' + QByteArray::number(mv, 'f', 4) + '\n';
     }
-    storecli::writeOutput(path, csv);
-    messages.say(tr("the reference accelerometer (axis %1, %2 mV/g, 1 kHz): %3").arg(QLatin1Char("xyz"[axis])).arg(mvPerG).arg(path));
+    storecli::writeOutput(path, wav ? io::encodeWavFloat(record) : csv);
+    messages.say(wav ? tr("the reference accelerometer (axis %1, %2 mV/g, 1 kHz, WAV: %4 V full scale): %3")
+                           .arg(QLatin1Char("xyz"[axis]))
+                           .arg(mvPerG)
+                           .arg(path)
+                           .arg(kWavFullScaleV)
+                     : tr("the reference accelerometer (axis %1, %2 mV/g, 1 kHz): %3").arg(QLatin1Char("xyz"[axis])).arg(mvPerG).arg(path));
 }
 
 void addOptions(QCommandLineParser &p)
 {
     addSimOptions(p, QStringLiteral("60s"));
     p.addOption({QStringLiteral("reference"),
-                 tr("Also write the reference accelerometer beside the unit (along the first --excite axis) to FILE: t, ref_mv at 1 kHz."),
+                 tr("Also write the reference accelerometer beside the unit (along the first --excite axis) to FILE: t, ref_mv at 1 kHz; "
+                    "FILE.wav: 32-bit float, ±1 = ±10 V, from the unit's first sample."),
                  tr("FILE")});
     p.addOption({QStringLiteral("reference-sensitivity"), tr("The reference's sensitivity, mV/g (default 100)."), tr("MV_PER_G")});
     p.addOption(outputOption());

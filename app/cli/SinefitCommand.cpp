@@ -6,6 +6,7 @@
 #include "analysis/signal/Reference.h"
 #include "analysis/signal/SineFit.h"
 #include "analysis/signal/Windows.h"
+#include "io/WavFile.h"
 #include "model/SampleBlock.h"
 #include "text/Numbers.h"
 #include "text/TextTable.h"
@@ -48,6 +49,8 @@ QString details()
               "      time column t (any rate, its own start): reference {amplitude, amplitude_error (IMU/ref - 1),\n"
               "      phase_diff (rad, IMU - ref), delay_s (IMU after ref)}; with a chirp also transfer\n"
               "      [{f, gain, phase, coherence}]: H1 = Gxy/Gxx on 2.56 s segments over the sweep.\n"
+              "      A DAQ's FILE.wav[:CHANNEL] (PCM or float) needs --reference-full-scale V and\n"
+              "      --reference-sensitivity MV_PER_G; it starts at --reference-start T (default: with the input).\n"
               "A text table needs a time column (t, t_s, time or --time NAME) in s; a stored recording\n"
               "(--db FILE --recording ID) names its channel (acc_x … gyro_z).\n\n"
               "Example: imulab-cli sinefit run.csv --column acc_y --freq 6 --model 4 --window 2 --format json");
@@ -73,6 +76,11 @@ void addOptions(QCommandLineParser &p)
         {QStringLiteral("full-scale"), tr("Full-scale range for ENOB, in the column's unit."), tr("X")},
         {QStringLiteral("reference"), tr("The reference accelerometer: a COLUMN of the input, or FILE[:COLUMN] on its own clock."),
          tr("REF")},
+        {QStringLiteral("reference-full-scale"), tr("A WAV reference: the volts of a full-scale sample (needed: WAV does not say)."),
+         tr("V")},
+        {QStringLiteral("reference-start"), tr("A WAV reference: the time of its first sample on the input's clock, s (default: the "
+                                               "input's first sample)."),
+         tr("T")},
         {QStringLiteral("reference-sensitivity"), tr("The reference's values are mV at this many mV/g (default: the column's unit)."),
          tr("MV_PER_G")},
         {QStringLiteral("format"), tr("json (default) or csv (the windows)."), tr("FORMAT"), QStringLiteral("json")},
@@ -145,6 +153,46 @@ Series readSeries(const QCommandLineParser &p)
 
 /// The reference accelerometer's record, in the IMU column's unit (m/s²): a column of the input
 /// (its time base), or a CSV file of its own; mV at --reference-sensitivity mV/g when given.
+/// A DAQ's WAV file: channel CHANNEL (1-based, default 1) in full-scale fractions, × the volts of
+/// full scale, ÷ the sensitivity, on the IMU's clock from --reference-start (default: the IMU
+/// record's first sample, a DAQ started with it). Neither scale has a default: a WAV file holds
+/// neither, and a guess would be a silent wrong number.
+Series readWavReference(const QCommandLineParser &p, const QString &path, const QString &channelText, const Series &imu)
+{
+    if (!p.isSet(QStringLiteral("reference-full-scale")) || !p.isSet(QStringLiteral("reference-sensitivity")))
+        throw Failure::usage(tr("--reference %1: a WAV file holds fractions of full scale; give --reference-full-scale V "
+                                "(volts at full scale) and --reference-sensitivity MV_PER_G")
+                                 .arg(path));
+    QString error;
+    const auto wav = io::readWav(path, &error);
+    if (!wav)
+        throw Failure{error};
+    bool ok = channelText.isEmpty();
+    const int channel = ok ? 1 : channelText.toInt(&ok);
+    if (!ok || channel < 1 || channel > int(wav->channels.size()))
+        throw Failure::usage(tr("--reference %1: channel '%2' is not one of 1 … %3").arg(path, channelText).arg(wav->channels.size()));
+    const double fullScaleV = numberOption(p, QStringLiteral("reference-full-scale"), 1e-9, 1e6);
+    const double mvPerG = numberOption(p, QStringLiteral("reference-sensitivity"), 1e-9, 1e9);
+    const double t0 = p.isSet(QStringLiteral("reference-start")) ? numberOption(p, QStringLiteral("reference-start"), -1e12, 1e12)
+                                                                 : imu.t.front();
+    Series r;
+    r.source = tr("%1, channel %2 (%3 Hz, %4-bit %5)")
+                   .arg(path)
+                   .arg(channel)
+                   .arg(wav->sampleRate)
+                   .arg(wav->bitsPerSample)
+                   .arg(wav->floatingPoint ? tr("float") : tr("PCM"));
+    const auto &values = wav->channels[std::size_t(channel - 1)];
+    r.t.resize(values.size());
+    r.y.resize(values.size());
+    const double toSi = fullScaleV * 1000 / mvPerG * units::kStandardGravity;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        r.t[i] = t0 + double(i) / wav->sampleRate;
+        r.y[i] = values[i] * toSi;
+    }
+    return r;
+}
+
 Series readReference(const QCommandLineParser &p, const Series &imu)
 {
     const QString spec = p.value(QStringLiteral("reference"));
@@ -176,6 +224,8 @@ Series readReference(const QCommandLineParser &p, const Series &imu)
         const QString path = named ? spec.left(colon) : spec;
         if (!QFileInfo(path).isFile())
             throw Failure::usage(tr("--reference: '%1' is neither a column of %2 nor a file").arg(path, imu.source));
+        if (path.endsWith(QLatin1String(".wav"), Qt::CaseInsensitive))
+            return readWavReference(p, path, named ? spec.mid(colon + 1) : QString(), imu);
         fromTable(path, named ? spec.mid(colon + 1) : QString(), false);
     }
     for (std::size_t i = 1; i < r.t.size(); ++i)
@@ -370,7 +420,7 @@ std::unique_ptr<Command> sinefitCommand()
         Command::About{QStringLiteral("sinefit"), tr("IEEE 1057 sine fits (3- and 4-parameter, chirp), windows, THD, SINAD and ENOB"),
                        tr("(INPUT | --db FILE --recording ID) --column C [--freq F] [--model 3|4|chirp] [--f0 F0 --rate K --start T|auto [--f1 F1]] "
                           "[--window S] [--overlap O] [--harmonics H] [--full-scale X] [--reference COLUMN|FILE[:COLUMN] "
-                          "[--reference-sensitivity MV_PER_G]] [--format json|csv] [-o FILE]"),
+                          "[--reference-sensitivity MV_PER_G] [--reference-full-scale V] [--reference-start T]] [--format json|csv] [-o FILE]"),
                        {{QStringLiteral("INPUT"), tr("Text table with a time column."), tr("missing INPUT file (or --db FILE --recording ID)"),
                          QStringLiteral("recording")}}},
         Command::Parts{details, addOptions, run});

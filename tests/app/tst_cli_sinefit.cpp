@@ -1,7 +1,7 @@
 // imulab-cli sinefit, as the real binary: a 30 s, 100 Hz record of a 6.02 Hz sine with 1 %
 // second harmonic and noise, fitted 3-, 4-parameter and in 2 s windows (JSON keys of the issue, the
 // truth recovered, windows of whole cycles, the stability of a steady amplitude and of one that
-// drifts); a sweep fitted with its law, and found in a longer record without a trigger; a stored recording; wrong command lines refused.
+// drifts); a DAQ's WAV reference; a sweep fitted with its law, and found in a longer record without a trigger; a stored recording; wrong command lines refused.
 #include "TestSupport.h"
 
 #include <QFile>
@@ -238,6 +238,40 @@ private Q_SLOTS:
         QCOMPARE(none.code, 1); // as for a --column the file lacks
         QVERIFY2(none.err.contains(QStringLiteral("no numeric reference column 'nothing'")), qPrintable(none.err));
         QCOMPARE(imulab::test::runCli({"simulate", "--duration", "1s", "--reference", ref}).code, 2); // nothing shakes it
+    }
+
+    void aDaqsWavFileIsAReference()
+    {
+        // The same virtual run with its reference as CSV and as the WAV a DAQ writes (float, ±10 V):
+        // the same comparison; a WAV without its scales is refused rather than guessed.
+        const QString run = m_dir.filePath(QStringLiteral("wav-run.csv")), csv = m_dir.filePath(QStringLiteral("wav-ref.csv")),
+                      wav = m_dir.filePath(QStringLiteral("wav-ref.wav"));
+        for (const QString &ref : {csv, wav}) {
+            const Run r = imulab::test::runCli({"simulate", "--duration", "20s", "--seed", "5", "--excite", "x:sine:0.6g:8Hz", "--reference", ref,
+                                                "-o", run});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+        }
+        const QStringList fit{"sinefit", run, "--column", "acc_x", "--freq", "8", "--model", "4", "--reference-sensitivity", "100"};
+        Run r = imulab::test::runCli(fit + QStringList{"--reference", csv});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject fromCsv = json(r).value(QStringLiteral("reference")).toObject();
+        r = imulab::test::runCli(fit + QStringList{"--reference", wav + ":1", "--reference-full-scale", "10"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject fromWav = json(r).value(QStringLiteral("reference")).toObject();
+        QVERIFY2(fromWav.value(QStringLiteral("source")).toString().contains(QLatin1String("32-bit float")), qPrintable(r.out));
+        for (const char *key : {"amplitude", "amplitude_error", "phase_diff", "delay_s"}) {
+            const double a = fromCsv.value(QLatin1String(key)).toDouble(), b = fromWav.value(QLatin1String(key)).toDouble();
+            QVERIFY2(std::abs(a - b) <= 1e-4 * std::max(1.0, std::abs(a)), qPrintable(QStringLiteral("%1: %2 vs %3").arg(key).arg(a).arg(b)));
+        }
+        QVERIFY(std::abs(fromWav.value(QStringLiteral("amplitude")).toDouble() - 0.6 * 9.80665) < 5e-3);
+        // Started a second late on the unit's clock, the reference leads by that much less.
+        r = imulab::test::runCli(fit + QStringList{"--reference", wav, "--reference-full-scale", "10", "--reference-start", "0.01"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(std::abs(json(r).value(QStringLiteral("reference")).toObject().value(QStringLiteral("delay_s")).toDouble() -
+                          (fromCsv.value(QStringLiteral("delay_s")).toDouble() - 0.01)) < 1e-4,
+                 qPrintable(r.out));
+        QCOMPARE(imulab::test::runCli(fit + QStringList{"--reference", wav}).code, 2);
+        QCOMPARE(imulab::test::runCli(fit + QStringList{"--reference", wav + ":2", "--reference-full-scale", "10"}).code, 2);
     }
 
     void wrongCommandLinesAreRefused()

@@ -1,4 +1,5 @@
 imulab_add_test(tst_csvsamplewriter tst_csvsamplewriter.cpp)
+imulab_add_test(tst_wavfile tst_wavfile.cpp)
 # Live acquisition: protocol decoders, sources, the pty end-to-end tests, the convert/emulate commands.
 imulab_add_test(tst_mavlinkdecoder tst_mavlinkdecoder.cpp REFDATA)
 imulab_add_test(tst_vectornavdecoder tst_vectornavdecoder.cpp REFDATA)
