@@ -11,6 +11,7 @@
 #include "store/UnitRepository.h"
 #include "sim/ModelOverrides.h"
 #include "sim/PoseSequence.h"
+#include "sim/ReferenceAccelerometer.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
 #include "text/Numbers.h"
@@ -111,36 +112,30 @@ QString details()
               "         imulab-cli simulate --unit AIS-0042 --db lab.sqlite --duration 12h --seed 7");
 }
 
-/// The reference accelerometer beside the virtual unit on the shaker (its own 1 kHz clock, no
-/// front end, no gravity: a piezoelectric one), as mV at `mvPerG`, with 0.5 mg rms of noise.
+/// The reference accelerometer beside the virtual unit on the shaker (sim::readReference: 1 kHz,
+/// 0.5 mg of noise) along the first motion's axis, as mV at `mvPerG`: a CSV, or the float WAV a DAQ
+/// writes (±1 = ±10 V).
 void writeReference(const QString &path, const std::vector<sim::SineMotion> &motion, double seconds, double mvPerG,
                     std::uint64_t seed, Messages &messages)
 {
     if (motion.empty())
         throw Failure::usage(tr("--reference needs a motion to read: --excite AXIS:sine:A:F or AXIS:chirp:…"));
-    constexpr double kRate = 1000, kWavFullScaleV = 10; // a DAQ's ±10 V input
-    std::mt19937_64 gen(seed ^ 0x5eedULL);
-    std::normal_distribution<double> noise(0, 0.5e-3 * mvPerG); // 0.5 mg
+    constexpr double kWavFullScaleV = 10; // a DAQ's ±10 V input
     const int axis = motion.front().axis;
+    const TimeSeries ref = sim::readReference(motion, axis, 0, seconds, seed);
     const bool wav = path.endsWith(QLatin1String(".wav"), Qt::CaseInsensitive);
     QByteArray csv = "t,ref_mv\n";
-    io::WavRecord record{kRate, 32, true, {{}}};
-    const auto n = static_cast<std::size_t>(std::llround(seconds * kRate));
+    io::WavRecord record{1000, 32, true, {{}}};
     if (wav)
-        record.channels.front().reserve(n);
+        record.channels.front().reserve(ref.t.size());
     else
-        csv.reserve(qsizetype(n * 24));
-    for (std::size_t i = 0; i < n; ++i) {
-        const double t = double(i) / kRate;
-        double a = 0;
-        for (const auto &m : motion)
-            if (m.axis == axis)
-                a += m.amplitude * std::sin(m.phaseAt(t));
-        const double mv = a / units::kStandardGravity * mvPerG + noise(gen);
+        csv.reserve(qsizetype(ref.t.size() * 24));
+    for (std::size_t i = 0; i < ref.t.size(); ++i) {
+        const double mv = ref.y[i] / units::kStandardGravity * mvPerG;
         if (wav)
             record.channels.front().push_back(mv / (kWavFullScaleV * 1000));
         else
-            csv += text::shortest(t).toLatin1() + ',' + QByteArray::number(mv, 'f', 4) + '\n';
+            csv += text::shortest(ref.t[i]).toLatin1() + ',' + QByteArray::number(mv, 'f', 4) + '\n';
     }
     storecli::writeOutput(path, wav ? io::encodeWavFloat(record) : csv);
     messages.say(wav ? tr("the reference accelerometer (axis %1, %2 mV/g, 1 kHz, WAV: %4 V full scale): %3")

@@ -1,2 +1,2 @@
-# Value types every layer shares: SampleBlock and its channels.
+# Value types every layer shares: SampleBlock and its channels, TimeSeries.
 imulab_module(model)

@@ -1,5 +1,6 @@
 #include "procedure/SignalRun.h"
 
+#include "analysis/signal/Reference.h"
 #include "procedure/StepParameters.h"
 #include "units/Duration.h"
 #include "units/Units.h"
@@ -103,7 +104,47 @@ sim::SineMotion SignalRun::motion(double t0) const
     return m;
 }
 
-std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const SampleBlock &b, QString *error)
+namespace {
+
+std::optional<ReferenceFigures> sineAgainstReference(const SignalRunFigures &f, double t0, const TimeSeries &ref, QString *error)
+{
+    const auto c = signaltest::compareWithReference(f.fit, t0, signaltest::Model::FourParameter, {}, ref.t, ref.y, error);
+    if (!c)
+        return std::nullopt;
+    return ReferenceFigures{c->reference.amplitude, c->amplitudeError * 100, c->phaseDiffRad, c->delayS};
+}
+
+/// The reference's own sweep (its start found as the unit's), window by window with the same law:
+/// the amplitudes compared on average, the lag as the difference of the two starts.
+std::optional<ReferenceFigures> sweepAgainstReference(const SignalRun &run, const SignalRunFigures &f, const TimeSeries &ref,
+                                                      QString *error)
+{
+    namespace sig = signaltest;
+    const double sign = run.f2Hz >= run.f1Hz ? 1.0 : -1.0, oneWay = sweepSeconds(run.f1Hz, run.f2Hz, run.rateHzPerS);
+    const auto start = sig::estimateChirpStart(ref.t, ref.y, run.f1Hz, sign * run.rateHzPerS, oneWay, error);
+    if (!start)
+        return std::nullopt;
+    const auto lo = std::size_t(std::lower_bound(ref.t.begin(), ref.t.end(), *start) - ref.t.begin());
+    const auto hi = std::size_t(std::upper_bound(ref.t.begin(), ref.t.end(), *start + oneWay) - ref.t.begin());
+    const auto w = sig::windowFits(slice(ref.t, lo, hi), slice(ref.y, lo, hi), sig::Model::Chirp, run.f1Hz,
+                                   {run.f1Hz, sign * run.rateHzPerS, *start}, kSweepWindowS, 0.5, error);
+    if (!w || w->empty())
+        return std::nullopt;
+    double sum = 0;
+    for (const auto &x : *w)
+        sum += x.fit.amplitude;
+    ReferenceFigures r;
+    r.amplitude = sum / double(w->size());
+    r.amplitudeErrorPercent = (f.fit.amplitude / r.amplitude - 1) * 100;
+    r.delayS = f.sweepStartS - *start;
+    r.phaseDiffRad = std::remainder(-2 * units::kPi * 0.5 * (run.f1Hz + run.f2Hz) * r.delayS, 2 * units::kPi);
+    return r;
+}
+
+} // namespace
+
+std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const SampleBlock &b, QString *error,
+                                                 const TimeSeries *reference)
 {
     namespace sig = signaltest;
     const QString axis = QLatin1String(kAxisNames[std::clamp(run.axis, 0, 2)]);
@@ -193,6 +234,13 @@ std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const Sam
                         .arg(f.fit.amplitude, 0, 'g', 3)
                         .arg(f.fit.residualRms, 0, 'g', 3));
     f.stability = sig::stability(f.windows);
+    if (reference && !reference->empty()) {
+        auto r = run.kind == SignalRun::Kind::Sine ? sineAgainstReference(f, t.front(), *reference, &why)
+                                                   : sweepAgainstReference(run, f, *reference, &why);
+        if (!r)
+            return fail(tr("the reference accelerometer: %1").arg(why));
+        f.reference = r;
+    }
     return f;
 }
 
@@ -290,6 +338,11 @@ QJsonObject SignalRunFigures::toJson(const SignalRun &run) const
                                                              {QStringLiteral("y"), crossAxis[1]},
                                                              {QStringLiteral("z"), crossAxis[2]}}},
                   {QStringLiteral("windows"), list}};
+    if (reference)
+        o.insert(QStringLiteral("reference"), QJsonObject{{QStringLiteral("amplitude"), reference->amplitude},
+                                                          {QStringLiteral("amplitude_error_percent"), reference->amplitudeErrorPercent},
+                                                          {QStringLiteral("phase_diff"), reference->phaseDiffRad},
+                                                          {QStringLiteral("delay_s"), reference->delayS}});
     if (run.kind == SignalRun::Kind::Sine) {
         o.insert(QStringLiteral("commanded_frequency"), run.frequencyHz);
         o.insert(QStringLiteral("frequency_error_ppm"), frequencyErrorPpm);

@@ -2,6 +2,7 @@
 
 #include "analysis/signal/Windows.h"
 #include "model/SampleBlock.h"
+#include "model/TimeSeries.h"
 #include "sim/VirtualImu.h"
 
 #include <QJsonObject>
@@ -38,6 +39,15 @@ struct SignalRun
 };
 
 /// What one run's recording shows, on the excited axis unless said otherwise.
+/// A run against the reference accelerometer beside the unit (paper §5.3), when its record is given.
+struct ReferenceFigures
+{
+    double amplitude = 0;             ///< the reference's, m/s² (a sweep's: the mean of its windows)
+    double amplitudeErrorPercent = 0; ///< the unit's amplitude against the reference's
+    double phaseDiffRad = 0;          ///< the unit's phase − the reference's (a sweep's: at its middle frequency)
+    double delayS = 0;                ///< how long the unit lags the reference (a sweep's: the difference of their starts)
+};
+
 struct SignalRunFigures
 {
     signaltest::SineFit fit;          ///< a sine's 4-parameter fit (the record's), a sweep's mean window
@@ -51,13 +61,16 @@ struct SignalRunFigures
     std::array<double, 3> crossAxis{}; ///< other axes' amplitude at the run's frequency / the excited one's (0 for itself)
     double flatnessDb = 0;             ///< a sweep's: 20·log10(max/min window amplitude)
     double sweepStartS = 0;            ///< a sweep's start, estimated (the recording's clock, s)
+    std::optional<ReferenceFigures> reference;
     /// A sweep's windows: their fitted frequency and amplitude, in time order.
     [[nodiscard]] QJsonObject toJson(const SignalRun &run) const;
 };
 
-/// The figures of `run` from its recording `b`; nullopt with why (too short, no sine where one was
-/// commanded: "the unit did not see the motion").
-std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const SampleBlock &b, QString *error);
+/// The figures of `run` from its recording `b`, and against the reference accelerometer's record
+/// `reference` (m/s² on the recording's clock) when one is given; nullopt with why (too short, no
+/// sine where one was commanded: "the unit did not see the motion"; a reference that reads none).
+std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const SampleBlock &b, QString *error,
+                                                 const TimeSeries *reference = nullptr);
 
 /// What a step's runs show taken together (paper §5.3), for each pair of runs that differ in one
 /// thing only: linearity (two levels of a sine, same axis and frequency: the ratio of the measured

@@ -41,8 +41,11 @@ std::optional<ReferenceComparison> compareWithReference(const SineFit &imu, doub
     const auto ref = model == Model::Chirp ? fitChirp(tRef, yRef, law, &why) : fit3(tRef, yRef, imu.frequencyHz, &why);
     if (!ref)
         return failWith<ReferenceComparison>(error, tr("the reference: %1").arg(why));
-    if (!(ref->amplitude > 0))
-        return failWith<ReferenceComparison>(error, tr("the reference reads no motion at %1 Hz").arg(imu.frequencyHz));
+    if (!(ref->amplitude / std::sqrt(2.0) > ref->residualRms))
+        return failWith<ReferenceComparison>(error, tr("the reference reads no motion at %1 Hz (%2 fitted under %3 rms of noise)")
+                                                        .arg(imu.frequencyHz)
+                                                        .arg(ref->amplitude, 0, 'g', 3)
+                                                        .arg(ref->residualRms, 0, 'g', 3));
     ReferenceComparison c;
     c.reference = *ref;
     c.amplitudeError = imu.amplitude / ref->amplitude - 1;

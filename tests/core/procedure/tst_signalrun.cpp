@@ -2,10 +2,11 @@
 // through the unit's 5 Hz front end, the amplitude error the model predicts, the cross-axis ratio
 // its cross-coupling gives, a sweep found without a trigger and read window by window through the
 // response, its flatness from the response at its ends, a damaged unit's
-// harmonics and modulation, and no figures for a unit that saw no motion.
+// harmonics and modulation, the reference accelerometer's gain and lag, and no figures for a unit that saw no motion.
 #include "procedure/CampaignTemplate.h"
 #include "procedure/SignalRun.h"
 #include "sim/Presets.h"
+#include "sim/ReferenceAccelerometer.h"
 #include "sim/VirtualImu.h"
 #include "units/Units.h"
 
@@ -124,6 +125,58 @@ private Q_SLOTS:
         const double first = f->windows.front().fit.frequencyHz, last = f->windows.back().fit.frequencyHz;
         const double expected = 20 * std::log10(imu.motionResponse(first).first / imu.motionResponse(last).first);
         QVERIFY2(std::fabs(f->flatnessDb - expected) < 0.3, qPrintable(QStringLiteral("%1 vs %2 dB").arg(f->flatnessDb).arg(expected)));
+    }
+
+    void theReferenceAccelerometerGivesTheUnitsGainAndLag()
+    {
+        // A sine and a sweep with the reference beside the unit (1 kHz, its own clock, 0.5 mg of
+        // noise): the unit reads what its 5 Hz front end passes, late by that filter's phase.
+        QString error;
+        const auto sine = SignalRun::fromJson(sineRun("z", 0.3, 6, 30), &error);
+        QVERIFY2(sine, qPrintable(error));
+        sim::VirtualImu imu(m_paper, sim::Environment::torino(), 5);
+        imu.setPose(sim::Pose{});
+        const double t0 = imu.time();
+        imu.setVibration({sine->motion(t0)});
+        SampleBlock b;
+        imu.generate(std::size_t(std::llround(sine->durationS * m_paper.sampleRate)), b);
+        const TimeSeries ref = sim::readReference({sine->motion(t0)}, 2, t0, sine->durationS, 5);
+        auto f = procedure::analyseSignalRun(*sine, b, &error, &ref);
+        QVERIFY2(f && f->reference, qPrintable(error));
+        const auto [gain, lag] = imu.motionResponse(6);
+        QVERIFY2(std::fabs(f->reference->amplitude / sine->amplitude - 1) < 1e-3, qPrintable(QString::number(f->reference->amplitude)));
+        QVERIFY2(std::fabs(f->reference->amplitudeErrorPercent - (gain - 1) * 100) < 0.3,
+                 qPrintable(QStringLiteral("%1 % vs %2 %").arg(f->reference->amplitudeErrorPercent).arg((gain - 1) * 100)));
+        QVERIFY2(std::fabs(f->reference->delayS - lag / (2 * units::kPi * 6)) < 2e-4,
+                 qPrintable(QStringLiteral("%1 s vs %2 s").arg(f->reference->delayS).arg(lag / (2 * units::kPi * 6))));
+        QVERIFY(f->toJson(*sine).value(QStringLiteral("reference")).toObject().contains(QStringLiteral("delay_s")));
+
+        const auto sweep = SignalRun::fromJson({{"name", "s"}, {"kind", "sweep"}, {"axis", "z"}, {"amplitude_g", 0.3}, {"f1_hz", 5.0},
+                                                {"f2_hz", 10.0}, {"rate_hz_per_s", 0.5}, {"duration_s", 10.0}},
+                                               &error);
+        QVERIFY2(sweep, qPrintable(error));
+        sim::VirtualImu shaken(m_paper, sim::Environment::torino(), 6);
+        shaken.setPose(sim::Pose{});
+        const double started = shaken.time() + 1.5;
+        shaken.setVibration({sweep->motion(started)});
+        SampleBlock s;
+        shaken.generate(std::size_t(std::llround(13 * m_paper.sampleRate)), s);
+        const TimeSeries sweepRef = sim::readReference({sweep->motion(started)}, 2, shaken.time() - 13, 13, 6);
+        f = procedure::analyseSignalRun(*sweep, s, &error, &sweepRef);
+        QVERIFY2(f && f->reference, qPrintable(error));
+        const double groupDelay = (shaken.motionResponse(7.6).second - shaken.motionResponse(7.4).second) / (2 * units::kPi * 0.2);
+        QVERIFY2(std::fabs(f->reference->delayS - groupDelay) < 0.005,
+                 qPrintable(QStringLiteral("%1 s vs group delay %2 s").arg(f->reference->delayS).arg(groupDelay)));
+        QVERIFY2(std::fabs(f->reference->amplitude / sweep->amplitude - 1) < 2e-3, qPrintable(QString::number(f->reference->amplitude)));
+        double meanGain = 0;
+        for (const auto &w : f->windows)
+            meanGain += shaken.motionResponse(w.fit.frequencyHz).first / double(f->windows.size());
+        QVERIFY2(std::fabs(f->reference->amplitudeErrorPercent - (meanGain - 1) * 100) < 0.5,
+                 qPrintable(QStringLiteral("%1 % vs %2 %").arg(f->reference->amplitudeErrorPercent).arg((meanGain - 1) * 100)));
+        // A reference that saw nothing is an error, not a number.
+        const TimeSeries still = sim::readReference({}, 2, t0, sine->durationS, 5);
+        QVERIFY(!procedure::analyseSignalRun(*sine, b, &error, &still));
+        QVERIFY2(error.contains(QLatin1String("reference")), qPrintable(error));
     }
 
     void aDamagedUnitReadsTheSineLessCleanly()
