@@ -6,7 +6,7 @@
 #include "analysis/signal/Reference.h"
 #include "analysis/signal/SineFit.h"
 #include "analysis/signal/Windows.h"
-#include "io/WavFile.h"
+#include "io/ReferenceFile.h"
 #include "model/SampleBlock.h"
 #include "text/Numbers.h"
 #include "text/TextTable.h"
@@ -152,90 +152,44 @@ Series readSeries(const QCommandLineParser &p)
 }
 
 /// The reference accelerometer's record, in the IMU column's unit (m/s²): a column of the input
-/// (its time base), or a CSV file of its own; mV at --reference-sensitivity mV/g when given.
-/// A DAQ's WAV file: channel CHANNEL (1-based, default 1) in full-scale fractions, × the volts of
-/// full scale, ÷ the sensitivity, on the IMU's clock from --reference-start (default: the IMU
-/// record's first sample, a DAQ started with it). Neither scale has a default: a WAV file holds
-/// neither, and a guess would be a silent wrong number.
-Series readWavReference(const QCommandLineParser &p, const QString &path, const QString &channelText, const Series &imu)
-{
-    if (!p.isSet(QStringLiteral("reference-full-scale")) || !p.isSet(QStringLiteral("reference-sensitivity")))
-        throw Failure::usage(tr("--reference %1: a WAV file holds fractions of full scale; give --reference-full-scale V "
-                                "(volts at full scale) and --reference-sensitivity MV_PER_G")
-                                 .arg(path));
-    QString error;
-    const auto wav = io::readWav(path, &error);
-    if (!wav)
-        throw Failure{error};
-    bool ok = channelText.isEmpty();
-    const int channel = ok ? 1 : channelText.toInt(&ok);
-    if (!ok || channel < 1 || channel > int(wav->channels.size()))
-        throw Failure::usage(tr("--reference %1: channel '%2' is not one of 1 … %3").arg(path, channelText).arg(wav->channels.size()));
-    const double fullScaleV = numberOption(p, QStringLiteral("reference-full-scale"), 1e-9, 1e6);
-    const double mvPerG = numberOption(p, QStringLiteral("reference-sensitivity"), 1e-9, 1e9);
-    const double t0 = p.isSet(QStringLiteral("reference-start")) ? numberOption(p, QStringLiteral("reference-start"), -1e12, 1e12)
-                                                                 : imu.t.front();
-    Series r;
-    r.source = tr("%1, channel %2 (%3 Hz, %4-bit %5)")
-                   .arg(path)
-                   .arg(channel)
-                   .arg(wav->sampleRate)
-                   .arg(wav->bitsPerSample)
-                   .arg(wav->floatingPoint ? tr("float") : tr("PCM"));
-    const auto &values = wav->channels[std::size_t(channel - 1)];
-    r.t.resize(values.size());
-    r.y.resize(values.size());
-    const double toSi = fullScaleV * 1000 / mvPerG * units::kStandardGravity;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        r.t[i] = t0 + double(i) / wav->sampleRate;
-        r.y[i] = values[i] * toSi;
-    }
-    return r;
-}
-
+/// (its time base), or a file of its own (io::readReferenceFile: a table, or a DAQ's WAV on the
+/// IMU's clock from --reference-start, by default the IMU record's first sample); mV at
+/// --reference-sensitivity mV/g when given.
 Series readReference(const QCommandLineParser &p, const Series &imu)
 {
     const QString spec = p.value(QStringLiteral("reference"));
-    Series r;
-    const auto fromTable = [&](const QString &path, QString column, bool sameClock) {
-        QString error;
-        auto table = text::readTextTable(path, {}, &error);
-        if (!table)
-            throw Failure{error};
-        const int timeAt = table->findAny({QStringLiteral("t"), QStringLiteral("t_s"), QStringLiteral("time")});
-        if (timeAt < 0)
-            throw Failure{tr("%1: the reference needs a time column (t, t_s or time)").arg(path)};
-        if (column.isEmpty())
-            for (std::size_t i = 0; i < table->columns.size() && column.isEmpty(); ++i)
-                if (int(i) != timeAt && table->columns[i].numeric)
-                    column = table->columns[i].name;
-        const int at = table->find(column);
-        if (at < 0 || !table->columns[std::size_t(at)].numeric)
-            throw Failure{tr("%1: no numeric reference column '%2'").arg(path, column)};
-        r.source = sameClock ? tr("column %1").arg(column) : tr("%1, column %2").arg(path, column);
-        r.t = std::move(table->columns[std::size_t(timeAt)].values);
-        r.y = std::move(table->columns[std::size_t(at)].values);
-    };
-    if (!wantsStoredRecording(p) && !QFileInfo(spec).isFile() && !spec.contains(QLatin1Char(':'))) {
-        fromTable(p.positionalArguments().value(0), spec, true); // a column of the input
+    io::ReferenceFileOptions o;
+    if (p.isSet(QStringLiteral("reference-sensitivity")))
+        o.mvPerG = numberOption(p, QStringLiteral("reference-sensitivity"), 1e-9, 1e9);
+    if (p.isSet(QStringLiteral("reference-full-scale")))
+        o.fullScaleV = numberOption(p, QStringLiteral("reference-full-scale"), 1e-9, 1e6);
+    o.wavStartS = p.isSet(QStringLiteral("reference-start")) ? numberOption(p, QStringLiteral("reference-start"), -1e12, 1e12) : imu.t.front();
+    QString path;
+    const bool sameFile = !wantsStoredRecording(p) && !QFileInfo(spec).isFile() && !spec.contains(QLatin1Char(':'));
+    if (sameFile) {
+        path = p.positionalArguments().value(0); // a column of the input
+        o.column = spec;
     } else {
         const int colon = spec.lastIndexOf(QLatin1Char(':'));
         const bool named = colon > 0 && !QFileInfo(spec).isFile();
-        const QString path = named ? spec.left(colon) : spec;
+        path = named ? spec.left(colon) : spec;
         if (!QFileInfo(path).isFile())
             throw Failure::usage(tr("--reference: '%1' is neither a column of %2 nor a file").arg(path, imu.source));
-        if (path.endsWith(QLatin1String(".wav"), Qt::CaseInsensitive))
-            return readWavReference(p, path, named ? spec.mid(colon + 1) : QString(), imu);
-        fromTable(path, named ? spec.mid(colon + 1) : QString(), false);
+        o.column = named ? spec.mid(colon + 1) : QString();
+        if (path.endsWith(QLatin1String(".wav"), Qt::CaseInsensitive) && (!o.mvPerG || !o.fullScaleV))
+            throw Failure::usage(tr("--reference %1: a WAV file holds fractions of full scale; give --reference-full-scale V "
+                                    "(volts at full scale) and --reference-sensitivity MV_PER_G")
+                                     .arg(path));
     }
-    for (std::size_t i = 1; i < r.t.size(); ++i)
-        if (!(r.t[i] > r.t[i - 1]))
-            throw Failure{tr("the reference (%1): time does not increase at row %2").arg(r.source).arg(i + 1)};
-    if (p.isSet(QStringLiteral("reference-sensitivity"))) {
-        const double mvPerG = numberOption(p, QStringLiteral("reference-sensitivity"), 1e-9, 1e9);
-        for (double &v : r.y)
-            v *= units::kStandardGravity / mvPerG;
-    }
+    Series r;
+    QString error;
+    auto series = io::readReferenceFile(path, o, &r.source, &error);
+    if (!series)
+        throw Failure{error};
+    if (sameFile)
+        r.source = tr("column %1").arg(spec);
+    r.t = std::move(series->t);
+    r.y = std::move(series->y);
     return r;
 }
 

@@ -7,7 +7,6 @@
 
 #include <QCoreApplication>
 
-
 namespace imulab::procedure {
 
 namespace {
@@ -23,7 +22,7 @@ std::optional<store::Result> currentSignalTestResult(const Campaign &campaign, i
 
 std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Campaign &campaign, int position,
                                            qint64 recordingId, const QJsonObject &plan, const SignalRun &run,
-                                           const SignalRunFigures &figures, QString *error)
+                                           const SignalRunFigures &figures, QString *error, std::optional<qint64> referenceId)
 {
     const auto recording = store::RecordingRepository(db, store::defaultActor()).byId(recordingId, error);
     if (!recording)
@@ -36,7 +35,7 @@ std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Ca
     r.parameters = {{QStringLiteral("run"), plan},
                     {QStringLiteral("fit"), run.kind == SignalRun::Kind::Sine
                                                 ? QStringLiteral("IEEE 1057 4-parameter, from the commanded frequency")
-                                                : QStringLiteral("IEEE 1057 4-parameter per 1 s window, from its DFT estimate")},
+                                                : QStringLiteral("IEEE 1057 3-parameter chirp per 1 s window, the law from the sweep's estimated start")},
                     {QStringLiteral("windows"), run.kind == SignalRun::Kind::Sine
                                                     ? QStringLiteral("whole cycles, at least 1 s and 5 cycles")
                                                     : QStringLiteral("1 s, stepped by 0.5 s")},
@@ -44,6 +43,10 @@ std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Ca
                     {QStringLiteral("units"), QStringLiteral("m/s², Hz, rad; ratios as fractions")}};
     r.coefficients = figures.toJson(run);
     r.inputs.push_back({recordingId, {}});
+    if (referenceId) {
+        r.inputs.push_back({*referenceId, {}});
+        r.parameters.insert(QStringLiteral("reference_recording"), *referenceId);
+    }
     std::optional<Supersedes> replaces;
     if (const auto old = currentSignalTestResult(campaign, position, run.name))
         replaces = Supersedes{old->id, tr("run '%1' recorded again (recording %2)").arg(run.name).arg(recordingId)};

@@ -8,10 +8,12 @@
 #include "analysis/calibration/SixPosition.h"
 #include "procedure/AllanJob.h"
 #include "procedure/AllanResults.h"
+#include "procedure/ReferenceRecording.h"
 #include "procedure/SixPositionStepStore.h"
 #include "procedure/vibration/Tracker.h"
 #include "procedure/vibration/VirtualShaker.h"
 #include "sim/Presets.h"
+#include "sim/ReferenceAccelerometer.h"
 #include "sim/VirtualImu.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
@@ -367,7 +369,9 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
         VirtualRecording rec(m_db, m_campaign, step, *model, source, r.value(QStringLiteral("name")).toString());
         if (!rec.start(error))
             return false;
-        imu.setVibration({run->motion(imu.time())});
+        const double t0 = imu.time();
+        const sim::SineMotion motion = run->motion(t0);
+        imu.setVibration({motion});
         // In pieces of a tenth of a second, for progress and pace; the motion itself is exact.
         const auto piece = static_cast<std::size_t>(std::max(1.0, std::round(0.1 * model->sampleRate)));
         const auto samples = static_cast<std::size_t>(std::llround(seconds * model->sampleRate));
@@ -390,10 +394,19 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
             return false;
         if (!ok)
             return failWith(error, tr("the recording of run %1 could not be written").arg(i + 1));
+        // The reference accelerometer beside the unit read the same motion, on its own 1 kHz clock.
+        const TimeSeries reference = sim::readReference({motion}, run->axis, t0, seconds, seed);
+        const auto referenceId = storeReferenceRecording(m_db, m_campaign, step.position, i, *run, reference, store::SourceKind::Virtual,
+                                                         {{QStringLiteral("kind"), QStringLiteral("virtual reference accelerometer")},
+                                                          {QStringLiteral("seed"), QString::number(seed)}},
+                                                         error);
+        if (!referenceId)
+            return false;
         // Measured as the bench window measures a run, from what was stored.
         const auto stored = store::readRecording(m_db, rec.id(), error, nullptr, kAccChannels | kTimeChannel);
-        const auto figures = stored ? analyseSignalRun(*run, *stored, error) : std::nullopt;
-        if (!figures || !saveSignalTestResult(m_db, m_campaign, step.position, rec.id(), r, *run, *figures, error))
+        const auto storedReference = readReferenceRecording(m_db, *referenceId, run->axis, error);
+        const auto figures = stored && storedReference ? analyseSignalRun(*run, *stored, error, &*storedReference) : std::nullopt;
+        if (!figures || !saveSignalTestResult(m_db, m_campaign, step.position, rec.id(), r, *run, *figures, error, referenceId))
             return false;
         recorded.append(rec.id());
         state.insert(QStringLiteral("recordings"), recorded);
@@ -402,6 +415,9 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
         QJsonObject byRun = state.value(QStringLiteral("run_recordings")).toObject();
         byRun.insert(QString::number(i), rec.id());
         state.insert(QStringLiteral("run_recordings"), byRun);
+        QJsonObject references = state.value(QStringLiteral("run_references")).toObject();
+        references.insert(QString::number(i), *referenceId);
+        state.insert(QStringLiteral("run_references"), references);
         if (!m_campaign.setState(step.position, state, error))
             return false;
     }

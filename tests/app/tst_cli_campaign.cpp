@@ -141,7 +141,9 @@ private Q_SLOTS:
             if (kind.startsWith(QLatin1String("six_position")) || kind.startsWith(QLatin1String("static_allan")))
                 QVERIFY2(s.value(QStringLiteral("results")).toArray().size() == 1, qPrintable(kind));
         }
-        QCOMPARE(steps[2].toObject().value(QStringLiteral("recordings")).toArray().size(), 9); // 3 runs × 3 axes
+        // 3 runs × 3 axes, each with the reference accelerometer's record beside the unit's.
+        QCOMPARE(steps[2].toObject().value(QStringLiteral("recordings")).toArray().size(), 18);
+        QCOMPARE(steps[2].toObject().value(QStringLiteral("state")).toObject().value(QStringLiteral("run_references")).toObject().size(), 9);
         // Each signal-test run is measured: one signal_test result per run, before and after.
         for (int i : {2, 6}) {
             const QJsonArray results = steps[i].toObject().value(QStringLiteral("results")).toArray();

@@ -271,7 +271,9 @@ private Q_SLOTS:
                           (fromCsv.value(QStringLiteral("delay_s")).toDouble() - 0.01)) < 1e-4,
                  qPrintable(r.out));
         QCOMPARE(imulab::test::runCli(fit + QStringList{"--reference", wav}).code, 2);
-        QCOMPARE(imulab::test::runCli(fit + QStringList{"--reference", wav + ":2", "--reference-full-scale", "10"}).code, 2);
+        r = imulab::test::runCli(fit + QStringList{"--reference", wav + ":2", "--reference-full-scale", "10"});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains(QLatin1String("channel '2'")), qPrintable(r.err));
     }
 
     void wrongCommandLinesAreRefused()
