@@ -1,11 +1,8 @@
 #include "procedure/ReferenceRecording.h"
 
 #include "procedure/Campaign.h"
-#include "store/Database.h"
 #include "store/RecordingReader.h"
-#include "store/RecordingRepository.h"
 #include "store/RecordingWriter.h"
-#include "store/Sql.h"
 
 #include <QCoreApplication>
 
@@ -48,22 +45,13 @@ std::optional<qint64> storeReferenceRecording(const store::Connection &db, const
     r.sampleRate = double(series.size() - 1) / (series.t.back() - series.t.front());
     r.channels = store::Recording::channelsFor(valueChannelBit(axis));
     r.notes = tr("reference accelerometer, run '%1'").arg(run.name);
-    store::Transaction tx(db);
-    if (!tx.active())
-        return fail(error, tx.error());
-    if (!store::RecordingRepository(db, campaign.actor()).create(r, error))
-        return std::nullopt;
     SampleBlock b;
     b.t = series.t;
     b.acc[std::size_t(axis)] = series.y;
     b.counter.resize(series.size());
     for (std::size_t i = 0; i < b.counter.size(); ++i)
         b.counter[i] = i;
-    const bool stored = store::RecordingWriter::writeWhole(db.db(), r.id, b, error);
-    store::takeRecordingLock(db.path(), r.id); // create() took it for a live writer; none comes
-    if (!stored || !tx.commit(error))
-        return std::nullopt;
-    return r.id;
+    return store::RecordingWriter::storeWhole(db, r, b, error);
 }
 
 std::optional<TimeSeries> readReferenceRecording(const store::Connection &db, qint64 recordingId, int axis, QString *error)

@@ -236,14 +236,6 @@ std::optional<qint64> importRecordingCsv(const Connection &db, qint64 unitId, co
                 {QStringLiteral("rows"), static_cast<qint64>(rows)}};
     r.sampleRate = rate;
     r.channels = Recording::channelsFor(channels);
-    // One transaction, nested in the caller's (the unit an import adds): a failure leaves nothing.
-    Transaction tx(db);
-    if (!tx.active()) {
-        fail(error, tx.error());
-        return std::nullopt;
-    }
-    if (!RecordingRepository(db, defaultActor()).create(r, error))
-        return std::nullopt;
     SampleBlock b;
     b.reserve(rows, r.hasTemperature);
     for (std::size_t i = 0; i < rows; ++i) {
@@ -253,11 +245,8 @@ std::optional<qint64> importRecordingCsv(const Connection &db, qint64 unitId, co
                 b.values(c).push_back(value(1 + c, i));
         b.counter.push_back(columns[8].index >= 0 ? static_cast<std::uint64_t>(value(8, i)) : i);
     }
-    const bool stored = RecordingWriter::writeWhole(db.db(), r.id, b, error);
-    takeRecordingLock(db.path(), r.id); // create() took it for a live writer; none comes
-    if (!stored || !tx.commit(error))
-        return std::nullopt;
-    return r.id;
+    // One transaction, nested in the caller's (the unit an import adds): a failure leaves nothing.
+    return RecordingWriter::storeWhole(db, r, b, error);
 }
 
 } // namespace imulab::store

@@ -160,6 +160,23 @@ private:
                                                      "WHERE id = ?")};
 };
 
+std::optional<qint64> RecordingWriter::storeWhole(const Connection &db, Recording &recording, const SampleBlock &samples, QString *error)
+{
+    Transaction tx(db);
+    if (!tx.active()) {
+        if (error)
+            *error = tx.error();
+        return std::nullopt;
+    }
+    if (!RecordingRepository(db, defaultActor()).create(recording, error))
+        return std::nullopt;
+    const bool stored = writeWhole(db.db(), recording.id, samples, error);
+    takeRecordingLock(db.path(), recording.id); // create() took it for a live writer; none comes
+    if (!stored || !tx.commit(error))
+        return std::nullopt;
+    return recording.id;
+}
+
 bool RecordingWriter::writeWhole(const QSqlDatabase &db, qint64 recordingId, const SampleBlock &samples, QString *error,
                                  double chunkSeconds)
 {

@@ -17,6 +17,9 @@ class QThread;
 
 namespace imulab::store {
 
+class Connection;
+struct Recording;
+
 struct WriterOptions
 {
     double chunkSeconds = 1.0;       ///< samples per row: this much at the nominal rate
@@ -73,6 +76,9 @@ public:
     /// the caller's if there is one (an import is all of it or nothing).
     static bool writeWhole(const QSqlDatabase &db, qint64 recordingId, const SampleBlock &samples, QString *error,
                            double chunkSeconds = 1.0);
+    /// Creates `recording` (its row as given) and stores `samples` as all of it, in one transaction
+    /// nested in the caller's: all of it or nothing. The new recording's id.
+    static std::optional<qint64> storeWhole(const Connection &db, Recording &recording, const SampleBlock &samples, QString *error);
     [[nodiscard]] bool failed() const { return m_failed.load(); }
     [[nodiscard]] qint64 samplesAppended() const { return m_appended.load(); }
     [[nodiscard]] qint64 samplesCommitted() const { return m_committed.load(); }

@@ -1,7 +1,9 @@
 // A signal-test step at the bench with the virtual device: each run recorded for its planned time
 // while the virtual unit is shaken as it commands, measured at once (the amplitude its 5 Hz front end
 // lets through, a sweep's windows), remembered in the step so a new page resumes with the figures
-// read back from the store; nothing records before the step runs or without a device.
+// read back from the store; the virtual reference accelerometer recorded beside each run and the unit
+// judged against it, then the DAQ's WAV file attached instead; nothing records before the step runs
+// or without a device.
 #include "devices/DevicePanel.h"
 #include "devices/DeviceSettings.h"
 #include "devices/RecordPanel.h"
@@ -9,7 +11,10 @@
 #include "procedure/Campaign.h"
 #include "procedure/CampaignTemplate.h"
 #include "procedure/SignalResults.h"
+#include "procedure/SignalRunPlots.h"
 #include "procedure/SignalTestPage.h"
+#include "io/WavFile.h"
+#include "procedure/ReferenceRecording.h"
 #include "sim/Presets.h"
 #include "sim/VirtualImu.h"
 #include "store/Database.h"
@@ -17,7 +22,9 @@
 #include "store/UnitRepository.h"
 #include "units/Units.h"
 
+#include <QFile>
 #include <QJsonArray>
+#include <qcustomplot.h>
 #include <QPushButton>
 #include <QSettings>
 #include <QTableWidget>
@@ -91,8 +98,27 @@ private Q_SLOTS:
         QVERIFY2(std::fabs(sine->fit.amplitude / expected - 1) < 5e-3,
                  qPrintable(QStringLiteral("%1 vs %2 m/s²").arg(sine->fit.amplitude).arg(expected)));
         QVERIFY(std::fabs(sine->frequencyErrorPpm) < 1000);
-        QVERIFY(page.runTable()->item(0, 3)->text().startsWith(QStringLiteral("recording ")));
         QCOMPARE(page.runTable()->currentRow(), 1); // the next run is selected
+        // The virtual reference accelerometer beside it read the shaker's motion itself: the unit
+        // reads its front end's gain (and scale factor) of it, late by the front end's phase.
+        QVERIFY2(sine->reference, qPrintable(page.lastMessage()));
+        const auto [gain, lag] = sim::VirtualImu(model, sim::Environment::torino(), 1).motionResponse(2);
+        QVERIFY2(std::fabs(sine->reference->amplitude / (0.3 * units::kStandardGravity) - 1) < 2e-3, qPrintable(QString::number(sine->reference->amplitude)));
+        QVERIFY2(std::fabs(sine->reference->amplitudeErrorPercent - (gain * model.accel.sensitivity(2, 2) - 1) * 100) < 0.3,
+                 qPrintable(QString::number(sine->reference->amplitudeErrorPercent)));
+        QVERIFY2(std::fabs(sine->reference->delayS - lag / (2 * units::kPi * 2)) < 1e-3, qPrintable(QString::number(sine->reference->delayS)));
+        QVERIFY(page.runTable()->item(0, 7)->text().endsWith(QStringLiteral(" %")));
+        // Its plots: the waveform, and the amplitude window by window against the commanded and reference levels.
+        page.runTable()->selectRow(0);
+        QStringList levels;
+        for (int g = 0; g < page.plots()->amplitudePlot()->graphCount(); ++g)
+            levels << page.plots()->amplitudePlot()->graph(g)->name();
+        QVERIFY2(levels.contains(QStringLiteral("commanded")) && levels.contains(QStringLiteral("reference accelerometer")),
+                 qPrintable(levels.join(QLatin1Char(','))));
+        QVERIFY(page.plots()->amplitudePlot()->graph(0)->dataCount() >= 2); // 5 s of 2.5 s windows
+        QVERIFY(page.plots()->waveformPlot()->graphCount() >= 3);
+        page.runTable()->selectRow(1);
+        QVERIFY(page.runTable()->item(0, 3)->text().startsWith(QStringLiteral("recording ")));
 
         QVERIFY(page.startRun());
         QTRY_VERIFY_WITH_TIMEOUT(!page.isRecording(), 20000);
@@ -126,11 +152,43 @@ private Q_SLOTS:
         QCOMPARE(stored[2].coefficients.value(QStringLiteral("amplitude")).toDouble(), amplitude);
         device.disconnectDevice();
 
-        // Each recording is the step's, linked to its run; a new page reads them back.
+        // Each recording is the step's, linked to its run, and each reference to its run; a new page reads them back.
         c->reload(&error);
-        const auto recordings = c->recordings(3, &error);
-        QCOMPARE(recordings.size(), std::size_t(3));
-        QCOMPARE(recordings[1].source.value(QStringLiteral("signal_test")).toObject().value(QStringLiteral("run")).toInt(), 2);
+        std::vector<store::Recording> runs, references;
+        for (const auto &r : c->recordings(3, &error))
+            (r.source.contains(QStringLiteral("reference_for")) ? references : runs).push_back(r);
+        QCOMPARE(runs.size(), std::size_t(3));
+        QCOMPARE(references.size(), std::size_t(3));
+        QCOMPARE(runs[1].source.value(QStringLiteral("signal_test")).toObject().value(QStringLiteral("run")).toInt(), 2);
+        QCOMPARE(references[0].channelList(), QStringLiteral("acc_z"));
+        QCOMPARE(qint64(stored[2].parameters.value(QStringLiteral("reference_recording")).toDouble()), references[2].id);
+        QCOMPARE(stored[2].inputs.size(), std::size_t(2));
+
+        // A real bench's reference comes as the DAQ's WAV file (no clock: its start is given from the
+        // run's first sample); the same record read that way gives the same comparison.
+        const auto virtualRef = procedure::readReferenceRecording(*db.connection(), references[2].id, 2, &error);
+        QVERIFY2(virtualRef, qPrintable(error));
+        io::WavRecord wav{1000, 32, true, {{}}};
+        for (double a : virtualRef->y)
+            wav.channels[0].push_back(a / units::kStandardGravity * 100 / 10000); // 100 mV/g on ±10 V
+        const QString wavPath = m_dir.filePath(QStringLiteral("daq.wav"));
+        QFile out(wavPath);
+        QVERIFY(out.open(QIODevice::WriteOnly) && out.write(io::encodeWavFloat(wav)) > 0);
+        out.close();
+        io::ReferenceFileOptions o;
+        o.mvPerG = 100;
+        io::ReferenceFileOptions missingScale = o;
+        QVERIFY(!page.attachReferenceFile(0, wavPath, missingScale));
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("full scale")), qPrintable(page.lastMessage()));
+        o.fullScaleV = 10;
+        o.wavStartS = virtualRef->t.front() - *runs[2].tFirst;
+        const auto virtualFigures = *page.figures(0)->reference;
+        QVERIFY2(page.attachReferenceFile(0, wavPath, o), qPrintable(page.lastMessage()));
+        QVERIFY(std::fabs(page.figures(0)->reference->amplitude / virtualFigures.amplitude - 1) < 1e-6);
+        QVERIFY(std::fabs(page.figures(0)->reference->delayS - virtualFigures.delayS) < 1e-6);
+        QVERIFY2(page.lastMessage().contains(QStringLiteral("daq.wav")), qPrintable(page.lastMessage()));
+        QVERIFY(c->reload(&error));
+        QCOMPARE(signalResults().size(), std::size_t(4)); // the run measured again, against its file
         ui::SignalTestPage again(&db);
         QVERIFY(again.openStep(*session, 3));
         QVERIFY(again.figures(0) && again.figures(1));

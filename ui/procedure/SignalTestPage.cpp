@@ -6,10 +6,15 @@
 #include "io/SimulatedSource.h"
 #include "lab/LabDatabase.h"
 #include "procedure/CampaignTemplate.h"
+#include "procedure/ReferenceFileDialog.h"
+#include "procedure/ReferenceRecording.h"
 #include "procedure/SignalResults.h"
+#include "procedure/SignalRunPlots.h"
+#include "sim/ReferenceAccelerometer.h"
 #include "store/Database.h"
 #include "store/Keywords.h"
 #include "store/RecordingReader.h"
+#include "store/RecordingRepository.h"
 #include "store/Sql.h"
 #include "units/Duration.h"
 #include "units/Units.h"
@@ -21,12 +26,14 @@
 #include <QLabel>
 #include <QLoggingCategory>
 #include <QPushButton>
+#include <QCryptographicHash>
+#include <QFile>
+#include <QFileInfo>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
-
-#include <qcustomplot.h>
 
 #include <cmath>
 
@@ -36,10 +43,18 @@ namespace imulab::ui {
 
 namespace {
 
-enum Column { Number, Name, Setting, State, Amplitude, Before, Error, Cv, Thd, Cross, ColumnCount };
+enum Column { Number, Name, Setting, State, Amplitude, Before, Error, VsReference, Cv, Thd, Cross, ColumnCount };
 
 constexpr double kG = units::kStandardGravity;
-const char *const kStateKey = "run_recordings"; ///< the step's state: run index → recording id
+const char *const kStateKey = "run_recordings";     ///< the step's state: run index → recording id
+const char *const kReferenceKey = "run_references"; ///< run index → the reference accelerometer's recording
+
+QString sha256Of(const QString &path)
+{
+    QFile f(path);
+    QCryptographicHash h(QCryptographicHash::Sha256);
+    return f.open(QIODevice::ReadOnly) && h.addData(&f) ? QString::fromLatin1(h.result().toHex()) : QString();
+}
 
 QString percent(double fraction, int decimals = 2) { return QStringLiteral("%1 %").arg(fraction * 100, 0, 'f', decimals); }
 
@@ -93,11 +108,17 @@ void SignalTestPage::buildLayout()
     m_stop->setObjectName(QStringLiteral("signalStop"));
     m_stop->setMinimumHeight(44);
     m_stop->setToolTip(tr("Stop this run's recording now; it is kept and measured"));
+    m_reference = new QPushButton(tr("Reference file…"), this);
+    m_reference->setObjectName(QStringLiteral("signalReference"));
+    m_reference->setMinimumHeight(44);
+    m_reference->setToolTip(tr("Attach the reference accelerometer's record of the selected run, as the DAQ wrote it (CSV or WAV)"));
     connect(m_start, &QPushButton::clicked, this, [this] { startRun(); });
     connect(m_stop, &QPushButton::clicked, this, &SignalTestPage::stopRun);
+    connect(m_reference, &QPushButton::clicked, this, &SignalTestPage::chooseReferenceFile);
     controls->addWidget(m_instruction, 1);
     controls->addWidget(m_start);
     controls->addWidget(m_stop);
+    controls->addWidget(m_reference);
     column->addLayout(controls);
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("signalStatus"));
@@ -108,7 +129,8 @@ void SignalTestPage::buildLayout()
     m_table = new QTableWidget(0, ColumnCount, split);
     m_table->setObjectName(QStringLiteral("signalRuns"));
     m_table->setHorizontalHeaderLabels({tr("#"), tr("Run"), tr("Set on the shaker"), tr("State"), tr("Amplitude (g)"),
-                                        tr("Before vibration"), tr("Error vs commanded"), tr("Amplitude CV"), tr("THD"), tr("Cross-axis (max)")});
+                                        tr("Before vibration"), tr("Error vs commanded"), tr("Error vs reference"), tr("Amplitude CV"), tr("THD"),
+                                        tr("Cross-axis (max)")});
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setSectionResizeMode(Setting, QHeaderView::Stretch);
     m_table->verticalHeader()->setVisible(false);
@@ -131,13 +153,9 @@ void SignalTestPage::buildLayout()
     m_figuresText->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_figuresText->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     m_figuresText->setMinimumWidth(300);
-    m_plot = new QCustomPlot(lower);
-    m_plot->setObjectName(QStringLiteral("signalPlot"));
-    m_plot->setMinimumHeight(260);
-    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    m_plot->legend->setVisible(true);
+    m_plots = new SignalRunPlots(lower);
     row->addWidget(m_figuresText);
-    row->addWidget(m_plot, 1);
+    row->addWidget(m_plots, 1);
     auto *upper = new QWidget(split);
     auto *upperColumn = new QVBoxLayout(upper);
     upperColumn->setContentsMargins(0, 0, 0, 0);
@@ -210,6 +228,25 @@ QJsonObject SignalTestPage::runRecordings() const
     return s ? s->state.value(QLatin1String(kStateKey)).toObject() : QJsonObject{};
 }
 
+QJsonObject SignalTestPage::runReferences() const
+{
+    const store::Step *s = m_campaign ? m_campaign->step(m_position) : nullptr;
+    return s ? s->state.value(QLatin1String(kReferenceKey)).toObject() : QJsonObject{};
+}
+
+bool SignalTestPage::note(const char *key, int index, qint64 recordingId)
+{
+    QString error;
+    QJsonObject state = m_campaign->step(m_position)->state;
+    QJsonObject byRun = state.value(QLatin1String(key)).toObject();
+    byRun.insert(QString::number(index), recordingId);
+    state.insert(QLatin1String(key), byRun);
+    if (m_campaign->setState(m_position, state, &error))
+        return true;
+    say(tr("Run %1: recording %2 is stored, but the step could not note it: %3").arg(index + 1).arg(recordingId).arg(error), true);
+    return false;
+}
+
 const procedure::SignalRunFigures *SignalTestPage::figures(int index) const
 {
     const auto it = m_figures.find(index);
@@ -246,6 +283,9 @@ void SignalTestPage::fillTable()
                                 f ? QString::number(f->fit.amplitude / kG, 'f', 4) : QString(),
                                 beforeText(i),
                                 f ? QStringLiteral("%1 %").arg(f->amplitudeErrorPercent, 0, 'f', 2) : QString(),
+                                f && f->reference ? QStringLiteral("%1 %").arg(f->reference->amplitudeErrorPercent, 0, 'f', 2)
+                                : f               ? tr("no reference")
+                                                  : QString(),
                                 f && run.kind == procedure::SignalRun::Kind::Sine ? percent(f->stability.cv, 3) : QString(),
                                 f && run.kind == procedure::SignalRun::Kind::Sine ? percent(f->thd) : QString(),
                                 f ? percent(cross) : QString()};
@@ -331,38 +371,66 @@ void SignalTestPage::stopRun()
 void SignalTestPage::setShaking(const std::optional<procedure::SignalRun> &run)
 {
     // The virtual unit is shaken as the run commands; a real one by the shaker the technician set.
+    // The motion is kept: the virtual reference accelerometer reads the same one.
+    m_shaking.reset();
     auto *source = m_device ? qobject_cast<io::SimulatedSource *>(m_device->source()) : nullptr;
     if (!source)
         return;
-    QMetaObject::invokeMethod(source, [source, run] {
-        source->setVibration(run ? std::vector<sim::SineMotion>{run->motion(source->imu().time())} : std::vector<sim::SineMotion>{});
-    });
+    std::optional<sim::SineMotion> applied;
+    const auto apply = [source, run, &applied] {
+        if (run)
+            applied = run->motion(source->imu().time());
+        source->setVibration(applied ? std::vector<sim::SineMotion>{*applied} : std::vector<sim::SineMotion>{});
+    };
+    if (source->thread() == QThread::currentThread())
+        apply();
+    else
+        QMetaObject::invokeMethod(source, apply, Qt::BlockingQueuedConnection);
+    m_shaking = applied;
 }
 
 void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok, const QString &message)
 {
     const int index = m_recordingRun;
+    const std::optional<sim::SineMotion> motion = m_shaking;
     m_recordingRun = -1;
     setShaking(std::nullopt);
     if (index < 0 || !m_campaign)
         return;
     if (!ok)
         say(tr("Run %1: the recording ended with a problem: %2").arg(index + 1).arg(message), true);
+    note(kStateKey, index, recordingId);
     QString error;
-    QJsonObject state = m_campaign->step(m_position)->state;
-    QJsonObject done = state.value(QLatin1String(kStateKey)).toObject();
-    done.insert(QString::number(index), recordingId);
-    state.insert(QLatin1String(kStateKey), done);
-    if (!m_campaign->setState(m_position, state, &error))
-        say(tr("Run %1 was recorded (recording %2), but the step could not note it: %3").arg(index + 1).arg(recordingId).arg(error), true);
-    const bool measured = measure(index, recordingId);
-    if (measured) {
-        const QJsonObject plan = m_campaign->step(m_position)->parameters.value(QStringLiteral("runs")).toArray().at(index).toObject();
-        if (!procedure::saveSignalTestResult(*m_database->connection(), *m_campaign, m_position, recordingId, plan,
-                                             m_runs[std::size_t(index)], m_figures.at(index), &error))
-            say(tr("Run %1's figures could not be stored: %2").arg(index + 1).arg(error), true);
-        m_campaign->reload(&error);
+    const auto &run = m_runs[std::size_t(index)];
+    if (motion) {
+        // The virtual reference accelerometer beside the virtual unit read the same motion over the
+        // run's recorded span, on its own 1 kHz clock.
+        const auto span = store::RecordingRepository(*m_database->connection(), store::defaultActor()).byId(recordingId, &error);
+        if (span && span->tFirst && span->tLast) {
+            const auto seed = std::uint64_t(recordingId) * 7919u;
+            const TimeSeries ref = sim::readReference({*motion}, run.axis, *span->tFirst, *span->tLast - *span->tFirst, seed);
+            const auto id = procedure::storeReferenceRecording(
+                *m_database->connection(), *m_campaign, m_position, index, run, ref, store::SourceKind::Virtual,
+                {{QStringLiteral("kind"), QStringLiteral("virtual reference accelerometer")}, {QStringLiteral("seed"), QString::number(seed)}},
+                &error);
+            if (id)
+                note(kReferenceKey, index, *id);
+            else
+                say(tr("Run %1: the reference accelerometer's record could not be stored: %2").arg(index + 1).arg(error), true);
+        }
+    } else {
+        // A real bench's reference comes from the DAQ's file afterwards; one of an earlier take is not this one's.
+        QJsonObject state = m_campaign->step(m_position)->state;
+        QJsonObject refs = state.value(QLatin1String(kReferenceKey)).toObject();
+        if (refs.contains(QString::number(index))) {
+            refs.remove(QString::number(index));
+            state.insert(QLatin1String(kReferenceKey), refs);
+            m_campaign->setState(m_position, state, &error);
+        }
     }
+    const bool measured = measure(index, recordingId);
+    if (measured)
+        storeResult(index, recordingId);
     Q_EMIT recorded(recordingId);
     fillTable();
     const int next = nextPending();
@@ -370,16 +438,84 @@ void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok,
     showRun(index);
     if (measured) {
         const auto &f = m_figures.at(index);
-        say(tr("Run %1 recorded (recording %2): %3 g, %4 against the commanded %5 g.%6")
+        say(tr("Run %1 recorded (recording %2): %3 g, %4 against the commanded %5 g%6.%7")
                 .arg(index + 1)
                 .arg(recordingId)
                 .arg(f.fit.amplitude / kG, 0, 'f', 4)
                 .arg(QStringLiteral("%1 %").arg(f.amplitudeErrorPercent, 0, 'f', 2))
-                .arg(m_runs[std::size_t(index)].amplitude / kG, 0, 'g', 4)
+                .arg(run.amplitude / kG, 0, 'g', 4)
+                .arg(f.reference ? tr(", %1 against the reference").arg(QStringLiteral("%1 %").arg(f.reference->amplitudeErrorPercent, 0, 'f', 2))
+                                 : QString())
                 .arg(next >= 0 ? tr(" Next: run %1.").arg(next + 1)
                                : tr(" All runs are recorded: mark step %1 done in the Campaign tab.").arg(m_position)));
     }
     updateActions();
+}
+
+void SignalTestPage::storeResult(int index, qint64 recordingId)
+{
+    QString error;
+    const QJsonObject plan = m_campaign->step(m_position)->parameters.value(QStringLiteral("runs")).toArray().at(index).toObject();
+    const QJsonValue ref = runReferences().value(QString::number(index));
+    const std::optional<qint64> referenceId = ref.isDouble() ? std::optional<qint64>(qint64(ref.toDouble())) : std::nullopt;
+    if (!procedure::saveSignalTestResult(*m_database->connection(), *m_campaign, m_position, recordingId, plan, m_runs[std::size_t(index)],
+                                         m_figures.at(index), &error, referenceId))
+        say(tr("Run %1's figures could not be stored: %2").arg(index + 1).arg(error), true);
+    m_campaign->reload(&error);
+}
+
+bool SignalTestPage::attachReferenceFile(int index, const QString &path, io::ReferenceFileOptions options)
+{
+    const QJsonValue recording = runRecordings().value(QString::number(index));
+    if (!m_campaign || index < 0 || index >= int(m_runs.size()) || !recording.isDouble()) {
+        say(tr("Record the run before its reference is attached."), true);
+        return false;
+    }
+    const qint64 recordingId = qint64(recording.toDouble());
+    QString error, source;
+    const auto rec = store::RecordingRepository(*m_database->connection(), store::defaultActor()).byId(recordingId, &error);
+    if (rec && rec->tFirst)
+        options.wavStartS += *rec->tFirst; // a WAV has no clock: its start is given from the run's first sample
+    const auto series = io::readReferenceFile(path, options, &source, &error);
+    const auto &run = m_runs[std::size_t(index)];
+    const auto id = series ? procedure::storeReferenceRecording(
+                                 *m_database->connection(), *m_campaign, m_position, index, run, *series, store::SourceKind::Import,
+                                 {{QStringLiteral("file"), QFileInfo(path).absoluteFilePath()},
+                                  {QStringLiteral("sha256"), sha256Of(path)},
+                                  {QStringLiteral("read_as"), source},
+                                  {QStringLiteral("sensitivity_mv_per_g"), options.mvPerG ? QJsonValue(*options.mvPerG) : QJsonValue()},
+                                  {QStringLiteral("full_scale_v"), options.fullScaleV ? QJsonValue(*options.fullScaleV) : QJsonValue()}},
+                                 &error)
+                           : std::nullopt;
+    if (!id) {
+        say(tr("Run %1: the reference cannot be attached: %2").arg(index + 1).arg(error), true);
+        return false;
+    }
+    note(kReferenceKey, index, *id);
+    const bool measured = measure(index, recordingId);
+    if (measured)
+        storeResult(index, recordingId);
+    fillTable();
+    showRun(index);
+    if (measured && figures(index)->reference)
+        say(tr("Run %1 against its reference (%2, recording %3): the unit reads %4 against it, lagging %5 ms.")
+                .arg(index + 1)
+                .arg(source)
+                .arg(*id)
+                .arg(QStringLiteral("%1 %").arg(figures(index)->reference->amplitudeErrorPercent, 0, 'f', 2))
+                .arg(figures(index)->reference->delayS * 1000, 0, 'f', 2));
+    updateActions();
+    return measured;
+}
+
+void SignalTestPage::chooseReferenceFile()
+{
+    const int index = m_table->currentRow();
+    if (index < 0 || index >= int(m_runs.size()))
+        return;
+    ReferenceFileDialog dialog(m_runs[std::size_t(index)].name, this);
+    if (dialog.exec() == QDialog::Accepted)
+        attachReferenceFile(index, dialog.path(), dialog.options());
 }
 
 bool SignalTestPage::measure(int index, qint64 recordingId)
@@ -388,9 +524,16 @@ bool SignalTestPage::measure(int index, qint64 recordingId)
         return false;
     QString error;
     auto block = store::readRecording(*m_database->connection(), recordingId, &error, nullptr, kAccChannels | kTimeChannel);
+    std::optional<TimeSeries> reference;
+    const QJsonValue ref = runReferences().value(QString::number(index));
+    if (block && ref.isDouble()) {
+        reference = procedure::readReferenceRecording(*m_database->connection(), qint64(ref.toDouble()), m_runs[std::size_t(index)].axis, &error);
+        if (!reference)
+            block.reset();
+    }
     std::optional<procedure::SignalRunFigures> f;
     if (block)
-        f = procedure::analyseSignalRun(m_runs[std::size_t(index)], *block, &error);
+        f = procedure::analyseSignalRun(m_runs[std::size_t(index)], *block, &error, reference ? &*reference : nullptr);
     m_figures.erase(index);
     m_failures.erase(index);
     if (!f) {
@@ -405,12 +548,10 @@ bool SignalTestPage::measure(int index, qint64 recordingId)
 
 void SignalTestPage::showRun(int index)
 {
-    m_plot->clearGraphs();
-    m_plot->clearItems();
     if (index < 0 || index >= int(m_runs.size())) {
         m_instruction->clear();
         m_figuresText->clear();
-        m_plot->replot();
+        m_plots->clear();
         return;
     }
     const auto &run = m_runs[std::size_t(index)];
@@ -419,9 +560,18 @@ void SignalTestPage::showRun(int index)
     if (!f) {
         m_figuresText->setText(m_failures.count(index) ? tr("<b>No figures</b><br>%1").arg(m_failures.at(index).toHtmlEscaped())
                                                        : tr("Not recorded yet."));
-        m_plot->replot();
+        m_plots->clear();
         return;
     }
+    m_figuresText->setText(figuresHtml(index));
+    const auto b = m_before.find(run.name);
+    m_plots->show(run, *f, m_samples.at(index), b == m_before.end() ? QJsonObject{} : b->second);
+}
+
+QString SignalTestPage::figuresHtml(int index) const
+{
+    const auto &run = m_runs[std::size_t(index)];
+    const auto *f = figures(index);
     const char *axes[] = {"x", "y", "z"};
     QString html = tr("<table>"
                       "<tr><td>Amplitude</td><td align=right>%1 g</td></tr>"
@@ -451,6 +601,16 @@ void SignalTestPage::showRun(int index)
                     .arg(f->stability.cv * 100, 0, 'f', 3)
                     .arg(f->stability.peakToPeak / kG * 1000, 0, 'f', 3)
                     .arg(f->stability.driftPercentPerMin, 0, 'f', 3);
+    if (const auto &r = f->reference)
+        html += tr("<tr><td colspan=2><b>Reference accelerometer</b></td></tr>"
+                   "<tr><td>Amplitude</td><td align=right>%1 g</td></tr>"
+                   "<tr><td>Unit vs reference</td><td align=right>%2 %</td></tr>"
+                   "<tr><td>Phase difference</td><td align=right>%3°</td></tr>"
+                   "<tr><td>Unit lags by</td><td align=right>%4 ms</td></tr>")
+                    .arg(r->amplitude / kG, 0, 'f', 5)
+                    .arg(r->amplitudeErrorPercent, 0, 'f', 3)
+                    .arg(r->phaseDiffRad * 180 / units::kPi, 0, 'f', 2)
+                    .arg(r->delayS * 1000, 0, 'f', 2);
     for (int k = 0; k < 3; ++k)
         if (k != run.axis)
             html += tr("<tr><td>Cross-axis %1</td><td align=right>%2 %</td></tr>").arg(QLatin1String(axes[k])).arg(f->crossAxis[std::size_t(k)] * 100, 0, 'f', 3);
@@ -468,88 +628,7 @@ void SignalTestPage::showRun(int index)
             html += tr("<tr><td>Flatness</td><td align=right>%1 dB</td></tr>")
                         .arg(o.value(QStringLiteral("flatness_db")).toDouble(), 0, 'f', 2);
     }
-    m_figuresText->setText(html + QStringLiteral("</table>"));
-
-    const SampleBlock &b = m_samples.at(index);
-    const auto &y = b.acc[std::size_t(run.axis)];
-    if (run.kind == procedure::SignalRun::Kind::Sine) {
-        // The waveform, the fitted sine and what is left, in g, over the first seconds (the paper's detail view).
-        QVector<double> t, v, fit, residual;
-        const double t0 = b.t.front(), w = 2 * units::kPi * f->fit.frequencyHz;
-        for (std::size_t i = 0; i < b.t.size(); ++i) {
-            const double model = f->fit.amplitude * std::cos(w * (b.t[i] - t0) + f->fit.phaseRad) + f->fit.offset;
-            t << b.t[i] - t0;
-            v << y[i] / kG;
-            fit << model / kG;
-            residual << (y[i] - model) / kG * 1000;
-        }
-        auto *samples = m_plot->addGraph();
-        samples->setName(tr("axis %1, samples").arg(QLatin1String(axes[run.axis])));
-        samples->setData(t, v, true);
-        samples->setLineStyle(QCPGraph::lsNone);
-        samples->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
-        auto *fitted = m_plot->addGraph();
-        fitted->setName(tr("fitted sine"));
-        fitted->setData(t, fit, true);
-        fitted->setPen(QPen(QColor(0xd0, 0x40, 0x20), 1.5));
-        auto *left = m_plot->addGraph(m_plot->xAxis, m_plot->yAxis2);
-        left->setName(tr("residual (mg, right)"));
-        left->setData(t, residual, true);
-        left->setPen(QPen(QColor(0x80, 0x80, 0x80)));
-        m_plot->yAxis2->setVisible(true);
-        m_plot->yAxis2->setLabel(tr("residual (mg)"));
-        m_plot->xAxis->setLabel(tr("time in the run (s)"));
-        m_plot->yAxis->setLabel(tr("acceleration (g)"));
-        if (const auto b = m_before.find(run.name); b != m_before.end()) {
-            // The envelope the unit read before the vibration, about this run's offset.
-            const double a = b->second.value(QStringLiteral("amplitude")).toDouble() / kG, c = f->fit.offset / kG;
-            for (double level : {c + a, c - a}) {
-                auto *line = m_plot->addGraph();
-                line->setData({t.front(), t.back()}, {level, level});
-                line->setPen(QPen(QColor(0x30, 0x80, 0x30), 1.2, Qt::DashLine));
-                line->setName(tr("before the vibration: ± amplitude"));
-                if (level != c + a)
-                    line->removeFromLegend();
-            }
-        }
-        m_plot->rescaleAxes();
-        m_plot->yAxis->scaleRange(1.1, m_plot->yAxis->range().center());
-        m_plot->xAxis->setRange(0, std::min(t.back(), std::max(2.0, 4 / f->fit.frequencyHz)));
-    } else {
-        // Amplitude against frequency, window by window, with the commanded level.
-        QVector<double> fr, amp;
-        for (const auto &w : f->windows) {
-            fr << w.fit.frequencyHz;
-            amp << w.fit.amplitude / kG;
-        }
-        auto *measured = m_plot->addGraph();
-        measured->setName(tr("amplitude per 1 s window"));
-        measured->setData(fr, amp);
-        measured->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 6));
-        auto *commanded = m_plot->addGraph();
-        commanded->setName(tr("commanded"));
-        commanded->setData({std::min(run.f1Hz, run.f2Hz), std::max(run.f1Hz, run.f2Hz)}, {run.amplitude / kG, run.amplitude / kG});
-        commanded->setPen(QPen(QColor(0xd0, 0x40, 0x20), 1.5, Qt::DashLine));
-        if (const auto b = m_before.find(run.name); b != m_before.end()) {
-            QVector<double> bf, ba;
-            for (const auto &v : b->second.value(QStringLiteral("windows")).toArray()) {
-                bf << v.toObject().value(QStringLiteral("frequency")).toDouble();
-                ba << v.toObject().value(QStringLiteral("amplitude")).toDouble() / kG;
-            }
-            auto *earlier = m_plot->addGraph();
-            earlier->setName(tr("before the vibration"));
-            earlier->setData(bf, ba);
-            earlier->setPen(QPen(QColor(0x30, 0x80, 0x30)));
-            earlier->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, 6));
-            amp += ba;
-        }
-        m_plot->yAxis2->setVisible(false);
-        m_plot->xAxis->setLabel(tr("frequency (Hz)"));
-        m_plot->yAxis->setLabel(tr("amplitude (g)"));
-        m_plot->rescaleAxes();
-        m_plot->yAxis->setRange(0, 1.15 * std::max(run.amplitude / kG, *std::max_element(amp.begin(), amp.end())));
-    }
-    m_plot->replot();
+    return html + QStringLiteral("</table>");
 }
 
 void SignalTestPage::updateActions()
@@ -559,6 +638,8 @@ void SignalTestPage::updateActions()
     const int row = m_table->currentRow();
     m_start->setEnabled(s && s->status == store::StepStatus::Running && connected && !isRecording() && row >= 0);
     m_stop->setEnabled(isRecording());
+    m_reference->setEnabled(s && !isRecording() && row >= 0 && runRecordings().contains(QString::number(row)) &&
+                            !m_database->isReadOnly());
     const bool again = row >= 0 && runRecordings().contains(QString::number(row));
     m_start->setText(row < 0 ? tr("Start run") : again ? tr("Record run %1 again").arg(row + 1) : tr("Start run %1").arg(row + 1));
     if (s && !connected)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "io/ReferenceFile.h"
 #include "procedure/Campaign.h"
 #include "procedure/SignalRun.h"
 
@@ -9,7 +10,6 @@
 #include <map>
 #include <optional>
 
-class QCustomPlot;
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -21,6 +21,7 @@ class DevicePanel;
 class LabDatabase;
 class RecordPanel;
 class RunRecorder;
+class SignalRunPlots;
 
 /// A signal-test step (paper §5.3) at the bench, run by run: the step's plan as a list (what to set
 /// on the shaker controller, each run's state and figures), one button that records the selected or
@@ -31,7 +32,10 @@ class RunRecorder;
 /// it (`signal_test` in its source) and remembered in the step's state, so the page resumes after a
 /// restart; a run recorded again replaces it there (the old recording stays in the store). In an
 /// *after* step each run stands beside the same run before the vibration: its amplitude and change in
-/// the list, its figures, and its envelope or sweep in the plot.
+/// the list, its figures, and its envelope or sweep in the plot. The reference accelerometer beside
+/// the unit is recorded with each run when the device is virtual (the virtual one), or attached from
+/// the DAQ's file afterwards (*Reference file…*); it is stored as a recording of its own, an input of
+/// the run's result, and the run is judged against it too.
 class SignalTestPage : public QWidget
 {
     Q_OBJECT
@@ -55,6 +59,10 @@ public:
     /// Records run `index` (the selected or next one with -1) for its planned time.
     bool startRun(int index = -1);
     void stopRun();
+    /// Attaches the reference accelerometer's file to recorded run `index` (a WAV's start relative to
+    /// the run's first sample), measures the run again against it and stores the new result.
+    bool attachReferenceFile(int index, const QString &path, io::ReferenceFileOptions options);
+    [[nodiscard]] SignalRunPlots *plots() const { return m_plots; }
 
 Q_SIGNALS:
     /// A run was recorded (the campaign page shows the step's recordings).
@@ -67,11 +75,18 @@ private:
     void showRun(int index);
     void runStored(qint64 recordingId, const QJsonObject &link, bool ok, const QString &message);
     bool measure(int index, qint64 recordingId);
+    /// Stores run `index`'s current figures as its result (with its reference when there is one).
+    void storeResult(int index, qint64 recordingId);
+    /// Notes `recordingId` for run `index` under the step state's `key`.
+    bool note(const char *key, int index, qint64 recordingId);
+    void chooseReferenceFile();
+    [[nodiscard]] QString figuresHtml(int index) const;
     void setShaking(const std::optional<procedure::SignalRun> &run);
     void say(const QString &message, bool isProblem = false);
     void updateActions();
     [[nodiscard]] int nextPending() const;
     [[nodiscard]] QJsonObject runRecordings() const;
+    [[nodiscard]] QJsonObject runReferences() const;
     [[nodiscard]] QString beforeText(int index) const;
 
     LabDatabase *m_database;
@@ -86,13 +101,14 @@ private:
     std::map<int, SampleBlock> m_samples; ///< what the plot draws, per run measured
     std::map<int, QString> m_failures;    ///< a run whose recording gave no figures, and why
     std::map<QString, QJsonObject> m_before; ///< an after step's runs: the same run's figures before the vibration
+    std::optional<sim::SineMotion> m_shaking; ///< what the virtual unit is shaken with during a run
     int m_recordingRun = -1;
     QString m_lastMessage;
 
     QLabel *m_title, *m_instruction, *m_figuresText, *m_status, *m_across;
-    QPushButton *m_start, *m_stop;
+    QPushButton *m_start, *m_stop, *m_reference;
     QTableWidget *m_table;
-    QCustomPlot *m_plot;
+    SignalRunPlots *m_plots;
 };
 
 } // namespace imulab::ui
