@@ -127,6 +127,14 @@ private Q_SLOTS:
         const auto before = signalResults(3), after = signalResults(7);
         QCOMPARE(before.size(), std::size_t(30));
         QCOMPARE(after.size(), std::size_t(30));
+        // Every run was read beside the virtual reference accelerometer, which saw the commanded motion.
+        for (const auto *runs : {&before, &after})
+            for (const auto &[name, figures] : *runs) {
+                const QJsonObject ref = figures.value(QStringLiteral("reference")).toObject();
+                QVERIFY2(std::fabs(ref.value(QStringLiteral("amplitude")).toDouble() / figures.value(QStringLiteral("commanded_amplitude")).toDouble() - 1) < 0.02,
+                         qPrintable(name));
+                QVERIFY2(ref.value(QStringLiteral("delay_s")).toDouble() > 0, qPrintable(name)); // the unit reads late
+            }
         // The damaged unit reads every low-frequency sine with more harmonics and a less steady amplitude.
         for (const char *name : {"sine x 0.02 g 1.5 Hz", "sine y 0.02 g 2 Hz", "sine z 0.3 g 6 Hz"}) {
             const QJsonObject b = before.at(QLatin1String(name)), a = after.at(QLatin1String(name));

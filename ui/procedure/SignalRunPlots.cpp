@@ -16,7 +16,8 @@ namespace {
 
 constexpr double kG = units::kStandardGravity;
 const char *const kAxes[] = {"x", "y", "z"};
-const QColor kFitColour(0xd0, 0x40, 0x20), kBeforeColour(0x30, 0x80, 0x30), kReferenceColour(0x20, 0x50, 0xc0);
+const QColor kUnitColour(0x20, 0x20, 0x20), kFitColour(0xd0, 0x40, 0x20), kBeforeColour(0x30, 0x80, 0x30),
+    kReferenceColour(0x20, 0x50, 0xc0);
 
 QCustomPlot *makePlot(const QString &name, QWidget *parent)
 {
@@ -132,6 +133,7 @@ void SignalRunPlots::showSweep(const procedure::SignalRun &run, const procedure:
     auto *measured = p->addGraph();
     measured->setName(tr("amplitude per 1 s window"));
     measured->setData(fr, amp);
+    measured->setPen(QPen(kUnitColour));
     measured->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 6));
     levelLine(p, std::min(run.f1Hz, run.f2Hz), std::max(run.f1Hz, run.f2Hz), run.amplitude / kG, QPen(kFitColour, 1.5, Qt::DashLine),
               tr("commanded"));
@@ -173,6 +175,7 @@ void SignalRunPlots::showAmplitudeOverTime(const procedure::SignalRun &run, cons
     auto *measured = p->addGraph();
     measured->setName(tr("unit, per window"));
     measured->setData(t, amp);
+    measured->setPen(QPen(kUnitColour));
     measured->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 5));
     const double x0 = 0, x1 = std::max(t.back() + 0.5, run.durationS);
     QVector<double> levels = amp;

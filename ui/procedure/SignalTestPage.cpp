@@ -638,8 +638,8 @@ void SignalTestPage::updateActions()
     const int row = m_table->currentRow();
     m_start->setEnabled(s && s->status == store::StepStatus::Running && connected && !isRecording() && row >= 0);
     m_stop->setEnabled(isRecording());
-    m_reference->setEnabled(s && !isRecording() && row >= 0 && runRecordings().contains(QString::number(row)) &&
-                            !m_database->isReadOnly());
+    m_reference->setEnabled(s && s->status == store::StepStatus::Running && !isRecording() && row >= 0 &&
+                            runRecordings().contains(QString::number(row)) && !m_database->isReadOnly());
     const bool again = row >= 0 && runRecordings().contains(QString::number(row));
     m_start->setText(row < 0 ? tr("Start run") : again ? tr("Record run %1 again").arg(row + 1) : tr("Start run %1").arg(row + 1));
     if (s && !connected)
