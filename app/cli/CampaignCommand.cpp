@@ -44,7 +44,7 @@ QString details()
               "  edit ID add N KIND | remove N | move N M\n"
               "                                   a custom campaign: add a step of KIND at N (with the template's "
               "defaults), remove step N, move step N to M; only among steps that have not started\n"
-              "  run ID --sim PRESET [--seed N] [--time-factor F]\n"
+              "  run ID --sim PRESET [--seed N] [--time-factor F] [--no-damage]\n"
               "                                   run every pending step on the virtual IMU, unattended, up to the "
               "comparison (which stays pending until its analysis exists); prints the session id last. F is bench "
               "time per wall-clock second (1 real time, 0 as fast as the machine goes).\n\n"
@@ -66,6 +66,7 @@ void addOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("param"), tr("step … set: a parameter, KEY=VALUE (repeatable)."), tr("KEY=VALUE")});
     p.addOption({QStringLiteral("sim"), tr("run: the virtual IMU preset."), tr("PRESET")});
     p.addOption({QStringLiteral("seed"), tr("run: the virtual IMU's seed."), tr("N"), QStringLiteral("1")});
+    p.addOption({QStringLiteral("no-damage"), tr("run: the virtual unit after the vibration is the unit before it (a control run).")});
     p.addOption({QStringLiteral("time-factor"), tr("run: bench seconds per wall-clock second (0: unpaced)."), tr("F"),
                  QStringLiteral("1")});
 }
@@ -363,6 +364,7 @@ int runRun(const QCommandLineParser &p, Messages &messages)
     options.seed = p.value(QStringLiteral("seed")).toULongLong(&ok);
     if (!ok)
         throw Failure::usage(tr("--seed: '%1' is not a whole number").arg(p.value(QStringLiteral("seed"))));
+    options.damage = !p.isSet(QStringLiteral("no-damage"));
     options.timeFactor = p.value(QStringLiteral("time-factor")).toDouble(&ok);
     if (!ok || !(options.timeFactor >= 0))
         throw Failure::usage(tr("--time-factor: '%1' is not a factor ≥ 0").arg(p.value(QStringLiteral("time-factor"))));

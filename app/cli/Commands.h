@@ -22,5 +22,6 @@ std::unique_ptr<Command> recordCommand();
 std::unique_ptr<Command> campaignCommand();
 std::unique_ptr<Command> vibrationCommand();
 std::unique_ptr<Command> sinefitCommand();
+std::unique_ptr<Command> compareCommand();
 
 } // namespace imulab::cli

@@ -113,7 +113,7 @@ bool VirtualStepRunner::run(int position, const Progress &progress, QString *err
 namespace {
 
 /// The unit as it is now: the preset, with the paper's damage scaled by the endurance time credited.
-std::optional<sim::ImuModel> currentModel(const Campaign &campaign, const QString &preset, QString *error)
+std::optional<sim::ImuModel> currentModel(const Campaign &campaign, const QString &preset, bool damage, QString *error)
 {
     const auto model = sim::preset(preset);
     if (!model) {
@@ -121,7 +121,7 @@ std::optional<sim::ImuModel> currentModel(const Campaign &campaign, const QStrin
         return std::nullopt;
     }
     const double credited = campaign.enduranceCredited();
-    return credited > 0 ? sim::DamageModel::paperVibration().scaled(credited).apply(*model) : *model;
+    return damage && credited > 0 ? sim::DamageModel::paperVibration().scaled(credited).apply(*model) : *model;
 }
 
 QJsonObject sourceOf(const sim::ImuModel &m, std::uint64_t seed, double timeFactor, double damage)
@@ -147,7 +147,7 @@ std::optional<Supersedes> supersedesFor(const Campaign &c, const store::Step &st
 
 bool VirtualStepRunner::runSixPosition(const store::Step &step, const Progress &progress, QString *error)
 {
-    const auto model = currentModel(m_campaign, m_options.preset, error);
+    const auto model = currentModel(m_campaign, m_options.preset, m_options.damage, error);
     if (!model)
         return false;
     const double dwell = step.parameters.value(QStringLiteral("dwell_s")).toDouble(1200);
@@ -157,7 +157,7 @@ bool VirtualStepRunner::runSixPosition(const store::Step &step, const Progress &
     sim::VirtualImu imu(*model, sim::Environment::torino(), seed);
     SixPositionStepStore store(m_db, m_campaign.session().unitId, m_campaign.session().id, step.id);
     if (!store.beginRecording(model->sampleRate, model->temperature.enabled, store::SourceKind::Virtual,
-                              sourceOf(*model, seed, m_options.timeFactor, m_campaign.enduranceCredited()), false, error))
+                              sourceOf(*model, seed, m_options.timeFactor, m_options.damage ? m_campaign.enduranceCredited() : 0.0), false, error))
         return false;
     const double total = plannedSeconds(step.kind, step.parameters);
     double bench = 0;
@@ -271,7 +271,7 @@ private:
 
 bool VirtualStepRunner::runStatic(const store::Step &step, const Progress &progress, QString *error)
 {
-    const auto model = currentModel(m_campaign, m_options.preset, error);
+    const auto model = currentModel(m_campaign, m_options.preset, m_options.damage, error);
     if (!model)
         return false;
     const auto plan = m_campaign.staticPlan(step.position, error);
@@ -312,7 +312,7 @@ bool VirtualStepRunner::runStatic(const store::Step &step, const Progress &progr
     // The warm-up is bench time with the unit powered; nothing of it is analysed.
     if (warmup > 0 && !run(warmup, nullptr, tr("warm-up")))
         return false;
-    VirtualRecording rec(m_db, m_campaign, step, *model, sourceOf(*model, seed, m_options.timeFactor, m_campaign.enduranceCredited()),
+    VirtualRecording rec(m_db, m_campaign, step, *model, sourceOf(*model, seed, m_options.timeFactor, m_options.damage ? m_campaign.enduranceCredited() : 0.0),
                          tr("%1, %2 up").arg(stepTitle(step.kind), step.parameters.value(QStringLiteral("face")).toString()));
     if (!rec.start(error))
         return false;
@@ -342,7 +342,7 @@ bool VirtualStepRunner::runStatic(const store::Step &step, const Progress &progr
 
 bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &progress, QString *error)
 {
-    const auto model = currentModel(m_campaign, m_options.preset, error);
+    const auto model = currentModel(m_campaign, m_options.preset, m_options.damage, error);
     if (!model)
         return false;
     const QJsonArray runs = step.parameters.value(QStringLiteral("runs")).toArray();
@@ -361,7 +361,7 @@ bool VirtualStepRunner::runSignalTests(const store::Step &step, const Progress &
         const std::uint64_t seed = m_options.seed * 100000 + std::uint64_t(step.position) * 100 + std::uint64_t(i);
         sim::VirtualImu imu(*model, sim::Environment::torino(), seed);
         imu.setPose(sim::Pose{});
-        QJsonObject source = sourceOf(*model, seed, m_options.timeFactor, m_campaign.enduranceCredited());
+        QJsonObject source = sourceOf(*model, seed, m_options.timeFactor, m_options.damage ? m_campaign.enduranceCredited() : 0.0);
         source.insert(QStringLiteral("signal_test"), r);
         const auto run = SignalRun::fromJson(r, error);
         if (!run)

@@ -21,6 +21,8 @@ struct VirtualRunOptions
     /// Bench time per wall-clock second: 1 = real time, 1000 = a 12 h recording in 43 s, 0 = as fast as
     /// the machine goes. Anything but 1 is a demo and says so in each recording's source.
     double timeFactor = 1.0;
+    /// The paper's damage after the vibration (off: the same unit after as before, a control run).
+    bool damage = true;
 };
 
 /// Runs the steps of a campaign on the virtual IMU, into the lab database, as the bench would: the six

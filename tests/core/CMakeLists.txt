@@ -1,5 +1,6 @@
 # The core's tests, one folder per core folder.
-foreach(folder units sim text io live analysis/allan analysis/calibration analysis/vibration analysis/signal store acquisition procedure)
+foreach(folder units sim text io live analysis/allan analysis/calibration analysis/vibration analysis/signal analysis/comparison store
+               acquisition procedure)
   add_subdirectory(${folder})
 endforeach()
 

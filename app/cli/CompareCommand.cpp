@@ -1,0 +1,193 @@
+#include "cli/Commands.h"
+#include "cli/Options.h"
+#include "cli/StoreCli.h"
+#include "procedure/Campaign.h"
+#include "procedure/CampaignComparison.h"
+#include "store/ResultRepository.h"
+#include "units/Units.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <cmath>
+
+namespace imulab::cli {
+
+namespace {
+
+QString tr(const char *s) { return QCoreApplication::translate("imulab::cli::CompareCommand", s); }
+
+QString details()
+{
+    return tr("Did the vibration damage the unit? (De Pasquale & Somà 2010, §6.) Compares the results before and after:\n"
+              "  calibration  Table 6: per axis bias (m/s²) and scale factor (fraction) before, after and the change,\n"
+              "               and their spread across the axes (sample standard deviation, n − 1);\n"
+              "  gravity      the mean |a| of the first 15 min of each static recording, raw and corrected with\n"
+              "               the same phase's calibration, against the local g;\n"
+              "  allan        per channel the region where the Allan deviation stays below c·σ_min (c = √2), its\n"
+              "               width before and after with a 1σ from a bootstrap over the curve's own χ² intervals,\n"
+              "               the change and its z; the IEEE 952 N, B, K with z = Δ/√(σ_b² + σ_a²); the mean region\n"
+              "               over the accelerometer axes (the paper's 420 → 945 s);\n"
+              "  signal_tests each run after against the same run before (amplitude, THD, CV, error vs reference);\n"
+              "  criteria     [{name, value, threshold, outcome (pass, fail, inconclusive), text}] and the verdict.\n"
+              "A change of the region beyond ±50 % (the paper's \"physiological\" band) fails only when it is\n"
+              "also beyond 2σ of its own uncertainty; otherwise it is inconclusive.\n\n"
+              "--session ID compares a campaign's current results; or give result ids: --before-calibration A\n"
+              "--after-calibration B and/or --before-allan A --after-allan B. --criterion KEY=VALUE changes a\n"
+              "criterion (region_factor, bias_spread_ratio, scale_spread_ratio, static_precision [m/s²],\n"
+              "region_change, region_sigmas, coefficient_sigmas, signal_amplitude_change, signal_thd).\n\n"
+              "Example: imulab-cli compare --session 3 --format text");
+}
+
+void addOptions(QCommandLineParser &p)
+{
+    storecli::addDatabaseOption(p);
+    p.addOptions({{QStringLiteral("session"), tr("A campaign: its results before and after the vibration."), tr("ID")},
+                  {QStringLiteral("before-calibration"), tr("A calibration result id, before."), tr("A")},
+                  {QStringLiteral("after-calibration"), tr("A calibration result id, after."), tr("B")},
+                  {QStringLiteral("before-allan"), tr("An Allan result id, before."), tr("A")},
+                  {QStringLiteral("after-allan"), tr("An Allan result id, after."), tr("B")},
+                  {QStringLiteral("criterion"), tr("A criterion, KEY=VALUE (repeatable)."), tr("KEY=VALUE")},
+                  {QStringLiteral("format"), tr("json (default) or text."), tr("FORMAT")},
+                  outputOption()});
+}
+
+std::optional<store::Result> resultOption(const QCommandLineParser &p, const QString &option, store::ResultKind kind,
+                                          const store::Connection &db)
+{
+    if (!p.isSet(option))
+        return std::nullopt;
+    const qint64 id = storecli::idOption(p, option);
+    QString error;
+    auto r = store::ResultRepository(db, store::defaultActor()).byId(id, &error);
+    if (!r)
+        throw Failure{error.isEmpty() ? tr("--%1: no result %2").arg(option).arg(id) : error};
+    if (r->kind != kind)
+        throw Failure::usage(tr("--%1: result %2 is not a %3 result").arg(option).arg(id).arg(kind == store::ResultKind::Allan ? "allan" : "calibration"));
+    return r;
+}
+
+QString text(const QJsonObject &o)
+{
+    QString out;
+    const auto mg = [](double v) { return QString::number(v / units::kMilliG, 'f', 3); };
+    if (o.contains(QStringLiteral("calibration"))) {
+        const QJsonObject c = o.value(QStringLiteral("calibration")).toObject();
+        out += tr("Calibration (Table 6)\n  axis  bias before  bias after  change (mg)   S before  S after  change (%)\n");
+        for (const auto &v : c.value(QStringLiteral("axes")).toArray()) {
+            const QJsonObject a = v.toObject();
+            out += QStringLiteral("  %1  %2  %3  %4   %5  %6  %7\n")
+                       .arg(a.value(QStringLiteral("axis")).toString(), 4)
+                       .arg(mg(a.value(QStringLiteral("bias_before")).toDouble()), 11)
+                       .arg(mg(a.value(QStringLiteral("bias_after")).toDouble()), 10)
+                       .arg(mg(a.value(QStringLiteral("bias_change")).toDouble()), 11)
+                       .arg(a.value(QStringLiteral("scale_before")).toDouble() * 100, 8, 'f', 3)
+                       .arg(a.value(QStringLiteral("scale_after")).toDouble() * 100, 7, 'f', 3)
+                       .arg(a.value(QStringLiteral("scale_change")).toDouble() * 100, 10, 'f', 3);
+        }
+        out += tr("  spread: bias %1 → %2 mg, scale factor %3 → %4 %\n")
+                   .arg(mg(c.value(QStringLiteral("bias_spread_before")).toDouble()), mg(c.value(QStringLiteral("bias_spread_after")).toDouble()))
+                   .arg(c.value(QStringLiteral("scale_spread_before")).toDouble() * 100, 0, 'f', 3)
+                   .arg(c.value(QStringLiteral("scale_spread_after")).toDouble() * 100, 0, 'f', 3);
+    }
+    if (o.contains(QStringLiteral("gravity"))) {
+        const QJsonObject g = o.value(QStringLiteral("gravity")).toObject();
+        out += tr("Gravity (mean |a|, first %1 s): before %2 → %3 m/s² corrected, after %4 → %5 m/s² corrected, local %6 m/s²\n")
+                   .arg(g.value(QStringLiteral("seconds")).toDouble())
+                   .arg(g.value(QStringLiteral("before_raw")).toDouble(), 0, 'f', 4)
+                   .arg(g.value(QStringLiteral("before_corrected")).toDouble(), 0, 'f', 4)
+                   .arg(g.value(QStringLiteral("after_raw")).toDouble(), 0, 'f', 4)
+                   .arg(g.value(QStringLiteral("after_corrected")).toDouble(), 0, 'f', 4)
+                   .arg(g.value(QStringLiteral("local")).toDouble(), 0, 'f', 4);
+    }
+    if (o.contains(QStringLiteral("allan"))) {
+        const QJsonObject a = o.value(QStringLiteral("allan")).toObject();
+        out += tr("Allan deviation: the region below %1·σ_min\n").arg(a.value(QStringLiteral("c")).toDouble(), 0, 'g', 4);
+        for (const auto &v : a.value(QStringLiteral("axes")).toArray()) {
+            const QJsonObject x = v.toObject();
+            out += tr("  %1  %2 ± %3 s → %4 ± %5 s  (%6 %, z %7)\n")
+                       .arg(x.value(QStringLiteral("column")).toString(), -7)
+                       .arg(x.value(QStringLiteral("region_before_s")).toDouble(), 0, 'f', 0)
+                       .arg(x.value(QStringLiteral("region_before_sigma_s")).toDouble(), 0, 'f', 0)
+                       .arg(x.value(QStringLiteral("region_after_s")).toDouble(), 0, 'f', 0)
+                       .arg(x.value(QStringLiteral("region_after_sigma_s")).toDouble(), 0, 'f', 0)
+                       .arg(x.value(QStringLiteral("region_change")).toDouble() * 100, 0, 'f', 0)
+                       .arg(x.value(QStringLiteral("region_z")).toDouble(), 0, 'f', 1);
+        }
+        if (a.contains(QStringLiteral("mean_region_before_s")))
+            out += tr("  mean of the accelerometer axes: %1 s → %2 s (%3 %)\n")
+                       .arg(a.value(QStringLiteral("mean_region_before_s")).toDouble(), 0, 'f', 0)
+                       .arg(a.value(QStringLiteral("mean_region_after_s")).toDouble(), 0, 'f', 0)
+                       .arg(a.value(QStringLiteral("mean_region_change")).toDouble() * 100, 0, 'f', 0);
+    }
+    out += tr("Criteria\n");
+    for (const auto &v : o.value(QStringLiteral("criteria")).toArray()) {
+        const QJsonObject c = v.toObject();
+        out += QStringLiteral("  %1  %2\n").arg(c.value(QStringLiteral("outcome")).toString(), -12).arg(c.value(QStringLiteral("text")).toString());
+    }
+    return out + tr("Verdict: %1\n").arg(o.value(QStringLiteral("verdict")).toString());
+}
+
+int run(const QCommandLineParser &p, Messages &messages)
+{
+    const QString format = p.isSet(QStringLiteral("format")) ? choiceOption(p, QStringLiteral("format"), {"json", "text"}) : QStringLiteral("json");
+    QJsonObject changes;
+    for (const QString &kv : p.values(QStringLiteral("criterion"))) {
+        const int eq = kv.indexOf(QLatin1Char('='));
+        bool ok = false;
+        const double v = eq > 0 ? kv.mid(eq + 1).toDouble(&ok) : 0;
+        if (!ok)
+            throw Failure::usage(tr("--criterion: '%1' is not KEY=NUMBER").arg(kv));
+        changes.insert(kv.left(eq), v);
+    }
+    QString error;
+    const auto criteria = comparison::Criteria::fromJson(changes, &error);
+    if (!criteria)
+        throw Failure::usage(tr("--criterion: %1").arg(error));
+    const bool byResult = p.isSet(QStringLiteral("before-calibration")) || p.isSet(QStringLiteral("after-calibration")) ||
+                          p.isSet(QStringLiteral("before-allan")) || p.isSet(QStringLiteral("after-allan"));
+    if (p.isSet(QStringLiteral("session")) == byResult)
+        throw Failure::usage(tr("say what to compare: --session ID, or --before-calibration A --after-calibration B and/or "
+                                "--before-allan A --after-allan B"));
+    if (p.isSet(QStringLiteral("before-calibration")) != p.isSet(QStringLiteral("after-calibration")) ||
+        p.isSet(QStringLiteral("before-allan")) != p.isSet(QStringLiteral("after-allan")))
+        throw Failure::usage(tr("a result before needs its result after, and the other way round"));
+    const auto db = storecli::open(p, messages);
+    procedure::ComparisonInputs inputs;
+    if (byResult) {
+        inputs.calibrationBefore = resultOption(p, QStringLiteral("before-calibration"), store::ResultKind::Calibration, *db);
+        inputs.calibrationAfter = resultOption(p, QStringLiteral("after-calibration"), store::ResultKind::Calibration, *db);
+        inputs.allanBefore = resultOption(p, QStringLiteral("before-allan"), store::ResultKind::Allan, *db);
+        inputs.allanAfter = resultOption(p, QStringLiteral("after-allan"), store::ResultKind::Allan, *db);
+    } else {
+        const qint64 id = storecli::idOption(p, QStringLiteral("session"));
+        const auto c = procedure::Campaign::open(*db, id, store::defaultActor(), &error);
+        if (!c)
+            throw Failure{error};
+        inputs = procedure::campaignInputs(*c);
+    }
+    const auto report = procedure::compareResults(*db, inputs, *criteria, &error);
+    if (!report)
+        throw Failure{error};
+    QJsonObject o = report->json;
+    if (p.isSet(QStringLiteral("session")))
+        o.insert(QStringLiteral("session"), storecli::idOption(p, QStringLiteral("session")));
+    storecli::writeOutput(p.value(QStringLiteral("output")),
+                          format == QLatin1String("text") ? text(o).toUtf8() : QJsonDocument(o).toJson(QJsonDocument::Indented));
+    return Ok;
+}
+
+} // namespace
+
+/// `imulab-cli compare`: before against after, the criteria and the verdict.
+std::unique_ptr<Command> compareCommand()
+{
+    return std::make_unique<Command>(
+        Command::About{QStringLiteral("compare"), tr("Before against after the vibration: Table 6, the Allan region, the verdict"),
+                       tr("(--session ID | --before-calibration A --after-calibration B | --before-allan A --after-allan B) "
+                          "[--criterion KEY=VALUE] [--format json|text] [--db FILE] [-o FILE]")},
+        Command::Parts{details, addOptions, run});
+}
+
+} // namespace imulab::cli

@@ -1,0 +1,48 @@
+#pragma once
+
+#include "analysis/comparison/Verdict.h"
+#include "store/Entities.h"
+
+#include <QJsonObject>
+
+#include <optional>
+#include <vector>
+
+namespace imulab::store {
+class Connection;
+}
+
+namespace imulab::procedure {
+
+class Campaign;
+
+/// The stored results a before/after comparison reads (any of them may be missing).
+struct ComparisonInputs
+{
+    std::optional<store::Result> calibrationBefore, calibrationAfter, allanBefore, allanAfter;
+    std::vector<std::pair<store::Result, store::Result>> signalRuns; ///< the same run before and after
+};
+
+/// The comparison as computed: the JSON of `imulab-cli compare` (keys calibration, gravity, allan,
+/// signal_tests, criteria, verdict), the assessment it came to, and what it read.
+struct ComparisonReport
+{
+    QJsonObject json;
+    comparison::Assessment assessment;
+    std::vector<qint64> resultIds;    ///< the results compared
+    std::vector<qint64> recordingIds; ///< the recordings they came from (the gravity check reads them)
+};
+
+/// The current results of campaign `c`'s steps before and after the vibration: six-position,
+/// static (Allan), and each signal-test run that has both.
+ComparisonInputs campaignInputs(const Campaign &c);
+
+/// Compares `inputs` under `criteria` (paper §6): Table 6 and the spreads, the corrected-gravity check
+/// on the first `gravitySeconds` of each static recording (raw and with the same phase's
+/// calibration), each channel's Allan deviation (the c·σ_min region with its uncertainty, the IEEE 952
+/// coefficients' changes), the signal-test runs, the criteria and the verdict. Nullopt with why when
+/// a stored result cannot be read.
+std::optional<ComparisonReport> compareResults(const store::Connection &db, const ComparisonInputs &inputs,
+                                               const comparison::Criteria &criteria, QString *error, double gravitySeconds = 900);
+
+} // namespace imulab::procedure

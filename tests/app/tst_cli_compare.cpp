@@ -1,0 +1,132 @@
+// imulab-cli compare, as the real binary: quick campaigns of the virtual unit run before and after
+// the paper's damage say "degraded" and name what changed, the same campaigns with the damage
+// switched off say "no significant change" — on three seeds; the JSON keys of the issue; the same
+// comparison from result ids; wrong command lines refused.
+#include "TestSupport.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using Run = imulab::test::CliRun;
+
+class TestCliCompare : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+    Run cli(QStringList args)
+    {
+        QProcessEnvironment env;
+        env.insert(QStringLiteral("XDG_DATA_HOME"), m_dir.filePath(QStringLiteral("home")));
+        args << QStringLiteral("--db") << m_dir.filePath(QStringLiteral("lab.sqlite"));
+        return imulab::test::runCli(args, env);
+    }
+    /// A quick campaign of a new unit run on the virtual IMU; its session id.
+    QString campaign(const QString &serial, int seed, bool damage)
+    {
+        Run r = cli({"campaign", "new", "--unit", serial, "--template", "quick"});
+        if (r.code != 0)
+            qFatal("%s", qPrintable(r.err));
+        const QString id = r.lastLine();
+        QStringList run{"campaign", "run", id, "--sim", "paper", "--seed", QString::number(seed), "--time-factor", "0"};
+        if (!damage)
+            run << QStringLiteral("--no-damage");
+        r = cli(run);
+        if (r.code != 0)
+            qFatal("%s", qPrintable(r.err));
+        return id;
+    }
+    QJsonObject compare(const QStringList &args)
+    {
+        const Run r = cli(QStringList{"compare"} + args);
+        if (r.code != 0)
+            qWarning() << r.err;
+        return QJsonDocument::fromJson(r.out.toUtf8()).object();
+    }
+
+private Q_SLOTS:
+    void damageIsDegradedAndItsAbsenceIsNot()
+    {
+        for (int seed : {1, 2, 3}) {
+            const QJsonObject damaged = compare({"--session", campaign(QStringLiteral("D%1").arg(seed), seed, true)});
+            QCOMPARE(damaged.value(QStringLiteral("outcome")).toString(), QStringLiteral("degraded"));
+            QVERIFY2(damaged.value(QStringLiteral("verdict")).toString().startsWith(QStringLiteral("degraded: bias spread ×11.")),
+                     qPrintable(damaged.value(QStringLiteral("verdict")).toString()));
+            const QJsonObject control = compare({"--session", campaign(QStringLiteral("C%1").arg(seed), seed, false)});
+            QVERIFY2(control.value(QStringLiteral("outcome")).toString() == QLatin1String("no_significant_change"),
+                     qPrintable(QStringLiteral("seed %1: %2").arg(seed).arg(control.value(QStringLiteral("verdict")).toString())));
+            // The paper unit's Table 6 comes back through the virtual six-position tests.
+            const QJsonObject cal = damaged.value(QStringLiteral("calibration")).toObject();
+            QVERIFY(std::fabs(cal.value(QStringLiteral("bias_spread_before")).toDouble() / 9.80665e-3 - 0.252) < 0.005);
+            QVERIFY(std::fabs(cal.value(QStringLiteral("bias_spread_after")).toDouble() / 9.80665e-3 - 2.955) < 0.01);
+            QVERIFY(std::fabs(cal.value(QStringLiteral("scale_spread_after")).toDouble() * 100 - 0.087) < 0.002);
+        }
+    }
+
+    void theIssuesKeysAndTheSameFromResultIds()
+    {
+        const QString id = campaign(QStringLiteral("K1"), 5, true);
+        const QJsonObject o = compare({"--session", id});
+        const QJsonObject cal = o.value(QStringLiteral("calibration")).toObject();
+        const QJsonArray axes = cal.value(QStringLiteral("axes")).toArray();
+        QCOMPARE(axes.size(), 3);
+        for (const char *key : {"axis", "bias_before", "bias_after", "bias_change", "scale_before", "scale_after", "scale_change"})
+            QVERIFY2(axes[1].toObject().contains(QLatin1String(key)), key);
+        for (const char *key : {"bias_spread_before", "bias_spread_after", "scale_spread_before", "scale_spread_after"})
+            QVERIFY2(cal.contains(QLatin1String(key)), key);
+        // The corrected-gravity check: raw off by the biases and scale factors, corrected to the local g.
+        const QJsonObject g = o.value(QStringLiteral("gravity")).toObject();
+        for (const char *key : {"before_raw", "before_corrected", "after_raw", "after_corrected", "local"})
+            QVERIFY2(g.contains(QLatin1String(key)), key);
+        const double local = g.value(QStringLiteral("local")).toDouble();
+        QVERIFY(std::fabs(g.value(QStringLiteral("before_corrected")).toDouble() - local) < 2e-3);
+        QVERIFY(std::fabs(g.value(QStringLiteral("after_corrected")).toDouble() - local) < 2e-3);
+        QVERIFY(std::fabs(g.value(QStringLiteral("before_raw")).toDouble() - local) > 0.02);
+        const QJsonObject allan = o.value(QStringLiteral("allan")).toObject();
+        for (const char *key : {"mean_region_before_s", "mean_region_after_s"})
+            QVERIFY2(allan.value(QLatin1String(key)).toDouble() > 0, key);
+        const QJsonObject ax = allan.value(QStringLiteral("axes")).toArray().first().toObject();
+        for (const char *key : {"column", "region_before_s", "region_after_s", "region_change", "significant"})
+            QVERIFY2(ax.contains(QLatin1String(key)), key);
+        const QJsonArray criteria = o.value(QStringLiteral("criteria")).toArray();
+        QVERIFY(criteria.size() >= 7);
+        for (const auto &v : criteria)
+            for (const char *key : {"name", "value", "threshold", "outcome"})
+                QVERIFY2(v.toObject().contains(QLatin1String(key)), key);
+        // From the result ids: the same calibration and Allan sections.
+        const QJsonObject byIds = compare({"--before-calibration", QString::number(cal.value(QStringLiteral("before_result")).toInteger()),
+                                           "--after-calibration", QString::number(cal.value(QStringLiteral("after_result")).toInteger()),
+                                           "--before-allan", QString::number(allan.value(QStringLiteral("before_result")).toInteger()),
+                                           "--after-allan", QString::number(allan.value(QStringLiteral("after_result")).toInteger())});
+        QCOMPARE(byIds.value(QStringLiteral("calibration")), o.value(QStringLiteral("calibration")));
+        QCOMPARE(byIds.value(QStringLiteral("allan")), o.value(QStringLiteral("allan")));
+        QVERIFY(!byIds.contains(QStringLiteral("signal_tests")));
+        // A criterion changed on the command line is the one used.
+        const QJsonObject lenient = compare({"--session", id, "--criterion", "bias_spread_ratio=20"});
+        QCOMPARE(lenient.value(QStringLiteral("criteria_used")).toObject().value(QStringLiteral("bias_spread_ratio")).toDouble(), 20.0);
+        QCOMPARE(lenient.value(QStringLiteral("criteria")).toArray().first().toObject().value(QStringLiteral("outcome")).toString(),
+                 QStringLiteral("pass"));
+        const Run textRun = cli({"compare", "--session", id, "--format", "text"});
+        QVERIFY2(textRun.code == 0 && textRun.out.contains(QStringLiteral("Verdict: degraded")), qPrintable(textRun.out));
+    }
+
+    void wrongCommandLinesAreRefused()
+    {
+        QCOMPARE(cli({"compare"}).code, 2);
+        QCOMPARE(cli({"compare", "--session", "1", "--before-allan", "1", "--after-allan", "2"}).code, 2);
+        QCOMPARE(cli({"compare", "--before-calibration", "1"}).code, 2);
+        QCOMPARE(cli({"compare", "--session", "1", "--criterion", "nonsense=1"}).code, 2);
+        QCOMPARE(cli({"compare", "--session", "1", "--format", "xml"}).code, 2);
+        const Run missing = cli({"compare", "--session", "999"});
+        QCOMPARE(missing.code, 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliCompare)
+#include "tst_cli_compare.moc"
