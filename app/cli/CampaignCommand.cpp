@@ -45,8 +45,8 @@ QString details()
               "                                   a custom campaign: add a step of KIND at N (with the template's "
               "defaults), remove step N, move step N to M; only among steps that have not started\n"
               "  run ID --sim PRESET [--seed N] [--time-factor F] [--no-damage]\n"
-              "                                   run every pending step on the virtual IMU, unattended, up to the "
-              "comparison (which stays pending until its analysis exists); prints the session id last. F is bench "
+              "                                   run every pending step on the virtual IMU, unattended, and then the "
+              "comparison and verdict on what they stored (see compare); prints the session id last. F is bench "
               "time per wall-clock second (1 real time, 0 as fast as the machine goes).\n\n"
               "Example: imulab-cli campaign new --unit AIS-0042 --template quick")
         .arg(procedure::campaignTemplateNames().join(QStringLiteral(", ")));
@@ -378,12 +378,6 @@ int runRun(const QCommandLineParser &p, Messages &messages)
     for (const auto &s : std::vector<store::Step>(c.steps())) {
         if (s.status == store::StepStatus::Done || s.status == store::StepStatus::Skipped)
             continue;
-        if (!procedure::VirtualStepRunner::runs(s.kind)) {
-            messages.say(tr("step %1 (%2) stays pending: its analysis is not part of this build yet")
-                             .arg(s.position)
-                             .arg(procedure::stepTitle(s.kind)));
-            continue;
-        }
         if (const auto cut = c.interruption(s.position))
             throw Failure{tr("step %1: recording %2 was interrupted after %3 of %4; choose 'campaign step %5 %1 continue' "
                              "(record the rest, analysed joined) or 'campaign step %5 %1 restart --reason TEXT'")
@@ -419,6 +413,13 @@ int runRun(const QCommandLineParser &p, Messages &messages)
     messages.say(tr("campaign %1: %2, in %3 of wall-clock time")
                      .arg(c.session().id)
                      .arg(c.summary(), formatSeconds(double(wall.elapsed()) / 1000.0)));
+    for (const auto &s : c.steps())
+        if (s.kind == store::StepKind::Comparison)
+            if (const auto verdict = c.currentResult(s.position, store::ResultKind::Comparison))
+                messages.say(tr("verdict: %1 (result %2; imulab-cli compare --session %3 for the figures)")
+                                 .arg(verdict->coefficients.value(QStringLiteral("verdict")).toString())
+                                 .arg(verdict->id)
+                                 .arg(c.session().id));
     printLine(QString::number(c.session().id));
     return Ok;
 }

@@ -4,6 +4,7 @@
 #include "procedure/AllanResults.h"
 #include "procedure/Campaign.h"
 #include "procedure/SignalResults.h"
+#include "procedure/StepResult.h"
 #include "store/Database.h"
 #include "store/RecordingReader.h"
 #include "units/Units.h"
@@ -11,6 +12,7 @@
 #include <QCoreApplication>
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 
 namespace imulab::procedure {
@@ -265,6 +267,58 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                                   : report.assessment.overall == cmp::Outcome::Pass ? QStringLiteral("no_significant_change")
                                                                                                    : QStringLiteral("inconclusive"));
     return report;
+}
+
+std::optional<cmp::Criteria> stepCriteria(const QJsonObject &parameters, QString *error)
+{
+    auto k = cmp::Criteria::fromJson(parameters.value(QStringLiteral("criteria")).toObject(), error);
+    if (k && parameters.contains(QStringLiteral("c")))
+        k->regionFactor = parameters.value(QStringLiteral("c")).toDouble(k->regionFactor);
+    return k;
+}
+
+std::optional<qint64> runComparisonStep(const store::Connection &db, Campaign &campaign, int position, QString *error)
+{
+    const store::Step *step = campaign.step(position);
+    if (!step || step->kind != store::StepKind::Comparison) {
+        if (error)
+            *error = tr("step %1 is not the comparison").arg(position);
+        return std::nullopt;
+    }
+    const auto criteria = stepCriteria(step->parameters, error);
+    if (!criteria)
+        return std::nullopt;
+    const double window = step->parameters.value(QStringLiteral("gravity_window_s")).toDouble(900);
+    const auto report = compareResults(db, campaignInputs(campaign), *criteria, error, window);
+    if (!report)
+        return std::nullopt;
+    store::Result r;
+    r.kind = store::ResultKind::Comparison;
+    r.unitId = campaign.session().unitId;
+    r.sessionId = campaign.session().id;
+    r.stepId = step->id;
+    QJsonArray compared;
+    for (qint64 id : report->resultIds)
+        compared.append(id);
+    r.parameters = {{QStringLiteral("criteria"), criteria->toJson()},
+                    {QStringLiteral("gravity_window_s"), window},
+                    {QStringLiteral("results"), compared},
+                    {QStringLiteral("method"), QStringLiteral("paper §6; region width 1σ by a bootstrap over the curve's χ² intervals "
+                                                              "(neighbouring τ within ×2 drawn together), z = Δ/√(σb² + σa²)")}};
+    r.coefficients = report->json;
+    std::vector<qint64> seen;
+    for (qint64 id : report->recordingIds)
+        if (std::find(seen.begin(), seen.end(), id) == seen.end()) {
+            seen.push_back(id);
+            r.inputs.push_back({id, {}});
+        }
+    std::optional<Supersedes> replaces;
+    if (const auto old = campaign.currentResult(position, store::ResultKind::Comparison))
+        replaces = Supersedes{old->id, step->reason.isEmpty() ? tr("compared again") : step->reason};
+    const auto id = storeStepResult(db, r, replaces, error);
+    if (id)
+        campaign.reload(error);
+    return id;
 }
 
 } // namespace imulab::procedure

@@ -45,4 +45,14 @@ ComparisonInputs campaignInputs(const Campaign &c);
 std::optional<ComparisonReport> compareResults(const store::Connection &db, const ComparisonInputs &inputs,
                                                const comparison::Criteria &criteria, QString *error, double gravitySeconds = 900);
 
+/// The comparison step's criteria: its parameters' `criteria` over the defaults, `c` as the
+/// region factor; nullopt with why for a wrong one.
+std::optional<comparison::Criteria> stepCriteria(const QJsonObject &parameters, QString *error);
+
+/// Runs comparison step `position` of `campaign` (running): compares the campaign's current results
+/// under the step's criteria and stores the comparison as the step's result (kind `comparison`: the
+/// criteria and the results compared in parameters, the comparison in coefficients, the recordings
+/// it read as inputs; a redo supersedes the step's earlier one). The new result's id.
+std::optional<qint64> runComparisonStep(const store::Connection &db, Campaign &campaign, int position, QString *error);
+
 } // namespace imulab::procedure

@@ -99,9 +99,6 @@ bool CampaignRunJob::start(const Request &request)
             const auto next = campaign->nextStep();
             if (!next)
                 return;
-            const store::Step *n = campaign->step(*next);
-            if (!VirtualStepRunner::runs(n->kind))
-                return;
             if (campaign->checkStart(*next).verdict != Campaign::StartCheck::Verdict::Allowed)
                 return;
             if (cancelFlag->load()) {

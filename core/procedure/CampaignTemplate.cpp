@@ -1,5 +1,6 @@
 #include "procedure/CampaignTemplate.h"
 
+#include "analysis/comparison/Verdict.h"
 #include "procedure/StepParameters.h"
 
 #include <QCoreApplication>
@@ -107,7 +108,9 @@ QJsonObject vibration(const Plan &p)
 
 QJsonObject comparison()
 {
-    return {{QStringLiteral("c"), std::sqrt(2.0)}, {QStringLiteral("gravity_window_s"), 900.0}};
+    QJsonObject criteria = comparison::Criteria{}.toJson();
+    criteria.remove(QStringLiteral("region_factor")); // the step's c
+    return {{QStringLiteral("c"), std::sqrt(2.0)}, {QStringLiteral("gravity_window_s"), 900.0}, {QStringLiteral("criteria"), criteria}};
 }
 
 QJsonObject parametersFor(StepKind kind, const Plan &p)

@@ -1,5 +1,6 @@
 #include "procedure/StepParameters.h"
 
+#include "analysis/comparison/Verdict.h"
 #include "procedure/vibration/Tracker.h"
 
 #include <QCoreApplication>
@@ -185,9 +186,17 @@ void checkVibration(const QJsonObject &o, QStringList *problems)
 void checkComparison(const QJsonObject &o, QStringList *problems)
 {
     Checker c(o, {}, problems);
-    c.onlyKeys({QStringLiteral("c"), QStringLiteral("gravity_window_s")});
+    c.onlyKeys({QStringLiteral("c"), QStringLiteral("gravity_window_s"), QStringLiteral("criteria")});
     c.number("c", 1, 10, true, QString());
     c.duration("gravity_window_s", 0, kDay, true);
+    const QJsonValue criteria = o.value(QStringLiteral("criteria"));
+    QString why;
+    if (!criteria.isUndefined() && !criteria.isObject())
+        c.say(tr("criteria: an object of criterion: value"));
+    else if (criteria.toObject().contains(QStringLiteral("region_factor")))
+        c.say(tr("criteria: the region factor is the step's c"));
+    else if (!comparison::Criteria::fromJson(criteria.toObject(), &why))
+        c.say(why);
 }
 
 } // namespace

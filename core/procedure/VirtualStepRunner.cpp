@@ -8,6 +8,7 @@
 #include "analysis/calibration/SixPosition.h"
 #include "procedure/AllanJob.h"
 #include "procedure/AllanResults.h"
+#include "procedure/CampaignComparison.h"
 #include "procedure/ReferenceRecording.h"
 #include "procedure/SixPositionStepStore.h"
 #include "procedure/vibration/Tracker.h"
@@ -56,7 +57,6 @@ VirtualStepRunner::VirtualStepRunner(const store::Connection &db, Campaign &camp
 {
 }
 
-bool VirtualStepRunner::runs(StepKind kind) { return kind != StepKind::Comparison; }
 
 void VirtualStepRunner::pace(double benchSeconds)
 {
@@ -81,8 +81,6 @@ bool VirtualStepRunner::run(int position, const Progress &progress, QString *err
         return failWith(error, tr("the campaign has no step %1").arg(position));
     if (s->status != store::StepStatus::Running)
         return failWith(error, tr("step %1 is not running: start it first").arg(position));
-    if (!runs(s->kind))
-        return failWith(error, tr("the comparison and verdict is not run on the virtual IMU yet: it stays pending"));
     const store::Step step = *s;
     pace(0);
     bool ok = false;
@@ -94,7 +92,7 @@ bool VirtualStepRunner::run(int position, const Progress &progress, QString *err
     case StepKind::SignalTests:
     case StepKind::SignalTestsAfter: ok = runSignalTests(step, progress, error); break;
     case StepKind::Vibration: ok = runVibration(step, progress, error); break;
-    case StepKind::Comparison: break;
+    case StepKind::Comparison: ok = runComparisonStep(m_db, m_campaign, position, error).has_value(); break;
     }
     // Read back what the run wrote, a stopped run's interrupted recording too.
     QString reloadError;

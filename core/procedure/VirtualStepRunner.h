@@ -30,8 +30,9 @@ struct VirtualRunOptions
 /// static recording (warm-up, recording, then the Allan result with intervals and the noise fit), the
 /// signal-test runs (the unit on a shaker, sine and sweep, one recording each, linked to the step),
 /// and the vibration (the virtual shaker's events in the step's vibration log). After the
-/// vibration, the unit carries the paper's damage in proportion to the endurance time credited. The
-/// comparison is not run here: it stays pending until its analysis exists.
+/// vibration, the unit carries the paper's damage in proportion to the endurance time credited (unless
+/// the options say no). The comparison is the analysis of what the others stored (runComparisonStep),
+/// as on a real bench.
 ///
 /// On the calling thread; a long step reports progress and may be cancelled through `progress`.
 class VirtualStepRunner
@@ -42,8 +43,6 @@ public:
 
     VirtualStepRunner(const store::Connection &db, Campaign &campaign, VirtualRunOptions options);
 
-    /// Whether the runner can run a step of this kind (not the comparison).
-    static bool runs(store::StepKind kind);
     /// Runs the running step `position` to its end and marks it done; a redo's results supersede the
     /// step's earlier ones with the step's reason. False with a reason on failure or cancel.
     bool run(int position, const Progress &progress, QString *error);

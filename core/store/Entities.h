@@ -33,7 +33,7 @@ enum class RecordingStatus { Recording, Complete, Interrupted };
 /// What a labelled time span of a recording is: a six-position face (and a face's disturbed, excluded
 /// or withdrawn stretch), or a stretch where samples were missing (gap) or arrived in a burst.
 enum class SegmentKind { Position, Gap, Burst, Excluded, Disturbed, Withdrawn };
-enum class ResultKind { Calibration, Allan, SignalTest };
+enum class ResultKind { Calibration, Allan, SignalTest, Comparison };
 
 struct Unit
 {

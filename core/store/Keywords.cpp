@@ -53,6 +53,7 @@ constexpr Spelling<ResultKind> kResultKind[] = {
     {ResultKind::Calibration, "calibration"},
     {ResultKind::Allan, "allan"},
     {ResultKind::SignalTest, "signal_test"},
+    {ResultKind::Comparison, "comparison"},
 };
 
 template <typename E, std::size_t N>

@@ -249,7 +249,11 @@ QStringList version4(const Engine &engine)
 const char *const kResultKindsBefore5 = "CHECK(kind IN ('calibration', 'allan'))";
 const char *const kResultKinds5 = "CHECK(kind IN ('calibration', 'allan', 'signal_test'))";
 
-constexpr int kCurrentVersion = 5;
+// Version 6: the campaign's comparison and verdict (issue 18): kind 'comparison', its criteria in
+// parameters, the comparison in coefficients, the recordings it read as inputs.
+const char *const kResultKinds6 = "CHECK(kind IN ('calibration', 'allan', 'signal_test', 'comparison'))";
+
+constexpr int kCurrentVersion = 6;
 
 } // namespace
 
@@ -264,6 +268,9 @@ std::vector<Migration> migrations(const Engine &engine)
         {5, QStringLiteral("signal-test results"), {}, [&engine](const QSqlDatabase &db, QString *error) {
              return engine.replaceCheck(db, QStringLiteral("results"), QLatin1String(kResultKindsBefore5),
                                         QLatin1String(kResultKinds5), error);
+         }},
+        {6, QStringLiteral("comparison results"), {}, [&engine](const QSqlDatabase &db, QString *error) {
+             return engine.replaceCheck(db, QStringLiteral("results"), QLatin1String(kResultKinds5), QLatin1String(kResultKinds6), error);
          }},
     };
     Q_ASSERT(steps.back().version == kCurrentVersion);

@@ -1,6 +1,6 @@
 // imulab-cli campaign, as the real binary: new prints the session id last, show lists the steps in
 // CSV and JSON, step moves them with the rules (reasons), run takes a quick campaign through every
-// step on the virtual IMU and leaves the comparison pending.
+// step on the virtual IMU and then the comparison, which gives the damaged unit's verdict.
 #include "TestSupport.h"
 
 #include <QJsonArray>
@@ -128,15 +128,15 @@ private Q_SLOTS:
         const Run r = cli({"campaign", "run", id, "--sim", "paper", "--seed", "3", "--time-factor", "0"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QCOMPARE(r.lastLine(), id);
-        QVERIFY2(r.err.contains(QStringLiteral("stays pending")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("verdict: degraded: bias spread")), qPrintable(r.err));
         const QJsonObject o = show(id);
         const QJsonArray steps = o.value(QStringLiteral("steps")).toArray();
         QCOMPARE(steps.size(), 8);
-        for (int i = 0; i < 7; ++i) {
+        for (int i = 0; i < 8; ++i) {
             const QJsonObject s = steps[i].toObject();
             QVERIFY2(s.value(QStringLiteral("status")).toString() == QLatin1String("done"), qPrintable(s.value(QStringLiteral("kind")).toString()));
             const QString kind = s.value(QStringLiteral("kind")).toString();
-            if (kind != QLatin1String("vibration"))
+            if (kind != QLatin1String("vibration") && kind != QLatin1String("comparison"))
                 QVERIFY2(!s.value(QStringLiteral("recordings")).toArray().isEmpty(), qPrintable(kind));
             if (kind.startsWith(QLatin1String("six_position")) || kind.startsWith(QLatin1String("static_allan")))
                 QVERIFY2(s.value(QStringLiteral("results")).toArray().size() == 1, qPrintable(kind));
@@ -153,8 +153,9 @@ private Q_SLOTS:
         }
         QCOMPARE(steps[3].toObject().value(QStringLiteral("state")).toObject().value(QStringLiteral("credited_s")).toDouble(),
                  3 * (60.0 + 300.0 + 60.0));
-        QCOMPARE(steps[7].toObject().value(QStringLiteral("status")).toString(), QStringLiteral("pending"));
-        QCOMPARE(o.value(QStringLiteral("next_step")).toInt(), 8);
+        const QJsonArray verdict = steps[7].toObject().value(QStringLiteral("results")).toArray();
+        QCOMPARE(verdict.size(), 1);
+        QCOMPARE(verdict[0].toObject().value(QStringLiteral("kind")).toString(), QStringLiteral("comparison"));
         // Run again: nothing left to run, the same answer.
         const Run again = cli({"campaign", "run", id, "--sim", "paper", "--time-factor", "0"});
         QCOMPARE(again.code, 0);

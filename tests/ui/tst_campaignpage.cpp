@@ -163,7 +163,7 @@ private Q_SLOTS:
         QVERIFY(beforeWindow.runTable()->isColumnHidden(beforeColumn));
     }
 
-    void runAllRunsTheQuickCampaignUpToTheComparisonAndAReopenedPageResumesIt()
+    void runAllRunsTheQuickCampaignThroughTheComparisonAndAReopenedPageResumesIt()
     {
         const QString path = freshPath();
         qint64 session = 0;
@@ -198,14 +198,16 @@ private Q_SLOTS:
             QVERIFY(!runAll->isEnabled());
             QVERIFY(child<QPushButton>(page, "campaignCancel")->isEnabled());
             QTRY_VERIFY_WITH_TIMEOUT(!page.isRunning(), 120000);
-            QVERIFY2(page.lastMessage().contains(QStringLiteral("stays pending")), qPrintable(page.lastMessage()));
+            QVERIFY2(page.lastMessage().contains(QStringLiteral("The campaign is complete")), qPrintable(page.lastMessage()));
 
-            for (int position = 1; position <= 7; ++position)
+            for (int position = 1; position <= 8; ++position)
                 QVERIFY2(statusOf(page, position) == store::StepStatus::Done, qPrintable(QString::number(position)));
-            QCOMPARE(statusOf(page, 8), store::StepStatus::Pending);
-            QVERIFY(!page.campaign()->complete());
-            // The comparison is next, and cannot run here.
-            QVERIFY(page.timeline()->item(7, ui::CampaignTimeline::Position)->text().contains(QStringLiteral("▶")));
+            QVERIFY(page.campaign()->complete());
+            // The comparison ran last, on what the others stored, and says the damaged unit is degraded.
+            const auto verdict = page.campaign()->currentResult(8, store::ResultKind::Comparison);
+            QVERIFY(verdict);
+            QVERIFY2(verdict->coefficients.value(QStringLiteral("verdict")).toString().startsWith(QStringLiteral("degraded")),
+                     qPrintable(verdict->coefficients.value(QStringLiteral("verdict")).toString()));
             QVERIFY(!child<QPushButton>(page, "campaignNext")->isEnabled());
 
             // Every step's recordings and results are in its row, as the store has them.
@@ -240,7 +242,7 @@ private Q_SLOTS:
                 QVERIFY(!page.timeline()->item(row, ui::CampaignTimeline::Took)->text().isEmpty());
             }
             QCOMPARE(withRecordings, 6);
-            QVERIFY(child<QLabel>(page, "campaignSummary")->text().startsWith(QStringLiteral("7/8")));
+            QVERIFY(child<QLabel>(page, "campaignSummary")->text().startsWith(QStringLiteral("8/8")));
 
             // A double-click on a step's recording asks Review for it.
             QSignalSpy review(&page, &ui::CampaignPage::reviewRequested);
@@ -285,11 +287,9 @@ private Q_SLOTS:
         ui::CampaignPage again(&db);
         QCOMPARE(again.currentSession(), session);
         QCOMPARE(child<QLabel>(again, "campaignSummary")->text(), shownBefore);
-        for (int position = 1; position <= 7; ++position)
+        for (int position = 1; position <= 8; ++position)
             QCOMPARE(statusOf(again, position), store::StepStatus::Done);
-        QCOMPARE(statusOf(again, 8), store::StepStatus::Pending);
         QCOMPARE(again.timeline()->positionAt(7), 8);
-        QVERIFY(again.timeline()->item(7, ui::CampaignTimeline::Position)->text().contains(QStringLiteral("▶")));
         for (int row = 0; row < 7; ++row) {
             std::vector<qint64> stored;
             for (const auto &r : again.campaign()->recordings(row + 1))

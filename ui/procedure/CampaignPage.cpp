@@ -530,7 +530,7 @@ void CampaignPage::updateActions()
     m_timeFactor->setEnabled(!running);
     const auto next = m_campaign ? m_campaign->nextStep() : std::nullopt;
     const store::Step *n = next ? m_campaign->step(*next) : nullptr;
-    const bool runnable = n && procedure::VirtualStepRunner::runs(n->kind);
+    const bool runnable = n != nullptr;
     const bool chooseFirst = m_interruption->isVisibleTo(this); // an interrupted recording waits for its choice
     m_next->setEnabled(writable && !running && runnable && !chooseFirst);
     m_runAll->setEnabled(writable && !running && runnable && !chooseFirst);
@@ -538,15 +538,11 @@ void CampaignPage::updateActions()
         m_next->setText(tr("Run the next step"));
     else if (!n)
         m_next->setText(tr("Campaign complete"));
-    else if (!runnable)
-        m_next->setText(tr("Step %1 (%2): not runnable here").arg(n->position).arg(procedure::stepTitle(n->kind)));
     else
         m_next->setText((n->status == store::StepStatus::Running ? tr("Continue step %1: %2") : tr("Run step %1: %2"))
                             .arg(n->position)
                             .arg(procedure::stepTitle(n->kind)));
-    m_next->setToolTip(n && !runnable ? tr("The %1 stays pending: its analysis is not part of this build yet")
-                                             .arg(procedure::stepTitle(n->kind).toLower())
-                                      : tr("Start the next step and run it on the virtual IMU"));
+    m_next->setToolTip(tr("Start the next step and run it on the virtual IMU (the comparison: on the stored results)"));
     const int position = actedOnPosition();
     const store::Step *s = m_campaign && position ? m_campaign->step(position) : nullptr;
     const bool idle = writable && !running && s;
@@ -699,8 +695,8 @@ bool CampaignPage::begin(bool all)
 bool CampaignPage::startRun(int position, bool all, const QString &reason, bool needsStart)
 {
     const store::Step *s = m_campaign->step(position);
-    if (!s || !procedure::VirtualStepRunner::runs(s->kind)) {
-        say(tr("Step %1 does not run on the virtual IMU.").arg(position), true);
+    if (!s) {
+        say(tr("The campaign has no step %1.").arg(position), true);
         return false;
     }
     QString error;
@@ -767,12 +763,8 @@ void CampaignPage::runFinished(bool ok, bool cancelled, const QString &message)
         const auto next = m_campaign ? m_campaign->nextStep() : std::nullopt;
         if (!next)
             say(tr("The campaign is complete."));
-        else if (const store::Step *n = m_campaign->step(*next); !procedure::VirtualStepRunner::runs(n->kind))
-            say(tr("Steps run; step %1 (%2) stays pending: its analysis is not part of this build yet.")
-                    .arg(*next)
-                    .arg(procedure::stepTitle(n->kind)));
         else
-            say(tr("Done; next: step %1 (%2).").arg(*next).arg(procedure::stepTitle(n->kind)));
+            say(tr("Done; next: step %1 (%2).").arg(*next).arg(procedure::stepTitle(m_campaign->step(*next)->kind)));
     } else {
         m_runStatus->setText(cancelled ? tr("Cancelled.") : tr("Failed."));
         say(message, !cancelled);
@@ -826,18 +818,9 @@ bool CampaignPage::redoStep(int position, const QString &reason)
 {
     if (!m_campaign || isRunning())
         return false;
-    const store::Step *s = m_campaign->step(position);
-    if (!s)
+    if (!m_campaign->step(position))
         return false;
-    if (procedure::VirtualStepRunner::runs(s->kind))
-        return startRun(position, false, reason.trimmed(), true);
-    QString error;
-    if (!m_campaign->start(position, reason.trimmed(), &error)) {
-        say(tr("Step %1 could not start: %2").arg(position).arg(error), true);
-        return false;
-    }
-    reload();
-    return true;
+    return startRun(position, false, reason.trimmed(), true);
 }
 
 void CampaignPage::askAndSkip()

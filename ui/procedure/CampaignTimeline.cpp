@@ -56,6 +56,7 @@ QString resultKindName(store::ResultKind kind)
     case store::ResultKind::Calibration: return CampaignTimeline::tr("calibration");
     case store::ResultKind::Allan: return CampaignTimeline::tr("Allan");
     case store::ResultKind::SignalTest: return CampaignTimeline::tr("signal test");
+    case store::ResultKind::Comparison: return CampaignTimeline::tr("comparison");
     }
     return {};
 }

@@ -72,6 +72,16 @@ private Q_SLOTS:
         QJsonObject c = defaultParameters(StepKind::Comparison);
         c[QStringLiteral("c")] = 1.0; // a region at σ_min itself has no width
         QVERIFY(mentions(checkStepParameters(StepKind::Comparison, c), QStringLiteral("c = 1")));
+        // The verdict's criteria are the step's, checked as they are typed.
+        c = defaultParameters(StepKind::Comparison);
+        QVERIFY(checkStepParameters(StepKind::Comparison, c).isEmpty());
+        QJsonObject criteria = c.value(QStringLiteral("criteria")).toObject();
+        QCOMPARE(criteria.value(QStringLiteral("static_precision")).toDouble(), 20e-3 * 9.80665); // the AIS402's ±20 mg
+        criteria[QStringLiteral("bias_spread_ratio")] = 0.5;
+        c[QStringLiteral("criteria")] = criteria;
+        QVERIFY(mentions(checkStepParameters(StepKind::Comparison, c), QStringLiteral("bias_spread_ratio")));
+        c[QStringLiteral("criteria")] = QJsonObject{{QStringLiteral("region_factor"), 2.0}};
+        QVERIFY(mentions(checkStepParameters(StepKind::Comparison, c), QStringLiteral("the step's c")));
     }
 
     void theSixFacesEachOnce()

@@ -239,7 +239,7 @@ private Q_SLOTS:
         }
     }
 
-    void versionFiveLetsResultsBeSignalTestsAndStillRefusesOtherKinds()
+    void versionsFiveAndSixLetResultsBeSignalTestsAndComparisonsAndStillRefuseOtherKinds()
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("v4.sqlite"));
@@ -262,13 +262,18 @@ private Q_SLOTS:
         const auto id = ResultRepository(c->db(), QStringLiteral("t")).add(r, &error);
         QVERIFY2(id, qPrintable(error));
         QCOMPARE(ResultRepository(c->db(), QStringLiteral("t")).byId(*id)->kind, ResultKind::SignalTest);
+        r.kind = ResultKind::Comparison;
+        r.parameters = {{QStringLiteral("criteria"), QJsonObject{}}};
+        const auto comparison = ResultRepository(c->db(), QStringLiteral("t")).add(r, &error);
+        QVERIFY2(comparison, qPrintable(error));
+        QCOMPARE(ResultRepository(c->db(), QStringLiteral("t")).byId(*comparison)->kind, ResultKind::Comparison);
         QCOMPARE(c->integrityCheck(), QStringLiteral("ok"));
         c.reset();
         RawFile f(path); // the CHECK is still there for anything else, on a connection opened afresh
         QVERIFY(!f.exec(QStringLiteral("INSERT INTO results(kind, unit_id, parameters, coefficients, inputs_hash, "
                                        "software_version, created_at, created_by) VALUES('coffee', 1, '{}', '{}', '', '', '', '')")));
         QVERIFY(f.value(QStringLiteral("SELECT sql FROM sqlite_schema WHERE name = 'results'")).toString().contains(
-            QStringLiteral("'calibration', 'allan', 'signal_test'")));
+            QStringLiteral("'calibration', 'allan', 'signal_test', 'comparison'")));
     }
 
     void theReleasedVersionOneFixtureOpensUnchanged()

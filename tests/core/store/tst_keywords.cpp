@@ -45,7 +45,8 @@ const Spellings<SegmentKind> kSegment = {{SegmentKind::Position, "position"}, {S
                                          {SegmentKind::Burst, "burst"},       {SegmentKind::Excluded, "excluded"},
                                          {SegmentKind::Disturbed, "disturbed"}, {SegmentKind::Withdrawn, "withdrawn"}};
 const Spellings<ResultKind> kResult = {
-    {ResultKind::Calibration, "calibration"}, {ResultKind::Allan, "allan"}, {ResultKind::SignalTest, "signal_test"}};
+    {ResultKind::Calibration, "calibration"}, {ResultKind::Allan, "allan"}, {ResultKind::SignalTest, "signal_test"},
+    {ResultKind::Comparison, "comparison"}};
 
 template <typename E>
 void checkRoundTrips(const Spellings<E> &expected)
