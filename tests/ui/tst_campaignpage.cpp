@@ -7,15 +7,20 @@
 #include "devices/RecordPanel.h"
 #include "lab/LabDatabase.h"
 #include "calibration/CalibrationResultView.h"
+#include "allan/AllanPlot.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignPage.h"
 #include "procedure/CampaignTimeline.h"
+#include "procedure/ComparisonView.h"
 #include "procedure/SignalTestPage.h"
 #include "store/Database.h"
 #include "store/Entities.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QLabel>
@@ -209,6 +214,29 @@ private Q_SLOTS:
             QVERIFY2(verdict->coefficients.value(QStringLiteral("verdict")).toString().startsWith(QStringLiteral("degraded")),
                      qPrintable(verdict->coefficients.value(QStringLiteral("verdict")).toString()));
             QVERIFY(!child<QPushButton>(page, "campaignNext")->isEnabled());
+            QVERIFY2(page.lastMessage().contains(QStringLiteral("Verdict: degraded")), qPrintable(page.lastMessage()));
+            // A double-click on it opens the comparison as stored: Table 6, the Allan overlays, the criteria.
+            page.timeline()->selectRow(7);
+            Q_EMIT page.timeline()->cellDoubleClicked(7, ui::CampaignTimeline::Results);
+            auto *comparison = page.findChild<ui::ComparisonView *>(QStringLiteral("comparisonView"));
+            QVERIFY(comparison);
+            QCOMPARE(comparison->verdictText(), verdict->coefficients.value(QStringLiteral("verdict")).toString());
+            QCOMPARE(comparison->calibrationTable()->rowCount(), 4); // x, y, z and the spreads
+            QVERIFY2(comparison->calibrationTable()->item(3, 2)->text().startsWith(QStringLiteral("2.9")),
+                     qPrintable(comparison->calibrationTable()->item(3, 2)->text())); // the paper's 2.955 mg after
+            QVERIFY(comparison->criteriaTable()->rowCount() >= 7);
+            QCOMPARE(comparison->plots().size(), 3);
+            for (const auto *plot : comparison->plots())
+                QCOMPARE(plot->curves().size(), 2);
+            QVERIFY(comparison->allanTable()->rowCount() >= 7); // six channels and the accelerometers' mean
+            QVERIFY(comparison->text().startsWith(QStringLiteral("Verdict: degraded")));
+            const QString csvPath = QFileInfo(path).dir().filePath(QStringLiteral("comparison.csv"));
+            QString csvError;
+            QVERIFY2(comparison->exportCsv(csvPath, &csvError), qPrintable(csvError));
+            QFile csv(csvPath);
+            QVERIFY(csv.open(QIODevice::ReadOnly));
+            QVERIFY(csv.readAll().startsWith("verdict,\"degraded"));
+            comparison->close();
 
             // Every step's recordings and results are in its row, as the store has them.
             int withRecordings = 0;

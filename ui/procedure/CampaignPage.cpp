@@ -1,6 +1,8 @@
 #include "procedure/CampaignPage.h"
 
 #include "calibration/CalibrationResultView.h"
+#include "procedure/AllanResults.h"
+#include "procedure/ComparisonView.h"
 #include "lab/DisplayNames.h"
 #include "lab/LabDatabase.h"
 #include "devices/DevicePanel.h"
@@ -84,6 +86,10 @@ CampaignPage::CampaignPage(LabDatabase *database, QWidget *parent)
     connect(m_timeline, &CampaignTimeline::recordingActivated, this, &CampaignPage::reviewRequested);
     connect(m_timeline, &CampaignTimeline::resultActivated, this, [this](qint64 id) {
         const auto r = store::ResultRepository(*m_database->connection(), {}).byId(id);
+        if (r && r->kind == store::ResultKind::Comparison) {
+            openComparison(*r);
+            return;
+        }
         if (!r || r->inputs.empty())
             return;
         if (r->kind == store::ResultKind::Allan) {
@@ -557,6 +563,23 @@ void CampaignPage::updateActions()
         m_plan->setTarget(m_campaign ? &*m_campaign : nullptr, position, writable && !running);
 }
 
+void CampaignPage::openComparison(const store::Result &r)
+{
+    // The Allan curves it compared, for the overlays; the figures themselves are the stored ones.
+    const QJsonObject allan = r.coefficients.value(QStringLiteral("allan")).toObject();
+    QVector<allan::AllanCurve> before, after;
+    QString error;
+    if (allan.contains(QStringLiteral("before_result"))) {
+        before = procedure::loadAllanResult(m_database->path(), allan.value(QStringLiteral("before_result")).toInteger(), &error)
+                     .value_or(QVector<allan::AllanCurve>{});
+        after = procedure::loadAllanResult(m_database->path(), allan.value(QStringLiteral("after_result")).toInteger(), &error)
+                    .value_or(QVector<allan::AllanCurve>{});
+    }
+    auto *view = new ComparisonView(r, before, after, this);
+    view->show();
+    say(tr("Comparison %1 is open in its own window: %2").arg(r.id).arg(view->verdictText()));
+}
+
 bool CampaignPage::hasBenchTool(store::StepKind kind)
 {
     return kind != store::StepKind::Comparison;
@@ -761,10 +784,18 @@ void CampaignPage::runFinished(bool ok, bool cancelled, const QString &message)
         m_progress->setValue(m_progress->maximum());
         m_runStatus->setText(tr("Finished."));
         const auto next = m_campaign ? m_campaign->nextStep() : std::nullopt;
-        if (!next)
-            say(tr("The campaign is complete."));
-        else
+        std::optional<store::Result> verdict;
+        if (m_campaign && !next)
+            for (const auto &s : m_campaign->steps())
+                if (s.kind == store::StepKind::Comparison)
+                    verdict = m_campaign->currentResult(s.position, store::ResultKind::Comparison);
+        if (next)
             say(tr("Done; next: step %1 (%2).").arg(*next).arg(procedure::stepTitle(m_campaign->step(*next)->kind)));
+        else if (verdict)
+            say(tr("The campaign is complete. Verdict: %1 (double-click the comparison's result for the figures).")
+                    .arg(verdict->coefficients.value(QStringLiteral("verdict")).toString()));
+        else
+            say(tr("The campaign is complete."));
     } else {
         m_runStatus->setText(cancelled ? tr("Cancelled.") : tr("Failed."));
         say(message, !cancelled);

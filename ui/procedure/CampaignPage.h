@@ -100,6 +100,8 @@ Q_SIGNALS:
 private:
     void buildLayout();
     void databaseOpened();
+    /// A comparison result in its own window, with the Allan curves it compared.
+    void openComparison(const store::Result &result);
     void fillChooser();
     void refresh();
     void updateActions();

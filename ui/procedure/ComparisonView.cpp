@@ -1,0 +1,290 @@
+#include "procedure/ComparisonView.h"
+
+#include "allan/AllanPlot.h"
+#include "units/Units.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonArray>
+#include <QLabel>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace imulab::ui {
+
+namespace {
+
+QTableWidget *makeTable(const QString &name, const QStringList &headers, QWidget *parent)
+{
+    auto *t = new QTableWidget(0, int(headers.size()), parent);
+    t->setObjectName(name);
+    t->setHorizontalHeaderLabels(headers);
+    t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    t->horizontalHeader()->setStretchLastSection(true);
+    t->verticalHeader()->setVisible(false);
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    return t;
+}
+
+void addRow(QTableWidget *t, const QStringList &cells, const QColor &background = {})
+{
+    const int row = t->rowCount();
+    t->insertRow(row);
+    for (int c = 0; c < cells.size(); ++c) {
+        auto *item = new QTableWidgetItem(cells[c]);
+        if (c > 0)
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        if (background.isValid())
+            item->setBackground(background);
+        t->setItem(row, c, item);
+    }
+}
+
+QString number(const QJsonValue &v, double scale, int decimals)
+{
+    return v.isDouble() ? QString::number(v.toDouble() * scale, 'f', decimals) : QStringLiteral("—");
+}
+
+QColor outcomeColour(const QString &outcome)
+{
+    return outcome == QLatin1String("fail") ? QColor(0xf6, 0xc9, 0xc9) : outcome == QLatin1String("pass") ? QColor(0xcf, 0xec, 0xcf)
+                                                                                                          : QColor(0xfb, 0xe9, 0xb0);
+}
+
+QStringList rowsOf(const QTableWidget *t, const QString &separator)
+{
+    QStringList lines, header;
+    for (int c = 0; c < t->columnCount(); ++c)
+        header << t->horizontalHeaderItem(c)->text();
+    lines << header.join(separator);
+    for (int r = 0; r < t->rowCount(); ++r) {
+        QStringList cells;
+        for (int c = 0; c < t->columnCount(); ++c) {
+            QString cell = t->item(r, c) ? t->item(r, c)->text() : QString();
+            if (separator == QLatin1String(",") && (cell.contains(QLatin1Char(',')) || cell.contains(QLatin1Char('"'))))
+                cell = QLatin1Char('"') + cell.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');
+            cells << cell;
+        }
+        lines << cells.join(separator);
+    }
+    return lines;
+}
+
+} // namespace
+
+ComparisonView::ComparisonView(const store::Result &result, const QVector<allan::AllanCurve> &before,
+                               const QVector<allan::AllanCurve> &after, QWidget *parent)
+    : QDialog(parent)
+{
+    setObjectName(QStringLiteral("comparisonView"));
+    setWindowTitle(tr("Comparison and verdict: result %1").arg(result.id));
+    setAttribute(Qt::WA_DeleteOnClose);
+    const QJsonObject &o = result.coefficients;
+    auto *column = new QVBoxLayout(this);
+    m_verdict = new QLabel(o.value(QStringLiteral("verdict")).toString(), this);
+    m_verdict->setObjectName(QStringLiteral("comparisonVerdict"));
+    m_verdict->setWordWrap(true);
+    m_verdict->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    const QString outcome = o.value(QStringLiteral("outcome")).toString();
+    m_verdict->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold; padding: 8px; background: %1;")
+                                 .arg(outcomeColour(outcome == QLatin1String("degraded")                ? QStringLiteral("fail")
+                                                    : outcome == QLatin1String("no_significant_change") ? QStringLiteral("pass")
+                                                                                                        : QString())
+                                          .name()));
+    column->addWidget(m_verdict);
+    QStringList compared;
+    for (const auto &v : result.parameters.value(QStringLiteral("results")).toArray())
+        compared << QString::number(v.toInteger());
+    m_origin = new QLabel(tr("Computed %1 UTC by %2 with imulab %3 from results %4; the criteria are stored with it.")
+                              .arg(result.createdAt.left(19).replace(QLatin1Char('T'), QLatin1Char(' ')), result.createdBy,
+                                   result.softwareVersion, compared.join(QStringLiteral(", "))),
+                          this);
+    m_origin->setWordWrap(true);
+    column->addWidget(m_origin);
+
+    auto *tabs = new QTabWidget(this);
+    tabs->setObjectName(QStringLiteral("comparisonTabs"));
+    // The verdict's criteria first: what a manager reads.
+    auto *summary = new QWidget(tabs);
+    auto *summaryColumn = new QVBoxLayout(summary);
+    m_criteria = makeTable(QStringLiteral("comparisonCriteria"), {tr("Criterion"), tr("Outcome"), tr("Value and limit")}, summary);
+    summaryColumn->addWidget(m_criteria, 1);
+    m_gravity = new QLabel(summary);
+    m_gravity->setObjectName(QStringLiteral("comparisonGravity"));
+    m_gravity->setWordWrap(true);
+    summaryColumn->addWidget(m_gravity);
+    tabs->addTab(summary, tr("Verdict"));
+    m_calibration = makeTable(QStringLiteral("comparisonCalibration"),
+                              {tr("Axis"), tr("Bias before (mg)"), tr("Bias after (mg)"), tr("Change (mg)"), tr("± 1σ (mg)"),
+                               tr("S before (%)"), tr("S after (%)"), tr("Change (%)")},
+                              tabs);
+    tabs->addTab(m_calibration, tr("Calibration (Table 6)"));
+    auto *allanTab = new QWidget(tabs);
+    auto *allanColumn = new QVBoxLayout(allanTab);
+    auto *plotRow = new QHBoxLayout;
+    for (const auto &b : before) {
+        if (!b.channel.startsWith(QLatin1String("acc")))
+            continue;
+        for (const auto &a : after)
+            if (a.channel == b.channel) {
+                auto *plot = new AllanPlot(allanTab);
+                plot->setObjectName(QStringLiteral("comparisonAllan_%1").arg(b.channel));
+                allan::AllanCurve cb = b, ca = a;
+                cb.label = tr("%1 before").arg(b.channel);
+                ca.label = tr("%1 after").arg(a.channel);
+                plot->setCurves({cb, ca});
+                plot->setMinimumHeight(260);
+                plotRow->addWidget(plot);
+                m_plots << plot;
+            }
+    }
+    allanColumn->addLayout(plotRow, 3);
+    m_allan = makeTable(QStringLiteral("comparisonAllanTable"),
+                        {tr("Channel"), tr("Region before (s)"), tr("Region after (s)"), tr("Change"), tr("z"), tr("N z"), tr("B z"),
+                         tr("K z")},
+                        allanTab);
+    allanColumn->addWidget(m_allan, 2);
+    tabs->addTab(allanTab, tr("Allan deviation"));
+    m_signal = makeTable(QStringLiteral("comparisonSignal"),
+                         {tr("Run"), tr("Amplitude before (g)"), tr("Amplitude after (g)"), tr("Change (%)"), tr("THD before (%)"),
+                          tr("THD after (%)"), tr("vs reference before (%)"), tr("vs reference after (%)")},
+                         tabs);
+    tabs->addTab(m_signal, tr("Signal tests"));
+    column->addWidget(tabs, 1);
+
+    fillCriteria(o.value(QStringLiteral("criteria")).toArray());
+    fillCalibration(o);
+    fillAllan(o);
+    for (const auto &v : o.value(QStringLiteral("signal_tests")).toArray()) {
+        const QJsonObject s = v.toObject();
+        addRow(m_signal, {s.value(QStringLiteral("run")).toString(), number(s.value(QStringLiteral("amplitude_before")), 1 / units::kStandardGravity, 5),
+                          number(s.value(QStringLiteral("amplitude_after")), 1 / units::kStandardGravity, 5),
+                          number(s.value(QStringLiteral("amplitude_change")), 100, 2), number(s.value(QStringLiteral("thd_before")), 100, 3),
+                          number(s.value(QStringLiteral("thd_after")), 100, 3), number(s.value(QStringLiteral("reference_error_before")), 100, 2),
+                          number(s.value(QStringLiteral("reference_error_after")), 100, 2)});
+    }
+    tabs->setTabEnabled(3, m_signal->rowCount() > 0);
+
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    auto *copy = buttons->addButton(tr("Copy"), QDialogButtonBox::ActionRole);
+    auto *csv = buttons->addButton(tr("Export CSV…"), QDialogButtonBox::ActionRole);
+    connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(text()); });
+    connect(csv, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export the comparison"), QStringLiteral("comparison.csv"), tr("CSV (*.csv)"));
+        QString error;
+        if (!path.isEmpty() && !exportCsv(path, &error))
+            m_origin->setText(error);
+    });
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
+    column->addWidget(buttons);
+    resize(1300, 800);
+}
+
+void ComparisonView::fillCriteria(const QJsonArray &criteria)
+{
+    for (const auto &v : criteria) {
+        const QJsonObject c = v.toObject();
+        const QString outcome = c.value(QStringLiteral("outcome")).toString();
+        addRow(m_criteria, {c.value(QStringLiteral("name")).toString(), outcome, c.value(QStringLiteral("text")).toString()},
+               outcomeColour(outcome));
+    }
+}
+
+void ComparisonView::fillCalibration(const QJsonObject &o)
+{
+    const QJsonObject c = o.value(QStringLiteral("calibration")).toObject();
+    const double mg = 1 / units::kMilliG;
+    for (const auto &v : c.value(QStringLiteral("axes")).toArray()) {
+        const QJsonObject a = v.toObject();
+        addRow(m_calibration, {a.value(QStringLiteral("axis")).toString(), number(a.value(QStringLiteral("bias_before")), mg, 3),
+                               number(a.value(QStringLiteral("bias_after")), mg, 3), number(a.value(QStringLiteral("bias_change")), mg, 3),
+                               number(a.value(QStringLiteral("bias_change_sigma")), mg, 3), number(a.value(QStringLiteral("scale_before")), 100, 3),
+                               number(a.value(QStringLiteral("scale_after")), 100, 3), number(a.value(QStringLiteral("scale_change")), 100, 3)});
+    }
+    if (!c.isEmpty())
+        addRow(m_calibration,
+               {tr("spread (n − 1)"), number(c.value(QStringLiteral("bias_spread_before")), mg, 3), number(c.value(QStringLiteral("bias_spread_after")), mg, 3),
+                QString(), QString(), number(c.value(QStringLiteral("scale_spread_before")), 100, 3),
+                number(c.value(QStringLiteral("scale_spread_after")), 100, 3), QString()},
+               QColor(0xe8, 0xee, 0xf6));
+    const QJsonObject g = o.value(QStringLiteral("gravity")).toObject();
+    m_gravity->setText(g.isEmpty() ? tr("Corrected gravity: no static recording with a calibration of the same phase.")
+                                   : tr("Corrected gravity (mean |a| of the first %1 of each static recording): before %2 → %3 m/s², "
+                                        "after %4 → %5 m/s², local g %6 m/s².")
+                                         .arg(tr("%1 s").arg(g.value(QStringLiteral("seconds")).toDouble()))
+                                         .arg(number(g.value(QStringLiteral("before_raw")), 1, 4), number(g.value(QStringLiteral("before_corrected")), 1, 4),
+                                              number(g.value(QStringLiteral("after_raw")), 1, 4), number(g.value(QStringLiteral("after_corrected")), 1, 4),
+                                              number(g.value(QStringLiteral("local")), 1, 4)));
+}
+
+void ComparisonView::fillAllan(const QJsonObject &o)
+{
+    const QJsonObject a = o.value(QStringLiteral("allan")).toObject();
+    for (const auto &v : a.value(QStringLiteral("axes")).toArray()) {
+        const QJsonObject x = v.toObject();
+        QString zs[3];
+        for (const auto &c : x.value(QStringLiteral("coefficients")).toArray()) {
+            const QJsonObject k = c.toObject();
+            const int at = k.value(QStringLiteral("name")).toString() == QLatin1String("N")   ? 0
+                           : k.value(QStringLiteral("name")).toString() == QLatin1String("B") ? 1
+                                                                                              : 2;
+            zs[at] = k.value(QStringLiteral("resolved")).toBool() ? QString::number(k.value(QStringLiteral("z")).toDouble(), 'f', 1) : tr("not resolved");
+        }
+        const auto width = [&](const char *w, const char *s) {
+            return x.contains(QLatin1String(w)) ? QStringLiteral("%1 ± %2").arg(number(x.value(QLatin1String(w)), 1, 0), number(x.value(QLatin1String(s)), 1, 0))
+                                                : tr("no region");
+        };
+        addRow(m_allan, {x.value(QStringLiteral("column")).toString(), width("region_before_s", "region_before_sigma_s"),
+                         width("region_after_s", "region_after_sigma_s"),
+                         x.contains(QStringLiteral("region_change"))
+                             ? QStringLiteral("%1 %%2").arg(number(x.value(QStringLiteral("region_change")), 100, 0),
+                                                            x.value(QStringLiteral("significant")).toBool() ? tr(" (significant)") : QString())
+                             : QString(),
+                         number(x.value(QStringLiteral("region_z")), 1, 1), zs[0], zs[1], zs[2]});
+    }
+    if (a.contains(QStringLiteral("mean_region_before_s")))
+        addRow(m_allan,
+               {tr("mean of the accelerometers"), number(a.value(QStringLiteral("mean_region_before_s")), 1, 0),
+                number(a.value(QStringLiteral("mean_region_after_s")), 1, 0), QStringLiteral("%1 %").arg(number(a.value(QStringLiteral("mean_region_change")), 100, 0)),
+                number(a.value(QStringLiteral("mean_region_z")), 1, 1), QString(), QString(), QString()},
+               QColor(0xe8, 0xee, 0xf6));
+}
+
+QString ComparisonView::verdictText() const { return m_verdict->text(); }
+
+QString ComparisonView::text() const
+{
+    QStringList out{tr("Verdict: %1").arg(verdictText()), m_origin->text(), QString()};
+    for (const auto *t : {m_criteria, m_calibration, m_allan, m_signal})
+        if (t->rowCount() > 0)
+            out << rowsOf(t, QStringLiteral("\t")) << QString();
+    out << m_gravity->text();
+    return out.join(QLatin1Char('\n')) + QLatin1Char('\n');
+}
+
+bool ComparisonView::exportCsv(const QString &path, QString *error) const
+{
+    QStringList out{QStringLiteral("verdict,\"%1\"").arg(QString(verdictText()).replace(QLatin1Char('"'), QStringLiteral("\"\""))), QString()};
+    for (const auto *t : {m_criteria, m_calibration, m_allan, m_signal})
+        if (t->rowCount() > 0)
+            out << rowsOf(t, QStringLiteral(",")) << QString();
+    QSaveFile f(path);
+    const QByteArray bytes = out.join(QLatin1Char('\n')).toUtf8();
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+        if (error)
+            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace imulab::ui
