@@ -13,6 +13,7 @@
 #include "procedure/Campaign.h"
 #include "lab/LabDatabase.h"
 #include "procedure/CampaignTimeline.h"
+#include "procedure/ComparisonView.h"
 #include "procedure/StepEditorDialog.h"
 #include "procedure/SignalTestPage.h"
 #include "devices/DevicePanel.h"
@@ -97,6 +98,21 @@ int main(int argc, char **argv)
     if (!waitFor([page] { return !page->isRunning(); }, 240000))
         return 4;
     shoot(&window, out, QStringLiteral("campaign-complete.png"));
+    {
+        // The comparison and verdict, tab by tab.
+        page->timeline()->selectRow(7);
+        Q_EMIT page->timeline()->cellDoubleClicked(7, ui::CampaignTimeline::Results);
+        if (auto *view = page->findChild<ui::ComparisonView *>(QStringLiteral("comparisonView"))) {
+            view->resize(1400, 860);
+            auto *tabs = view->findChild<QTabWidget *>(QStringLiteral("comparisonTabs"));
+            const char *names[] = {"comparison-verdict.png", "comparison-table6.png", "comparison-allan.png", "comparison-signal.png"};
+            for (int tab = 0; tab < 4 && tabs; ++tab) {
+                tabs->setCurrentIndex(tab);
+                shoot(view, out, QLatin1String(names[tab]));
+            }
+            view->close();
+        }
+    }
     {
         // The signal tests after the vibration, each run beside the same run before it.
         ui::SignalTestPage after(window.findChild<ui::LabDatabase *>());

@@ -23,13 +23,13 @@ namespace imulab::ui {
 
 namespace {
 
-QTableWidget *makeTable(const QString &name, const QStringList &headers, QWidget *parent)
+QTableWidget *makeTable(const QString &name, const QStringList &headers, QWidget *parent, bool stretchLast = false)
 {
     auto *t = new QTableWidget(0, int(headers.size()), parent);
     t->setObjectName(name);
     t->setHorizontalHeaderLabels(headers);
     t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    t->horizontalHeader()->setStretchLastSection(true);
+    t->horizontalHeader()->setStretchLastSection(stretchLast);
     t->verticalHeader()->setVisible(false);
     t->setEditTriggers(QAbstractItemView::NoEditTriggers);
     return t;
@@ -41,8 +41,9 @@ void addRow(QTableWidget *t, const QStringList &cells, const QColor &background 
     t->insertRow(row);
     for (int c = 0; c < cells.size(); ++c) {
         auto *item = new QTableWidgetItem(cells[c]);
-        if (c > 0)
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        const QChar first = cells[c].isEmpty() ? QChar() : cells[c].front();
+        if (c > 0 && (first.isDigit() || first == QLatin1Char('-') || first == QChar(0x2014)))
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter); // figures right, words left
         if (background.isValid())
             item->setBackground(background);
         t->setItem(row, c, item);
@@ -116,7 +117,7 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
     // The verdict's criteria first: what a manager reads.
     auto *summary = new QWidget(tabs);
     auto *summaryColumn = new QVBoxLayout(summary);
-    m_criteria = makeTable(QStringLiteral("comparisonCriteria"), {tr("Criterion"), tr("Outcome"), tr("Value and limit")}, summary);
+    m_criteria = makeTable(QStringLiteral("comparisonCriteria"), {tr("Criterion"), tr("Outcome"), tr("Value and limit")}, summary, true);
     summaryColumn->addWidget(m_criteria, 1);
     m_gravity = new QLabel(summary);
     m_gravity->setObjectName(QStringLiteral("comparisonGravity"));
