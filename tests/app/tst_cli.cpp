@@ -66,7 +66,8 @@ private Q_SLOTS:
                                                {"recordings", {}},      {"export", {}},        {"import", {"in.csv"}},
                                                {"convert", {"in.bin"}}, {"emulate", {}},       {"record", {}},
                                                {"campaign", {"edit", "1", "add", "2", "static_allan"}},
-                                               {"vibration", {"profile"}},                              {"sinefit", {"in.csv"}}};
+                                               {"vibration", {"profile"}},                              {"sinefit", {"in.csv"}},
+                                               {"compare", {}}};
         QStringList listed;
         for (const QString &line : cli({QStringLiteral("help")}).out.split(QLatin1Char('\n')))
             if (line.startsWith(QLatin1String("  ")) && !line.startsWith(QLatin1String("  help ")))
