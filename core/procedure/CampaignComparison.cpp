@@ -39,6 +39,19 @@ Eigen::Matrix3d matrix3(const QJsonValue &v)
 
 QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
 
+/// after − before, element by element, of two numbers or equally shaped (nested) arrays.
+QJsonValue difference(const QJsonValue &after, const QJsonValue &before)
+{
+    if (after.isArray() && before.isArray()) {
+        QJsonArray out;
+        const QJsonArray a = after.toArray(), b = before.toArray();
+        for (qsizetype i = 0; i < std::min(a.size(), b.size()); ++i)
+            out.append(difference(a[i], b[i]));
+        return out;
+    }
+    return number(after.toDouble(std::nan("")) - before.toDouble(std::nan("")));
+}
+
 /// Mean |a| over the first `seconds` of a static recording, raw and corrected with `cal`.
 std::optional<std::pair<double, double>> gravityOf(const store::Connection &db, qint64 recordingId, const calibration::AccelCalibration &cal,
                                                    double seconds, QString *error)
@@ -128,14 +141,25 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                     {QStringLiteral("scale_before"), cal->scaleBefore[k]},
                                     {QStringLiteral("scale_after"), cal->scaleAfter[k]},
                                     {QStringLiteral("scale_change"), c.scaleChange[k]}});
-        report.json.insert(QStringLiteral("calibration"),
-                           QJsonObject{{QStringLiteral("before_result"), in.calibrationBefore->id},
-                                       {QStringLiteral("after_result"), in.calibrationAfter->id},
-                                       {QStringLiteral("axes"), axes},
-                                       {QStringLiteral("bias_spread_before"), c.biasSpreadBefore},
-                                       {QStringLiteral("bias_spread_after"), c.biasSpreadAfter},
-                                       {QStringLiteral("scale_spread_before"), c.scaleSpreadBefore},
-                                       {QStringLiteral("scale_spread_after"), c.scaleSpreadAfter}});
+        QJsonObject calJson{{QStringLiteral("before_result"), in.calibrationBefore->id},
+                            {QStringLiteral("after_result"), in.calibrationAfter->id},
+                            {QStringLiteral("axes"), axes},
+                            {QStringLiteral("bias_spread_before"), c.biasSpreadBefore},
+                            {QStringLiteral("bias_spread_after"), c.biasSpreadAfter},
+                            {QStringLiteral("scale_spread_before"), c.scaleSpreadBefore},
+                            {QStringLiteral("scale_spread_after"), c.scaleSpreadAfter}};
+        // The rest of the six-position result, before, after and the change: the sensitivity matrix
+        // (with its 1σ), the axes' misalignment and non-orthogonality, the gyroscope biases.
+        for (const char *key : {"M", "sigma_M", "misalignment_deg", "non_orthogonality_deg", "gyro_bias"}) {
+            const QJsonValue vb = b.value(QLatin1String(key)), va = a.value(QLatin1String(key));
+            if (vb.isUndefined() || va.isUndefined())
+                continue;
+            QJsonObject part{{QStringLiteral("before"), vb}, {QStringLiteral("after"), va}};
+            if (QLatin1String(key) != QLatin1String("sigma_M"))
+                part.insert(QStringLiteral("change"), difference(va, vb));
+            calJson.insert(QLatin1String(key), part);
+        }
+        report.json.insert(QStringLiteral("calibration"), calJson);
     }
 
     // The corrected-gravity check: a static recording's mean |a|, raw and with that phase's calibration.
@@ -184,6 +208,10 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                                         {QStringLiteral("resolved"), x.resolved},
                                                         {QStringLiteral("z"), number(x.resolved ? x.z : std::nan(""))}});
                     QJsonObject o{{QStringLiteral("column"), c.column}, {QStringLiteral("coefficients"), coefficients}};
+                    if (b.fit && a.fit) {
+                        o.insert(QStringLiteral("tau_min_before"), b.fit->tauMin);
+                        o.insert(QStringLiteral("tau_min_after"), a.fit->tauMin);
+                    }
                     if (c.before)
                         o.insert(QStringLiteral("region_before_s"), c.before->region.width),
                             o.insert(QStringLiteral("region_before_sigma_s"), c.before->widthSigma),
@@ -247,7 +275,9 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                 {QStringLiteral("reference_error_before"), refError(b)},
                                 {QStringLiteral("reference_error_after"), refError(a)},
                                 {QStringLiteral("cv_before"), b.coefficients.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv"))},
-                                {QStringLiteral("cv_after"), a.coefficients.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv"))}});
+                                {QStringLiteral("cv_after"), a.coefficients.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv"))},
+                    {QStringLiteral("delay_before_s"), b.coefficients.value(QStringLiteral("reference")).toObject().value(QStringLiteral("delay_s"))},
+                    {QStringLiteral("delay_after_s"), a.coefficients.value(QStringLiteral("reference")).toObject().value(QStringLiteral("delay_s"))}});
     }
     if (!runs.isEmpty())
         report.json.insert(QStringLiteral("signal_tests"), runs);

@@ -80,6 +80,13 @@ private Q_SLOTS:
             QVERIFY2(axes[1].toObject().contains(QLatin1String(key)), key);
         for (const char *key : {"bias_spread_before", "bias_spread_after", "scale_spread_before", "scale_spread_after"})
             QVERIFY2(cal.contains(QLatin1String(key)), key);
+        // The rest of the six-position results: the matrix, the angles, the gyro biases, with their change.
+        for (const char *key : {"M", "misalignment_deg", "non_orthogonality_deg", "gyro_bias"})
+            QVERIFY2(cal.value(QLatin1String(key)).toObject().contains(QStringLiteral("change")), key);
+        const QJsonObject m = cal.value(QStringLiteral("M")).toObject();
+        QVERIFY(std::fabs(m.value(QStringLiteral("change")).toArray()[1].toArray()[1].toDouble() -
+                          (m.value(QStringLiteral("after")).toArray()[1].toArray()[1].toDouble() -
+                           m.value(QStringLiteral("before")).toArray()[1].toArray()[1].toDouble())) < 1e-15);
         // The corrected-gravity check: raw off by the biases and scale factors, corrected to the local g.
         const QJsonObject g = o.value(QStringLiteral("gravity")).toObject();
         for (const char *key : {"before_raw", "before_corrected", "after_raw", "after_corrected", "local"})
@@ -92,8 +99,12 @@ private Q_SLOTS:
         for (const char *key : {"mean_region_before_s", "mean_region_after_s"})
             QVERIFY2(allan.value(QLatin1String(key)).toDouble() > 0, key);
         const QJsonObject ax = allan.value(QStringLiteral("axes")).toArray().first().toObject();
-        for (const char *key : {"column", "region_before_s", "region_after_s", "region_change", "significant"})
+        for (const char *key : {"column", "region_before_s", "region_after_s", "region_change", "significant", "tau_min_before", "sigma_min_before"})
             QVERIFY2(ax.contains(QLatin1String(key)), key);
+        QStringList coefficients;
+        for (const auto &v : ax.value(QStringLiteral("coefficients")).toArray())
+            coefficients << v.toObject().value(QStringLiteral("name")).toString();
+        QCOMPARE(coefficients, (QStringList{"Q", "N", "B", "K", "R"}));
         const QJsonArray criteria = o.value(QStringLiteral("criteria")).toArray();
         QVERIFY(criteria.size() >= 7);
         for (const auto &v : criteria)

@@ -128,7 +128,12 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
                               {tr("Axis"), tr("Bias before (mg)"), tr("Bias after (mg)"), tr("Change (mg)"), tr("± 1σ (mg)"),
                                tr("S before (%)"), tr("S after (%)"), tr("Change (%)")},
                               tabs);
-    tabs->addTab(m_calibration, tr("Calibration (Table 6)"));
+    auto *calibrationTab = new QWidget(tabs);
+    auto *calibrationColumn = new QVBoxLayout(calibrationTab);
+    calibrationColumn->addWidget(m_calibration, 1);
+    m_matrix = makeTable(QStringLiteral("comparisonMatrix"), {tr("Quantity"), tr("Before"), tr("After"), tr("Change"), tr("Unit")}, calibrationTab, true);
+    calibrationColumn->addWidget(m_matrix, 2);
+    tabs->addTab(calibrationTab, tr("Calibration (Table 6)"));
     auto *allanTab = new QWidget(tabs);
     auto *allanColumn = new QVBoxLayout(allanTab);
     auto *plotRow = new QHBoxLayout;
@@ -150,14 +155,15 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
     }
     allanColumn->addLayout(plotRow, 3);
     m_allan = makeTable(QStringLiteral("comparisonAllanTable"),
-                        {tr("Channel"), tr("Region before (s)"), tr("Region after (s)"), tr("Change"), tr("z"), tr("N z"), tr("B z"),
-                         tr("K z")},
+                        {tr("Channel"), tr("Region before (s)"), tr("Region after (s)"), tr("Change"), tr("z"), tr("Q z"), tr("N z"),
+                         tr("B z"), tr("K z"), tr("R z")},
                         allanTab);
     allanColumn->addWidget(m_allan, 2);
     tabs->addTab(allanTab, tr("Allan deviation"));
     m_signal = makeTable(QStringLiteral("comparisonSignal"),
                          {tr("Run"), tr("Amplitude before (g)"), tr("Amplitude after (g)"), tr("Change (%)"), tr("THD before (%)"),
-                          tr("THD after (%)"), tr("vs reference before (%)"), tr("vs reference after (%)")},
+                          tr("THD after (%)"), tr("vs reference before (%)"), tr("vs reference after (%)"), tr("Lag before (ms)"),
+                          tr("Lag after (ms)")},
                          tabs);
     tabs->addTab(m_signal, tr("Signal tests"));
     column->addWidget(tabs, 1);
@@ -171,7 +177,8 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
                           number(s.value(QStringLiteral("amplitude_after")), 1 / units::kStandardGravity, 5),
                           number(s.value(QStringLiteral("amplitude_change")), 100, 2), number(s.value(QStringLiteral("thd_before")), 100, 3),
                           number(s.value(QStringLiteral("thd_after")), 100, 3), number(s.value(QStringLiteral("reference_error_before")), 100, 2),
-                          number(s.value(QStringLiteral("reference_error_after")), 100, 2)});
+                          number(s.value(QStringLiteral("reference_error_after")), 100, 2), number(s.value(QStringLiteral("delay_before_s")), 1000, 2),
+                          number(s.value(QStringLiteral("delay_after_s")), 1000, 2)});
     }
     tabs->setTabEnabled(3, m_signal->rowCount() > 0);
 
@@ -217,6 +224,29 @@ void ComparisonView::fillCalibration(const QJsonObject &o)
                 QString(), QString(), number(c.value(QStringLiteral("scale_spread_before")), 100, 3),
                 number(c.value(QStringLiteral("scale_spread_after")), 100, 3), QString()},
                QColor(0xe8, 0xee, 0xf6));
+    // The sensitivity matrix (the unit's own: M_ij, axis i per m/s² along j), the angles, the gyro biases.
+    const char *const kPairs[] = {"xy", "xz", "yz"};
+    const auto triples = [&](const char *key, const QString &label, double scale, int decimals, const QString &unit, bool matrix,
+                             bool pairs = false) {
+        const QJsonObject part = c.value(QLatin1String(key)).toObject();
+        if (part.isEmpty())
+            return;
+        const auto cell = [&](const QJsonValue &v, int i, int j) {
+            const QJsonValue x = matrix ? v.toArray().at(i).toArray().at(j) : v.toArray().at(j);
+            return number(x, scale, decimals);
+        };
+        for (int i = 0; i < (matrix ? 3 : 1); ++i)
+            for (int j = 0; j < 3; ++j)
+                addRow(m_matrix, {matrix ? QStringLiteral("%1 %2%3").arg(label).arg(QLatin1Char("xyz"[i])).arg(QLatin1Char("xyz"[j]))
+                                  : pairs  ? QStringLiteral("%1 %2").arg(label, QLatin1String(kPairs[j]))
+                                           : QStringLiteral("%1 %2").arg(label).arg(QLatin1Char("xyz"[j])),
+                                  cell(part.value(QStringLiteral("before")), i, j), cell(part.value(QStringLiteral("after")), i, j),
+                                  cell(part.value(QStringLiteral("change")), i, j), unit});
+    };
+    triples("M", tr("M"), 1, 6, QString(), true);
+    triples("misalignment_deg", tr("misalignment"), 1, 4, tr("°"), false);
+    triples("non_orthogonality_deg", tr("non-orthogonality"), 1, 4, tr("°"), false, true);
+    triples("gyro_bias", tr("gyro bias"), 180 / 3.14159265358979323846 * 3600, 2, tr("°/h"), false);
     const QJsonObject g = o.value(QStringLiteral("gravity")).toObject();
     m_gravity->setText(g.isEmpty() ? tr("Corrected gravity: no static recording with a calibration of the same phase.")
                                    : tr("Corrected gravity (mean |a| of the first %1 of each static recording): before %2 → %3 m/s², "
@@ -232,13 +262,14 @@ void ComparisonView::fillAllan(const QJsonObject &o)
     const QJsonObject a = o.value(QStringLiteral("allan")).toObject();
     for (const auto &v : a.value(QStringLiteral("axes")).toArray()) {
         const QJsonObject x = v.toObject();
-        QString zs[3];
+        const QStringList names{QStringLiteral("Q"), QStringLiteral("N"), QStringLiteral("B"), QStringLiteral("K"), QStringLiteral("R")};
+        QStringList zs(names.size());
         for (const auto &c : x.value(QStringLiteral("coefficients")).toArray()) {
             const QJsonObject k = c.toObject();
-            const int at = k.value(QStringLiteral("name")).toString() == QLatin1String("N")   ? 0
-                           : k.value(QStringLiteral("name")).toString() == QLatin1String("B") ? 1
-                                                                                              : 2;
-            zs[at] = k.value(QStringLiteral("resolved")).toBool() ? QString::number(k.value(QStringLiteral("z")).toDouble(), 'f', 1) : tr("not resolved");
+            const auto at = names.indexOf(k.value(QStringLiteral("name")).toString());
+            if (at >= 0)
+                zs[at] = k.value(QStringLiteral("resolved")).toBool() ? QString::number(k.value(QStringLiteral("z")).toDouble(), 'f', 1)
+                                                                     : tr("not resolved");
         }
         const auto width = [&](const char *w, const char *s) {
             return x.contains(QLatin1String(w)) ? QStringLiteral("%1 ± %2").arg(number(x.value(QLatin1String(w)), 1, 0), number(x.value(QLatin1String(s)), 1, 0))
@@ -250,13 +281,13 @@ void ComparisonView::fillAllan(const QJsonObject &o)
                              ? QStringLiteral("%1 %%2").arg(number(x.value(QStringLiteral("region_change")), 100, 0),
                                                             x.value(QStringLiteral("significant")).toBool() ? tr(" (significant)") : QString())
                              : QString(),
-                         number(x.value(QStringLiteral("region_z")), 1, 1), zs[0], zs[1], zs[2]});
+                         number(x.value(QStringLiteral("region_z")), 1, 1), zs[0], zs[1], zs[2], zs[3], zs[4]});
     }
     if (a.contains(QStringLiteral("mean_region_before_s")))
         addRow(m_allan,
                {tr("mean of the accelerometers"), number(a.value(QStringLiteral("mean_region_before_s")), 1, 0),
                 number(a.value(QStringLiteral("mean_region_after_s")), 1, 0), QStringLiteral("%1 %").arg(number(a.value(QStringLiteral("mean_region_change")), 100, 0)),
-                number(a.value(QStringLiteral("mean_region_z")), 1, 1), QString(), QString(), QString()},
+                number(a.value(QStringLiteral("mean_region_z")), 1, 1), QString(), QString(), QString(), QString(), QString()},
                QColor(0xe8, 0xee, 0xf6));
 }
 
@@ -265,7 +296,7 @@ QString ComparisonView::verdictText() const { return m_verdict->text(); }
 QString ComparisonView::text() const
 {
     QStringList out{tr("Verdict: %1").arg(verdictText()), m_origin->text(), QString()};
-    for (const auto *t : {m_criteria, m_calibration, m_allan, m_signal})
+    for (const auto *t : {m_criteria, m_calibration, m_matrix, m_allan, m_signal})
         if (t->rowCount() > 0)
             out << rowsOf(t, QStringLiteral("\t")) << QString();
     out << m_gravity->text();
@@ -275,7 +306,7 @@ QString ComparisonView::text() const
 bool ComparisonView::exportCsv(const QString &path, QString *error) const
 {
     QStringList out{QStringLiteral("verdict,\"%1\"").arg(QString(verdictText()).replace(QLatin1Char('"'), QStringLiteral("\"\""))), QString()};
-    for (const auto *t : {m_criteria, m_calibration, m_allan, m_signal})
+    for (const auto *t : {m_criteria, m_calibration, m_matrix, m_allan, m_signal})
         if (t->rowCount() > 0)
             out << rowsOf(t, QStringLiteral(",")) << QString();
     QSaveFile f(path);

@@ -13,7 +13,8 @@ namespace imulab::ui {
 class AllanPlot;
 
 /// A campaign's comparison and verdict (paper §6) as it was stored, beside the campaign: the verdict
-/// in one line, the Table 6 layout with the spreads, the corrected-gravity check, the Allan deviation
+/// in one line, the Table 6 layout with the spreads (and the sensitivity matrix, the axes' angles and
+/// the gyro biases before and after), the corrected-gravity check, the Allan deviation
 /// before and after overlaid per accelerometer axis with each curve's c·σ_min region, the region
 /// widths and IEEE 952 coefficients with their changes and significance, the signal-test runs, and
 /// every criterion with its value, threshold and outcome. Copy puts it all on the clipboard as text;
@@ -42,7 +43,7 @@ private:
     void fillCriteria(const QJsonArray &criteria);
 
     QLabel *m_verdict, *m_origin, *m_gravity;
-    QTableWidget *m_calibration, *m_allan, *m_signal, *m_criteria;
+    QTableWidget *m_calibration, *m_matrix, *m_allan, *m_signal, *m_criteria;
     QVector<AllanPlot *> m_plots;
 };
 

@@ -81,8 +81,9 @@ AllanChannelComparison compareAllanCurves(const allan::AllanCurve &before, const
         out.regionZ = s > 0 ? (out.after->region.width - out.before->region.width) / s : 0;
     }
     if (before.fit && after.fit)
-        out.coefficients = {change("N", before.fit->N, after.fit->N), change("B", before.fit->B, after.fit->B),
-                            change("K", before.fit->K, after.fit->K)};
+        out.coefficients = {change("Q", before.fit->Q, after.fit->Q), change("N", before.fit->N, after.fit->N),
+                            change("B", before.fit->B, after.fit->B), change("K", before.fit->K, after.fit->K),
+                            change("R", before.fit->R, after.fit->R)};
     return out;
 }
 

@@ -29,7 +29,7 @@ std::optional<RegionEstimate> regionWithUncertainty(const std::vector<allan::All
 /// One IEEE 952 coefficient before and after, and whether the change exceeds its uncertainty.
 struct CoefficientChange
 {
-    QString name; ///< "N", "B", "K"
+    QString name; ///< "Q", "N", "B", "K", "R" (IEEE 952)
     double before = 0, after = 0, sigmaBefore = 0, sigmaAfter = 0;
     bool resolved = false; ///< both fits resolved the term (else no z)
     double z = 0;          ///< (after − before) / √(σ_before² + σ_after²)
