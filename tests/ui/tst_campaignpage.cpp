@@ -10,7 +10,9 @@
 #include "allan/AllanPlot.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignPage.h"
+#include "procedure/CampaignComparison.h"
 #include "procedure/CampaignTimeline.h"
+#include "procedure/CompareResultsDialog.h"
 #include "procedure/ComparisonView.h"
 #include "procedure/SignalTestPage.h"
 #include "store/Database.h"
@@ -237,6 +239,23 @@ private Q_SLOTS:
             QVERIFY(csv.open(QIODevice::ReadOnly));
             QVERIFY(csv.readAll().startsWith("verdict,\"degraded"));
             comparison->close();
+            // Any two results of the unit chosen by hand: the campaign's own come preselected, and
+            // compare the same way, unstored; half a pair is refused.
+            ui::CompareResultsDialog byHand(&db, page.campaign()->session().unitId, procedure::campaignInputs(*page.campaign()), &page);
+            const auto chosen = byHand.chosen();
+            QVERIFY(chosen.calibrationBefore && chosen.calibrationAfter && chosen.allanBefore && chosen.allanAfter);
+            QVERIFY(byHand.compare());
+            const auto views = page.findChildren<ui::ComparisonView *>(QStringLiteral("comparisonView"));
+            QVERIFY(!views.isEmpty());
+            auto *unstored = views.last();
+            QVERIFY(unstored->windowTitle().contains(QStringLiteral("not stored")));
+            QVERIFY2(unstored->verdictText().startsWith(QStringLiteral("degraded: bias spread")), qPrintable(unstored->verdictText()));
+            QCOMPARE(unstored->calibrationTable()->item(3, 2)->text(), comparison->calibrationTable()->item(3, 2)->text());
+            unstored->close();
+            auto *afterBox = byHand.findChildren<QComboBox *>().at(1);
+            afterBox->setCurrentIndex(0);
+            QVERIFY(!byHand.compare());
+            QVERIFY2(byHand.problem().contains(QStringLiteral("both results of a pair")), qPrintable(byHand.problem()));
 
             // Every step's recordings and results are in its row, as the store has them.
             int withRecordings = 0;

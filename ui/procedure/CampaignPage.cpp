@@ -1,7 +1,7 @@
 #include "procedure/CampaignPage.h"
 
 #include "calibration/CalibrationResultView.h"
-#include "procedure/AllanResults.h"
+#include "procedure/CompareResultsDialog.h"
 #include "procedure/ComparisonView.h"
 #include "lab/DisplayNames.h"
 #include "lab/LabDatabase.h"
@@ -314,6 +314,16 @@ void CampaignPage::buildLayout()
     planRow->addWidget(new QLabel(tr("Plan, before a step starts:"), this));
     planRow->addWidget(m_plan);
     planRow->addStretch(1);
+    m_compare = makeButton(tr("Compare results…"), QStringLiteral("campaignCompare"),
+                           tr("Compare any two calibration and Allan results of this unit, chosen by hand"), this);
+    connect(m_compare, &QPushButton::clicked, this, [this] {
+        if (!m_campaign)
+            return;
+        auto *dialog = new CompareResultsDialog(m_database, m_campaign->session().unitId, procedure::campaignInputs(*m_campaign), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->show();
+    });
+    planRow->addWidget(m_compare);
     column->addLayout(planRow);
     updateDemoNote();
 }
@@ -559,24 +569,14 @@ void CampaignPage::updateActions()
     m_benchTool->setEnabled(idle && hasBenchTool(s->kind) && s->status != store::StepStatus::Done &&
                             s->status != store::StepStatus::Skipped);
     m_done->setEnabled(idle && s->status == store::StepStatus::Running);
+    m_compare->setEnabled(m_campaign.has_value());
     if (m_plan)
         m_plan->setTarget(m_campaign ? &*m_campaign : nullptr, position, writable && !running);
 }
 
 void CampaignPage::openComparison(const store::Result &r)
 {
-    // The Allan curves it compared, for the overlays; the figures themselves are the stored ones.
-    const QJsonObject allan = r.coefficients.value(QStringLiteral("allan")).toObject();
-    QVector<allan::AllanCurve> before, after;
-    QString error;
-    if (allan.contains(QStringLiteral("before_result"))) {
-        before = procedure::loadAllanResult(m_database->path(), allan.value(QStringLiteral("before_result")).toInteger(), &error)
-                     .value_or(QVector<allan::AllanCurve>{});
-        after = procedure::loadAllanResult(m_database->path(), allan.value(QStringLiteral("after_result")).toInteger(), &error)
-                    .value_or(QVector<allan::AllanCurve>{});
-    }
-    auto *view = new ComparisonView(r, before, after, this);
-    view->show();
+    auto *view = ComparisonView::open(m_database->path(), r, this);
     say(tr("Comparison %1 is open in its own window: %2").arg(r.id).arg(view->verdictText()));
 }
 

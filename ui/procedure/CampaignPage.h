@@ -154,6 +154,7 @@ private:
     QPushButton *m_fail = nullptr;
     QPushButton *m_benchTool = nullptr;
     QPushButton *m_done = nullptr;
+    QPushButton *m_compare = nullptr;
     QLabel *m_status = nullptr;
 };
 

@@ -1,6 +1,7 @@
 #include "procedure/ComparisonView.h"
 
 #include "allan/AllanPlot.h"
+#include "procedure/AllanResults.h"
 #include "units/Units.h"
 
 #include <QApplication>
@@ -87,7 +88,7 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
     : QDialog(parent)
 {
     setObjectName(QStringLiteral("comparisonView"));
-    setWindowTitle(tr("Comparison and verdict: result %1").arg(result.id));
+    setWindowTitle(result.id > 0 ? tr("Comparison and verdict: result %1").arg(result.id) : tr("Comparison and verdict (not stored)"));
     setAttribute(Qt::WA_DeleteOnClose);
     const QJsonObject &o = result.coefficients;
     auto *column = new QVBoxLayout(this);
@@ -105,9 +106,13 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
     QStringList compared;
     for (const auto &v : result.parameters.value(QStringLiteral("results")).toArray())
         compared << QString::number(v.toInteger());
-    m_origin = new QLabel(tr("Computed %1 UTC by %2 with imulab %3 from results %4; the criteria are stored with it.")
-                              .arg(result.createdAt.left(19).replace(QLatin1Char('T'), QLatin1Char(' ')), result.createdBy,
-                                   result.softwareVersion, compared.join(QStringLiteral(", "))),
+    m_origin = new QLabel(result.id > 0 ? tr("Result %1, computed %2 UTC by %3 with imulab %4 from results %5; the criteria are stored "
+                                             "with it.")
+                                              .arg(result.id)
+                                              .arg(result.createdAt.left(19).replace(QLatin1Char('T'), QLatin1Char(' ')), result.createdBy,
+                                                   result.softwareVersion, compared.join(QStringLiteral(", ")))
+                                        : tr("Computed now from results %1 under the default criteria; not stored.")
+                                              .arg(compared.join(QStringLiteral(", "))),
                           this);
     m_origin->setWordWrap(true);
     column->addWidget(m_origin);
@@ -289,6 +294,23 @@ void ComparisonView::fillAllan(const QJsonObject &o)
                 number(a.value(QStringLiteral("mean_region_after_s")), 1, 0), QStringLiteral("%1 %").arg(number(a.value(QStringLiteral("mean_region_change")), 100, 0)),
                 number(a.value(QStringLiteral("mean_region_z")), 1, 1), QString(), QString(), QString(), QString(), QString()},
                QColor(0xe8, 0xee, 0xf6));
+}
+
+ComparisonView *ComparisonView::open(const QString &databasePath, const store::Result &result, QWidget *parent)
+{
+    // The Allan curves it compared, for the overlays; the figures themselves are the stored ones.
+    const QJsonObject allan = result.coefficients.value(QStringLiteral("allan")).toObject();
+    QVector<allan::AllanCurve> before, after;
+    QString error;
+    if (allan.contains(QStringLiteral("before_result"))) {
+        before = procedure::loadAllanResult(databasePath, allan.value(QStringLiteral("before_result")).toInteger(), &error)
+                     .value_or(QVector<allan::AllanCurve>{});
+        after = procedure::loadAllanResult(databasePath, allan.value(QStringLiteral("after_result")).toInteger(), &error)
+                    .value_or(QVector<allan::AllanCurve>{});
+    }
+    auto *view = new ComparisonView(result, before, after, parent);
+    view->show();
+    return view;
 }
 
 QString ComparisonView::verdictText() const { return m_verdict->text(); }

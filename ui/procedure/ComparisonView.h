@@ -27,6 +27,10 @@ public:
     ComparisonView(const store::Result &result, const QVector<allan::AllanCurve> &before, const QVector<allan::AllanCurve> &after,
                    QWidget *parent = nullptr);
 
+    /// Opens `result` in a new window beside `parent`, with the Allan curves it compared read from
+    /// the lab database at `databasePath`.
+    static ComparisonView *open(const QString &databasePath, const store::Result &result, QWidget *parent);
+
     [[nodiscard]] QString verdictText() const;
     [[nodiscard]] QTableWidget *calibrationTable() const { return m_calibration; }
     [[nodiscard]] QTableWidget *allanTable() const { return m_allan; }
