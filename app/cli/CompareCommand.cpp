@@ -1,12 +1,19 @@
 #include "cli/Commands.h"
 #include "cli/Options.h"
 #include "cli/StoreCli.h"
+#include "analysis/allan/ChannelAnalysis.h"
+#include "analysis/calibration/AutoPositions.h"
+#include "analysis/calibration/CalibrationJson.h"
+#include "analysis/calibration/PositionRecording.h"
 #include "procedure/Campaign.h"
 #include "procedure/CampaignComparison.h"
 #include "store/ResultRepository.h"
+#include "text/TextTable.h"
+#include "units/Gravity.h"
 #include "units/Units.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -33,8 +40,10 @@ QString details()
               "  criteria     [{name, value, threshold, outcome (pass, fail, inconclusive), text}] and the verdict.\n"
               "A change of the region beyond ±50 % (the paper's \"physiological\" band) fails only when it is\n"
               "also beyond 2σ of its own uncertainty; otherwise it is inconclusive.\n\n"
-              "--session ID compares a campaign's current results; or give result ids: --before-calibration A\n"
-              "--after-calibration B and/or --before-allan A --after-allan B. --criterion KEY=VALUE changes a\n"
+              "--session ID compares a campaign's current results; or give result ids, or files: --before-calibration A\n"
+              "--after-calibration B (six-position CSV files calibrated here as `calibrate` does by default, with\n"
+              "--g or --latitude [--altitude]) and/or --before-allan A --after-allan B (static CSV files: every\n"
+              "acc_* and gyro_* column). What comes from a file is named (before_file) and not stored. --criterion KEY=VALUE changes a\n"
               "criterion (region_factor, bias_spread_ratio, scale_spread_ratio, static_precision [m/s²],\n"
               "region_change, region_sigmas, coefficient_sigmas, signal_amplitude_change, signal_thd).\n\n"
               "Example: imulab-cli compare --session 3 --format text");
@@ -44,19 +53,101 @@ void addOptions(QCommandLineParser &p)
 {
     storecli::addDatabaseOption(p);
     p.addOptions({{QStringLiteral("session"), tr("A campaign: its results before and after the vibration."), tr("ID")},
-                  {QStringLiteral("before-calibration"), tr("A calibration result id, before."), tr("A")},
-                  {QStringLiteral("after-calibration"), tr("A calibration result id, after."), tr("B")},
-                  {QStringLiteral("before-allan"), tr("An Allan result id, before."), tr("A")},
-                  {QStringLiteral("after-allan"), tr("An Allan result id, after."), tr("B")},
+                  {QStringLiteral("before-calibration"), tr("A calibration result id, or a six-position CSV, before."), tr("A")},
+                  {QStringLiteral("after-calibration"), tr("A calibration result id, or a six-position CSV, after."), tr("B")},
+                  {QStringLiteral("before-allan"), tr("An Allan result id, or a static CSV, before."), tr("A")},
+                  {QStringLiteral("after-allan"), tr("An Allan result id, or a static CSV, after."), tr("B")},
+                  {QStringLiteral("g"), tr("Six-position CSV files: the local gravity, m/s² (default: from --latitude, else standard)."), tr("G")},
+                  {QStringLiteral("latitude"), tr("Six-position CSV files: the latitude, degrees (normal gravity; the Earth rate off the gyros)."),
+                   tr("DEG")},
+                  {QStringLiteral("altitude"), tr("Six-position CSV files: the height, m (with --latitude)."), tr("M")},
                   {QStringLiteral("criterion"), tr("A criterion, KEY=VALUE (repeatable)."), tr("KEY=VALUE")},
                   {QStringLiteral("format"), tr("json (default) or text."), tr("FORMAT")},
                   outputOption()});
 }
 
+/// A file given instead of a result: its path, when the option names an existing file.
+QString fileOption(const QCommandLineParser &p, const QString &option)
+{
+    return p.isSet(option) && QFileInfo(p.value(option)).isFile() ? p.value(option) : QString();
+}
+
+/// A six-position CSV calibrated on the fly, as `calibrate` does by default (the label column's
+/// positions, or found automatically), as a result that is not stored.
+store::Result calibrationFromFile(const QCommandLineParser &p, const QString &path)
+{
+    namespace cal = calibration;
+    QString error;
+    auto rec = cal::readPositionRecording(path, {}, &error);
+    if (!rec)
+        throw Failure{error};
+    std::vector<cal::Section> sections = rec->sections;
+    if (sections.empty()) {
+        if (rec->t.size() < 2 || !(rec->t.back() > rec->t.front()))
+            throw Failure{tr("%1 has no position labels and no t column to find them by").arg(path)};
+        const double fs = double(rec->t.size() - 1) / (rec->t.back() - rec->t.front());
+        sections = cal::detectPositions(rec->acc, fs, std::size_t(std::lround(2.0 * fs))).sections;
+    }
+    std::vector<cal::PositionStats> stats;
+    for (const auto &s : sections)
+        stats.push_back(cal::positionStats(s, rec->acc, rec->gyro, rec->temperature));
+    cal::SixPositionOptions options;
+    if (p.isSet(QStringLiteral("latitude")))
+        options.latitude = numberOption(p, QStringLiteral("latitude"), -90, 90) * units::kDegree;
+    if (p.isSet(QStringLiteral("g")))
+        options.g = numberOption(p, QStringLiteral("g"), 9.7, 9.9);
+    else if (options.latitude)
+        options.g = units::normalGravity(*options.latitude,
+                                         p.isSet(QStringLiteral("altitude")) ? numberOption(p, QStringLiteral("altitude"), -500, 9000) : 0.0);
+    const auto six = cal::sixPosition(stats, options, &error);
+    if (!six)
+        throw Failure{tr("%1: %2").arg(path, error)};
+    store::Result r;
+    r.kind = store::ResultKind::Calibration;
+    r.coefficients = cal::sixPositionResultToJson(*six);
+    return r;
+}
+
+/// A static CSV's Allan deviation, every acc_* and gyro_* column (OADEV, intervals, the noise fit),
+/// on the mean step of its time column.
+QVector<allan::AllanCurve> allanFromFile(const QString &path)
+{
+    QString error;
+    auto table = text::readTextTable(path, {}, &error);
+    if (!table)
+        throw Failure{error};
+    const int timeAt = table->findAny({QStringLiteral("t"), QStringLiteral("t_s"), QStringLiteral("time")});
+    if (timeAt < 0)
+        throw Failure{tr("%1: a static recording needs a time column (t, t_s or time)").arg(path)};
+    const auto &t = table->columns[std::size_t(timeAt)].values;
+    if (t.size() < 2 || !(t.back() > t.front()))
+        throw Failure{tr("%1: too few samples").arg(path)};
+    const double tau0 = (t.back() - t.front()) / double(t.size() - 1);
+    QVector<allan::AllanCurve> curves;
+    for (const auto &c : table->columns) {
+        if (!c.numeric || !(c.name.startsWith(QLatin1String("acc_")) || c.name.startsWith(QLatin1String("gyro_"))))
+            continue;
+        auto r = allan::analyseChannel(path, c.name, c.values, tau0, allan::ChannelSettings{}, &error);
+        if (!r)
+            throw Failure{error};
+        allan::AllanCurve curve;
+        curve.channel = c.name;
+        curve.label = QStringLiteral("%1 · %2").arg(c.name, QFileInfo(path).fileName());
+        curve.quantity = r->quantity;
+        curve.rows = r->curve;
+        curve.fit = r->fit;
+        curve.region = r->region;
+        curves << curve;
+    }
+    if (curves.isEmpty())
+        throw Failure{tr("%1: no acc_* or gyro_* column").arg(path)};
+    return curves;
+}
+
 std::optional<store::Result> resultOption(const QCommandLineParser &p, const QString &option, store::ResultKind kind,
                                           const store::Connection &db)
 {
-    if (!p.isSet(option))
+    if (!p.isSet(option) || !fileOption(p, option).isEmpty())
         return std::nullopt;
     const qint64 id = storecli::idOption(p, option);
     QString error;
@@ -160,6 +251,15 @@ int run(const QCommandLineParser &p, Messages &messages)
         inputs.calibrationAfter = resultOption(p, QStringLiteral("after-calibration"), store::ResultKind::Calibration, *db);
         inputs.allanBefore = resultOption(p, QStringLiteral("before-allan"), store::ResultKind::Allan, *db);
         inputs.allanAfter = resultOption(p, QStringLiteral("after-allan"), store::ResultKind::Allan, *db);
+        // Files instead of results: calibrated or analysed here, not stored.
+        if (const QString f = fileOption(p, QStringLiteral("before-calibration")); !f.isEmpty())
+            inputs.calibrationBefore = calibrationFromFile(p, f), inputs.calibrationBeforeFile = f;
+        if (const QString f = fileOption(p, QStringLiteral("after-calibration")); !f.isEmpty())
+            inputs.calibrationAfter = calibrationFromFile(p, f), inputs.calibrationAfterFile = f;
+        if (const QString f = fileOption(p, QStringLiteral("before-allan")); !f.isEmpty())
+            inputs.allanCurvesBefore = allanFromFile(f), inputs.allanBeforeFile = f;
+        if (const QString f = fileOption(p, QStringLiteral("after-allan")); !f.isEmpty())
+            inputs.allanCurvesAfter = allanFromFile(f), inputs.allanAfterFile = f;
     } else {
         const qint64 id = storecli::idOption(p, QStringLiteral("session"));
         const auto c = procedure::Campaign::open(*db, id, store::defaultActor(), &error);

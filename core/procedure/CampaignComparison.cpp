@@ -52,6 +52,15 @@ QJsonValue difference(const QJsonValue &after, const QJsonValue &before)
     return number(after.toDouble(std::nan("")) - before.toDouble(std::nan("")));
 }
 
+/// Where one side came from: `<side>_result` (a stored result's id) or `<side>_file`.
+void source(QJsonObject &o, const char *side, const store::Result &r, const QString &file)
+{
+    if (file.isEmpty())
+        o.insert(QStringLiteral("%1_result").arg(QLatin1String(side)), r.id);
+    else
+        o.insert(QStringLiteral("%1_file").arg(QLatin1String(side)), file);
+}
+
 /// Mean |a| over the first `seconds` of a static recording, raw and corrected with `cal`.
 std::optional<std::pair<double, double>> gravityOf(const store::Connection &db, qint64 recordingId, const calibration::AccelCalibration &cal,
                                                    double seconds, QString *error)
@@ -107,7 +116,7 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
 {
     ComparisonReport report;
     const auto used = [&](const std::optional<store::Result> &r) {
-        if (!r)
+        if (!r || r->id <= 0) // one made from a file is not stored
             return;
         report.resultIds.push_back(r->id);
         for (const auto &i : r->inputs)
@@ -141,9 +150,7 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                     {QStringLiteral("scale_before"), cal->scaleBefore[k]},
                                     {QStringLiteral("scale_after"), cal->scaleAfter[k]},
                                     {QStringLiteral("scale_change"), c.scaleChange[k]}});
-        QJsonObject calJson{{QStringLiteral("before_result"), in.calibrationBefore->id},
-                            {QStringLiteral("after_result"), in.calibrationAfter->id},
-                            {QStringLiteral("axes"), axes},
+        QJsonObject calJson{{QStringLiteral("axes"), axes},
                             {QStringLiteral("bias_spread_before"), c.biasSpreadBefore},
                             {QStringLiteral("bias_spread_after"), c.biasSpreadAfter},
                             {QStringLiteral("scale_spread_before"), c.scaleSpreadBefore},
@@ -159,6 +166,8 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                 part.insert(QStringLiteral("change"), difference(va, vb));
             calJson.insert(QLatin1String(key), part);
         }
+        source(calJson, "before", *in.calibrationBefore, in.calibrationBeforeFile);
+        source(calJson, "after", *in.calibrationAfter, in.calibrationAfterFile);
         report.json.insert(QStringLiteral("calibration"), calJson);
     }
 
@@ -187,9 +196,9 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
 
     // The Allan deviation of each channel both results hold.
     std::vector<cmp::AllanChannelComparison> channels;
-    if (in.allanBefore && in.allanAfter) {
-        const auto before = loadAllanResult(db.path(), in.allanBefore->id, error);
-        const auto after = before ? loadAllanResult(db.path(), in.allanAfter->id, error) : std::nullopt;
+    if ((in.allanBefore || in.allanCurvesBefore) && (in.allanAfter || in.allanCurvesAfter)) {
+        const auto before = in.allanCurvesBefore ? in.allanCurvesBefore : loadAllanResult(db.path(), in.allanBefore->id, error);
+        const auto after = !before ? std::nullopt : in.allanCurvesAfter ? in.allanCurvesAfter : loadAllanResult(db.path(), in.allanAfter->id, error);
         if (!after)
             return std::nullopt;
         QJsonArray axes;
@@ -233,10 +242,15 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
         for (const auto &c : channels)
             if (c.column.startsWith(QLatin1String("acc")))
                 acc.push_back(c);
-        QJsonObject allanJson{{QStringLiteral("before_result"), in.allanBefore->id},
-                              {QStringLiteral("after_result"), in.allanAfter->id},
-                              {QStringLiteral("c"), criteria.regionFactor},
-                              {QStringLiteral("axes"), axes}};
+        QJsonObject allanJson{{QStringLiteral("c"), criteria.regionFactor}, {QStringLiteral("axes"), axes}};
+        if (in.allanBefore)
+            allanJson.insert(QStringLiteral("before_result"), in.allanBefore->id);
+        else
+            allanJson.insert(QStringLiteral("before_file"), in.allanBeforeFile);
+        if (in.allanAfter)
+            allanJson.insert(QStringLiteral("after_result"), in.allanAfter->id);
+        else
+            allanJson.insert(QStringLiteral("after_file"), in.allanAfterFile);
         if (const auto m = cmp::meanRegionChange(acc.empty() ? channels : acc)) {
             allanJson.insert(QStringLiteral("mean_region_before_s"), m->before);
             allanJson.insert(QStringLiteral("mean_region_after_s"), m->after);

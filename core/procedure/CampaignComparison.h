@@ -1,5 +1,6 @@
 #pragma once
 
+#include "analysis/allan/AllanCurve.h"
 #include "analysis/comparison/Verdict.h"
 #include "store/Entities.h"
 
@@ -21,6 +22,10 @@ struct ComparisonInputs
 {
     std::optional<store::Result> calibrationBefore, calibrationAfter, allanBefore, allanAfter;
     std::vector<std::pair<store::Result, store::Result>> signalRuns; ///< the same run before and after
+    /// Curves computed from files rather than stored (allanBefore/After then stay empty), and the
+    /// files a result or curve came from when it is not a stored one (named in the JSON instead of an id).
+    std::optional<QVector<allan::AllanCurve>> allanCurvesBefore, allanCurvesAfter;
+    QString calibrationBeforeFile, calibrationAfterFile, allanBeforeFile, allanAfterFile;
 };
 
 /// The comparison as computed: the JSON of `imulab-cli compare` (keys calibration, gravity, allan,

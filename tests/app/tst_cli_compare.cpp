@@ -1,7 +1,7 @@
 // imulab-cli compare, as the real binary: quick campaigns of the virtual unit run before and after
 // the paper's damage say "degraded" and name what changed, the same campaigns with the damage
 // switched off say "no significant change" — on three seeds; the JSON keys of the issue; the same
-// comparison from result ids; wrong command lines refused.
+// comparison from result ids; CSV files calibrated and analysed on the fly; wrong command lines refused.
 #include "TestSupport.h"
 
 #include <QJsonArray>
@@ -125,6 +125,35 @@ private Q_SLOTS:
                  QStringLiteral("pass"));
         const Run textRun = cli({"compare", "--session", id, "--format", "text"});
         QVERIFY2(textRun.code == 0 && textRun.out.contains(QStringLiteral("Verdict: degraded")), qPrintable(textRun.out));
+    }
+
+    void filesAreCalibratedAndAnalysedOnTheFly()
+    {
+        // Six positions and a static record of the virtual unit, before and after the paper's damage, as CSV.
+        const QString seq = QStringLiteral("+x:30s,-x:30s,+y:30s,-y:30s,+z:30s,-z:30s");
+        const auto simulate = [&](const char *name, QStringList extra) {
+            const QString path = m_dir.filePath(QLatin1String(name));
+            const Run r = imulab::test::runCli(QStringList{"simulate", "-o", path} + extra);
+            if (r.code != 0)
+                qFatal("%s", qPrintable(r.err));
+            return path;
+        };
+        const QString sixBefore = simulate("six-before.csv", {"--sequence", seq, "--transition", "5s", "--seed", "1"});
+        const QString sixAfter = simulate("six-after.csv", {"--sequence", seq, "--transition", "5s", "--seed", "2", "--damaged"});
+        const QString staticBefore = simulate("static-before.csv", {"--duration", "10min", "--seed", "3"});
+        const QString staticAfter = simulate("static-after.csv", {"--duration", "10min", "--seed", "4", "--damaged"});
+        const QJsonObject o = compare({"--before-calibration", sixBefore, "--after-calibration", sixAfter, "--before-allan", staticBefore,
+                                       "--after-allan", staticAfter});
+        const QJsonObject cal = o.value(QStringLiteral("calibration")).toObject();
+        QCOMPARE(cal.value(QStringLiteral("before_file")).toString(), sixBefore);
+        QVERIFY(!cal.contains(QStringLiteral("before_result")));
+        QVERIFY(std::fabs(cal.value(QStringLiteral("bias_spread_after")).toDouble() / 9.80665e-3 - 2.955) < 0.05);
+        const QJsonObject allan = o.value(QStringLiteral("allan")).toObject();
+        QCOMPARE(allan.value(QStringLiteral("after_file")).toString(), staticAfter);
+        QCOMPARE(allan.value(QStringLiteral("axes")).toArray().size(), 6);
+        QCOMPARE(o.value(QStringLiteral("outcome")).toString(), QStringLiteral("degraded"));
+        // A file that is not there is neither a file nor a result id.
+        QCOMPARE(cli({"compare", "--before-calibration", m_dir.filePath(QStringLiteral("absent.csv")), "--after-calibration", sixAfter}).code, 2);
     }
 
     void wrongCommandLinesAreRefused()
