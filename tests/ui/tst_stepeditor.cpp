@@ -84,6 +84,19 @@ private Q_SLOTS:
         QCOMPARE(d.parameters(), procedure::defaultParameters(StepKind::SixPosition));
     }
 
+    void theVerdictsCriteriaAreEditedOneByOne()
+    {
+        ui::StepEditorDialog d(8, StepKind::Comparison, procedure::defaultParameters(StepKind::Comparison), QStringLiteral("paper"));
+        QVERIFY(d.problems().isEmpty());
+        QCOMPARE(d.parameters(), procedure::defaultParameters(StepKind::Comparison)); // nothing lost on the way
+        QVERIFY(d.setFieldText(QStringLiteral("criteria_bias_spread_ratio"), QStringLiteral("5")));
+        QCOMPARE(d.parameters().value(QStringLiteral("criteria")).toObject().value(QStringLiteral("bias_spread_ratio")).toDouble(), 5.0);
+        QVERIFY(d.problems().isEmpty());
+        QVERIFY(d.setFieldText(QStringLiteral("criteria_region_change"), QStringLiteral("-1")));
+        QVERIFY2(d.problems().join(QLatin1Char(' ')).contains(QStringLiteral("region_change")), qPrintable(d.problems().join(QLatin1Char(' '))));
+        QVERIFY(!okOf(d)->isEnabled());
+    }
+
     void theFaceAndTheMappingAreChosenNotTyped()
     {
         ui::StepEditorDialog s(2, StepKind::StaticAllan, procedure::defaultParameters(StepKind::StaticAllan), QStringLiteral("paper"));

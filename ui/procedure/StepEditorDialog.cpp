@@ -52,6 +52,15 @@ QString label(const QString &key)
         {QStringLiteral("f1_hz"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "From (Hz)")},
         {QStringLiteral("f2_hz"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "To (Hz)")},
         {QStringLiteral("rate_hz_per_s"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Sweep rate (Hz/s)")},
+        // The comparison's verdict criteria.
+        {QStringLiteral("bias_spread_ratio"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Bias spread, after/before at most (×)")},
+        {QStringLiteral("scale_spread_ratio"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Scale-factor spread, after/before at most (×)")},
+        {QStringLiteral("static_precision"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Largest bias change (m/s², the static precision)")},
+        {QStringLiteral("region_change"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Region width change, ± at most (fraction)")},
+        {QStringLiteral("region_sigmas"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "…and significant beyond (σ)")},
+        {QStringLiteral("coefficient_sigmas"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Coefficient change at most (σ)")},
+        {QStringLiteral("signal_amplitude_change"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Signal-test amplitude change, ± at most (fraction)")},
+        {QStringLiteral("signal_thd"), QT_TRANSLATE_NOOP("imulab::ui::StepEditorDialog", "Signal-test THD after at most (fraction)")},
     };
     const auto it = names.find(key);
     return it == names.end() ? key : QCoreApplication::translate("imulab::ui::StepEditorDialog", it.value());
@@ -76,7 +85,7 @@ QJsonValue numberOf(const QString &text, bool duration)
 QString textOf(const QJsonValue &v, bool duration)
 {
     if (v.isDouble())
-        return duration ? units::formatDurationExact(v.toDouble()) : QLocale().toString(v.toDouble(), 'g', 15);
+        return duration ? units::formatDurationExact(v.toDouble()) : QLocale().toString(v.toDouble(), 'g', QLocale::FloatingPointShortest);
     return v.toString();
 }
 
@@ -147,6 +156,17 @@ void StepEditorDialog::buildForm()
         if (key == m_tableKey || key == QLatin1String("profiles")) // the table's, or kept as they are
             continue;
         QWidget *field = nullptr;
+        if (key == QLatin1String("criteria")) {
+            // One line per criterion of the verdict, numbers as the others.
+            const QJsonObject criteria = it.value().toObject();
+            for (auto c = criteria.begin(); c != criteria.end(); ++c) {
+                auto *edit = new QLineEdit(textOf(c.value(), false), this);
+                edit->setObjectName(QStringLiteral("param_criteria_") + c.key());
+                connect(edit, &QLineEdit::textChanged, this, &StepEditorDialog::revalidate);
+                m_form->addRow(label(c.key()), edit);
+            }
+            continue;
+        }
         if (key == QLatin1String("face")) {
             auto *box = choice(kFaces, it.value().toString(), this);
             connect(box, &QComboBox::currentTextChanged, this, &StepEditorDialog::revalidate);
@@ -337,7 +357,13 @@ QJsonObject StepEditorDialog::parameters() const
     QJsonObject p = m_original;
     for (auto it = m_original.begin(); it != m_original.end(); ++it) {
         const QString key = it.key();
-        if (key == QLatin1String("axis_mapping")) {
+        if (key == QLatin1String("criteria")) {
+            QJsonObject criteria = it.value().toObject();
+            for (auto c = criteria.begin(); c != criteria.end(); ++c)
+                if (const auto *edit = findChild<QLineEdit *>(QStringLiteral("param_criteria_") + c.key()))
+                    c.value() = numberOf(edit->text(), false);
+            p.insert(key, criteria);
+        } else if (key == QLatin1String("axis_mapping")) {
             QJsonObject mapping;
             for (const QString &axis : kAxes)
                 if (const auto *box = findChild<QComboBox *>(QStringLiteral("param_axis_mapping_") + axis))
