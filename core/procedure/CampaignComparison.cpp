@@ -214,6 +214,7 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                                         {QStringLiteral("after"), x.after},
                                                         {QStringLiteral("sigma_before"), x.sigmaBefore},
                                                         {QStringLiteral("sigma_after"), x.sigmaAfter},
+                                                        {QStringLiteral("change"), x.after - x.before},
                                                         {QStringLiteral("resolved"), x.resolved},
                                                         {QStringLiteral("z"), number(x.resolved ? x.z : std::nan(""))}});
                     QJsonObject o{{QStringLiteral("column"), c.column}, {QStringLiteral("coefficients"), coefficients}};
@@ -221,6 +222,11 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                         o.insert(QStringLiteral("tau_min_before"), b.fit->tauMin);
                         o.insert(QStringLiteral("tau_min_after"), a.fit->tauMin);
                     }
+                    // The region's edges (τ where the curve crosses c·σ_min), an open one flagged.
+                    for (const auto &[side, est] : {std::pair{"before", &c.before}, std::pair{"after", &c.after}})
+                        if (*est)
+                            o.insert(QStringLiteral("region_%1_edges_s").arg(QLatin1String(side)),
+                                     QJsonArray{(*est)->region.tauLo, (*est)->region.tauHi, (*est)->region.openLo, (*est)->region.openHi});
                     if (c.before)
                         o.insert(QStringLiteral("region_before_s"), c.before->region.width),
                             o.insert(QStringLiteral("region_before_sigma_s"), c.before->widthSigma),

@@ -105,6 +105,9 @@ private Q_SLOTS:
         for (const auto &v : ax.value(QStringLiteral("coefficients")).toArray())
             coefficients << v.toObject().value(QStringLiteral("name")).toString();
         QCOMPARE(coefficients, (QStringList{"Q", "N", "B", "K", "R"}));
+        const QJsonArray edges = ax.value(QStringLiteral("region_before_edges_s")).toArray();
+        QCOMPARE(edges.size(), 4);
+        QVERIFY(std::fabs(edges[1].toDouble() - edges[0].toDouble() - ax.value(QStringLiteral("region_before_s")).toDouble()) < 1e-9);
         const QJsonArray criteria = o.value(QStringLiteral("criteria")).toArray();
         QVERIFY(criteria.size() >= 7);
         for (const auto &v : criteria)
