@@ -159,6 +159,12 @@ std::optional<store::Result> resultOption(const QCommandLineParser &p, const QSt
     return r;
 }
 
+/// A JSON number as text, or "—" when the comparison has none.
+QString figure(const QJsonValue &v, double scale, int decimals)
+{
+    return v.isDouble() ? QString::number(v.toDouble() * scale, 'f', decimals) : QStringLiteral("—");
+}
+
 QString text(const QJsonObject &o)
 {
     QString out;
@@ -186,11 +192,9 @@ QString text(const QJsonObject &o)
         const QJsonObject g = o.value(QStringLiteral("gravity")).toObject();
         out += tr("Gravity (mean |a|, first %1 s): before %2 → %3 m/s² corrected, after %4 → %5 m/s² corrected, local %6 m/s²\n")
                    .arg(g.value(QStringLiteral("seconds")).toDouble())
-                   .arg(g.value(QStringLiteral("before_raw")).toDouble(), 0, 'f', 4)
-                   .arg(g.value(QStringLiteral("before_corrected")).toDouble(), 0, 'f', 4)
-                   .arg(g.value(QStringLiteral("after_raw")).toDouble(), 0, 'f', 4)
-                   .arg(g.value(QStringLiteral("after_corrected")).toDouble(), 0, 'f', 4)
-                   .arg(g.value(QStringLiteral("local")).toDouble(), 0, 'f', 4);
+                   .arg(figure(g.value(QStringLiteral("before_raw")), 1, 4), figure(g.value(QStringLiteral("before_corrected")), 1, 4),
+                        figure(g.value(QStringLiteral("after_raw")), 1, 4), figure(g.value(QStringLiteral("after_corrected")), 1, 4),
+                        figure(g.value(QStringLiteral("local")), 1, 4));
     }
     if (o.contains(QStringLiteral("allan"))) {
         const QJsonObject a = o.value(QStringLiteral("allan")).toObject();
@@ -199,12 +203,9 @@ QString text(const QJsonObject &o)
             const QJsonObject x = v.toObject();
             out += tr("  %1  %2 ± %3 s → %4 ± %5 s  (%6 %, z %7)\n")
                        .arg(x.value(QStringLiteral("column")).toString(), -7)
-                       .arg(x.value(QStringLiteral("region_before_s")).toDouble(), 0, 'f', 0)
-                       .arg(x.value(QStringLiteral("region_before_sigma_s")).toDouble(), 0, 'f', 0)
-                       .arg(x.value(QStringLiteral("region_after_s")).toDouble(), 0, 'f', 0)
-                       .arg(x.value(QStringLiteral("region_after_sigma_s")).toDouble(), 0, 'f', 0)
-                       .arg(x.value(QStringLiteral("region_change")).toDouble() * 100, 0, 'f', 0)
-                       .arg(x.value(QStringLiteral("region_z")).toDouble(), 0, 'f', 1);
+                       .arg(figure(x.value(QStringLiteral("region_before_s")), 1, 0), figure(x.value(QStringLiteral("region_before_sigma_s")), 1, 0),
+                            figure(x.value(QStringLiteral("region_after_s")), 1, 0), figure(x.value(QStringLiteral("region_after_sigma_s")), 1, 0),
+                            figure(x.value(QStringLiteral("region_change")), 100, 0), figure(x.value(QStringLiteral("region_z")), 1, 1));
         }
         if (a.contains(QStringLiteral("mean_region_before_s")))
             out += tr("  mean of the accelerometer axes: %1 s → %2 s (%3 %)\n")
@@ -233,9 +234,10 @@ int run(const QCommandLineParser &p, Messages &messages)
         changes.insert(kv.left(eq), v);
     }
     QString error;
-    const auto criteria = comparison::Criteria::fromJson(changes, &error);
-    if (!criteria)
+    if (!comparison::Criteria::fromJson(changes, &error))
         throw Failure::usage(tr("--criterion: %1").arg(error));
+    auto criteria = comparison::Criteria{};
+    double gravitySeconds = 900;
     const bool byResult = p.isSet(QStringLiteral("before-calibration")) || p.isSet(QStringLiteral("after-calibration")) ||
                           p.isSet(QStringLiteral("before-allan")) || p.isSet(QStringLiteral("after-allan"));
     if (p.isSet(QStringLiteral("session")) == byResult)
@@ -266,8 +268,22 @@ int run(const QCommandLineParser &p, Messages &messages)
         if (!c)
             throw Failure{error};
         inputs = procedure::campaignInputs(*c);
+        // The campaign's own criteria (its comparison step's), as the stored verdict used them.
+        for (const auto &s : c->steps())
+            if (s.kind == store::StepKind::Comparison) {
+                const auto own = procedure::stepCriteria(s.parameters, &error);
+                if (!own)
+                    throw Failure{tr("step %1's criteria: %2").arg(s.position).arg(error)};
+                criteria = *own;
+                gravitySeconds = s.parameters.value(QStringLiteral("gravity_window_s")).toDouble(gravitySeconds);
+            }
     }
-    const auto report = procedure::compareResults(*db, inputs, *criteria, &error);
+    // --criterion over them.
+    QJsonObject merged = criteria.toJson();
+    for (auto it = changes.begin(); it != changes.end(); ++it)
+        merged.insert(it.key(), it.value());
+    criteria = *comparison::Criteria::fromJson(merged, &error);
+    const auto report = procedure::compareResults(*db, inputs, criteria, &error, gravitySeconds);
     if (!report)
         throw Failure{error};
     QJsonObject o = report->json;

@@ -93,6 +93,7 @@ struct Series
 {
     QString source;
     std::vector<double> t, y;
+    double firstT = 0; ///< the input's first sample, before any trimming to a sweep's span
 };
 
 /// Keeps the samples with t in [span.first, span.second].
@@ -163,7 +164,7 @@ Series readReference(const QCommandLineParser &p, const Series &imu)
         o.mvPerG = numberOption(p, QStringLiteral("reference-sensitivity"), 1e-9, 1e9);
     if (p.isSet(QStringLiteral("reference-full-scale")))
         o.fullScaleV = numberOption(p, QStringLiteral("reference-full-scale"), 1e-9, 1e6);
-    o.wavStartS = p.isSet(QStringLiteral("reference-start")) ? numberOption(p, QStringLiteral("reference-start"), -1e12, 1e12) : imu.t.front();
+    o.wavStartS = p.isSet(QStringLiteral("reference-start")) ? numberOption(p, QStringLiteral("reference-start"), -1e12, 1e12) : imu.firstT;
     QString path;
     const bool sameFile = !wantsStoredRecording(p) && !QFileInfo(spec).isFile() && !spec.contains(QLatin1Char(':'));
     if (sameFile) {
@@ -221,6 +222,7 @@ int run(const QCommandLineParser &p, Messages &messages)
     if (model == sig::Model::ThreeParameter && !freq)
         throw Failure::usage(tr("--model 3 fits at a known frequency: --freq F"));
     Series s = readSeries(p);
+    s.firstT = s.t.empty() ? 0.0 : s.t.front();
     sig::ChirpLaw law;
     std::optional<std::pair<double, double>> sweepSpan; // with --f1: the sweep's span on the record's clock
     bool startEstimated = false;

@@ -79,6 +79,8 @@ std::optional<TimeSeries> readReferenceFile(const QString &path, const Reference
     if (o.mvPerG)
         for (double &v : r.y)
             v *= units::kStandardGravity / *o.mvPerG;
+    for (double &t : r.t)
+        t += o.tableOffsetS;
     return r;
 }
 

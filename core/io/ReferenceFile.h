@@ -19,6 +19,7 @@ struct ReferenceFileOptions
     std::optional<double> mvPerG;
     std::optional<double> fullScaleV; ///< a WAV file's volts at full scale
     double wavStartS = 0;             ///< a WAV file's first sample on the unit's clock (it has no time column)
+    double tableOffsetS = 0;          ///< added to a table's times: where its t = 0 is on the unit's clock
 };
 
 /// The reference's record in m/s² on its own time base: a CSV or text table with a time column (t,

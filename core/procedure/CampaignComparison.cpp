@@ -217,7 +217,9 @@ std::optional<ComparisonReport> compareResults(const store::Connection &db, cons
                                                         {QStringLiteral("change"), x.after - x.before},
                                                         {QStringLiteral("resolved"), x.resolved},
                                                         {QStringLiteral("z"), number(x.resolved ? x.z : std::nan(""))}});
-                    QJsonObject o{{QStringLiteral("column"), c.column}, {QStringLiteral("coefficients"), coefficients}};
+                    QJsonObject o{{QStringLiteral("column"), c.column},
+                                  {QStringLiteral("coefficients"), coefficients},
+                                  {QStringLiteral("same_noise_model"), c.sameModel}};
                     if (b.fit && a.fit) {
                         o.insert(QStringLiteral("tau_min_before"), b.fit->tauMin);
                         o.insert(QStringLiteral("tau_min_after"), a.fit->tauMin);

@@ -22,7 +22,8 @@ std::optional<store::Result> currentSignalTestResult(const Campaign &campaign, i
 
 std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Campaign &campaign, int position,
                                            qint64 recordingId, const QJsonObject &plan, const SignalRun &run,
-                                           const SignalRunFigures &figures, QString *error, std::optional<qint64> referenceId)
+                                           const SignalRunFigures &figures, QString *error, std::optional<qint64> referenceId,
+                                           const QString &reason)
 {
     const auto recording = store::RecordingRepository(db, store::defaultActor()).byId(recordingId, error);
     if (!recording)
@@ -49,7 +50,7 @@ std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Ca
     }
     std::optional<Supersedes> replaces;
     if (const auto old = currentSignalTestResult(campaign, position, run.name))
-        replaces = Supersedes{old->id, tr("run '%1' recorded again (recording %2)").arg(run.name).arg(recordingId)};
+        replaces = Supersedes{old->id, reason.isEmpty() ? tr("run '%1' recorded again (recording %2)").arg(run.name).arg(recordingId) : reason};
     return storeStepResult(db, r, replaces, error);
 }
 

@@ -23,7 +23,7 @@ class Campaign;
 std::optional<qint64> saveSignalTestResult(const store::Connection &db, const Campaign &campaign, int position,
                                            qint64 recordingId, const QJsonObject &plan, const SignalRun &run,
                                            const SignalRunFigures &figures, QString *error,
-                                           std::optional<qint64> referenceId = std::nullopt);
+                                           std::optional<qint64> referenceId = std::nullopt, const QString &reason = {});
 /// The current (not superseded) result of the run named `runName` in step `position`.
 std::optional<store::Result> currentSignalTestResult(const Campaign &campaign, int position, const QString &runName);
 

@@ -235,8 +235,18 @@ std::optional<SignalRunFigures> analyseSignalRun(const SignalRun &run, const Sam
                         .arg(f.fit.residualRms, 0, 'g', 3));
     f.stability = sig::stability(f.windows);
     if (reference && !reference->empty()) {
-        auto r = run.kind == SignalRun::Kind::Sine ? sineAgainstReference(f, t.front(), *reference, &why)
-                                                   : sweepAgainstReference(run, f, *reference, &why);
+        // Only the run's own span of the reference (a DAQ file may hold more), which must cover most of it.
+        const auto lo = std::size_t(std::lower_bound(reference->t.begin(), reference->t.end(), t.front()) - reference->t.begin());
+        const auto hi = std::size_t(std::upper_bound(reference->t.begin(), reference->t.end(), t.back()) - reference->t.begin());
+        const TimeSeries ref{slice(reference->t, lo, hi), slice(reference->y, lo, hi)};
+        const double covered = ref.size() > 1 ? ref.t.back() - ref.t.front() : 0.0;
+        if (covered < 0.9 * span)
+            return fail(tr("the reference accelerometer's record covers %1 of the run's %2 (from %3 s to %4 s on the unit's clock): "
+                           "is its start right?")
+                            .arg(units::formatDuration(covered), units::formatDuration(span))
+                            .arg(t.front(), 0, 'f', 3)
+                            .arg(t.back(), 0, 'f', 3));
+        auto r = run.kind == SignalRun::Kind::Sine ? sineAgainstReference(f, t.front(), ref, &why) : sweepAgainstReference(run, f, ref, &why);
         if (!r)
             return fail(tr("the reference accelerometer: %1").arg(why));
         f.reference = r;

@@ -231,6 +231,9 @@ private Q_SLOTS:
             for (const auto *plot : comparison->plots())
                 QCOMPARE(plot->curves().size(), 2);
             QVERIFY(comparison->allanTable()->rowCount() >= 7); // six channels and the accelerometers' mean
+            QCOMPARE(comparison->coefficientTable()->rowCount(), 6 * 5); // Q, N, B, K, R of each channel
+            QCOMPARE(comparison->coefficientTable()->item(1, 1)->text(), QStringLiteral("N"));
+            QCOMPARE(comparison->coefficientTable()->item(1, 6)->text(), QStringLiteral("m/s²/√Hz"));
             QVERIFY(comparison->text().startsWith(QStringLiteral("Verdict: degraded")));
             const QString csvPath = QFileInfo(path).dir().filePath(QStringLiteral("comparison.csv"));
             QString csvError;

@@ -23,6 +23,7 @@ CompareResultsDialog::CompareResultsDialog(LabDatabase *database, qint64 unitId,
     setWindowTitle(tr("Compare two results of the unit"));
     QString error;
     m_results = store::ResultRepository(*database->connection(), store::defaultActor()).forUnit(unitId, true, &error);
+    connect(database, &LabDatabase::opened, this, &QDialog::close); // its results are another file's now
     auto *column = new QVBoxLayout(this);
     auto *intro = new QLabel(tr("Before and after: any two six-position results and any two Allan results of this unit. The "
                                 "comparison is computed under the default criteria and shown, not stored."),
@@ -97,6 +98,10 @@ bool CompareResultsDialog::compare()
     }
     if (!in.calibrationBefore && !in.allanBefore) {
         m_problem->setText(tr("Choose a pair of calibration results, of Allan results, or both."));
+        return false;
+    }
+    if (!m_database->isOpen()) {
+        m_problem->setText(tr("The lab database is closed."));
         return false;
     }
     QString error;

@@ -9,6 +9,7 @@
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QHBoxLayout>
+#include <QHash>
 #include <QHeaderView>
 #include <QJsonArray>
 #include <QLabel>
@@ -160,10 +161,14 @@ ComparisonView::ComparisonView(const store::Result &result, const QVector<allan:
     }
     allanColumn->addLayout(plotRow, 3);
     m_allan = makeTable(QStringLiteral("comparisonAllanTable"),
-                        {tr("Channel"), tr("Region before (s)"), tr("Region after (s)"), tr("Change"), tr("z"), tr("Q z"), tr("N z"),
-                         tr("B z"), tr("K z"), tr("R z")},
-                        allanTab);
-    allanColumn->addWidget(m_allan, 2);
+                        {tr("Channel"), tr("Region before (s)"), tr("Region after (s)"), tr("Change"), tr("z")}, allanTab);
+    m_coefficients = makeTable(QStringLiteral("comparisonCoefficients"),
+                               {tr("Channel"), tr("IEEE 952"), tr("Before ± 1σ"), tr("After ± 1σ"), tr("Change"), tr("z"), tr("Unit")}, allanTab,
+                               true);
+    auto *tablesRow = new QHBoxLayout;
+    tablesRow->addWidget(m_allan, 2);
+    tablesRow->addWidget(m_coefficients, 3);
+    allanColumn->addLayout(tablesRow, 2);
     tabs->addTab(allanTab, tr("Allan deviation"));
     m_signal = makeTable(QStringLiteral("comparisonSignal"),
                          {tr("Run"), tr("Amplitude before (g)"), tr("Amplitude after (g)"), tr("Change (%)"), tr("THD before (%)"),
@@ -267,14 +272,27 @@ void ComparisonView::fillAllan(const QJsonObject &o)
     const QJsonObject a = o.value(QStringLiteral("allan")).toObject();
     for (const auto &v : a.value(QStringLiteral("axes")).toArray()) {
         const QJsonObject x = v.toObject();
-        const QStringList names{QStringLiteral("Q"), QStringLiteral("N"), QStringLiteral("B"), QStringLiteral("K"), QStringLiteral("R")};
-        QStringList zs(names.size());
+        // Each IEEE 952 coefficient before and after, in the channel's SI unit.
+        const QString column = x.value(QStringLiteral("column")).toString();
+        const bool gyro = column.startsWith(QLatin1String("gyro"));
+        const QHash<QString, QString> unit{{QStringLiteral("Q"), gyro ? tr("rad") : tr("m/s")},
+                                           {QStringLiteral("N"), gyro ? tr("rad/s/√Hz") : tr("m/s²/√Hz")},
+                                           {QStringLiteral("B"), gyro ? tr("rad/s") : tr("m/s²")},
+                                           {QStringLiteral("K"), gyro ? tr("rad/s/√s") : tr("m/s²/√s")},
+                                           {QStringLiteral("R"), gyro ? tr("rad/s²") : tr("m/s³")}};
+        const auto g4 = [](const QJsonValue &v) { return v.isDouble() ? QString::number(v.toDouble(), 'g', 4) : QStringLiteral("—"); };
+        const double limit = o.value(QStringLiteral("criteria_used")).toObject().value(QStringLiteral("coefficient_sigmas")).toDouble(3);
         for (const auto &c : x.value(QStringLiteral("coefficients")).toArray()) {
             const QJsonObject k = c.toObject();
-            const auto at = names.indexOf(k.value(QStringLiteral("name")).toString());
-            if (at >= 0)
-                zs[at] = k.value(QStringLiteral("resolved")).toBool() ? QString::number(k.value(QStringLiteral("z")).toDouble(), 'f', 1)
-                                                                     : tr("not resolved");
+            const bool resolved = k.value(QStringLiteral("resolved")).toBool();
+            const double z = k.value(QStringLiteral("z")).toDouble();
+            addRow(m_coefficients,
+                   {column, k.value(QStringLiteral("name")).toString(),
+                    QStringLiteral("%1 ± %2").arg(g4(k.value(QStringLiteral("before"))), g4(k.value(QStringLiteral("sigma_before")))),
+                    QStringLiteral("%1 ± %2").arg(g4(k.value(QStringLiteral("after"))), g4(k.value(QStringLiteral("sigma_after")))),
+                    g4(k.value(QStringLiteral("change"))), resolved ? QString::number(z, 'f', 1) : tr("not resolved"),
+                    unit.value(k.value(QStringLiteral("name")).toString())},
+                   resolved && std::fabs(z) > limit ? outcomeColour(QStringLiteral("fail")) : QColor());
         }
         const auto width = [&](const char *w, const char *s) {
             return x.contains(QLatin1String(w)) ? QStringLiteral("%1 ± %2").arg(number(x.value(QLatin1String(w)), 1, 0), number(x.value(QLatin1String(s)), 1, 0))
@@ -286,13 +304,13 @@ void ComparisonView::fillAllan(const QJsonObject &o)
                              ? QStringLiteral("%1 %%2").arg(number(x.value(QStringLiteral("region_change")), 100, 0),
                                                             x.value(QStringLiteral("significant")).toBool() ? tr(" (significant)") : QString())
                              : QString(),
-                         number(x.value(QStringLiteral("region_z")), 1, 1), zs[0], zs[1], zs[2], zs[3], zs[4]});
+                         number(x.value(QStringLiteral("region_z")), 1, 1)});
     }
     if (a.contains(QStringLiteral("mean_region_before_s")))
         addRow(m_allan,
                {tr("mean of the accelerometers"), number(a.value(QStringLiteral("mean_region_before_s")), 1, 0),
                 number(a.value(QStringLiteral("mean_region_after_s")), 1, 0), QStringLiteral("%1 %").arg(number(a.value(QStringLiteral("mean_region_change")), 100, 0)),
-                number(a.value(QStringLiteral("mean_region_z")), 1, 1), QString(), QString(), QString(), QString(), QString()},
+                number(a.value(QStringLiteral("mean_region_z")), 1, 1)},
                QColor(0xe8, 0xee, 0xf6));
 }
 
@@ -318,7 +336,7 @@ QString ComparisonView::verdictText() const { return m_verdict->text(); }
 QString ComparisonView::text() const
 {
     QStringList out{tr("Verdict: %1").arg(verdictText()), m_origin->text(), QString()};
-    for (const auto *t : {m_criteria, m_calibration, m_matrix, m_allan, m_signal})
+    for (const auto *t : {m_criteria, m_calibration, m_matrix, m_allan, m_coefficients, m_signal})
         if (t->rowCount() > 0)
             out << rowsOf(t, QStringLiteral("\t")) << QString();
     out << m_gravity->text();
@@ -328,7 +346,7 @@ QString ComparisonView::text() const
 bool ComparisonView::exportCsv(const QString &path, QString *error) const
 {
     QStringList out{QStringLiteral("verdict,\"%1\"").arg(QString(verdictText()).replace(QLatin1Char('"'), QStringLiteral("\"\""))), QString()};
-    for (const auto *t : {m_criteria, m_calibration, m_matrix, m_allan, m_signal})
+    for (const auto *t : {m_criteria, m_calibration, m_matrix, m_allan, m_coefficients, m_signal})
         if (t->rowCount() > 0)
             out << rowsOf(t, QStringLiteral(",")) << QString();
     QSaveFile f(path);

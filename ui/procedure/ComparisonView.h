@@ -34,6 +34,7 @@ public:
     [[nodiscard]] QString verdictText() const;
     [[nodiscard]] QTableWidget *calibrationTable() const { return m_calibration; }
     [[nodiscard]] QTableWidget *allanTable() const { return m_allan; }
+    [[nodiscard]] QTableWidget *coefficientTable() const { return m_coefficients; }
     [[nodiscard]] QTableWidget *criteriaTable() const { return m_criteria; }
     [[nodiscard]] const QVector<AllanPlot *> &plots() const { return m_plots; }
     /// Every table as tab-separated text, headed by the verdict.
@@ -47,7 +48,7 @@ private:
     void fillCriteria(const QJsonArray &criteria);
 
     QLabel *m_verdict, *m_origin, *m_gravity;
-    QTableWidget *m_calibration, *m_matrix, *m_allan, *m_signal, *m_criteria;
+    QTableWidget *m_calibration, *m_matrix, *m_allan, *m_coefficients, *m_signal, *m_criteria;
     QVector<AllanPlot *> m_plots;
 };
 

@@ -1,5 +1,6 @@
 #include "procedure/ReferenceFileDialog.h"
 
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -47,6 +48,13 @@ ReferenceFileDialog::ReferenceFileDialog(const QString &runName, QWidget *parent
     m_column = new QLineEdit(this);
     m_column->setPlaceholderText(tr("the first numeric column, or channel 1"));
     form->addRow(tr("Column or channel"), m_column);
+    m_values = new QComboBox(this);
+    m_values->setObjectName(QStringLiteral("referenceValues"));
+    m_values->addItem(tr("mV (at the sensitivity below)"), 1.0);
+    m_values->addItem(tr("V (at the sensitivity below)"), 1000.0);
+    m_values->addItem(tr("m/s² already"), 0.0);
+    m_values->setToolTip(tr("What a table's values are; a WAV file's are fractions of its full scale"));
+    form->addRow(tr("Values (CSV)"), m_values);
     m_sensitivity = spin(0.001, 100000, 100, 3, tr(" mV/g"), this);
     m_sensitivity->setObjectName(QStringLiteral("referenceSensitivity"));
     form->addRow(tr("Sensitivity"), m_sensitivity);
@@ -56,8 +64,9 @@ ReferenceFileDialog::ReferenceFileDialog(const QString &runName, QWidget *parent
     m_fullScale->setToolTip(tr("WAV only: the volts of a full-scale sample, as set on the DAQ"));
     form->addRow(tr("Full scale (WAV)"), m_fullScale);
     m_start = spin(-3600, 3600, 0, 4, tr(" s"), this);
-    m_start->setToolTip(tr("WAV only: when its first sample was taken, after the run's first sample"));
-    form->addRow(tr("First sample at (WAV)"), m_start);
+    m_start->setToolTip(tr("Where the file's time starts (a WAV: its first sample; a table: its t = 0), after the run's first "
+                           "sample: the DAQ and the unit have clocks of their own"));
+    form->addRow(tr("File starts after the run's start"), m_start);
     column->addLayout(form);
     m_problem = new QLabel(this);
     m_problem->setStyleSheet(QStringLiteral("color: #b00020;"));
@@ -69,6 +78,7 @@ ReferenceFileDialog::ReferenceFileDialog(const QString &runName, QWidget *parent
     column->addWidget(buttons);
     connect(m_path, &QLineEdit::textChanged, this, &ReferenceFileDialog::check);
     connect(m_fullScale, &QDoubleSpinBox::valueChanged, this, &ReferenceFileDialog::check);
+    connect(m_values, &QComboBox::currentIndexChanged, this, &ReferenceFileDialog::check);
     check();
 }
 
@@ -80,10 +90,14 @@ io::ReferenceFileOptions ReferenceFileDialog::options() const
 {
     io::ReferenceFileOptions o;
     o.column = m_column->text().trimmed();
-    o.mvPerG = m_sensitivity->value();
+    const bool wav = path().endsWith(QLatin1String(".wav"), Qt::CaseInsensitive);
+    const double mvPerUnit = m_values->currentData().toDouble(); // mV per value: 1 for mV, 1000 for V, 0 for m/s²
+    if (wav || mvPerUnit > 0)
+        o.mvPerG = wav ? m_sensitivity->value() : m_sensitivity->value() / mvPerUnit;
     if (m_fullScale->value() > 0)
         o.fullScaleV = m_fullScale->value();
     o.wavStartS = m_start->value();
+    o.tableOffsetS = m_start->value();
     return o;
 }
 
@@ -91,7 +105,8 @@ void ReferenceFileDialog::check()
 {
     const bool wav = path().endsWith(QLatin1String(".wav"), Qt::CaseInsensitive);
     m_fullScale->setEnabled(wav);
-    m_start->setEnabled(wav);
+    m_values->setEnabled(!wav);
+    m_sensitivity->setEnabled(wav || m_values->currentData().toDouble() > 0);
     QString why;
     if (path().isEmpty())
         why = tr("Choose the DAQ's file.");

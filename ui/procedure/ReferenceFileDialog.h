@@ -4,6 +4,7 @@
 
 #include <QDialog>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
@@ -12,9 +13,10 @@ class QPushButton;
 namespace imulab::ui {
 
 /// Asks for the reference accelerometer's file of one run, as the DAQ wrote it: the file (a CSV with
-/// a time column, or WAV), its column or channel, the sensitivity in mV/g, and for a WAV file the
-/// volts at full scale and when its first sample was taken after the run's first (a WAV has no
-/// clock). OK stays disabled until the file exists and a WAV has both scales.
+/// a time column, or WAV), its column or channel, what a table's values are (mV, V or m/s²), the
+/// sensitivity in mV/g, a WAV file's volts at full scale, and where the file's time starts after
+/// the run's first sample (the DAQ has a clock of its own). OK stays disabled until the file exists
+/// and a WAV has both scales.
 class ReferenceFileDialog : public QDialog
 {
     Q_OBJECT
@@ -22,7 +24,7 @@ public:
     explicit ReferenceFileDialog(const QString &runName, QWidget *parent = nullptr);
 
     [[nodiscard]] QString path() const;
-    /// The options; `wavStartS` is relative to the run's first sample (the caller adds it).
+    /// The options; `wavStartS` and `tableOffsetS` are relative to the run's first sample (the caller adds it).
     [[nodiscard]] io::ReferenceFileOptions options() const;
     void setPath(const QString &path);
 
@@ -30,6 +32,7 @@ private:
     void check();
 
     QLineEdit *m_path, *m_column;
+    QComboBox *m_values;
     QDoubleSpinBox *m_sensitivity, *m_fullScale, *m_start;
     QLabel *m_problem;
     QPushButton *m_ok;

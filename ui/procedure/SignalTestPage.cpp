@@ -402,6 +402,8 @@ void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok,
     note(kStateKey, index, recordingId);
     QString error;
     const auto &run = m_runs[std::size_t(index)];
+    // A reference of an earlier take is not this one's.
+    forgetReference(index);
     if (motion) {
         // The virtual reference accelerometer beside the virtual unit read the same motion over the
         // run's recorded span, on its own 1 kHz clock.
@@ -417,15 +419,6 @@ void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok,
                 note(kReferenceKey, index, *id);
             else
                 say(tr("Run %1: the reference accelerometer's record could not be stored: %2").arg(index + 1).arg(error), true);
-        }
-    } else {
-        // A real bench's reference comes from the DAQ's file afterwards; one of an earlier take is not this one's.
-        QJsonObject state = m_campaign->step(m_position)->state;
-        QJsonObject refs = state.value(QLatin1String(kReferenceKey)).toObject();
-        if (refs.contains(QString::number(index))) {
-            refs.remove(QString::number(index));
-            state.insert(QLatin1String(kReferenceKey), refs);
-            m_campaign->setState(m_position, state, &error);
         }
     }
     const bool measured = measure(index, recordingId);
@@ -452,14 +445,27 @@ void SignalTestPage::runStored(qint64 recordingId, const QJsonObject &, bool ok,
     updateActions();
 }
 
-void SignalTestPage::storeResult(int index, qint64 recordingId)
+void SignalTestPage::forgetReference(int index)
+{
+    QString error;
+    QJsonObject state = m_campaign->step(m_position)->state;
+    QJsonObject refs = state.value(QLatin1String(kReferenceKey)).toObject();
+    if (!refs.contains(QString::number(index)))
+        return;
+    refs.remove(QString::number(index));
+    state.insert(QLatin1String(kReferenceKey), refs);
+    if (!m_campaign->setState(m_position, state, &error))
+        say(tr("Run %1: the step could not forget its earlier reference: %2").arg(index + 1).arg(error), true);
+}
+
+void SignalTestPage::storeResult(int index, qint64 recordingId, const QString &reason)
 {
     QString error;
     const QJsonObject plan = m_campaign->step(m_position)->parameters.value(QStringLiteral("runs")).toArray().at(index).toObject();
     const QJsonValue ref = runReferences().value(QString::number(index));
     const std::optional<qint64> referenceId = ref.isDouble() ? std::optional<qint64>(qint64(ref.toDouble())) : std::nullopt;
     if (!procedure::saveSignalTestResult(*m_database->connection(), *m_campaign, m_position, recordingId, plan, m_runs[std::size_t(index)],
-                                         m_figures.at(index), &error, referenceId))
+                                         m_figures.at(index), &error, referenceId, reason))
         say(tr("Run %1's figures could not be stored: %2").arg(index + 1).arg(error), true);
     m_campaign->reload(&error);
 }
@@ -474,38 +480,45 @@ bool SignalTestPage::attachReferenceFile(int index, const QString &path, io::Ref
     const qint64 recordingId = qint64(recording.toDouble());
     QString error, source;
     const auto rec = store::RecordingRepository(*m_database->connection(), store::defaultActor()).byId(recordingId, &error);
-    if (rec && rec->tFirst)
-        options.wavStartS += *rec->tFirst; // a WAV has no clock: its start is given from the run's first sample
+    if (rec && rec->tFirst) { // the DAQ's clock is its own: its start is given from the run's first sample
+        options.wavStartS += *rec->tFirst;
+        options.tableOffsetS += *rec->tFirst;
+    }
     const auto series = io::readReferenceFile(path, options, &source, &error);
     const auto &run = m_runs[std::size_t(index)];
-    const auto id = series ? procedure::storeReferenceRecording(
-                                 *m_database->connection(), *m_campaign, m_position, index, run, *series, store::SourceKind::Import,
-                                 {{QStringLiteral("file"), QFileInfo(path).absoluteFilePath()},
-                                  {QStringLiteral("sha256"), sha256Of(path)},
-                                  {QStringLiteral("read_as"), source},
-                                  {QStringLiteral("sensitivity_mv_per_g"), options.mvPerG ? QJsonValue(*options.mvPerG) : QJsonValue()},
-                                  {QStringLiteral("full_scale_v"), options.fullScaleV ? QJsonValue(*options.fullScaleV) : QJsonValue()}},
-                                 &error)
-                           : std::nullopt;
+    // Measured against it before anything is stored: a reference that does not fit the run is
+    // refused, not linked to it.
+    auto block = series ? store::readRecording(*m_database->connection(), recordingId, &error, nullptr, kAccChannels | kTimeChannel)
+                        : std::nullopt;
+    auto f = block ? procedure::analyseSignalRun(run, *block, &error, &*series) : std::nullopt;
+    const auto id = f ? procedure::storeReferenceRecording(
+                            *m_database->connection(), *m_campaign, m_position, index, run, *series, store::SourceKind::Import,
+                            {{QStringLiteral("file"), QFileInfo(path).absoluteFilePath()},
+                             {QStringLiteral("sha256"), sha256Of(path)},
+                             {QStringLiteral("read_as"), source},
+                             {QStringLiteral("sensitivity_mv_per_g"), options.mvPerG ? QJsonValue(*options.mvPerG) : QJsonValue()},
+                             {QStringLiteral("full_scale_v"), options.fullScaleV ? QJsonValue(*options.fullScaleV) : QJsonValue()}},
+                            &error)
+                      : std::nullopt;
     if (!id) {
         say(tr("Run %1: the reference cannot be attached: %2").arg(index + 1).arg(error), true);
         return false;
     }
     note(kReferenceKey, index, *id);
-    const bool measured = measure(index, recordingId);
-    if (measured)
-        storeResult(index, recordingId);
+    m_figures[index] = std::move(*f);
+    m_samples[index] = std::move(*block);
+    m_failures.erase(index);
+    storeResult(index, recordingId, tr("run '%1' measured against the reference file %2 (recording %3)").arg(run.name, QFileInfo(path).fileName()).arg(*id));
     fillTable();
     showRun(index);
-    if (measured && figures(index)->reference)
-        say(tr("Run %1 against its reference (%2, recording %3): the unit reads %4 against it, lagging %5 ms.")
+    say(tr("Run %1 against its reference (%2, recording %3): the unit reads %4 against it, lagging %5 ms.")
                 .arg(index + 1)
                 .arg(source)
                 .arg(*id)
                 .arg(QStringLiteral("%1 %").arg(figures(index)->reference->amplitudeErrorPercent, 0, 'f', 2))
                 .arg(figures(index)->reference->delayS * 1000, 0, 'f', 2));
     updateActions();
-    return measured;
+    return true;
 }
 
 void SignalTestPage::chooseReferenceFile()

@@ -75,8 +75,11 @@ private:
     void showRun(int index);
     void runStored(qint64 recordingId, const QJsonObject &link, bool ok, const QString &message);
     bool measure(int index, qint64 recordingId);
-    /// Stores run `index`'s current figures as its result (with its reference when there is one).
-    void storeResult(int index, qint64 recordingId);
+    /// Stores run `index`'s current figures as its result (with its reference when there is one);
+    /// `reason` says why it supersedes the run's earlier one.
+    void storeResult(int index, qint64 recordingId, const QString &reason = {});
+    /// Unlinks run `index`'s reference recording (which stays in the store).
+    void forgetReference(int index);
     /// Notes `recordingId` for run `index` under the step state's `key`.
     bool note(const char *key, int index, qint64 recordingId);
     void chooseReferenceFile();

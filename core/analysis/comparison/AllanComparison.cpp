@@ -1,5 +1,6 @@
 #include "analysis/comparison/AllanComparison.h"
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -80,10 +81,22 @@ AllanChannelComparison compareAllanCurves(const allan::AllanCurve &before, const
         const double s = std::hypot(out.before->widthSigma, out.after->widthSigma);
         out.regionZ = s > 0 ? (out.after->region.width - out.before->region.width) / s : 0;
     }
-    if (before.fit && after.fit)
+    if (before.fit && after.fit) {
         out.coefficients = {change("Q", before.fit->Q, after.fit->Q), change("N", before.fit->N, after.fit->N),
                             change("B", before.fit->B, after.fit->B), change("K", before.fit->K, after.fit->K),
                             change("R", before.fit->R, after.fit->R)};
+        // A coefficient means the same only in the same model: a term one fit kept and the other did
+        // not is absorbed by its neighbours (N takes up an unresolved B), so none is compared then.
+        const auto terms = [](const allan::NoiseFit &f) {
+            return std::array<bool, 5>{f.Q.resolved(), f.N.resolved(), f.B.resolved(), f.K.resolved(), f.R.resolved()};
+        };
+        out.sameModel = terms(*before.fit) == terms(*after.fit);
+        if (!out.sameModel)
+            for (auto &c : out.coefficients) {
+                c.resolved = false;
+                c.z = 0;
+            }
+    }
     return out;
 }
 
@@ -98,6 +111,7 @@ std::optional<MeanRegionChange> meanRegionChange(const std::vector<AllanChannelC
         m.after += c.after->region.width;
         vb += c.before->widthSigma * c.before->widthSigma;
         va += c.after->widthSigma * c.after->widthSigma;
+        m.open = m.open || c.before->region.openLo || c.before->region.openHi || c.after->region.openLo || c.after->region.openHi;
         ++m.channels;
     }
     if (m.channels == 0)
@@ -108,6 +122,7 @@ std::optional<MeanRegionChange> meanRegionChange(const std::vector<AllanChannelC
     m.sigmaAfter = std::sqrt(va) / m.channels;
     m.change = m.after / m.before - 1;
     const double s = std::hypot(m.sigmaBefore, m.sigmaAfter);
+    m.sigmaKnown = s > 0;
     m.z = s > 0 ? (m.after - m.before) / s : 0;
     return m;
 }

@@ -31,7 +31,7 @@ struct CoefficientChange
 {
     QString name; ///< "Q", "N", "B", "K", "R" (IEEE 952)
     double before = 0, after = 0, sigmaBefore = 0, sigmaAfter = 0;
-    bool resolved = false; ///< both fits resolved the term (else no z)
+    bool resolved = false; ///< both fits resolved the term, in the same model (else no z)
     double z = 0;          ///< (after − before) / √(σ_before² + σ_after²)
 };
 
@@ -43,6 +43,7 @@ struct AllanChannelComparison
     double regionChange = 0; ///< width after / width before − 1 (when both exist)
     double regionZ = 0;      ///< (width after − before) / √(σ_before² + σ_after²)
     std::vector<CoefficientChange> coefficients;
+    bool sameModel = false; ///< both fits kept the same terms (else no coefficient is compared)
     [[nodiscard]] bool hasRegions() const { return before && after && before->region.width > 0; }
 };
 
@@ -54,6 +55,8 @@ struct MeanRegionChange
 {
     double before = 0, after = 0, sigmaBefore = 0, sigmaAfter = 0, change = 0, z = 0;
     int channels = 0;
+    bool open = false;       ///< a region runs off an end of its curve: its width is the record's, not the unit's
+    bool sigmaKnown = false; ///< the widths' uncertainty could be drawn (else z means nothing)
 };
 std::optional<MeanRegionChange> meanRegionChange(const std::vector<AllanChannelComparison> &channels);
 

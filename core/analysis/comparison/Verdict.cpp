@@ -35,6 +35,19 @@ const Key kKeys[] = {{"region_factor", &Criteria::regionFactor, 1.01, 10},
 
 QString signedPercent(double fraction) { return QStringLiteral("%1%2 %").arg(fraction >= 0 ? "+" : "").arg(fraction * 100, 0, 'f', 0); }
 
+/// The z a family of `tests` two-sided tests must pass for the chance of any false alarm to be
+/// that of one test at `sigmas` (Bonferroni): erfc(z/√2) = erfc(sigmas/√2) / tests.
+double familyThreshold(double sigmas, int tests)
+{
+    const double p = std::erfc(sigmas / std::sqrt(2.0)) / std::max(1, tests);
+    double lo = sigmas, hi = sigmas + 10;
+    for (int i = 0; i < 100; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (std::erfc(mid / std::sqrt(2.0)) > p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 CriterionResult missing(const char *name, double threshold, const QString &text)
 {
     return {QLatin1String(name), kNaN, threshold, Outcome::Inconclusive, text};
@@ -122,8 +135,15 @@ Assessment assess(const Criteria &k, const std::optional<CalibrationInputs> &cal
             out.push_back(missing(name, limit, tr("no six-position results before and after")));
     }
     // Allan: the region's mean width (the paper's figure), then the coefficients.
-    if (const auto m = meanRegionChange(allan)) {
-        const bool beyond = std::fabs(m->change) > k.regionChange, significant = std::fabs(m->z) > k.regionSigmas;
+    if (const auto m = meanRegionChange(allan); m && m->open) {
+        out.push_back({QStringLiteral("region_change"), m->change, k.regionChange, Outcome::Inconclusive,
+                       tr("bias-instability region %1 (%2 → %3 s), but a region runs off the end of its curve: the record is too short "
+                          "to bound it")
+                           .arg(signedPercent(m->change))
+                           .arg(m->before, 0, 'f', 0)
+                           .arg(m->after, 0, 'f', 0)});
+    } else if (m) {
+        const bool beyond = std::fabs(m->change) > k.regionChange, significant = m->sigmaKnown && std::fabs(m->z) > k.regionSigmas;
         const Outcome o = !beyond ? Outcome::Pass : significant ? Outcome::Fail : Outcome::Inconclusive;
         out.push_back({QStringLiteral("region_change"), m->change, k.regionChange, o,
                        tr("bias-instability region %1 (%2 → %3 s, %4σ%5)")
@@ -131,24 +151,37 @@ Assessment assess(const Criteria &k, const std::optional<CalibrationInputs> &cal
                            .arg(m->before, 0, 'f', 0)
                            .arg(m->after, 0, 'f', 0)
                            .arg(m->z, 0, 'f', 1)
-                           .arg(o == Outcome::Fail           ? tr(", significant")
-                                : o == Outcome::Inconclusive ? tr(", beyond ±%1 % but within its uncertainty").arg(k.regionChange * 100)
-                                                             : QString())});
+                           .arg(o == Outcome::Fail ? tr(", significant")
+                                : o == Outcome::Inconclusive
+                                    ? (m->sigmaKnown ? tr(", beyond ±%1 % but within its uncertainty").arg(k.regionChange * 100)
+                                                     : tr(", beyond ±%1 % but its uncertainty is unknown (no confidence intervals)")
+                                                           .arg(k.regionChange * 100))
+                                    : QString())});
     } else {
         out.push_back(missing("region_change", k.regionChange, tr("no bias-instability region before and after")));
     }
+    // Every resolved coefficient of every channel is one test: the largest |z| is judged against
+    // the threshold that keeps the family's false-alarm chance that of one test at k σ.
     double worstZ = -1;
+    int tests = 0;
     QString worstName;
     for (const auto &ch : allan)
         for (const auto &c : ch.coefficients)
-            if (c.resolved && std::fabs(c.z) > worstZ) {
-                worstZ = std::fabs(c.z);
-                worstName = QStringLiteral("%1 of %2 (%3σ)").arg(c.name, ch.column).arg(c.z, 0, 'f', 1);
+            if (c.resolved) {
+                ++tests;
+                if (std::fabs(c.z) > worstZ) {
+                    worstZ = std::fabs(c.z);
+                    worstName = tr("%1 of %2 (%3σ)").arg(c.name, ch.column).arg(c.z, 0, 'f', 1);
+                }
             }
+    const double zLimit = familyThreshold(k.coefficientSigmas, tests);
     out.push_back(worstZ < 0 ? missing("coefficient_change", k.coefficientSigmas, tr("no IEEE 952 coefficient resolved before and after"))
-                             : CriterionResult{QStringLiteral("coefficient_change"), worstZ, k.coefficientSigmas,
-                                               worstZ > k.coefficientSigmas ? Outcome::Fail : Outcome::Pass,
-                                               tr("largest coefficient change: %1, limit %2σ").arg(worstName).arg(k.coefficientSigmas)});
+                             : CriterionResult{QStringLiteral("coefficient_change"), worstZ, zLimit,
+                                               worstZ > zLimit ? Outcome::Fail : Outcome::Pass,
+                                               tr("largest coefficient change: %1, limit %2σ (%3σ over %n coefficients)", nullptr, tests)
+                                                   .arg(worstName)
+                                                   .arg(zLimit, 0, 'f', 2)
+                                                   .arg(k.coefficientSigmas)});
     // Signal tests: the largest amplitude change and THD after.
     if (!signal.empty()) {
         double change = 0, thd = -1;
@@ -176,12 +209,19 @@ Assessment assess(const Criteria &k, const std::optional<CalibrationInputs> &cal
         out.push_back(missing("signal_amplitude_change", k.signalAmplitudeChange, tr("no signal-test runs before and after")));
         out.push_back(missing("signal_thd", k.signalThd, tr("no signal-test runs before and after")));
     }
-    QStringList fails, passes, open;
-    for (const auto &c : out)
+    QStringList fails, passes, open, undecided;
+    for (const auto &c : out) {
         (c.outcome == Outcome::Fail ? fails : c.outcome == Outcome::Pass ? passes : open) << c.text;
+        // "No significant change" needs what the paper judges by: the spreads and the region.
+        if (c.outcome == Outcome::Inconclusive &&
+            (c.name == QLatin1String("bias_spread_ratio") || c.name == QLatin1String("scale_spread_ratio") || c.name == QLatin1String("region_change")))
+            undecided << c.text;
+    }
     if (!fails.isEmpty()) {
         a.overall = Outcome::Fail;
         a.verdict = tr("degraded: %1").arg(fails.join(QStringLiteral("; ")));
+    } else if (!undecided.isEmpty()) {
+        a.verdict = tr("inconclusive: %1").arg(undecided.join(QStringLiteral("; ")));
     } else if (!passes.isEmpty()) {
         a.overall = Outcome::Pass;
         a.verdict = open.isEmpty() ? tr("no significant change (%n criteria passed)", nullptr, int(passes.size()))

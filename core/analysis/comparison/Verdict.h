@@ -16,7 +16,9 @@ namespace imulab::comparison {
 /// §7; c = √2; the AIS402's static precision of ±20 mg, Table 5), else the lab's: a spread across
 /// axes may grow threefold (the paper's unit grew ×11.7 for the biases and ×3.5 for the scale
 /// factors, and was damaged), a change beyond its uncertainty is one of more than 2σ for the region
-/// and 3σ for a coefficient, and a signal-test run may change its amplitude by 3 % and end with 1 % THD.
+/// and 3σ for a coefficient (for the whole family of coefficients compared: with m of them, each
+/// must pass the Bonferroni threshold whose false-alarm chance is 1/m of 3σ's), and a signal-test
+/// run may change its amplitude by 3 % and end with 1 % THD.
 struct Criteria
 {
     double regionFactor = 1.4142135623730951; ///< c of the region c·σ_min
@@ -70,8 +72,10 @@ struct Assessment
     QString verdict; ///< one line: "degraded: bias spread ×11.7; bias-instability region +125 % (significant)"
 };
 
-/// Judges what there is: a part that is missing leaves its criteria inconclusive. Degraded when any
-/// criterion fails; no significant change when none fails and some pass; inconclusive otherwise.
+/// Judges what there is: a part that is missing leaves its criteria inconclusive, as does a region
+/// that runs off its curve or whose uncertainty is unknown while it changed beyond the band. Degraded
+/// when any criterion fails; no significant change when none fails and the spreads and the region
+/// are decided; inconclusive otherwise, naming what could not be decided.
 Assessment assess(const Criteria &criteria, const std::optional<CalibrationInputs> &calibration,
                   const std::vector<AllanChannelComparison> &allan, const std::vector<SignalRunChange> &signal);
 

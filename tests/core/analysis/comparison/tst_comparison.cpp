@@ -2,7 +2,8 @@
 // "degraded" verdict naming them; the bias-instability region's width carries a bootstrap 1σ that
 // is deterministic and covers what a second record of the same unit reads; the ±50 % rule is a
 // failure only beyond the width's own uncertainty; missing inputs leave the verdict inconclusive;
-// the criteria are read back from JSON, and a wrong one is refused.
+// the coefficients are judged as one family of tests; the criteria are read back from JSON, and a
+// wrong one is refused.
 #include "analysis/allan/ChannelAnalysis.h"
 #include "analysis/comparison/Verdict.h"
 #include "sim/Presets.h"
@@ -94,10 +95,15 @@ private Q_SLOTS:
         QCOMPARE(named(a, "region_change").outcome, Outcome::Inconclusive); // no Allan results given
         QCOMPARE(a.overall, Outcome::Fail);
         QVERIFY2(a.verdict.startsWith(QStringLiteral("degraded: bias spread ×11.7")), qPrintable(a.verdict));
-        // The same values before and after: no significant change.
-        const Assessment same = assess(Criteria{}, CalibrationInputs{t6.biasBefore, t6.biasBefore, t6.scaleBefore, t6.scaleBefore}, {}, {});
-        QCOMPARE(same.overall, Outcome::Pass);
-        QVERIFY2(same.verdict.startsWith(QStringLiteral("no significant change")), qPrintable(same.verdict));
+        // The same values before and after, with no Allan results: not a pass, the region undecided.
+        const CalibrationInputs unchanged{t6.biasBefore, t6.biasBefore, t6.scaleBefore, t6.scaleBefore};
+        const Assessment same = assess(Criteria{}, unchanged, {}, {});
+        QCOMPARE(same.overall, Outcome::Inconclusive);
+        QVERIFY2(same.verdict.startsWith(QStringLiteral("inconclusive: no bias-instability region")), qPrintable(same.verdict));
+        // With a region that did not change: no significant change.
+        const Assessment whole = assess(Criteria{}, unchanged, {channel("acc_x", 420, 430, 40)}, {});
+        QCOMPARE(whole.overall, Outcome::Pass);
+        QVERIFY2(whole.verdict.startsWith(QStringLiteral("no significant change")), qPrintable(whole.verdict));
     }
 
     void theRegionRuleWeighsTheChangeAgainstItsUncertainty()
@@ -112,6 +118,16 @@ private Q_SLOTS:
         QCOMPARE(l.outcome, Outcome::Inconclusive);
         QVERIFY2(l.text.contains(QStringLiteral("within its uncertainty")), qPrintable(l.text));
         QCOMPARE(named(assess(Criteria{}, std::nullopt, within, {}), "region_change").outcome, Outcome::Pass); // +29 %
+        // No uncertainty to weigh it by, or a region the record cut short: not decided.
+        std::vector<AllanChannelComparison> unknown{channel("acc_x", 420, 945, 0)};
+        const auto &u = named(assess(Criteria{}, std::nullopt, unknown, {}), "region_change");
+        QCOMPARE(u.outcome, Outcome::Inconclusive);
+        QVERIFY2(u.text.contains(QStringLiteral("unknown")), qPrintable(u.text));
+        std::vector<AllanChannelComparison> cut{channel("acc_x", 420, 945, 40)};
+        cut[0].after->region.openHi = true;
+        const auto &o = named(assess(Criteria{}, std::nullopt, cut, {}), "region_change");
+        QCOMPARE(o.outcome, Outcome::Inconclusive);
+        QVERIFY2(o.text.contains(QStringLiteral("too short")), qPrintable(o.text));
         // The mean of the axes is what is judged, as the paper's "average among the three axes".
         const auto m = meanRegionChange({channel("acc_x", 400, 900, 40), channel("acc_y", 440, 990, 40), channel("acc_z", 420, 945, 40)});
         QVERIFY(m && m->channels == 3);
@@ -141,6 +157,26 @@ private Q_SLOTS:
                                                             .arg(other.regionZ)));
         for (const auto &c : other.coefficients)
             QVERIFY2(!c.resolved || std::fabs(c.z) < 3, qPrintable(QStringLiteral("%1: z %2").arg(c.name).arg(c.z)));
+    }
+
+    void manyCoefficientsAreOneFamilyOfTests()
+    {
+        // 3.3σ alone is beyond 3σ; as the largest of fifteen it is within the Bonferroni limit:
+        // erfc(z/√2) = erfc(3/√2)/15 = 1.80e-4 at z = 3.745.
+        const auto withZ = [](int count, double largest) {
+            AllanChannelComparison c = channel("acc_x", 420, 430, 40);
+            for (int i = 0; i < count; ++i)
+                c.coefficients.push_back({QStringLiteral("N"), 1, 1, 0.1, 0.1, true, i == 0 ? largest : 0.5});
+            return std::vector<AllanChannelComparison>{c};
+        };
+        const auto &one = named(assess(Criteria{}, std::nullopt, withZ(1, 3.3), {}), "coefficient_change");
+        QCOMPARE(one.outcome, Outcome::Fail);
+        QVERIFY(std::fabs(one.threshold - 3.0) < 1e-9); // one test: the limit is k itself
+        const auto &fifteen = named(assess(Criteria{}, std::nullopt, withZ(15, 3.3), {}), "coefficient_change");
+        QCOMPARE(fifteen.outcome, Outcome::Pass);
+        QVERIFY2(std::fabs(fifteen.threshold - 3.745) < 0.005, qPrintable(QString::number(fifteen.threshold)));
+        QVERIFY2(fifteen.text.contains(QStringLiteral("over 15 coefficients")), qPrintable(fifteen.text));
+        QCOMPARE(named(assess(Criteria{}, std::nullopt, withZ(15, 6.4), {}), "coefficient_change").outcome, Outcome::Fail);
     }
 
     void missingInputsLeaveTheVerdictInconclusive()
