@@ -7,6 +7,7 @@
 #include "procedure/StepResult.h"
 #include "store/Database.h"
 #include "store/RecordingReader.h"
+#include "store/RecordingRepository.h"
 #include "units/Units.h"
 
 #include <QCoreApplication>
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace imulab::procedure {
 
@@ -65,7 +67,12 @@ void source(QJsonObject &o, const char *side, const store::Result &r, const QStr
 std::optional<std::pair<double, double>> gravityOf(const store::Connection &db, qint64 recordingId, const calibration::AccelCalibration &cal,
                                                    double seconds, QString *error)
 {
-    auto b = store::readRecording(db, recordingId, error, nullptr, kAccChannels | kTimeChannel);
+    // Only the window is read: a paper static recording is 12 h, the check wants its first 15 min.
+    const auto row = store::RecordingRepository(db, store::defaultActor()).byId(recordingId, error);
+    if (!row)
+        return std::nullopt;
+    const double from = row->tFirst.value_or(-std::numeric_limits<double>::infinity());
+    auto b = store::readRecording(db, recordingId, error, nullptr, kAccChannels | kTimeChannel, nullptr, from, from + seconds);
     if (!b)
         return std::nullopt;
     double raw = 0, corrected = 0;
