@@ -1,7 +1,8 @@
-// imulab-cli compare, as the real binary: quick campaigns of the virtual unit run before and after
-// the paper's damage say "degraded" and name what changed, the same campaigns with the damage
-// switched off fail no criterion — on three seeds; the JSON keys of the issue; the same
-// comparison from result ids; CSV files calibrated and analysed on the fly; wrong command lines refused.
+// imulab-cli compare, as the real binary: campaigns of the virtual unit with the paper's 12 h static
+// records, run before and after the paper's damage, say "degraded" and name what changed (the region
+// widened as in §6); the same campaigns with the damage switched off say "no significant change" —
+// on three seeds each; the JSON keys of the issue; the same comparison from result ids; CSV files
+// calibrated and analysed on the fly; wrong command lines refused.
 #include "TestSupport.h"
 
 #include <QJsonArray>
@@ -19,6 +20,9 @@ class TestCliCompare : public QObject
 {
     Q_OBJECT
     QTemporaryDir m_dir;
+    // The region is only bounded by a record several times longer than its right edge: the quick
+    // template's 20 min records leave it open (inconclusive), so these use the paper's 12 h.
+    static constexpr double kPaperStatic = 43200;
 
     Run cli(QStringList args)
     {
@@ -27,13 +31,20 @@ class TestCliCompare : public QObject
         args << QStringLiteral("--db") << m_dir.filePath(QStringLiteral("lab.sqlite"));
         return imulab::test::runCli(args, env);
     }
-    /// A quick campaign of a new unit run on the virtual IMU; its session id.
-    QString campaign(const QString &serial, int seed, bool damage)
+    /// A quick campaign of a new unit run on the virtual IMU; its session id. With `staticSeconds`
+    /// its two static recordings last that long instead of the template's 20 min.
+    QString campaign(const QString &serial, int seed, bool damage, double staticSeconds = 0)
     {
         Run r = cli({"campaign", "new", "--unit", serial, "--template", "quick"});
         if (r.code != 0)
             qFatal("%s", qPrintable(r.err));
         const QString id = r.lastLine();
+        if (staticSeconds > 0)
+            for (const char *step : {"2", "6"}) { // static_allan and static_allan_after in the quick template
+                r = cli({"campaign", "step", id, step, "set", "--param", QStringLiteral("duration_s=%1").arg(staticSeconds)});
+                if (r.code != 0)
+                    qFatal("%s", qPrintable(r.err));
+            }
         QStringList run{"campaign", "run", id, "--sim", "paper", "--seed", QString::number(seed), "--time-factor", "0"};
         if (!damage)
             run << QStringLiteral("--no-damage");
@@ -41,6 +52,13 @@ class TestCliCompare : public QObject
         if (r.code != 0)
             qFatal("%s", qPrintable(r.err));
         return id;
+    }
+    static QJsonObject criterion(const QJsonObject &comparison, const QString &name)
+    {
+        for (const auto &v : comparison.value(QStringLiteral("criteria")).toArray())
+            if (v.toObject().value(QStringLiteral("name")).toString() == name)
+                return v.toObject();
+        return {};
     }
     QJsonObject compare(const QStringList &args)
     {
@@ -51,28 +69,51 @@ class TestCliCompare : public QObject
     }
 
 private Q_SLOTS:
-    void damageIsDegradedAndItsAbsenceIsNot()
+    void damageIsDegraded()
     {
         for (int seed : {1, 2, 3}) {
-            const QJsonObject damaged = compare({"--session", campaign(QStringLiteral("D%1").arg(seed), seed, true)});
+            const QJsonObject damaged = compare({"--session", campaign(QStringLiteral("D%1").arg(seed), seed, true, kPaperStatic)});
+            const QString verdict = damaged.value(QStringLiteral("verdict")).toString();
             QCOMPARE(damaged.value(QStringLiteral("outcome")).toString(), QStringLiteral("degraded"));
-            QVERIFY2(damaged.value(QStringLiteral("verdict")).toString().startsWith(QStringLiteral("degraded: bias spread ×11.")),
-                     qPrintable(damaged.value(QStringLiteral("verdict")).toString()));
-            // Without the damage nothing fails; the quick template's 20 min records may be too short to
-            // bound the region, which then leaves the verdict inconclusive rather than passed.
-            const QJsonObject control = compare({"--session", campaign(QStringLiteral("C%1").arg(seed), seed, false)});
-            const QString outcome = control.value(QStringLiteral("outcome")).toString();
-            QVERIFY2(outcome == QLatin1String("no_significant_change") || outcome == QLatin1String("inconclusive"),
-                     qPrintable(QStringLiteral("seed %1: %2").arg(seed).arg(control.value(QStringLiteral("verdict")).toString())));
-            for (const auto &v : control.value(QStringLiteral("criteria")).toArray())
-                QVERIFY2(v.toObject().value(QStringLiteral("outcome")).toString() != QLatin1String("fail"),
-                         qPrintable(v.toObject().value(QStringLiteral("text")).toString()));
+            QVERIFY2(verdict.startsWith(QStringLiteral("degraded: bias spread ×11.")), qPrintable(verdict));
             // The paper unit's Table 6 comes back through the virtual six-position tests.
             const QJsonObject cal = damaged.value(QStringLiteral("calibration")).toObject();
             QVERIFY(std::fabs(cal.value(QStringLiteral("bias_spread_before")).toDouble() / 9.80665e-3 - 0.252) < 0.005);
             QVERIFY(std::fabs(cal.value(QStringLiteral("bias_spread_after")).toDouble() / 9.80665e-3 - 2.955) < 0.01);
             QVERIFY(std::fabs(cal.value(QStringLiteral("scale_spread_after")).toDouble() * 100 - 0.087) < 0.002);
+            // §6: the region widens beyond the ±50 % band (the paper: 420 → 945 s); a failure where
+            // that is also beyond its uncertainty, never a pass.
+            const QJsonObject allan = damaged.value(QStringLiteral("allan")).toObject();
+            const double before = allan.value(QStringLiteral("mean_region_before_s")).toDouble();
+            const double after = allan.value(QStringLiteral("mean_region_after_s")).toDouble();
+            QVERIFY2(before > 300 && before < 550 && after > 1.5 * before, qPrintable(QStringLiteral("seed %1: %2 → %3 s").arg(seed).arg(before).arg(after)));
+            QVERIFY(criterion(damaged, QStringLiteral("region_change")).value(QStringLiteral("outcome")).toString() != QLatin1String("pass"));
         }
+    }
+
+    void theControlShowsNoSignificantChange()
+    {
+        for (int seed : {1, 2, 3}) {
+            const QJsonObject control = compare({"--session", campaign(QStringLiteral("C%1").arg(seed), seed, false, kPaperStatic)});
+            const QString context = QStringLiteral("seed %1: %2").arg(seed).arg(control.value(QStringLiteral("verdict")).toString());
+            QVERIFY2(control.value(QStringLiteral("outcome")).toString() == QLatin1String("no_significant_change"), qPrintable(context));
+            QVERIFY2(control.value(QStringLiteral("verdict")).toString().startsWith(QLatin1String("no significant change")), qPrintable(context));
+            // Decided, not merely not failed: the spreads and the region pass.
+            for (const char *name : {"bias_spread_ratio", "scale_spread_ratio", "region_change", "coefficient_change"})
+                QVERIFY2(criterion(control, QLatin1String(name)).value(QStringLiteral("outcome")).toString() == QLatin1String("pass"),
+                         qPrintable(QStringLiteral("%1 %2").arg(context, QLatin1String(name))));
+        }
+    }
+
+    void aQuickCampaignsShortRecordIsNeverAPassedRegion()
+    {
+        // 20 min cannot bound a region ~400 s wide on several seeds: inconclusive, and nothing fails.
+        const QJsonObject control = compare({"--session", campaign(QStringLiteral("Q1"), 1, false)});
+        QCOMPARE(control.value(QStringLiteral("outcome")).toString(), QStringLiteral("inconclusive"));
+        QVERIFY(control.value(QStringLiteral("verdict")).toString().contains(QLatin1String("too short to bound it")));
+        for (const auto &v : control.value(QStringLiteral("criteria")).toArray())
+            QVERIFY2(v.toObject().value(QStringLiteral("outcome")).toString() != QLatin1String("fail"),
+                     qPrintable(v.toObject().value(QStringLiteral("text")).toString()));
     }
 
     void theIssuesKeysAndTheSameFromResultIds()
