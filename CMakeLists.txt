@@ -19,15 +19,18 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Qt deprecation macros: a call to an API that Qt deprecated in 6.4 or earlier is a compile error.
 add_compile_definitions(QT_DISABLE_DEPRECATED_UP_TO=0x060400)
 
-# imulab_module(NAME [RECURSE] [KEYWORDS] [ROOT DIR] [DEPENDS module...] [LIBS target...])
+# imulab_module(NAME [RECURSE] [KEYWORDS] [ROOT DIR] [EXCLUDE subfolder...] [DEPENDS module...] [LIBS target...])
 # One static library, imulab_NAME, of the .h/.cpp files of the calling folder (and its subfolders with
-# RECURSE). DEPENDS names the modules it may include and links (`core`: all of core/);
+# RECURSE, except the EXCLUDEd ones: a module of their own). DEPENDS names the modules it may include and links (`core`: all of core/);
 # tests/layers/check_layers.py reads these declarations and fails on any include outside them.
 # Our code uses Q_SIGNALS/Q_EMIT (QT_NO_KEYWORDS); KEYWORDS is for code that includes QCustomPlot.
 function(imulab_module name)
-  cmake_parse_arguments(M "RECURSE;KEYWORDS" "ROOT" "DEPENDS;LIBS" ${ARGN})
+  cmake_parse_arguments(M "RECURSE;KEYWORDS" "ROOT" "EXCLUDE;DEPENDS;LIBS" ${ARGN})
   if(M_RECURSE)
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS *.h *.cpp)
+    foreach(sub ${M_EXCLUDE})
+      list(FILTER sources EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${sub}/")
+    endforeach()
   else()
     file(GLOB sources CONFIGURE_DEPENDS *.h *.cpp)
   endif()

@@ -10,6 +10,7 @@ packages=(
   libqcustomplot-dev libeigen3-dev libgl-dev libssl-dev libsqlite3-dev
   xvfb xauth
   python3 python3-numpy
+  poppler-utils fonts-dejavu-core
 )
 
 missing=()

@@ -70,7 +70,7 @@ std::vector<std::unique_ptr<Command>> allCommands()
     std::vector<std::unique_ptr<Command>> list;
     for (auto make : {simulateCommand, allanCommand, calibrateCommand, dbCommand, unitsCommand, sessionsCommand,
                       recordingsCommand, exportCommand, importCommand, convertCommand, emulateCommand, recordCommand,
-                      campaignCommand, vibrationCommand, sinefitCommand, compareCommand})
+                      campaignCommand, vibrationCommand, sinefitCommand, compareCommand, reportCommand})
         list.push_back(make());
     return list;
 }

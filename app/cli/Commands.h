@@ -23,5 +23,6 @@ std::unique_ptr<Command> campaignCommand();
 std::unique_ptr<Command> vibrationCommand();
 std::unique_ptr<Command> sinefitCommand();
 std::unique_ptr<Command> compareCommand();
+std::unique_ptr<Command> reportCommand();
 
 } // namespace imulab::cli

@@ -5,7 +5,14 @@
 #include "imulab/version.h"
 #include "platform/OutputFile.h"
 
-#include <QCoreApplication>
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <memory>
 
 #include <cerrno>
 #include <cstdio>
@@ -52,18 +59,37 @@ int checkedStandardOutput(int status, QTextStream &err)
     return status;
 }
 
-int run(QCoreApplication &app, QTextStream &out, QTextStream &err);
+int run(QCoreApplication &app, const QStringList &arguments, QTextStream &out, QTextStream &err);
 
 } // namespace
 
 int main(int argc, char **argv)
 {
-    QCoreApplication app(argc, argv);
+    // `report` draws plots with QCustomPlot, a widget: it gets a QApplication on the offscreen
+    // platform (no display needed, none touched); every other command stays a plain core application.
+    // A QApplication takes the arguments it knows (--session among them, X11 session management), so
+    // it is given none: the command line is read here, before.
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    const bool drawing = argc > 1 && std::strcmp(argv[1], "report") == 0;
+    int guiArgc = 1;
+    if (drawing) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) { // the platform asks for one; a private one, as Qt would make
+            const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/imulab-cli-runtime-" + QByteArray::number(qulonglong(getuid()));
+            if (QDir().mkpath(QString::fromLocal8Bit(dir)))
+                QFile::setPermissions(QString::fromLocal8Bit(dir), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+            qputenv("XDG_RUNTIME_DIR", dir);
+        }
+    }
+    const std::unique_ptr<QCoreApplication> application(drawing ? new QApplication(guiArgc, argv) : new QCoreApplication(argc, argv));
+    QCoreApplication &app = *application;
     imulab::platform::OutputFile::installSignalHandlers();
     // Help and version text is gathered and written once, so a write error has its reason.
     QString text;
     QTextStream out(&text), err(stderr);
-    const int status = run(app, out, err);
+    const int status = run(app, arguments, out, err);
     out.flush();
     if (QString error; !text.isEmpty() && status == Ok && !imulab::platform::OutputFile::writeAll(QString(), text.toUtf8(), &error)) {
         err << QStringLiteral("imulab-cli: %1").arg(error) << '\n';
@@ -74,14 +100,14 @@ int main(int argc, char **argv)
 
 namespace {
 
-int run(QCoreApplication &app, QTextStream &out, QTextStream &err)
+int run(QCoreApplication &app, const QStringList &arguments, QTextStream &out, QTextStream &err)
 {
     app.setOrganizationName(QStringLiteral("imulab"));
     app.setApplicationName(QStringLiteral("imulab-cli"));
     app.setApplicationVersion(QLatin1String(imulab::kVersion));
 
     const auto commands = allCommands();
-    QStringList args = app.arguments().mid(1);
+    QStringList args = arguments.mid(1);
 
     if (args.isEmpty()) {
         printOverview(err, commands);

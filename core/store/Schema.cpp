@@ -253,7 +253,31 @@ const char *const kResultKinds5 = "CHECK(kind IN ('calibration', 'allan', 'signa
 // parameters, the comparison in coefficients, the recordings it read as inputs.
 const char *const kResultKinds6 = "CHECK(kind IN ('calibration', 'allan', 'signal_test', 'comparison'))";
 
-constexpr int kCurrentVersion = 6;
+// Version 7: the reports issued (issue 19): which PDF was made of a session, when, by whom, with
+// its SHA-256, so "is this the report we issued?" has an answer. Never edited, never deleted.
+const char *const kVersion7Table = R"(CREATE TABLE reports(
+        id ${key},
+        session_id ${int} NOT NULL REFERENCES sessions(id),
+        sha256 TEXT NOT NULL,           -- hex SHA-256 of the PDF's bytes
+        bytes ${int} NOT NULL,
+        pages ${int} NOT NULL,
+        paper TEXT NOT NULL,            -- a4, letter
+        file_name TEXT NOT NULL,        -- where it was written, as given
+        software_version TEXT NOT NULL,
+        created_at TEXT NOT NULL,
+        created_by TEXT NOT NULL))";
+
+QStringList version7(const Engine &engine)
+{
+    QStringList out{render(kVersion7Table, engine), QStringLiteral("CREATE INDEX reports_session ON reports(session_id)")};
+    out << engine.refusal(QStringLiteral("reports_immutable"), QStringLiteral("reports"), Engine::Change::Update,
+                          QStringLiteral("an issued report is never edited; make a new one"));
+    out << engine.refusal(QStringLiteral("reports_undeletable"), QStringLiteral("reports"), Engine::Change::Delete,
+                          QStringLiteral("an issued report is never deleted"));
+    return out;
+}
+
+constexpr int kCurrentVersion = 7;
 
 } // namespace
 
@@ -272,6 +296,7 @@ std::vector<Migration> migrations(const Engine &engine)
         {6, QStringLiteral("comparison results"), {}, [&engine](const QSqlDatabase &db, QString *error) {
              return engine.replaceCheck(db, QStringLiteral("results"), QLatin1String(kResultKinds5), QLatin1String(kResultKinds6), error);
          }},
+        {7, QStringLiteral("the reports issued, with their SHA-256"), version7(engine)},
     };
     Q_ASSERT(steps.back().version == kCurrentVersion);
     return steps;

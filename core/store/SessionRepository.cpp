@@ -447,6 +447,13 @@ bool SessionRepository::remove(qint64 sessionId, QString *error) const
                                                        nullptr, int(deletion.results().size()))
                                .arg(sessionId)
                                .arg(Deletion::idList(deletion.results())));
+    Statement reports(m_db, QStringLiteral("SELECT COUNT(*) FROM reports WHERE session_id = ?"));
+    if (!reports.exec({sessionId}) || !reports.next())
+        return fail(error, reports.error());
+    if (reports.value(0).toLongLong() > 0)
+        return fail(error, tr("session %1 has issued reports; an issued report and what it shows are kept, so the session stays: "
+                              "mark it aborted instead")
+                               .arg(sessionId));
     if (!deletion.writing().empty())
         return fail(error, tr("session %1 has a recording still being written (%2); stop it first")
                                .arg(sessionId)

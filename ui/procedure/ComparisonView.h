@@ -43,10 +43,6 @@ public:
     bool exportCsv(const QString &path, QString *error) const;
 
 private:
-    void fillCalibration(const QJsonObject &o);
-    void fillAllan(const QJsonObject &o);
-    void fillCriteria(const QJsonArray &criteria);
-
     QLabel *m_verdict, *m_origin, *m_gravity;
     QTableWidget *m_calibration, *m_matrix, *m_allan, *m_coefficients, *m_signal, *m_criteria;
     QVector<AllanPlot *> m_plots;

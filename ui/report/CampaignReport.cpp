@@ -1,0 +1,601 @@
+#include "report/CampaignReport.h"
+
+#include "analysis/allan/AllanJson.h"
+#include "analysis/vibration/ProfileFigures.h"
+#include "imulab/version.h"
+#include "procedure/Campaign.h"
+#include "procedure/CampaignTemplate.h"
+#include "procedure/vibration/StepProfiles.h"
+#include "procedure/vibration/Tracker.h"
+#include "report/ComparisonTables.h"
+#include "store/Database.h"
+#include "store/Keywords.h"
+#include "store/UnitRepository.h"
+#include "units/Duration.h"
+#include "units/Units.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSet>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace imulab::report {
+
+namespace {
+
+using store::ResultKind;
+using store::StepKind;
+
+QString tr(const char *s, const char *c = nullptr, int n = -1)
+{
+    return QCoreApplication::translate("imulab::report::CampaignReport", s, c, n);
+}
+
+const QColor kBefore(0x1f, 0x5f, 0xbf), kAfter(0xc8, 0x3a, 0x1e);
+
+/// "2026-12-22T14:27:14.430Z" → "2026-12-22 14:27:14 UTC"; "—" when empty.
+QString when(const QString &iso)
+{
+    if (iso.isEmpty())
+        return QStringLiteral("—");
+    return iso.left(19).replace(QLatin1Char('T'), QLatin1Char(' ')) + QStringLiteral(" UTC");
+}
+
+QString fixed(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—"); }
+QString fixed(const QJsonValue &v, double scale, int decimals)
+{
+    return v.isDouble() ? fixed(v.toDouble() * scale, decimals) : QStringLiteral("—");
+}
+QString g4(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("—"); }
+
+/// What the report reads of the campaign, once.
+struct Campaign
+{
+    const store::Connection &db;
+    procedure::Campaign campaign;
+    store::Unit unit;
+    QString databasePath;
+
+    [[nodiscard]] const store::Step *stepOf(StepKind kind) const
+    {
+        for (const auto &s : campaign.steps())
+            if (s.kind == kind)
+                return &s;
+        return nullptr;
+    }
+    [[nodiscard]] std::optional<store::Result> result(StepKind kind, ResultKind r) const
+    {
+        const auto *s = stepOf(kind);
+        return s ? campaign.currentResult(s->position, r) : std::nullopt;
+    }
+    /// "Six-position test, before (step 1) is pending" and the like, for a part that has nothing.
+    [[nodiscard]] QString missing(StepKind kind) const
+    {
+        const auto *s = stepOf(kind);
+        if (!s)
+            return tr("Missing: this campaign has no step “%1”.").arg(procedure::stepTitle(kind));
+        const QString status = store::keyword(s->status);
+        return s->reason.isEmpty() ? tr("Missing: step %1, %2, is %3; it stored no result.").arg(s->position).arg(procedure::stepTitle(kind), status)
+                                   : tr("Missing: step %1, %2, is %3 (%4); it stored no result.")
+                                         .arg(s->position)
+                                         .arg(procedure::stepTitle(kind), status, s->reason);
+    }
+};
+
+QJsonArray arrayAt(const QJsonObject &o, const char *key) { return o.value(QLatin1String(key)).toArray(); }
+
+void titlePage(ReportDocument &doc, const Campaign &c, const std::optional<store::Result> &comparison, const CampaignReportOptions &o)
+{
+    const auto &s = c.campaign.session();
+    doc.paragraph(tr("Reliability report"), Paragraph::Style::Title);
+    doc.paragraph(tr("Qualification of a MEMS inertial measurement unit for vibrating environments: static characterisation, "
+                     "vibration after MIL-STD-810E and the same characterisation again (De Pasquale & Somà, 2010)."));
+    Table t;
+    t.header = {tr("Item"), tr("Value")};
+    const auto range = [](const std::optional<double> &v, double unit, const QString &name, const QString &si) {
+        return v ? tr("±%1 %2 (±%3 %4)").arg(g4(*v / unit), name, g4(*v), si) : QStringLiteral("—");
+    };
+    QSet<QString> operators;
+    if (!s.operatorName.isEmpty())
+        operators.insert(s.operatorName);
+    for (const auto &step : s.steps)
+        if (!step.operatorName.isEmpty())
+            operators.insert(step.operatorName);
+    QStringList ops = operators.values();
+    ops.sort();
+    QSet<QString> versions;
+    for (const auto &step : s.steps)
+        for (const auto &r : c.campaign.results(step.position))
+            versions.insert(r.softwareVersion);
+    QStringList vs = versions.values();
+    vs.sort();
+    const QString dash = QStringLiteral("—");
+    t.add({tr("Unit serial"), c.unit.serial});
+    t.add({tr("Model"), c.unit.model.isEmpty() ? dash : c.unit.model});
+    t.add({tr("Manufacturer"), c.unit.manufacturer.isEmpty() ? dash : c.unit.manufacturer});
+    t.add({tr("Accelerometer range"), range(c.unit.accelRange, units::kStandardGravity, tr("g"), tr("m/s²"))});
+    t.add({tr("Gyroscope range"), range(c.unit.gyroRange, units::kDegreePerSecond, tr("°/s"), tr("rad/s"))});
+    t.add({tr("Lab"), o.lab.isEmpty() ? dash : o.lab});
+    t.add({tr("Bench"), o.bench.isEmpty() ? dash : o.bench});
+    t.add({tr("Operators"), ops.isEmpty() ? dash : ops.join(QStringLiteral(", "))});
+    t.add({tr("Campaign"), tr("session %1, template “%2”, procedure %3").arg(s.id).arg(s.templateName.isEmpty() ? dash : s.templateName, s.procedure)});
+    t.add({tr("Status"), tr("%1 (%2)").arg(store::keyword(s.status), c.campaign.summary())});
+    t.add({tr("Started"), when(s.startedAt)});
+    t.add({tr("Ended"), when(s.endedAt)});
+    t.add({tr("Results computed with"), vs.isEmpty() ? dash : vs.join(QStringLiteral(", "))});
+    t.add({tr("Report made with"), QStringLiteral("imulab %1").arg(QLatin1String(kVersion))});
+    t.add({tr("Report made"), tr("%1 by %2").arg(o.madeAt.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")), o.preparedBy)});
+    t.add({tr("Lab database"), c.databasePath});
+    doc.table(t);
+    if (comparison)
+        doc.paragraph(tr("Verdict: %1").arg(comparison->coefficients.value(QStringLiteral("verdict")).toString()), Paragraph::Style::Verdict);
+    else
+        doc.paragraph(tr("Verdict: none. %1").arg(c.missing(StepKind::Comparison)), Paragraph::Style::Verdict);
+    doc.blocks.emplace_back(Signature{{tr("Prepared by"), tr("Reviewed by")}});
+}
+
+void procedureSummary(ReportDocument &doc, const Campaign &c)
+{
+    doc.heading(tr("1  Procedure"), 1, true);
+    Table t;
+    t.header = {tr("#"), tr("Step"), tr("Status"), tr("Start"), tr("End"), tr("Duration"), tr("Operator"), tr("Reason")};
+    for (const auto &s : c.campaign.steps()) {
+        const QDateTime a = QDateTime::fromString(s.startedAt, Qt::ISODateWithMs), b = QDateTime::fromString(s.endedAt, Qt::ISODateWithMs);
+        const QString duration = a.isValid() && b.isValid() ? units::formatDuration(double(a.msecsTo(b)) / 1000.0) : QStringLiteral("—");
+        t.add({QString::number(s.position), procedure::stepTitle(s.kind), store::keyword(s.status), when(s.startedAt), when(s.endedAt), duration,
+               s.operatorName.isEmpty() ? QStringLiteral("—") : s.operatorName, s.reason},
+              s.status == store::StepStatus::Done ? QColor() : outcomeColour(QString()));
+    }
+    doc.table(t);
+    const auto &notes = c.campaign.session().notes;
+    if (!notes.isEmpty())
+        doc.paragraph(tr("Notes: %1").arg(notes));
+}
+
+/// One six-position result: biases, scale factors, the matrix and angles, gyro biases, the read-back.
+void calibrationTables(ReportDocument &doc, const store::Result &r)
+{
+    const QJsonObject &k = r.coefficients;
+    const double mg = 1 / units::kMilliG;
+    Table axes;
+    axes.header = {tr("Axis"), tr("Bias (mg)"), tr("± 1σ (mg)"), tr("Scale factor S (%)"), tr("Misalignment (°)"), tr("Gyro bias (°/h)")};
+    for (int i = 0; i < 3; ++i)
+        axes.add({QString(QLatin1Char("xyz"[i])), fixed(arrayAt(k, "bias").at(i), mg, 3), fixed(arrayAt(k, "sigma_bias").at(i), mg, 3),
+                  fixed(arrayAt(k, "scale_factor").at(i), 100, 3), fixed(arrayAt(k, "misalignment_deg").at(i), 1, 4),
+                  fixed(arrayAt(k, "gyro_bias").at(i), 180 / M_PI * 3600, 2)});
+    doc.table(axes);
+    Table m;
+    m.header = {tr("M (sensitivity matrix)"), tr("x"), tr("y"), tr("z"), tr("1σ x"), tr("1σ y"), tr("1σ z")};
+    for (int i = 0; i < 3; ++i) {
+        QStringList row{QString(QLatin1Char("xyz"[i]))};
+        for (int j = 0; j < 3; ++j)
+            row << fixed(arrayAt(k, "M").at(i).toArray().at(j), 1, 6);
+        for (int j = 0; j < 3; ++j)
+            row << fixed(arrayAt(k, "sigma_M").at(i).toArray().at(j), 1, 6);
+        m.add(row);
+    }
+    doc.table(m);
+    Table positions;
+    positions.header = {tr("Position"), tr("Samples"), tr("Tilt (°)"), tr("Mean a (m/s²)"), tr("Read-back error (m/s²)")};
+    const QJsonObject readBack = k.value(QStringLiteral("read_back")).toObject();
+    for (const auto &v : arrayAt(k, "positions")) {
+        const QJsonObject p = v.toObject();
+        QStringList mean;
+        for (int j = 0; j < 3; ++j)
+            mean << fixed(p.value(QStringLiteral("mean")).toArray().at(j), 1, 4);
+        const QString label = p.value(QStringLiteral("label")).toString();
+        positions.add({label, QString::number(p.value(QStringLiteral("n")).toInteger()), fixed(p.value(QStringLiteral("tilt_deg")), 1, 3),
+                       mean.join(QStringLiteral(", ")), g4(readBack.value(label).toDouble(NAN))});
+    }
+    doc.table(positions);
+    doc.paragraph(tr("Non-orthogonality xy, xz, yz: %1 °. Residual of the fit: %2 m/s². Local g used: %3 m/s². Result %4, %5, by %6, "
+                     "imulab %7.")
+                      .arg(QStringList{fixed(arrayAt(k, "non_orthogonality_deg").at(0), 1, 4), fixed(arrayAt(k, "non_orthogonality_deg").at(1), 1, 4),
+                                       fixed(arrayAt(k, "non_orthogonality_deg").at(2), 1, 4)}
+                               .join(QStringLiteral(", ")))
+                      .arg(g4(k.value(QStringLiteral("residual")).toDouble(NAN)))
+                      .arg(fixed(k.value(QStringLiteral("g")), 1, 5))
+                      .arg(r.id)
+                      .arg(when(r.createdAt), r.createdBy, r.softwareVersion),
+                  Paragraph::Style::Small);
+}
+
+void staticCalibration(ReportDocument &doc, const Campaign &c, const std::optional<ComparisonTables> &tables)
+{
+    doc.heading(tr("2  Static calibration (six positions)"), 1, true);
+    for (const auto &[kind, name] : {std::pair{StepKind::SixPosition, tr("Before the vibration")}, std::pair{StepKind::SixPositionAfter, tr("After the vibration")}}) {
+        doc.heading(name, 2);
+        if (const auto r = c.result(kind, ResultKind::Calibration))
+            calibrationTables(doc, *r);
+        else
+            doc.paragraph(c.missing(kind));
+    }
+    doc.heading(tr("Before and after (the paper's Table 6)"), 2);
+    if (!tables) {
+        doc.paragraph(c.missing(StepKind::Comparison));
+        return;
+    }
+    doc.table(tables->calibration);
+    doc.table(tables->matrix);
+    doc.paragraph(tables->gravity);
+}
+
+Plot allanPlot(const QString &channel, const std::vector<std::pair<allan::AllanCurve, QColor>> &curves)
+{
+    Plot p;
+    p.title = channel;
+    p.xLabel = tr("τ (s)");
+    p.yLabel = channel.startsWith(QLatin1String("gyro")) ? tr("σ(τ) (rad/s)") : tr("σ(τ) (m/s²)");
+    p.logX = p.logY = true;
+    p.heightPt = 190;
+    for (const auto &[curve, colour] : curves) {
+        PlotSeries s;
+        s.name = curve.label;
+        s.colour = colour;
+        for (const auto &row : curve.rows) {
+            s.x.push_back(row.tau);
+            s.y.push_back(row.dev);
+            s.lo.push_back(row.lo > 0 ? row.lo : row.dev);
+            s.hi.push_back(row.hi > 0 ? row.hi : row.dev);
+        }
+        p.series.push_back(std::move(s));
+        if (curve.region)
+            p.spans.push_back({curve.region->tauLo, curve.region->tauHi, colour});
+    }
+    return p;
+}
+
+void allanSection(ReportDocument &doc, const Campaign &c, const std::optional<ComparisonTables> &tables)
+{
+    doc.heading(tr("3  Allan deviation"), 1, true);
+    std::map<QString, std::vector<std::pair<allan::AllanCurve, QColor>>> byChannel;
+    QStringList order;
+    for (const auto &[kind, colour, phase] : {std::tuple{StepKind::StaticAllan, kBefore, tr("before")}, std::tuple{StepKind::StaticAllanAfter, kAfter, tr("after")}}) {
+        const auto r = c.result(kind, ResultKind::Allan);
+        if (!r) {
+            doc.paragraph(c.missing(kind));
+            continue;
+        }
+        for (const auto &v : arrayAt(r->coefficients, "curves")) {
+            allan::AllanCurve curve = allan::curveFromJson(v.toObject());
+            curve.label = tr("%1 %2").arg(curve.channel, phase);
+            if (!order.contains(curve.channel))
+                order << curve.channel;
+            byChannel[curve.channel].push_back({std::move(curve), colour});
+        }
+    }
+    if (!order.isEmpty())
+        doc.paragraph(tr("Overlapping Allan deviation with its confidence band, before (blue) and after (red) the vibration; the shaded "
+                         "span of each curve is its region below c·σ_min (the paper's bias-instability region)."),
+                      Paragraph::Style::Small);
+    // Accelerometer and gyroscope of one axis side by side.
+    for (const char axis : {'x', 'y', 'z'}) {
+        std::vector<Plot> row;
+        for (const QString &channel : {QStringLiteral("acc_%1").arg(axis), QStringLiteral("gyro_%1").arg(axis)})
+            if (byChannel.count(channel))
+                row.push_back(allanPlot(channel, byChannel[channel]));
+        if (!row.empty())
+            doc.plots(std::move(row));
+    }
+    if (!tables) {
+        doc.paragraph(c.missing(StepKind::Comparison));
+        return;
+    }
+    doc.heading(tr("Bias-instability region and IEEE 952 coefficients"), 2);
+    doc.table(tables->allan);
+    doc.table(tables->coefficients);
+}
+
+Plot asdPlot(const vibration::Profile &p)
+{
+    Plot plot;
+    plot.title = p.name;
+    plot.xLabel = tr("frequency (Hz)");
+    plot.yLabel = tr("ASD (g²/Hz)");
+    plot.logX = plot.logY = true;
+    plot.heightPt = 170;
+    PlotSeries s;
+    s.name = tr("envelope");
+    s.colour = kBefore;
+    const double lo = p.fMinHz(), hi = p.fMaxHz();
+    for (int i = 0; i <= 400 && lo > 0 && hi > lo; ++i) {
+        const double f = std::clamp(lo * std::pow(hi / lo, i / 400.0), lo, hi);
+        s.x.push_back(f);
+        s.y.push_back(vibration::envelopeAsdAt(p, f));
+    }
+    plot.series.push_back(std::move(s));
+    return plot;
+}
+
+void vibrationSection(ReportDocument &doc, const Campaign &c)
+{
+    doc.heading(tr("4  Vibration"), 1, true);
+    const store::Step *step = c.stepOf(StepKind::Vibration);
+    if (!step) {
+        doc.paragraph(c.missing(StepKind::Vibration));
+        return;
+    }
+    QString why;
+    // The profiles as the step holds them, with the figures they imply.
+    Table figures;
+    figures.header = {tr("Sections"), tr("Profile"), tr("Band (Hz)"), tr("g rms"), tr("g rms, background"), tr("Velocity rms (m/s)"),
+                      tr("Displacement p-p (mm)")};
+    std::vector<Plot> asd;
+    for (const auto &[kind, name] : {std::pair{procedure::vibration::SectionKind::Functional1, tr("functional")},
+                                     std::pair{procedure::vibration::SectionKind::Endurance, tr("endurance")}}) {
+        const auto p = procedure::vibration::sectionProfile(step->parameters, kind, &why);
+        if (!p)
+            continue;
+        const auto f = vibration::computeFigures(*p);
+        figures.add({name, p->name, tr("%1–%2").arg(vibration::formatFigure(p->fMinHz()), vibration::formatFigure(p->fMaxHz())),
+                     vibration::formatFigure(f.grms), vibration::formatFigure(f.grmsBroadband), vibration::formatFigure(f.velocityRmsMPerS),
+                     vibration::formatFigure(f.displacementPeakToPeakM * 1000)});
+        asd.push_back(asdPlot(*p));
+    }
+    doc.table(figures);
+    if (!asd.empty())
+        doc.plots(std::move(asd));
+    const auto tracker = procedure::vibration::Tracker::open(c.db, step->id, step->parameters, store::defaultActor(), &why);
+    if (!tracker) {
+        doc.paragraph(tr("The vibration log cannot be read: %1").arg(why));
+        return;
+    }
+    const QDateTime end = QDateTime::fromString(step->endedAt, Qt::ISODateWithMs);
+    const auto state = tracker->state(end.isValid() ? end : QDateTime::currentDateTimeUtc());
+    doc.heading(tr("Sections: planned and credited"), 2);
+    Table sections;
+    sections.header = {tr("Axis"), tr("Section"), tr("Profile"), tr("Planned"), tr("Credited"), tr("Runs"), tr("Interruptions"), tr("Status")};
+    for (const auto &s : state.sections)
+        sections.add({procedure::vibration::axisName(s.section.axis), procedure::vibration::sectionName(s.section.kind), s.section.profile,
+                      units::formatDuration(s.section.plannedSeconds), units::formatDuration(s.creditedSeconds), QString::number(s.runs),
+                      QString::number(s.interruptions), procedure::vibration::sectionStatusName(s.status)},
+                     s.status == procedure::vibration::SectionStatus::Complete ? QColor() : outcomeColour(QString()));
+    sections.add({tr("all"), QString(), QString(), units::formatDuration(state.plannedSeconds), units::formatDuration(state.creditedSeconds),
+                  QString(), QString(), state.stopped ? tr("stopped") : QString()},
+                 summaryColour());
+    doc.table(sections);
+    for (const auto &w : state.warnings)
+        doc.paragraph(tr("Warning: %1").arg(w));
+    doc.heading(tr("The shaker's log"), 2);
+    Table events;
+    events.header = {tr("Time"), tr("Axis"), tr("Section"), tr("Event"), tr("Classification"), tr("Level (dB)"), tr("Text"), tr("Operator")};
+    using procedure::vibration::EventType;
+    for (const auto &e : tracker->events()) {
+        QString kind;
+        if (e.type == EventType::Abort)
+            kind = procedure::vibration::isOvertest(e) ? tr("overtest: needs a decision") : tr("undertest: resumes");
+        else if (e.type == EventType::Decision || e.type == EventType::DutFailure)
+            kind = procedure::vibration::reasonName(e.reason);
+        if (e.reason != procedure::vibration::Reason::None && kind.isEmpty())
+            kind = procedure::vibration::reasonName(e.reason);
+        const bool notable = e.type != EventType::Start && e.type != EventType::Complete;
+        events.add({e.utc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), procedure::vibration::axisName(e.axis),
+                    procedure::vibration::sectionName(e.section), procedure::vibration::eventTypeName(e.type), kind,
+                    e.levelDb ? fixed(*e.levelDb, 1) : QString(), e.text, e.operatorName},
+                   notable ? outcomeColour(QString()) : QColor());
+    }
+    if (events.empty())
+        doc.paragraph(tr("No shaker event was logged."));
+    doc.table(events);
+}
+
+void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<ComparisonTables> &tables)
+{
+    doc.heading(tr("5  Signal tests"), 1, true);
+    const double g = units::kStandardGravity;
+    std::map<QString, std::vector<std::pair<QJsonObject, QColor>>> byRun;
+    QStringList order;
+    for (const auto &[kind, colour, phase] : {std::tuple{StepKind::SignalTests, kBefore, tr("Before the vibration")},
+                                              std::tuple{StepKind::SignalTestsAfter, kAfter, tr("After the vibration")}}) {
+        doc.heading(phase, 2);
+        const store::Step *step = c.stepOf(kind);
+        std::vector<store::Result> runs;
+        if (step)
+            for (const auto &r : c.campaign.results(step->position))
+                if (r.kind == ResultKind::SignalTest) {
+                    bool superseded = false;
+                    for (const auto &other : c.campaign.results(step->position))
+                        superseded = superseded || (other.supersedes && *other.supersedes == r.id);
+                    if (!superseded)
+                        runs.push_back(r);
+                }
+        if (runs.empty()) {
+            doc.paragraph(c.missing(kind));
+            continue;
+        }
+        Table t;
+        t.header = {tr("Run"), tr("Amplitude (g)"), tr("vs commanded (%)"), tr("Frequency (Hz)"), tr("THD (%)"), tr("SINAD (dB)"), tr("CV (%)"),
+                    tr("vs reference (%)"), tr("Delay (ms)"), tr("Result")};
+        for (const auto &r : runs) {
+            const QJsonObject &k = r.coefficients;
+            const QJsonObject ref = k.value(QStringLiteral("reference")).toObject();
+            const QString name = k.value(QStringLiteral("name")).toString();
+            t.add({name, fixed(k.value(QStringLiteral("amplitude")), 1 / g, 5), fixed(k.value(QStringLiteral("amplitude_error_percent")), 1, 2),
+                   fixed(k.value(QStringLiteral("frequency")), 1, 4), fixed(k.value(QStringLiteral("thd")), 100, 3),
+                   fixed(k.value(QStringLiteral("sinad_db")), 1, 1), fixed(k.value(QStringLiteral("stability")).toObject().value(QStringLiteral("cv")), 100, 4),
+                   fixed(ref.value(QStringLiteral("amplitude_error_percent")), 1, 2), fixed(ref.value(QStringLiteral("delay_s")), 1000, 2),
+                   QString::number(r.id)});
+            if (!order.contains(name))
+                order << name;
+            byRun[name].push_back({k, colour});
+        }
+        doc.table(t);
+    }
+    // The amplitude over time of each run (a sine) or against frequency (a sweep), before and after.
+    std::vector<Plot> row;
+    for (const auto &name : order) {
+        Plot p;
+        p.title = name;
+        p.heightPt = 150;
+        p.yLabel = tr("amplitude (g)");
+        for (const auto &[k, colour] : byRun[name]) {
+            const bool sweep = k.value(QStringLiteral("kind")).toString() != QLatin1String("sine");
+            p.xLabel = sweep ? tr("frequency (Hz)") : tr("time in the run (s)");
+            PlotSeries s;
+            s.name = colour == kBefore ? tr("before") : tr("after");
+            s.colour = colour;
+            for (const auto &w : arrayAt(k, "windows")) {
+                const QJsonObject o = w.toObject();
+                s.x.push_back(o.value(sweep ? QStringLiteral("frequency") : QStringLiteral("t")).toDouble());
+                s.y.push_back(o.value(QStringLiteral("amplitude")).toDouble() / g);
+            }
+            p.series.push_back(std::move(s));
+        }
+        row.push_back(std::move(p));
+        if (row.size() == 2) {
+            doc.plots(std::move(row));
+            row.clear();
+        }
+    }
+    if (!row.empty())
+        doc.plots(std::move(row));
+    if (tables && !tables->signal.empty()) {
+        doc.heading(tr("Before and after"), 2);
+        doc.table(tables->signal);
+    }
+}
+
+void verdictSection(ReportDocument &doc, const Campaign &c, const std::optional<store::Result> &comparison,
+                    const std::optional<ComparisonTables> &tables)
+{
+    doc.heading(tr("6  Verdict"), 1, true);
+    if (!comparison || !tables) {
+        doc.paragraph(c.missing(StepKind::Comparison));
+        return;
+    }
+    doc.paragraph(comparison->coefficients.value(QStringLiteral("verdict")).toString(), Paragraph::Style::Verdict);
+    doc.table(tables->criteria);
+    Table used;
+    used.header = {tr("Criterion setting"), tr("Value (SI)")};
+    const QJsonObject criteria = comparison->coefficients.value(QStringLiteral("criteria_used")).toObject();
+    for (auto it = criteria.begin(); it != criteria.end(); ++it)
+        used.add({it.key(), QString::number(it.value().toDouble(), 'g', 10)});
+    doc.table(used);
+    doc.paragraph(comparison->coefficients.value(QStringLiteral("method")).toString(), Paragraph::Style::Small);
+}
+
+QString compact(const QJsonObject &o) { return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)); }
+
+void evidence(ReportDocument &doc, const Campaign &c)
+{
+    doc.heading(tr("Appendix: evidence"), 1, true);
+    doc.paragraph(tr("Every recording and result this report shows, as stored. A recording's content hash is the SHA-256 over its "
+                     "chunks' SHA-256 digests; a result's inputs hash is the SHA-256 over its inputs' content hashes. "
+                     "`imulab-cli db check` verifies both."),
+                  Paragraph::Style::Small);
+    Table recordings, hashes;
+    recordings.header = {tr("Recording"), tr("Step"), tr("Source"), tr("Rate (Hz)"), tr("Samples"), tr("Gaps"), tr("Missing samples"), tr("Start"),
+                         tr("End"), tr("Status")};
+    hashes.header = {tr("Recording"), tr("SHA-256 content hash")};
+    hashes.monoColumns = {1};
+    Table results, inputs, parameters, commands;
+    results.header = {tr("Result"), tr("Kind"), tr("Step"), tr("Computed"), tr("By"), tr("Software"), tr("Supersedes")};
+    inputs.header = {tr("Result"), tr("SHA-256 inputs hash")};
+    inputs.monoColumns = {1};
+    parameters.header = {tr("Result"), tr("Parameters (JSON, SI)")};
+    parameters.monoColumns = {1};
+    commands.header = {tr("Number"), tr("imulab-cli command that gives it again")};
+    commands.monoColumns = {1};
+    const QString db = c.databasePath;
+    commands.add({tr("every hash"), QStringLiteral("imulab-cli db check --db %1").arg(db)});
+    for (const auto &step : c.campaign.steps()) {
+        for (const auto &r : c.campaign.recordings(step.position)) {
+            QString source = store::keyword(r.sourceKind);
+            if (r.source.contains(QStringLiteral("preset")))
+                source += QStringLiteral(" %1").arg(r.source.value(QStringLiteral("preset")).toString());
+            if (r.source.contains(QStringLiteral("reference_for")))
+                source += tr(" (reference)");
+            recordings.add({QString::number(r.id), QString::number(step.position), source, g4(r.sampleRate), QString::number(r.sampleCount),
+                            QString::number(r.counters.gaps), QString::number(r.counters.missingSamples), when(r.startedAt), when(r.endedAt),
+                            store::keyword(r.status)});
+            hashes.add({QString::number(r.id), r.contentHash.isEmpty() ? tr("none (not complete)") : r.contentHash});
+            commands.add({tr("recording %1, raw samples").arg(r.id), QStringLiteral("imulab-cli export --db %1 --recording %2 -o rec-%2.csv").arg(db).arg(r.id)});
+        }
+        for (const auto &r : c.campaign.results(step.position)) {
+            results.add({QString::number(r.id), store::keyword(r.kind), QString::number(step.position), when(r.createdAt), r.createdBy, r.softwareVersion,
+                         r.supersedes ? QString::number(*r.supersedes) : QString()});
+            inputs.add({QString::number(r.id), r.inputsHash});
+            parameters.add({QString::number(r.id), compact(r.parameters)});
+            const qint64 input = r.inputs.empty() ? 0 : r.inputs.front().recordingId;
+            QString cmd;
+            switch (r.kind) {
+            case ResultKind::Calibration: {
+                const double lat = r.parameters.value(QStringLiteral("latitude_rad")).toDouble(NAN) * 180 / M_PI;
+                cmd = QStringLiteral("imulab-cli calibrate --db %1 --recording %2").arg(db).arg(input) +
+                      (std::isfinite(lat) ? QStringLiteral(" --latitude %1").arg(lat, 0, 'g', 10) : QString());
+                break;
+            }
+            case ResultKind::Allan:
+                cmd = QStringLiteral("imulab-cli allan --db %1 --recording %2 --estimators oadev --taus 20 --ci --fit --format json").arg(db).arg(input);
+                break;
+            case ResultKind::SignalTest: {
+                const QJsonObject run = r.parameters.value(QStringLiteral("run")).toObject();
+                cmd = QStringLiteral("imulab-cli sinefit --db %1 --recording %2 --column acc_%3").arg(db).arg(input).arg(run.value(QStringLiteral("axis")).toString());
+                if (run.value(QStringLiteral("kind")).toString() == QLatin1String("sine"))
+                    cmd += QStringLiteral(" --freq %1 --window 1").arg(run.value(QStringLiteral("frequency_hz")).toDouble());
+                break;
+            }
+            case ResultKind::Comparison:
+                cmd = QStringLiteral("imulab-cli compare --db %1 --session %2 --format json").arg(db).arg(c.campaign.session().id);
+                break;
+            }
+            commands.add({tr("result %1 (%2)").arg(r.id).arg(store::keyword(r.kind)), cmd});
+        }
+    }
+    commands.add({tr("this report"), QStringLiteral("imulab-cli report --db %1 --session %2 -o report.pdf").arg(db).arg(c.campaign.session().id)});
+    doc.heading(tr("Recordings"), 2);
+    if (recordings.empty())
+        doc.paragraph(tr("No recording is linked to this campaign."));
+    doc.table(recordings);
+    doc.table(hashes);
+    doc.heading(tr("Results"), 2);
+    if (results.empty())
+        doc.paragraph(tr("No result is stored for this campaign."));
+    doc.table(results);
+    doc.table(inputs);
+    doc.table(parameters);
+    doc.heading(tr("How to reproduce each number"), 2);
+    doc.table(commands);
+}
+
+} // namespace
+
+std::optional<ReportDocument> campaignReport(const store::Connection &db, qint64 sessionId, const CampaignReportOptions &options, QString *error)
+{
+    auto campaign = procedure::Campaign::open(db, sessionId, options.preparedBy, error);
+    if (!campaign)
+        return std::nullopt;
+    QString why;
+    const auto unit = store::UnitRepository(db, options.preparedBy).bySerial(campaign->unitSerial(), &why);
+    if (!unit) {
+        if (error)
+            *error = why.isEmpty() ? tr("campaign %1: its unit cannot be read").arg(sessionId) : why;
+        return std::nullopt;
+    }
+    const Campaign c{db, std::move(*campaign), *unit, db.path()};
+    const auto comparison = c.result(StepKind::Comparison, ResultKind::Comparison);
+    std::optional<ComparisonTables> tables;
+    if (comparison)
+        tables = comparisonTables(comparison->coefficients);
+
+    ReportDocument doc;
+    doc.title = tr("Reliability report · unit %1").arg(c.unit.serial);
+    doc.headerRight = tr("campaign %1 · %2").arg(sessionId).arg(c.unit.model.isEmpty() ? c.unit.serial : c.unit.model);
+    doc.footerLeft = tr("IMU Reliability Lab %1 · made %2 by %3")
+                         .arg(QLatin1String(kVersion), options.madeAt.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'")), options.preparedBy);
+    titlePage(doc, c, comparison, options);
+    procedureSummary(doc, c);
+    staticCalibration(doc, c, tables);
+    allanSection(doc, c, tables);
+    vibrationSection(doc, c);
+    signalSection(doc, c, tables);
+    verdictSection(doc, c, comparison, tables);
+    evidence(doc, c);
+    return doc;
+}
+
+} // namespace imulab::report
