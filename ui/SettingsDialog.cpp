@@ -10,6 +10,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QLineEdit>
 #include <QSettings>
 #include <QVBoxLayout>
 
@@ -76,6 +77,27 @@ SettingsDialog::SettingsDialog(LabDatabase *database, QWidget *parent) : QDialog
     df->addRow(tr("Theme:"), m_theme);
     df->addRow(tr("Language:"), m_language);
     layout->addWidget(display);
+
+    // What the PDF reports say of where they were made (the title page), and their paper.
+    auto *reports = new QGroupBox(tr("Reports"), this);
+    auto *rf = new QFormLayout(reports);
+    const auto textSetting = [&](const QString &key, const QString &name, const QString &tip) {
+        auto *edit = new QLineEdit(QSettings().value(key).toString(), reports);
+        edit->setObjectName(name);
+        edit->setToolTip(tip);
+        connect(edit, &QLineEdit::textChanged, this, [key](const QString &text) { QSettings().setValue(key, text.trimmed()); });
+        return edit;
+    };
+    rf->addRow(tr("Lab:"), textSetting(QStringLiteral("report/lab"), QStringLiteral("settingsReportLab"), tr("The test lab, on each report's title page")));
+    rf->addRow(tr("Bench:"), textSetting(QStringLiteral("report/bench"), QStringLiteral("settingsReportBench"), tr("This bench, on each report's title page")));
+    auto *paper = new QComboBox(reports);
+    paper->setObjectName(QStringLiteral("settingsReportPaper"));
+    paper->addItem(tr("A4"), QStringLiteral("a4"));
+    paper->addItem(tr("Letter"), QStringLiteral("letter"));
+    paper->setCurrentIndex(std::max(0, paper->findData(QSettings().value(QStringLiteral("report/paper"), QStringLiteral("a4")).toString())));
+    connect(paper, &QComboBox::currentIndexChanged, this, [paper](int i) { QSettings().setValue(QStringLiteral("report/paper"), paper->itemData(i)); });
+    rf->addRow(tr("Paper:"), paper);
+    layout->addWidget(reports);
 
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);

@@ -1,16 +1,13 @@
 #include "cli/Commands.h"
 #include "cli/Options.h"
 #include "cli/StoreCli.h"
-#include "imulab/version.h"
 #include "platform/Sha256.h"
-#include "report/CampaignReport.h"
-#include "report/PdfReport.h"
+#include "report/IssueReport.h"
 #include "store/Database.h"
 #include "store/ReportRepository.h"
 
 #include <QCoreApplication>
 #include <QFile>
-#include <QFileInfo>
 
 namespace imulab::cli {
 
@@ -86,28 +83,14 @@ int run(const QCommandLineParser &p, Messages &messages)
     options.bench = p.value(QStringLiteral("bench"));
     options.preparedBy = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator")) : store::defaultActor();
     QString error;
-    const auto doc = report::campaignReport(*db, session, options, &error);
-    if (!doc)
+    const auto issued = report::issueCampaignReport(*db, session, options, *paper, output, &error);
+    if (!issued)
         throw Failure{error};
-    const auto pdf = report::renderPdf(*doc, *paper, &error);
-    if (!pdf)
-        throw Failure{error};
-    storecli::writeOutput(output, pdf->pdf);
-    store::IssuedReport issued;
-    issued.sessionId = session;
-    issued.sha256 = QString::fromLatin1(platform::sha256(pdf->pdf).toHex());
-    issued.bytes = pdf->pdf.size();
-    issued.pages = pdf->pages;
-    issued.paper = *paper == report::Paper::Letter ? QStringLiteral("letter") : QStringLiteral("a4");
-    issued.fileName = QFileInfo(output).absoluteFilePath();
-    issued.softwareVersion = QLatin1String(kVersion);
-    if (!store::ReportRepository(*db, options.preparedBy).add(issued, &error))
-        throw Failure{tr("%1 was written, but it could not be recorded as issued: %2").arg(output, error)};
     messages.say(tr("%1: %2 pages, SHA-256 %3; recorded as report %4 of session %5")
                      .arg(output)
-                     .arg(issued.pages)
-                     .arg(issued.sha256)
-                     .arg(issued.id)
+                     .arg(issued->pages)
+                     .arg(issued->sha256)
+                     .arg(issued->id)
                      .arg(session));
     return Ok;
 }

@@ -67,7 +67,7 @@ private Q_SLOTS:
                                                {"convert", {"in.bin"}}, {"emulate", {}},       {"record", {}},
                                                {"campaign", {"edit", "1", "add", "2", "static_allan"}},
                                                {"vibration", {"profile"}},                              {"sinefit", {"in.csv"}},
-                                               {"compare", {}}};
+                                               {"compare", {}},         {"report", {}}};
         QStringList listed;
         for (const QString &line : cli({QStringLiteral("help")}).out.split(QLatin1Char('\n')))
             if (line.startsWith(QLatin1String("  ")) && !line.startsWith(QLatin1String("  help ")))

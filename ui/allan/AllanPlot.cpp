@@ -12,8 +12,6 @@
 
 namespace imulab::ui {
 
-namespace {
-
 QColor curveColor(int i)
 {
     static const QColor palette[] = {QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
@@ -21,6 +19,8 @@ QColor curveColor(int i)
                                      QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
     return palette[i % 8];
 }
+
+namespace {
 
 void logAxis(QCPAxis *axis)
 {

@@ -36,6 +36,9 @@ private:
     int m_highlight = 0;
 };
 
+/// The colour of curve `i` of a plot (the same in the report).
+QColor curveColor(int i);
+
 /// The y-axis title for a quantity: "Allan deviation σ(τ) [m/s²]".
 QString deviationAxisTitle(allan::Quantity q);
 

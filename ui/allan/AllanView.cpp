@@ -3,7 +3,12 @@
 #include "procedure/AllanJob.h"
 #include "allan/AllanPlot.h"
 #include "procedure/AllanResults.h"
+#include "report/AnalysisReport.h"
+#include "store/RecordingReader.h"
+#include "store/RecordingRepository.h"
+#include "store/Database.h"
 #include "text/TextTable.h"
+#include "imulab/version.h"
 
 #include <QCheckBox>
 #include <QFileDialog>
@@ -60,6 +65,7 @@ AllanView::AllanView(QWidget *parent)
       m_cancel(new QPushButton(tr("Cancel"), this)),
       m_clear(new QPushButton(tr("Clear"), this)),
       m_export(new QPushButton(tr("Export plot…"), this)),
+      m_report(new QPushButton(tr("Report (PDF)…"), this)),
       m_progress(new QProgressBar(this))
 {
     setObjectName(QStringLiteral("AllanView"));
@@ -82,6 +88,10 @@ AllanView::AllanView(QWidget *parent)
     top->addWidget(m_cancel);
     top->addWidget(m_clear);
     top->addWidget(m_export);
+    m_report->setObjectName(QStringLiteral("allanReport"));
+    m_report->setToolTip(tr("The curves and their table as a PDF report with their parameters and provenance"));
+    m_report->setEnabled(false);
+    top->addWidget(m_report);
     m_stored = new QPushButton(tr("Stored results…"), this);
     m_stored->setToolTip(tr("Allan results saved for this unit: reopened as they were computed, not recomputed"));
     top->addWidget(m_stored);
@@ -116,6 +126,12 @@ AllanView::AllanView(QWidget *parent)
     connect(m_cancel, &QPushButton::clicked, this, &AllanView::cancel);
     connect(m_clear, &QPushButton::clicked, this, &AllanView::clearCurves);
     connect(m_export, &QPushButton::clicked, this, &AllanView::exportPlot);
+    connect(m_report, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the Allan deviation report"), QStringLiteral("allan-report.pdf"),
+                                                          tr("PDF (*.pdf)"));
+        if (!path.isEmpty())
+            writeReport(path);
+    });
     connect(m_stored, &QPushButton::clicked, this, &AllanView::showStoredResultsMenu);
     connect(m_job, &procedure::AllanJob::progress, this, [this](int percent, const QString &channel) {
         m_progress->setValue(percent);
@@ -347,6 +363,7 @@ void AllanView::fillTable()
     }
     m_table->resizeColumnsToContents();
     m_export->setEnabled(!curves.isEmpty());
+    m_report->setEnabled(!curves.isEmpty());
     m_clear->setEnabled(!curves.isEmpty());
 }
 
@@ -367,6 +384,48 @@ void AllanView::exportPlot()
         return;
     QString error;
     m_status->setText(m_plot->exportTo(path, &error) ? tr("Plot written to %1").arg(path) : error);
+}
+
+bool AllanView::writeReport(const QString &path)
+{
+    report::AnalysisReport r;
+    r.title = tr("Allan deviation");
+    std::vector<std::pair<allan::AllanCurve, QColor>> curves;
+    for (int i = 0; i < m_plot->curves().size(); ++i)
+        curves.push_back({m_plot->curves()[i], curveColor(i)});
+    r.plots.push_back(report::allanPlot(QString(), curves));
+    r.plots.back().heightPt = 330;
+    r.tables.push_back(report::tableFromWidget(m_table));
+    r.notes << tr("Overlapping Allan deviation with 68.3 % confidence bands; the shaded span of each curve is its region below "
+                  "√2·σ_min (De Pasquale & Somà §6); the coefficients are the IEEE 952 five-term fit with their 1σ.");
+    r.provenance = report::provenanceTable();
+    if (!m_databasePath.isEmpty() && m_recordingId > 0) {
+        r.subject = tr("Recording %1 of %2").arg(m_recordingId).arg(m_databasePath);
+        QString why;
+        if (const auto c = store::openForReading(m_databasePath, &why))
+            if (const auto rec = store::RecordingRepository(*c, store::defaultActor()).byId(m_recordingId, &why)) {
+                r.provenance.add({tr("Recording"), tr("%1, %2 Hz, %3 samples, %4 to %5").arg(rec->id).arg(rec->sampleRate).arg(rec->sampleCount).arg(rec->startedAt, rec->endedAt)});
+                r.provenance.add({tr("Content hash (SHA-256)"), rec->contentHash});
+            }
+        if (m_t1 > m_t0)
+            r.provenance.add({tr("Span"), tr("%1 s to %2 s of the recording's clock").arg(m_t0, 0, 'f', 3).arg(m_t1, 0, 'f', 3)});
+        if (m_lastSaved > 0)
+            r.provenance.add({tr("Stored as result"), QString::number(m_lastSaved)});
+    } else {
+        r.subject = m_path.isEmpty() ? tr("Curves shown") : tr("File %1").arg(m_path);
+    }
+    r.provenance.add({tr("Curves"), [&] {
+                          QStringList labels;
+                          for (const auto &c : m_plot->curves())
+                              labels << c.label;
+                          return labels.join(QStringLiteral(", "));
+                      }()});
+    r.provenance.add({tr("Computation"), m_compute->toolTip()});
+    r.provenance.add({tr("Software"), QStringLiteral("imulab %1").arg(QLatin1String(kVersion))});
+    QString error;
+    const bool ok = report::writeAnalysisReport(r, report::Paper::A4, path, &error);
+    m_status->setText(ok ? tr("Report written to %1").arg(path) : tr("No report: %1").arg(error));
+    return ok;
 }
 
 bool AllanView::openStoredResult(qint64 resultId)

@@ -50,6 +50,9 @@ public:
     [[nodiscard]] AllanPlot *plot() const { return m_plot; }
     [[nodiscard]] QTableWidget *coefficientTable() const { return m_table; }
     [[nodiscard]] QString statusText() const;
+    /// The curves and their table as a one- or two-page PDF, with where they came from; false with
+    /// why (in the status line too). The button asks for the path first.
+    bool writeReport(const QString &path);
 
 Q_SIGNALS:
     void computed();
@@ -70,7 +73,7 @@ private:
     QLineEdit *m_label;
     QHBoxLayout *m_channelBox;
     QList<QCheckBox *> m_channels;
-    QPushButton *m_compute, *m_cancel, *m_clear, *m_export;
+    QPushButton *m_compute, *m_cancel, *m_clear, *m_export, *m_report;
     QProgressBar *m_progress;
     QString m_path;
     QString m_databasePath;

@@ -1,5 +1,7 @@
 #include "calibration/CalibrationResultView.h"
 
+#include "report/AnalysisReport.h"
+
 #include "calibration/XyzTable.h"
 #include "units/Units.h"
 
@@ -9,6 +11,8 @@
 #include <QHeaderView>
 #include <QJsonArray>
 #include <QLabel>
+#include <QFileDialog>
+#include <QJsonDocument>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -38,7 +42,7 @@ QStringList triple(const QJsonValue &v, double scale, int decimals)
 
 } // namespace
 
-CalibrationResultView::CalibrationResultView(const store::Result &result, QWidget *parent) : QDialog(parent)
+CalibrationResultView::CalibrationResultView(const store::Result &result, QWidget *parent) : QDialog(parent), m_result(result)
 {
     setObjectName(QStringLiteral("calibrationResultView"));
     setWindowTitle(tr("Calibration result %1").arg(result.id));
@@ -72,14 +76,49 @@ CalibrationResultView::CalibrationResultView(const store::Result &result, QWidge
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     column->addWidget(m_table, 1);
+    m_status = new QLabel(this);
+    m_status->setObjectName(QStringLiteral("calibrationResultStatus"));
+    m_status->setWordWrap(true);
+    column->addWidget(m_status);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     auto *copy = buttons->addButton(tr("Copy table"), QDialogButtonBox::ActionRole);
     copy->setToolTip(tr("Copy the table as tab-separated text"));
     connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(tableText()); });
+    auto *pdf = buttons->addButton(tr("Report (PDF)…"), QDialogButtonBox::ActionRole);
+    pdf->setObjectName(QStringLiteral("calibrationResultReport"));
+    pdf->setToolTip(tr("The table as a PDF report with where the result came from"));
+    connect(pdf, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the calibration report"),
+                                                          QStringLiteral("calibration-%1.pdf").arg(m_result.id), tr("PDF (*.pdf)"));
+        if (!path.isEmpty())
+            writeReport(path);
+    });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     column->addWidget(buttons);
     fill(result.coefficients);
     resize(900, 640);
+}
+
+bool CalibrationResultView::writeReport(const QString &path)
+{
+    report::AnalysisReport r;
+    r.title = tr("Six-position calibration");
+    r.subject = tr("Result %1").arg(m_result.id);
+    r.tables.push_back(report::tableFromWidget(m_table));
+    r.notes << m_origin->text();
+    r.provenance = report::provenanceTable();
+    r.provenance.add({tr("Result"), tr("%1, computed %2 UTC by %3 with imulab %4")
+                                        .arg(m_result.id)
+                                        .arg(m_result.createdAt.left(19).replace(QLatin1Char('T'), QLatin1Char(' ')), m_result.createdBy,
+                                             m_result.softwareVersion)});
+    for (const auto &in : m_result.inputs)
+        r.provenance.add({tr("Recording %1 (SHA-256)").arg(in.recordingId), in.contentHash});
+    r.provenance.add({tr("Inputs hash (SHA-256)"), m_result.inputsHash});
+    r.provenance.add({tr("Parameters (JSON, SI)"), QString::fromUtf8(QJsonDocument(m_result.parameters).toJson(QJsonDocument::Compact))});
+    QString error;
+    const bool ok = report::writeAnalysisReport(r, report::Paper::A4, path, &error);
+    m_status->setText(ok ? tr("Report written to %1").arg(path) : tr("No report: %1").arg(error));
+    return ok;
 }
 
 void CalibrationResultView::row(const QString &name, const QStringList &values, const QString &unit)

@@ -22,12 +22,15 @@ public:
     [[nodiscard]] QTableWidget *table() const { return m_table; }
     /// The table as tab-separated text with a header.
     [[nodiscard]] QString tableText() const;
+    /// The table and where the result came from as a PDF; false with why (said under the title).
+    bool writeReport(const QString &path);
 
 private:
     void fill(const QJsonObject &coefficients);
     void row(const QString &name, const QStringList &values, const QString &unit);
 
-    QLabel *m_origin;
+    store::Result m_result;
+    QLabel *m_origin, *m_status;
     QTableWidget *m_table;
 };
 

@@ -13,6 +13,7 @@
 #include "procedure/InterruptionBar.h"
 #include "procedure/PlanEditBar.h"
 #include "procedure/VirtualStepRunner.h"
+#include "report/IssueReport.h"
 #include "store/Database.h"
 #include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
@@ -21,6 +22,8 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGuiApplication>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -324,8 +327,44 @@ void CampaignPage::buildLayout()
         dialog->show();
     });
     planRow->addWidget(m_compare);
+    m_report = makeButton(tr("Report (PDF)…"), QStringLiteral("campaignReport"),
+                          tr("The campaign as a PDF report with its evidence, recorded with the session as issued"), this);
+    connect(m_report, &QPushButton::clicked, this, [this] {
+        if (!m_campaign)
+            return;
+        const QString name = QStringLiteral("%1-campaign-%2.pdf").arg(m_campaign->unitSerial()).arg(m_campaign->session().id);
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the campaign report"), name, tr("PDF (*.pdf)"));
+        if (!path.isEmpty())
+            writeReport(path);
+    });
+    planRow->addWidget(m_report);
     column->addLayout(planRow);
     updateDemoNote();
+}
+
+std::optional<store::IssuedReport> CampaignPage::writeReport(const QString &path)
+{
+    if (!m_campaign || !m_database->connection())
+        return std::nullopt;
+    // The lab and bench named in the settings (Settings… > Reports), A4 unless Letter is chosen there.
+    const QSettings settings;
+    report::CampaignReportOptions options;
+    options.lab = settings.value(QStringLiteral("report/lab")).toString();
+    options.bench = settings.value(QStringLiteral("report/bench")).toString();
+    options.preparedBy = store::defaultActor();
+    const auto paper = report::parsePaper(settings.value(QStringLiteral("report/paper"), QStringLiteral("a4")).toString()).value_or(report::Paper::A4);
+    QGuiApplication::setOverrideCursor(Qt::WaitCursor);
+    QString error;
+    const auto issued = report::issueCampaignReport(*m_database->connection(), m_campaign->session().id, options, paper, path, &error);
+    QGuiApplication::restoreOverrideCursor();
+    if (!issued) {
+        say(tr("No report: %1").arg(error), true);
+        return std::nullopt;
+    }
+    say(tr("Report written to %1: %n page(s), SHA-256 %2, recorded as report %3 of this campaign.", nullptr, issued->pages)
+            .arg(path, issued->sha256)
+            .arg(issued->id));
+    return issued;
 }
 
 void CampaignPage::databaseOpened()
@@ -570,6 +609,7 @@ void CampaignPage::updateActions()
                             s->status != store::StepStatus::Skipped);
     m_done->setEnabled(idle && s->status == store::StepStatus::Running);
     m_compare->setEnabled(m_campaign.has_value());
+    m_report->setEnabled(m_campaign.has_value());
     if (m_plan)
         m_plan->setTarget(m_campaign ? &*m_campaign : nullptr, position, writable && !running);
 }

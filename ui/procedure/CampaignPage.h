@@ -1,5 +1,7 @@
 #pragma once
 
+#include "store/ReportRepository.h"
+
 #include "procedure/Campaign.h"
 
 #include <QElapsedTimer>
@@ -89,6 +91,10 @@ public Q_SLOTS:
     /// Reads the campaign list and the open campaign again.
     void reload();
 
+    /// Makes the open campaign's PDF report at `path` and records it as issued; says the outcome
+    /// on the page (the button asks for the path first).
+    std::optional<store::IssuedReport> writeReport(const QString &path);
+
 Q_SIGNALS:
     void reviewRequested(qint64 recordingId);
     /// An Allan result of a step to show as it was stored, with the recording it was computed from.
@@ -136,6 +142,7 @@ private:
     QLineEdit *m_serial = nullptr;
     QComboBox *m_template = nullptr;
     QPushButton *m_new = nullptr;
+    QPushButton *m_report = nullptr;
     QLabel *m_title = nullptr;
     QLabel *m_summary = nullptr;
     QLabel *m_times = nullptr;

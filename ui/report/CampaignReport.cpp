@@ -7,6 +7,7 @@
 #include "procedure/CampaignTemplate.h"
 #include "procedure/vibration/StepProfiles.h"
 #include "procedure/vibration/Tracker.h"
+#include "report/AnalysisReport.h"
 #include "report/ComparisonTables.h"
 #include "store/Database.h"
 #include "store/Keywords.h"
@@ -222,31 +223,6 @@ void staticCalibration(ReportDocument &doc, const Campaign &c, const std::option
     doc.table(tables->calibration);
     doc.table(tables->matrix);
     doc.paragraph(tables->gravity);
-}
-
-Plot allanPlot(const QString &channel, const std::vector<std::pair<allan::AllanCurve, QColor>> &curves)
-{
-    Plot p;
-    p.title = channel;
-    p.xLabel = tr("τ (s)");
-    p.yLabel = channel.startsWith(QLatin1String("gyro")) ? tr("σ(τ) (rad/s)") : tr("σ(τ) (m/s²)");
-    p.logX = p.logY = true;
-    p.heightPt = 190;
-    for (const auto &[curve, colour] : curves) {
-        PlotSeries s;
-        s.name = curve.label;
-        s.colour = colour;
-        for (const auto &row : curve.rows) {
-            s.x.push_back(row.tau);
-            s.y.push_back(row.dev);
-            s.lo.push_back(row.lo > 0 ? row.lo : row.dev);
-            s.hi.push_back(row.hi > 0 ? row.hi : row.dev);
-        }
-        p.series.push_back(std::move(s));
-        if (curve.region)
-            p.spans.push_back({curve.region->tauLo, curve.region->tauHi, colour});
-    }
-    return p;
 }
 
 void allanSection(ReportDocument &doc, const Campaign &c, const std::optional<ComparisonTables> &tables)

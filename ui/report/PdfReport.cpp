@@ -65,6 +65,9 @@ private:
         f.setPointSizeF(size);
         f.setBold(bold);
         f.setStyleHint(mono ? QFont::Monospace : QFont::SansSerif);
+        // Any letter spacing turns the shaper's ligatures off: "fi" stays two letters, so the text a
+        // reader copies or searches (and pdftotext) is the text written.
+        f.setLetterSpacing(QFont::AbsoluteSpacing, 0.05); // device units: 1/12000 in
         return f;
     }
     [[nodiscard]] double textHeight(const QString &text, const QFont &f, double width, int flags) const
@@ -258,11 +261,10 @@ private:
         QCustomPlot cp;
         const int w = int(std::lround(kPlotPxPerPt * target.width() / m_k)), h = int(std::lround(kPlotPxPerPt * target.height() / m_k));
         cp.resize(w, h);
-        QFont tick(kFamily), label(kFamily), title(kFamily);
+        QFont tick = font(1), label = font(1), title = font(1, true);
         tick.setPixelSize(11);
         label.setPixelSize(12);
         title.setPixelSize(13);
-        title.setBold(true);
         for (QCPAxis *a : {cp.xAxis, cp.yAxis}) {
             a->setTickLabelFont(tick);
             a->setLabelFont(label);

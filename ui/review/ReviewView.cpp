@@ -5,6 +5,8 @@
 #include "Theme.h"
 #include "io/CsvSampleWriter.h"
 #include "lab/LabDatabase.h"
+#include "imulab/version.h"
+#include "report/AnalysisReport.h"
 #include "store/Database.h"
 #include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
@@ -18,6 +20,7 @@
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
@@ -178,9 +181,21 @@ ReviewView::ReviewView(LabDatabase *database, QWidget *parent)
     m_allan->setToolTip(tr("Compute the Allan deviation of the span in view in the Allan tab (Ctrl+L)"));
     m_allan->setShortcut(QKeySequence(tr("Ctrl+L")));
     connect(m_allan, &QPushButton::clicked, this, &ReviewView::requestAllan);
+    m_report = new QPushButton(tr("Report (PDF)…"), this);
+    m_report->setObjectName(QStringLiteral("reviewReport"));
+    m_report->setToolTip(tr("The span in view, its statistics and the recording's provenance as a PDF report"));
+    connect(m_report, &QPushButton::clicked, this, [this] {
+        if (m_recording.id <= 0)
+            return;
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the review report"),
+                                                          QStringLiteral("recording-%1.pdf").arg(m_recording.id), tr("PDF (*.pdf)"));
+        if (!path.isEmpty())
+            writeReport(path);
+    });
     channels->addWidget(m_whole);
     channels->addWidget(m_export);
     channels->addWidget(m_allan);
+    channels->addWidget(m_report);
 
     auto makePlot = [this](const QString &name) {
         auto *p = new QCustomPlot(this);
@@ -441,6 +456,38 @@ bool ReviewView::open(qint64 id, bool reportProblems)
     return true;
 }
 
+bool ReviewView::writeReport(const QString &path)
+{
+    const store::Recording &rec = m_recording;
+    report::AnalysisReport r;
+    r.title = tr("Recording review");
+    r.subject = tr("Recording %1, %2 to %3 s of %4 s").arg(rec.id).arg(m_t0, 0, 'f', 3).arg(m_t1, 0, 'f', 3)
+                    .arg(rec.tLast && rec.tFirst ? *rec.tLast - *rec.tFirst : 0.0, 0, 'f', 3);
+    r.plots.push_back(report::plotFromCustomPlot(m_acc, tr("Accelerometers")));
+    r.plots.push_back(report::plotFromCustomPlot(m_gyro, tr("Gyroscopes")));
+    r.tables.push_back(report::tableFromWidget(m_stats));
+    r.notes << m_info->text() << m_span->text()
+            << tr("Where a span holds more samples than the plot has room for, each point is the minimum and maximum of its "
+                  "samples (the band).");
+    r.provenance = report::provenanceTable();
+    r.provenance.add({tr("Lab database"), m_database ? m_database->path() : QString()});
+    r.provenance.add({tr("Recording"), tr("%1: %2 Hz nominal, %3 samples, %4 gaps, %5 missing samples, %6")
+                                           .arg(rec.id)
+                                           .arg(rec.sampleRate)
+                                           .arg(rec.sampleCount)
+                                           .arg(qulonglong(rec.counters.gaps))
+                                           .arg(qulonglong(rec.counters.missingSamples))
+                                           .arg(rec.channelList())});
+    r.provenance.add({tr("Recorded"), tr("%1 to %2").arg(rec.startedAt, rec.endedAt)});
+    r.provenance.add({tr("Source"), QString::fromUtf8(QJsonDocument(rec.source).toJson(QJsonDocument::Compact))});
+    r.provenance.add({tr("Content hash (SHA-256)"), rec.contentHash});
+    r.provenance.add({tr("Software"), QStringLiteral("imulab %1").arg(QLatin1String(kVersion))});
+    QString error;
+    const bool ok = report::writeAnalysisReport(r, report::Paper::A4, path, &error);
+    Q_EMIT exported(ok, ok ? tr("Report written to %1").arg(path) : tr("No report: %1").arg(error));
+    return ok;
+}
+
 void ReviewView::showWhole()
 {
     if (m_recording.id > 0)
@@ -698,6 +745,7 @@ void ReviewView::exportSpan(const QString &path)
     const double t0 = m_t0, t1 = m_t1;
     const ChannelMask channels = m_recording.valueChannels();
     m_export->setEnabled(false);
+    m_report->setEnabled(false);
     post([this, db, id, t0, t1, channels, path](Worker &w) {
         QString e;
         qint64 rows = 0;
@@ -741,6 +789,7 @@ void ReviewView::exportSpan(const QString &path)
         QMetaObject::invokeMethod(this, [this, ok, e, rows, path] {
             --m_pending;
             m_export->setEnabled(true);
+            m_report->setEnabled(true);
             Q_EMIT exported(ok, ok ? tr("%1 samples written to %2").arg(rows).arg(path) : e);
             if (!ok)
                 Q_EMIT problem(tr("The export failed: %1").arg(e));

@@ -78,6 +78,8 @@ public:
     [[nodiscard]] QCustomPlot *ratePlot() const { return m_gyro; }
     /// Exports the span in view (simulate CSV format, SI units) in the background; exported() follows.
     void exportSpan(const QString &path);
+    /// The span in view (its plots and statistics) and the recording's provenance as a PDF; false with why.
+    bool writeReport(const QString &path);
 
 public Q_SLOTS:
     void reloadList();
@@ -129,6 +131,7 @@ private:
 
     QComboBox *m_list;
     QLabel *m_info, *m_span;
+    QPushButton *m_report = nullptr;
     std::array<QCheckBox *, 6> m_channel{};
     QCustomPlot *m_overview, *m_acc, *m_gyro;
     QCPItemRect *m_spanRect = nullptr;

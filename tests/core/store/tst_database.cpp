@@ -174,7 +174,9 @@ private Q_SLOTS:
                                QStringLiteral("<refuse vibration_events_immutable update on vibration_events: the vibration log is "
                                               "append-only; log a correction as a new event>"),
                                QStringLiteral("<refuse vibration_events_undeletable delete on vibration_events: the vibration log is "
-                                              "append-only>")}));
+                                              "append-only>"),
+                               QStringLiteral("<refuse reports_immutable update on reports: an issued report is never edited; make a new one>"),
+                               QStringLiteral("<refuse reports_undeletable delete on reports: an issued report is never deleted>")}));
     }
 
     void aNewFileGetsTheCurrentSchemaInWalWithForeignKeys()

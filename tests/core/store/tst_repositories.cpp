@@ -4,6 +4,7 @@
 #include "store/Database.h"
 #include "store/Keywords.h"
 #include "store/RecordingRepository.h"
+#include "store/ReportRepository.h"
 #include "store/ResultRepository.h"
 #include "store/SessionRepository.h"
 #include "store/Sql.h"
@@ -11,6 +12,7 @@
 
 #include "imulab/version.h"
 
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -403,6 +405,41 @@ private Q_SLOTS:
         Statement edit(m_c->db(), QStringLiteral("UPDATE audit_log SET actor = 'nobody'"));
         QVERIFY(!edit.exec());
         QCOMPARE(AuditLog(m_c->db(), m_actor).entries().size(), std::size_t(1));
+    }
+
+    void anIssuedReportIsKeptFoundByItsHashAndNeverEditedOrDeleted()
+    {
+        const Unit u = addUnit(QStringLiteral("SN-REP"));
+        Session session;
+        session.unitId = u.id;
+        QString error;
+        QVERIFY2(SessionRepository(m_c->db(), m_actor).add(session, &error), qPrintable(error));
+        IssuedReport r;
+        r.sessionId = session.id;
+        r.sha256 = QString(64, QLatin1Char('a'));
+        r.bytes = 1234;
+        r.pages = 19;
+        r.paper = QStringLiteral("a4");
+        r.fileName = QStringLiteral("/lab/reports/SN-REP.pdf");
+        r.softwareVersion = QLatin1String(imulab::kVersion);
+        const ReportRepository reports(*m_c, m_actor);
+        QVERIFY2(reports.add(r, &error), qPrintable(error));
+        QVERIFY(r.id > 0);
+        const auto back = reports.forSession(session.id);
+        QCOMPARE(back.size(), std::size_t(1));
+        QCOMPARE(back[0].createdBy, m_actor);
+        QCOMPARE(back[0].pages, 19);
+        QCOMPARE(back[0].fileName, r.fileName);
+        QCOMPARE(reports.withHash(QString(64, QLatin1Char('A'))).size(), std::size_t(1));
+        QVERIFY(reports.withHash(QString(64, QLatin1Char('b'))).empty());
+        // The database refuses to change or drop what was issued, and the session it belongs to stays.
+        QSqlQuery q(m_c->db());
+        QVERIFY(!q.exec(QStringLiteral("UPDATE reports SET pages = 1")));
+        QVERIFY(!q.exec(QStringLiteral("DELETE FROM reports")));
+        QVERIFY(!SessionRepository(m_c->db(), m_actor).remove(session.id, &error));
+        QVERIFY2(error.contains(QLatin1String("issued reports")), qPrintable(error));
+        QVERIFY(q.exec(QStringLiteral("SELECT COUNT(*) FROM audit_log WHERE entity = 'report' AND action = 'create'")) && q.next());
+        QCOMPARE(q.value(0).toInt(), 1);
     }
 };
 

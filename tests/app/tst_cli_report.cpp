@@ -1,0 +1,171 @@
+// imulab-cli report, as the real binary, read back with poppler's tools: a virtual campaign's report
+// carries the unit serial, the Table 6 figures as stored, the verdict and every recording's hash,
+// opens without errors, has the pages the store recorded, draws its plots as vectors (no image in
+// the file), and is recorded as issued (--verify); a campaign with steps missing says what is
+// missing; Letter paper; wrong command lines refused.
+#include "TestSupport.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+using Run = imulab::test::CliRun;
+
+class TestCliReport : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+    [[nodiscard]] QString lab() const { return m_dir.filePath(QStringLiteral("lab.sqlite")); }
+    Run cli(QStringList args)
+    {
+        QProcessEnvironment env;
+        env.insert(QStringLiteral("XDG_DATA_HOME"), m_dir.filePath(QStringLiteral("home")));
+        args << QStringLiteral("--db") << lab();
+        return imulab::test::runCli(args, env);
+    }
+    /// A poppler tool's standard output; a missing tool fails the test (the deps script installs them).
+    static Run tool(const QString &name, const QStringList &args)
+    {
+        QProcess p;
+        p.start(name, args);
+        if (!p.waitForFinished(60000))
+            return {-1, {}, QStringLiteral("%1 did not start or finish (poppler-utils: packaging/install-deps.sh)").arg(name)};
+        return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    }
+    /// The text of a PDF with every run of white space made one space (table cells wrap).
+    static QString text(const QString &pdf)
+    {
+        const Run r = tool(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")});
+        if (r.code != 0)
+            qFatal("pdftotext: %s", qPrintable(r.err));
+        return r.out.simplified();
+    }
+    QString campaign(const QString &serial, bool run, const QStringList &skips = {})
+    {
+        Run r = cli({"campaign", "new", "--unit", serial, "--template", "quick"});
+        if (r.code != 0)
+            qFatal("%s", qPrintable(r.err));
+        const QString id = r.lastLine();
+        for (const auto &step : skips)
+            if (cli({"campaign", "step", id, step, "skip", "--reason", "the fixture was needed elsewhere"}).code != 0)
+                qFatal("skip %s failed", qPrintable(step));
+        if (run) {
+            r = cli({"campaign", "run", id, "--sim", "paper", "--seed", "4", "--time-factor", "0"});
+            if (r.code != 0)
+                qFatal("%s", qPrintable(r.err));
+        }
+        return id;
+    }
+
+private Q_SLOTS:
+    void aVirtualCampaignsReportCarriesItsEvidence()
+    {
+        const QString id = campaign(QStringLiteral("AIS-0042"), true);
+        const QString pdf = m_dir.filePath(QStringLiteral("report.pdf"));
+        const Run made = cli({"report", "--session", id, "-o", pdf, "--lab", "Vibration lab", "--bench", "B2"});
+        QVERIFY2(made.code == 0, qPrintable(made.err));
+        // It opens without errors, and has the pages the command said and the store recorded.
+        const Run info = tool(QStringLiteral("pdfinfo"), {pdf});
+        QVERIFY2(info.code == 0 && info.err.isEmpty(), qPrintable(info.err));
+        const auto pages = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info.out);
+        QVERIFY(pages.hasMatch());
+        const int n = pages.captured(1).toInt();
+        QVERIFY2(n >= 10, qPrintable(info.out));
+        QVERIFY2(made.err.contains(QStringLiteral(": %1 pages, SHA-256 ").arg(n)), qPrintable(made.err));
+        QVERIFY(info.out.contains(QStringLiteral("595 x 842 pts (A4)")));
+        // Vector plots: the file holds no image at all (pdfimages lists its two header lines only).
+        const Run images = tool(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+        QCOMPARE(images.code, 0);
+        QCOMPARE(images.out.trimmed().split(QLatin1Char('\n')).size(), 2);
+
+        const QString t = text(pdf);
+        QVERIFY(t.contains(QStringLiteral("Unit serial AIS-0042")));
+        QVERIFY(t.contains(QStringLiteral("Vibration lab")));
+        // Text as written: no ligature glyph stands for "fi" (a reader searches and copies it).
+        QVERIFY(t.contains(QStringLiteral("Qualification of a MEMS")));
+        QVERIFY(t.contains(QStringLiteral("page 1 of %1").arg(n)) && t.contains(QStringLiteral("page %1 of %1").arg(n)));
+        // The verdict and the Table 6 figures, as the stored comparison has them.
+        const QJsonObject o = QJsonDocument::fromJson(cli({"compare", "--session", id}).out.toUtf8()).object();
+        const QString verdict = o.value(QStringLiteral("verdict")).toString();
+        QVERIFY(verdict.startsWith(QLatin1String("degraded")));
+        QVERIFY2(t.contains(QStringLiteral("Verdict: ") + verdict.simplified()), qPrintable(verdict));
+        const QJsonObject cal = o.value(QStringLiteral("calibration")).toObject();
+        const auto mg = [](const QJsonValue &v) { return QString::number(v.toDouble() / 9.80665e-3, 'f', 3); };
+        const auto pc = [](const QJsonValue &v) { return QString::number(v.toDouble() * 100, 'f', 3); };
+        for (const auto &v : cal.value(QStringLiteral("axes")).toArray()) {
+            const QJsonObject a = v.toObject();
+            const QString row = QStringLiteral("%1 %2 %3 %4").arg(a.value(QStringLiteral("axis")).toString(), mg(a.value(QStringLiteral("bias_before"))),
+                                                                 mg(a.value(QStringLiteral("bias_after"))), mg(a.value(QStringLiteral("bias_change"))));
+            QVERIFY2(t.contains(row), qPrintable(row));
+            QVERIFY(t.contains(pc(a.value(QStringLiteral("scale_after")))));
+        }
+        const QString spread = QStringLiteral("spread (n − 1) %1 %2").arg(mg(cal.value(QStringLiteral("bias_spread_before"))),
+                                                                        mg(cal.value(QStringLiteral("bias_spread_after"))));
+        QVERIFY2(t.contains(spread), qPrintable(spread));
+        // Every recording of the campaign with its content hash, each whole.
+        const QJsonArray recordings = QJsonDocument::fromJson(cli({"recordings", "--session", id, "--format", "json"}).out.toUtf8()).array();
+        QVERIFY(recordings.size() >= 20);
+        for (const auto &v : recordings) {
+            const QString hash = v.toObject().value(QStringLiteral("content_hash")).toString();
+            QCOMPARE(hash.size(), 64);
+            QVERIFY2(t.contains(hash), qPrintable(hash));
+        }
+        // Recorded as issued: the file is recognised, a changed copy is not.
+        const Run verified = cli({"report", "--verify", pdf});
+        QVERIFY2(verified.code == 0 && verified.err.contains(QStringLiteral("is report 1 of session %1").arg(id)), qPrintable(verified.err));
+        QFile f(pdf);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray bytes = f.readAll();
+        bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 1);
+        const QString changed = imulab::test::writeFile(m_dir, QStringLiteral("changed.pdf"), bytes);
+        const Run refused = cli({"report", "--verify", changed});
+        QCOMPARE(refused.code, 1);
+        QVERIFY(refused.err.contains(QLatin1String("is not a report issued")));
+    }
+
+    void aCampaignWithStepsMissingSaysWhatIsMissing()
+    {
+        // Nothing run at all: the report is still made, and names each missing part.
+        const QString none = campaign(QStringLiteral("AIS-0043"), false);
+        const QString empty = m_dir.filePath(QStringLiteral("empty.pdf"));
+        const Run made = cli({"report", "--session", none, "-o", empty});
+        QVERIFY2(made.code == 0, qPrintable(made.err));
+        const QString t = text(empty);
+        QVERIFY(t.contains(QStringLiteral("Verdict: none.")));
+        QVERIFY(t.contains(QStringLiteral("Missing: step 1, Six-position test, before, is pending; it stored no result.")));
+        QVERIFY(t.contains(QStringLiteral("No recording is linked to this campaign.")));
+        // One step skipped, the rest run: the skip and its reason are where its figures would be.
+        const QString partial = campaign(QStringLiteral("AIS-0044"), true, {QStringLiteral("6")});
+        const QString part = m_dir.filePath(QStringLiteral("partial.pdf"));
+        QVERIFY(cli({"report", "--session", partial, "-o", part}).code == 0);
+        const QString p = text(part);
+        QVERIFY2(p.contains(QStringLiteral("is skipped (the fixture was needed elsewhere); it stored no result.")), qPrintable(p.left(3000)));
+        QVERIFY(p.contains(QStringLiteral("Unit serial AIS-0044")));
+    }
+
+    void letterPaperAndWrongCommandLines()
+    {
+        const QString id = campaign(QStringLiteral("AIS-0045"), false);
+        const QString pdf = m_dir.filePath(QStringLiteral("letter.pdf"));
+        QCOMPARE(cli({"report", "--session", id, "-o", pdf, "--paper", "letter"}).code, 0);
+        QVERIFY(tool(QStringLiteral("pdfinfo"), {pdf}).out.contains(QStringLiteral("612 x 792 pts (letter)")));
+        QCOMPARE(cli({"report", "-o", pdf}).code, 2);
+        QCOMPARE(cli({"report", "--session", id}).code, 2);
+        QCOMPARE(cli({"report", "--session", id, "-o", pdf, "--paper", "a5"}).code, 2);
+        QCOMPARE(cli({"report", "--session", "999", "-o", pdf}).code, 1);
+        // Never onto the lab database.
+        const Run onto = cli({"report", "--session", id, "-o", lab()});
+        QVERIFY(onto.code != 0);
+        QCOMPARE(cli({"db", "check"}).code, 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliReport)
+#include "tst_cli_report.moc"
