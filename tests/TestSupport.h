@@ -41,6 +41,27 @@ inline CliRun runCli(const QStringList &args, const QProcessEnvironment &environ
 }
 #endif
 
+/// A tool of the machine (poppler's pdftotext, pdfinfo, pdfimages) run to its end; a tool that is
+/// missing comes back as code -1 with a reason naming the package the deps script installs.
+inline CliRun runTool(const QString &name, const QStringList &args)
+{
+    QProcess p;
+    p.start(name, args);
+    if (!p.waitForFinished(60000))
+        return {-1, {}, QStringLiteral("%1 did not start or finish (poppler-utils: packaging/install-deps.sh)").arg(name)};
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+/// The text of a PDF (pdftotext) with every run of white space made one space, for contains();
+/// empty with a warning when it cannot be read.
+inline QString pdfText(const QString &pdf)
+{
+    const CliRun r = runTool(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")});
+    if (r.code != 0)
+        qWarning("pdftotext %s: %s", qPrintable(pdf), qPrintable(r.err));
+    return r.code == 0 ? r.out.simplified() : QString();
+}
+
 /// Writes `contents` to `name` inside `dir` and returns the path.
 inline QString writeFile(const QTemporaryDir &dir, const QString &name, const QByteArray &contents)
 {

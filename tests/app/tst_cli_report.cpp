@@ -9,7 +9,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QProcessEnvironment>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -30,22 +29,13 @@ class TestCliReport : public QObject
         args << QStringLiteral("--db") << lab();
         return imulab::test::runCli(args, env);
     }
-    /// A poppler tool's standard output; a missing tool fails the test (the deps script installs them).
-    static Run tool(const QString &name, const QStringList &args)
-    {
-        QProcess p;
-        p.start(name, args);
-        if (!p.waitForFinished(60000))
-            return {-1, {}, QStringLiteral("%1 did not start or finish (poppler-utils: packaging/install-deps.sh)").arg(name)};
-        return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-    }
-    /// The text of a PDF with every run of white space made one space (table cells wrap).
+    static Run tool(const QString &name, const QStringList &args) { return imulab::test::runTool(name, args); }
     static QString text(const QString &pdf)
     {
-        const Run r = tool(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")});
-        if (r.code != 0)
-            qFatal("pdftotext: %s", qPrintable(r.err));
-        return r.out.simplified();
+        const QString t = imulab::test::pdfText(pdf);
+        if (t.isEmpty())
+            qFatal("no text from %s", qPrintable(pdf));
+        return t;
     }
     QString campaign(const QString &serial, bool run, const QStringList &skips = {})
     {

@@ -43,7 +43,8 @@ add_custom_target(bench
   COMMAND bench_acquisition
   COMMAND bench_record
   COMMAND bench_sinefit
-  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_stored_allan bench_decoders bench_acquisition bench_record bench_sinefit
+  COMMAND bench_report quick
+  DEPENDS bench_simulator bench_allan bench_liveview bench_readout bench_review bench_store_append bench_store_read bench_stored_allan bench_decoders bench_acquisition bench_record bench_sinefit bench_report
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   COMMENT "Running imulab benchmarks (bench_allan --scale runs the 24 h x 1 kHz case separately)"
   USES_TERMINAL)
@@ -59,3 +60,8 @@ add_dependencies(bench_stored_allan imulab-cli)
 # The signal tests' sine fits: a 30 s, 100 Hz run with windows and THD; a 1 h, 1 kHz record.
 qt_add_executable(bench_sinefit bench_sinefit.cpp)
 target_link_libraries(bench_sinefit PRIVATE imulab_core)
+# The campaign report: `imulab-cli report` of a virtual campaign (the paper's by default), and its two halves.
+qt_add_executable(bench_report bench_report.cpp)
+target_link_libraries(bench_report PRIVATE imulab_report imulab_core)
+target_compile_definitions(bench_report PRIVATE IMULAB_CLI_PATH="$<TARGET_FILE:imulab-cli>")
+add_dependencies(bench_report imulab-cli)

@@ -173,6 +173,19 @@ private Q_SLOTS:
         QVERIFY(second.statusText().contains(QLatin1String("not recomputed")) ||
                 second.statusText().contains(QLatin1String("as it was computed")));
         QVERIFY(!second.openStoredResult(999999));
+        // What is on screen as a PDF: the plot, the table, the recording with its hash and the result.
+        const QString pdf = m_dir.filePath(QStringLiteral("allan-report.pdf"));
+        QVERIFY2(second.writeReport(pdf), qPrintable(second.statusText()));
+        const QString text = test::pdfText(pdf);
+        QVERIFY2(text.contains(QStringLiteral("Allan deviation Recording %1 of").arg(recording)), qPrintable(text.left(400)));
+        // A table cell may wrap, and pdftotext then interleaves it with its neighbours: its value, whole.
+        const QString value = second.coefficientTable()->item(0, 1)->text().section(QLatin1Char(' '), 0, 0);
+        QVERIFY2(value.size() > 3 && text.contains(value), qPrintable(value));
+        QVERIFY(text.contains(QStringLiteral("Content hash (SHA-256)")));
+        QVERIFY(text.contains(b[0].label));
+        QCOMPARE(test::runTool(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf}).out.trimmed().count(QLatin1Char('\n')), 1);
+        QVERIFY(!second.writeReport(m_dir.filePath(QStringLiteral("no-such-folder/r.pdf"))));
+        QVERIFY(second.statusText().startsWith(QStringLiteral("No report: ")));
 
         // A CSV file is not the lab's data: nothing is saved for it.
         ui::AllanView csv;

@@ -16,6 +16,7 @@
 #include "procedure/ComparisonView.h"
 #include "procedure/SignalTestPage.h"
 #include "store/Database.h"
+#include "store/ReportRepository.h"
 #include "store/Entities.h"
 
 #include <QComboBox>
@@ -242,6 +243,17 @@ private Q_SLOTS:
             QVERIFY(csv.open(QIODevice::ReadOnly));
             QVERIFY(csv.readAll().startsWith("verdict,\"degraded"));
             comparison->close();
+            // The report button's work: the PDF written, recorded as issued, said on the page.
+            const QString pdfPath = QFileInfo(path).dir().filePath(QStringLiteral("campaign.pdf"));
+            auto *reportButton = child<QPushButton>(page, "campaignReport");
+            QVERIFY(reportButton->isEnabled());
+            const auto issued = page.writeReport(pdfPath);
+            QVERIFY2(issued, qPrintable(page.lastMessage()));
+            QVERIFY(QFileInfo(pdfPath).size() == issued->bytes && issued->pages >= 10);
+            QVERIFY2(page.lastMessage().contains(issued->sha256), qPrintable(page.lastMessage()));
+            QCOMPARE(store::ReportRepository(*db.connection(), QStringLiteral("x")).forSession(page.campaign()->session().id).size(), std::size_t(1));
+            QVERIFY(!page.writeReport(QStringLiteral("/nonexistent-folder/campaign.pdf")));
+            QVERIFY2(page.lastMessage().startsWith(QStringLiteral("No report: ")), qPrintable(page.lastMessage()));
             // Any two results of the unit chosen by hand: the campaign's own come preselected, and
             // compare the same way, unstored; half a pair is refused.
             ui::CompareResultsDialog byHand(&db, page.campaign()->session().unitId, procedure::campaignInputs(*page.campaign()), &page);

@@ -1,6 +1,7 @@
 // The Review tab: overview of the whole recording, zoom down to single samples, statistics of the span,
 // CSV export of the span, and an Allan deviation produced from the UI path (Units → Review → Allan).
 #include "DisplayUnits.h"
+#include "TestSupport.h"
 #include "MainWindow.h"
 #include "allan/AllanPlot.h"
 #include "allan/AllanView.h"
@@ -235,6 +236,25 @@ private Q_SLOTS:
         const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
         QCOMPARE(lines.size(), 1 + 1001); // header + 10 s at 100 Hz, both ends included
         QVERIFY(lines.first().startsWith("t,acc_x"));
+    }
+
+    void theSpanInViewIsAReport()
+    {
+        ui::LabDatabase db;
+        QVERIFY(db.open(m_path));
+        ui::ReviewView v(&db);
+        QVERIFY(v.openRecording(m_static));
+        v.setSpan(20, 30);
+        QTRY_VERIFY_WITH_TIMEOUT(v.detailPoints() > 0, 10000);
+        QSignalSpy done(&v, &ui::ReviewView::exported);
+        const QString pdf = m_dir.filePath(QStringLiteral("review.pdf"));
+        QVERIFY(v.writeReport(pdf));
+        QVERIFY2(done.size() == 1 && done.first().at(0).toBool(), qPrintable(done.first().at(1).toString()));
+        const QString text = test::pdfText(pdf);
+        QVERIFY2(text.contains(QStringLiteral("Recording %1, 20.000 to 30.000 s").arg(v.recordingId())), qPrintable(text.left(300)));
+        QVERIFY(text.contains(v.recording().contentHash));
+        QVERIFY(text.contains(QStringLiteral("Accelerometers")) && text.contains(QStringLiteral("Gyroscopes")));
+        QCOMPARE(test::runTool(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf}).out.trimmed().count(QLatin1Char('\n')), 1);
     }
 
     void anAccelerometerOnlyRecordingIsShownAsItIs()

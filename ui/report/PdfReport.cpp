@@ -349,6 +349,7 @@ private:
         if (pl.series.size() > 1) {
             cp.legend->setVisible(true);
             cp.legend->setFont(tick);
+            cp.legend->setMargins(QMargins(7, 5, 14, 5)); // the page's glyphs run a little wider than the screen's
             cp.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
         }
         m_p->save();
