@@ -75,7 +75,16 @@ private Q_SLOTS:
         QCOMPARE(images.code, 0);
         QCOMPARE(images.out.trimmed().split(QLatin1Char('\n')).size(), 2);
 
+        // Every font is embedded.
+        const Run fonts = tool(QStringLiteral("pdffonts"), {pdf});
+        QVERIFY(fonts.code == 0 && fonts.out.count(QLatin1Char('\n')) >= 3);
+        for (const auto &line : fonts.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts).mid(2))
+            QVERIFY2(line.simplified().contains(QLatin1String(" yes ")), qPrintable(line));
+
         const QString t = text(pdf);
+        // Each sine run's first cycles with its stored fit, and the sweeps against frequency.
+        QVERIFY(t.contains(QStringLiteral("sine x 0.3 g 6 Hz: the first cycles and the fit")));
+        QVERIFY(t.contains(QStringLiteral("recorded before")) && t.contains(QStringLiteral("fit after")));
         QVERIFY(t.contains(QStringLiteral("Unit serial AIS-0042")));
         QVERIFY(t.contains(QStringLiteral("Vibration lab")));
         // Text as written: no ligature glyph stands for "fi" (a reader searches and copies it).

@@ -11,6 +11,8 @@
 #include "report/ComparisonTables.h"
 #include "store/Database.h"
 #include "store/Keywords.h"
+#include "store/RecordingReader.h"
+#include "store/RecordingRepository.h"
 #include "store/UnitRepository.h"
 #include "units/Duration.h"
 #include "units/Units.h"
@@ -359,11 +361,50 @@ void vibrationSection(ReportDocument &doc, const Campaign &c)
     doc.table(events);
 }
 
+/// A sine run's first three cycles as recorded (its axis, in g) and the fit stored with its result:
+/// R·cos(2πf·(t − t₀) + θ) + C, t₀ the recording's first sample (the fit's own clock, SineFit.h).
+void addWaveform(Plot &p, const Campaign &c, const store::Result &r, const QColor &colour)
+{
+    const QJsonObject &k = r.coefficients;
+    const double f = k.value(QStringLiteral("frequency")).toDouble(), g = units::kStandardGravity;
+    const int axis = QStringLiteral("xyz").indexOf(k.value(QStringLiteral("axis")).toString());
+    if (r.inputs.empty() || f <= 0 || axis < 0)
+        return;
+    QString why;
+    const auto rec = store::RecordingRepository(c.db, store::defaultActor()).byId(r.inputs.front().recordingId, &why);
+    if (!rec || !rec->tFirst)
+        return;
+    const double t0 = *rec->tFirst, t1 = t0 + 3 / f;
+    const auto samples = store::readRecording(c.db, rec->id, &why, nullptr, valueChannelBit(axis) | kTimeChannel, nullptr, t0, t1);
+    if (!samples || samples->t.empty())
+        return;
+    const double R = k.value(QStringLiteral("amplitude")).toDouble(), theta = k.value(QStringLiteral("phase")).toDouble(),
+                 C = k.value(QStringLiteral("offset")).toDouble();
+    PlotSeries data, fit;
+    const bool before = colour == kBefore;
+    data.name = before ? tr("recorded before") : tr("recorded after");
+    fit.name = before ? tr("fit before") : tr("fit after");
+    data.colour = colour.lighter(150);
+    fit.colour = colour;
+    fit.dashed = true;
+    for (std::size_t i = 0; i < samples->t.size(); ++i) {
+        data.x.push_back(samples->t[i] - t0);
+        data.y.push_back(samples->acc[std::size_t(axis)][i] / g);
+    }
+    for (int i = 0; i <= 300; ++i) {
+        const double t = (t1 - t0) * i / 300.0;
+        fit.x.push_back(t);
+        fit.y.push_back((R * std::cos(2 * M_PI * f * t + theta) + C) / g);
+    }
+    p.series.push_back(std::move(data));
+    p.series.push_back(std::move(fit));
+}
+
 void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<ComparisonTables> &tables)
 {
     doc.heading(tr("5  Signal tests"), 1, true);
     const double g = units::kStandardGravity;
-    std::map<QString, std::vector<std::pair<QJsonObject, QColor>>> byRun;
+    std::map<QString, std::vector<std::pair<store::Result, QColor>>> byRun;
     QStringList order;
     for (const auto &[kind, colour, phase] : {std::tuple{StepKind::SignalTests, kBefore, tr("Before the vibration")},
                                               std::tuple{StepKind::SignalTestsAfter, kAfter, tr("After the vibration")}}) {
@@ -397,20 +438,30 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
                    QString::number(r.id)});
             if (!order.contains(name))
                 order << name;
-            byRun[name].push_back({k, colour});
+            byRun[name].push_back({r, colour});
         }
         doc.table(t);
     }
-    // The amplitude over time of each run (a sine) or against frequency (a sweep), before and after.
-    std::vector<Plot> row;
+    // Per run, before and after: a sine's first cycles with its stored fit beside its amplitude over
+    // time; a sweep's amplitude against frequency.
+    if (!order.isEmpty())
+        doc.heading(tr("The runs, before (blue) and after (red)"), 2);
     for (const auto &name : order) {
-        Plot p;
-        p.title = name;
-        p.heightPt = 150;
-        p.yLabel = tr("amplitude (g)");
-        for (const auto &[k, colour] : byRun[name]) {
+        Plot amplitude;
+        amplitude.title = name;
+        amplitude.heightPt = 150;
+        amplitude.yLabel = tr("amplitude (g)");
+        Plot wave;
+        wave.title = tr("%1: the first cycles and the fit").arg(name);
+        wave.heightPt = 150;
+        wave.xLabel = tr("time from the run's first sample (s)");
+        wave.yLabel = tr("acceleration (g)");
+        bool sine = false;
+        for (const auto &[r, colour] : byRun[name]) {
+            const QJsonObject &k = r.coefficients;
             const bool sweep = k.value(QStringLiteral("kind")).toString() != QLatin1String("sine");
-            p.xLabel = sweep ? tr("frequency (Hz)") : tr("time in the run (s)");
+            sine = sine || !sweep;
+            amplitude.xLabel = sweep ? tr("frequency (Hz)") : tr("time in the run (s)");
             PlotSeries s;
             s.name = colour == kBefore ? tr("before") : tr("after");
             s.colour = colour;
@@ -419,16 +470,15 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
                 s.x.push_back(o.value(sweep ? QStringLiteral("frequency") : QStringLiteral("t")).toDouble());
                 s.y.push_back(o.value(QStringLiteral("amplitude")).toDouble() / g);
             }
-            p.series.push_back(std::move(s));
+            amplitude.series.push_back(std::move(s));
+            if (!sweep)
+                addWaveform(wave, c, r, colour);
         }
-        row.push_back(std::move(p));
-        if (row.size() == 2) {
-            doc.plots(std::move(row));
-            row.clear();
-        }
+        if (sine)
+            doc.plots({wave, amplitude});
+        else
+            doc.plots({amplitude});
     }
-    if (!row.empty())
-        doc.plots(std::move(row));
     if (tables && !tables->signal.empty()) {
         doc.heading(tr("Before and after"), 2);
         doc.table(tables->signal);

@@ -349,8 +349,15 @@ private:
         if (pl.series.size() > 1) {
             cp.legend->setVisible(true);
             cp.legend->setFont(tick);
-            cp.legend->setMargins(QMargins(7, 5, 14, 5)); // the page's glyphs run a little wider than the screen's
-            cp.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+            cp.legend->setMargins(QMargins(5, 2, 12, 2)); // the page's glyphs run a little wider than the screen's
+            // Under the plot in one row, where it never covers a curve.
+            cp.axisRect()->insetLayout()->take(cp.legend);
+            const int row = cp.plotLayout()->rowCount();
+            cp.plotLayout()->addElement(row, 0, cp.legend);
+            cp.plotLayout()->setRowStretchFactor(row, 0.001);
+            cp.legend->setWrap(pl.series.size() > 2 ? 2 : 0);
+            cp.legend->setFillOrder(QCPLegend::foColumnsFirst);
+            cp.legend->setBorderPen(Qt::NoPen);
         }
         m_p->save();
         m_p->translate(target.topLeft());
