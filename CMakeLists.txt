@@ -15,6 +15,31 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto) # SHA-256 at SHA-NI speed: ev
 find_package(SQLite3 REQUIRED) # the chunk scan reads the pages Qt SQL's own SQLite holds, without copies
 qt_standard_project_setup()
 
+# The version, from one place: the project's, with the commit when built from a git clone
+# ("0.1.0+git.1a2b3c4d5e"). imulab --version, imulab-cli --version, the About box, the package, the
+# reports and every stored result show this string. A new commit re-runs the configuration.
+set(IMULAB_VERSION ${PROJECT_VERSION})
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=10 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE imulab_commit OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE imulab_git_status ERROR_QUIET)
+  if(imulab_git_status EQUAL 0 AND imulab_commit)
+    set(IMULAB_VERSION "${PROJECT_VERSION}+git.${imulab_commit}")
+  endif()
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE imulab_git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} symbolic-ref -q HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE imulab_git_ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  foreach(f HEAD ${imulab_git_ref} packed-refs)
+    if(imulab_git_dir AND EXISTS ${imulab_git_dir}/${f})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${imulab_git_dir}/${f})
+    endif()
+  endforeach()
+endif()
+set(IMULAB_MAINTAINER "IMU Reliability Lab developers <dev@imulab.org>")
+string(TIMESTAMP IMULAB_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
+message(STATUS "imulab ${IMULAB_VERSION}")
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Qt deprecation macros: a call to an API that Qt deprecated in 6.4 or earlier is a compile error.
 add_compile_definitions(QT_DISABLE_DEPRECATED_UP_TO=0x060400)
@@ -64,4 +89,5 @@ enable_testing()
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(packaging)
 add_subdirectory(tests)

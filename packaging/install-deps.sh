@@ -7,7 +7,8 @@ packages=(
   build-essential cmake pkg-config
   qt6-base-dev qt6-base-dev-tools libqt6sql6-sqlite qt6-serialport-dev
   qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  libqcustomplot-dev libeigen3-dev libgl-dev libssl-dev libsqlite3-dev
+  libqcustomplot-dev libeigen3-dev libgl-dev libssl-dev libsqlite3-dev qt6-svg-dev git
+  dpkg-dev desktop-file-utils appstream lintian
   xvfb xauth
   python3 python3-numpy
   poppler-utils fonts-dejavu-core

@@ -38,6 +38,10 @@ add_test(NAME check_layers_selftest COMMAND Python3::Interpreter ${CMAKE_CURRENT
 # No Qt SQL, db() handle or SQL text outside core/store (tools/check-no-sql-outside-store; tst_checknosql tests it).
 add_test(NAME check_no_sql COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-no-sql-outside-store ${PROJECT_SOURCE_DIR})
 
+# The Debian package: built from this tree by CPack, unpacked, run, validated (tests/packaging/tst_package.sh).
+add_test(NAME tst_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/tst_package.sh ${CMAKE_BINARY_DIR} ${IMULAB_VERSION})
+set_tests_properties(tst_package PROPERTIES TIMEOUT 600)
+
 # A tst_*.cpp that no folder registers would never run: refuse to configure instead.
 file(GLOB_RECURSE _sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS tst_*.cpp)
 get_property(_registered GLOBAL PROPERTY IMULAB_REGISTERED_TESTS)

@@ -32,13 +32,4 @@ void handler(QtMsgType type, const QMessageLogContext &context, const QString &m
 
 void installMessageHandler() { qInstallMessageHandler(handler); }
 
-void ensureRuntimeDir()
-{
-    if (qEnvironmentVariableIsSet("XDG_RUNTIME_DIR"))
-        return;
-    const QString dir = QDir::tempPath() + QStringLiteral("/imulab-runtime-%1").arg(::getuid());
-    if (QDir().mkpath(dir) && QFile::setPermissions(dir, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
-        qputenv("XDG_RUNTIME_DIR", QFile::encodeName(dir));
-}
-
 } // namespace imulab::ui

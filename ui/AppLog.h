@@ -7,7 +7,5 @@ namespace imulab::ui {
 /// nothing about the program. Debug output stays off unless QT_LOGGING_RULES enables it.
 void installMessageHandler();
 
-/// Qt warns when XDG_RUNTIME_DIR is unset (root shells, Xvfb, CI); give it a private one quietly.
-void ensureRuntimeDir();
 
 } // namespace imulab::ui

@@ -4,12 +4,9 @@
 
 #include "imulab/version.h"
 #include "platform/OutputFile.h"
+#include "platform/RuntimeDir.h"
 
 #include <QApplication>
-#include <QDir>
-#include <QFile>
-
-#include <unistd.h>
 
 #include <cstring>
 #include <memory>
@@ -76,12 +73,7 @@ int main(int argc, char **argv)
     int guiArgc = 1;
     if (drawing) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
-        if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) { // the platform asks for one; a private one, as Qt would make
-            const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/imulab-cli-runtime-" + QByteArray::number(qulonglong(getuid()));
-            if (QDir().mkpath(QString::fromLocal8Bit(dir)))
-                QFile::setPermissions(QString::fromLocal8Bit(dir), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
-            qputenv("XDG_RUNTIME_DIR", dir);
-        }
+        imulab::platform::ensureRuntimeDir();
     }
     const std::unique_ptr<QCoreApplication> application(drawing ? new QApplication(guiArgc, argv) : new QCoreApplication(argc, argv));
     QCoreApplication &app = *application;

@@ -7,6 +7,7 @@
 #include "lab/LabDatabase.h"
 
 #include "imulab/version.h"
+#include "platform/RuntimeDir.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -15,12 +16,13 @@
 
 int main(int argc, char **argv)
 {
-    imulab::ui::ensureRuntimeDir();
+    imulab::platform::ensureRuntimeDir();
     imulab::ui::installMessageHandler();
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("imulab"));
     QApplication::setApplicationName(QStringLiteral("imulab"));
     QApplication::setApplicationDisplayName(QStringLiteral("IMU Reliability Lab"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.imulab.ImuLab")); // the window's app id: the menu entry's icon
     QApplication::setApplicationVersion(QLatin1String(imulab::kVersion));
     QApplication::setStyle(QStringLiteral("Fusion"));
 

@@ -106,6 +106,12 @@ bool UnitRepository::remove(qint64 unitId, QString *error) const
     const Deletion deletion(m_db, Deletion::Root::Unit, unitId);
     if (!deletion.error().isEmpty())
         return fail(error, deletion.error());
+    Statement reports(m_db, QStringLiteral("SELECT COUNT(*) FROM reports WHERE session_id IN (SELECT id FROM sessions WHERE unit_id = ?)"));
+    if (!reports.exec({unitId}) || !reports.next())
+        return fail(error, reports.error());
+    if (reports.value(0).toLongLong() > 0)
+        return fail(error, tr("unit %1 has sessions with issued reports; an issued report and what it shows are kept, so the unit stays")
+                               .arg(unit->serial));
     if (!deletion.results().empty())
         return fail(error, QCoreApplication::translate("imulab::store::UnitRepository",
                                                        "unit %1 has %n stored result(s) (%2); results are never "

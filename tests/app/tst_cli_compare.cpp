@@ -87,7 +87,9 @@ private Q_SLOTS:
             const double before = allan.value(QStringLiteral("mean_region_before_s")).toDouble();
             const double after = allan.value(QStringLiteral("mean_region_after_s")).toDouble();
             QVERIFY2(before > 300 && before < 550 && after > 1.5 * before, qPrintable(QStringLiteral("seed %1: %2 → %3 s").arg(seed).arg(before).arg(after)));
-            QVERIFY(criterion(damaged, QStringLiteral("region_change")).value(QStringLiteral("outcome")).toString() != QLatin1String("pass"));
+            const QJsonObject region = criterion(damaged, QStringLiteral("region_change"));
+            QVERIFY(!region.isEmpty());
+            QVERIFY(region.value(QStringLiteral("outcome")).toString() != QLatin1String("pass"));
         }
     }
 

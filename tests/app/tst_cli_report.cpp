@@ -78,8 +78,10 @@ private Q_SLOTS:
         // Every font is embedded.
         const Run fonts = tool(QStringLiteral("pdffonts"), {pdf});
         QVERIFY(fonts.code == 0 && fonts.out.count(QLatin1Char('\n')) >= 3);
-        for (const auto &line : fonts.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts).mid(2))
-            QVERIFY2(line.simplified().contains(QLatin1String(" yes ")), qPrintable(line));
+        for (const auto &line : fonts.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts).mid(2)) {
+            const QStringList columns = line.simplified().split(QLatin1Char(' ')); // ... emb sub uni object ID
+            QVERIFY2(columns.size() >= 6 && columns[columns.size() - 5] == QLatin1String("yes"), qPrintable(line));
+        }
 
         const QString t = text(pdf);
         // Each sine run's first cycles with its stored fit, and the sweeps against frequency.
@@ -103,7 +105,11 @@ private Q_SLOTS:
             const QString row = QStringLiteral("%1 %2 %3 %4").arg(a.value(QStringLiteral("axis")).toString(), mg(a.value(QStringLiteral("bias_before"))),
                                                                  mg(a.value(QStringLiteral("bias_after"))), mg(a.value(QStringLiteral("bias_change"))));
             QVERIFY2(t.contains(row), qPrintable(row));
-            QVERIFY(t.contains(pc(a.value(QStringLiteral("scale_after")))));
+            // The whole Table 6 row: the bias's 1σ, then S before, after and the change, in %.
+            const QString whole = QStringLiteral("%1 %2 %3 %4 %5").arg(row, mg(a.value(QStringLiteral("bias_change_sigma"))),
+                                                                      pc(a.value(QStringLiteral("scale_before"))), pc(a.value(QStringLiteral("scale_after"))),
+                                                                      pc(a.value(QStringLiteral("scale_change"))));
+            QVERIFY2(t.contains(whole), qPrintable(whole));
         }
         const QString spread = QStringLiteral("spread (n − 1) %1 %2").arg(mg(cal.value(QStringLiteral("bias_spread_before"))),
                                                                         mg(cal.value(QStringLiteral("bias_spread_after"))));

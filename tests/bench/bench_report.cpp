@@ -74,6 +74,10 @@ int main(int argc, char **argv)
         process.push_back(now() - t0);
         QString error;
         const auto c = store::openForReading(db, &error);
+        if (!c) {
+            std::fprintf(stderr, "%s\n", qPrintable(error));
+            return 1;
+        }
         const double t1 = now();
         const auto doc = report::campaignReport(*c, 1, {}, &error);
         const double t2 = now();

@@ -3,6 +3,7 @@
 // (tests/screenshots/take.sh) or with QT_QPA_PLATFORM=offscreen.
 //   screenshot_tour OUTPUT_DIR
 #include "AppLog.h"
+#include "platform/RuntimeDir.h"
 #include "MainWindow.h"
 #include "Shots.h"
 #include "NoticeBar.h"
@@ -38,7 +39,7 @@ using shots::shoot;
 
 int main(int argc, char **argv)
 {
-    ui::ensureRuntimeDir();
+    platform::ensureRuntimeDir();
     ui::installMessageHandler();
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("imulab-screenshots"));

@@ -4,6 +4,7 @@
 //   screenshot_wizard OUTPUT_DIR
 #include "Translations.h"
 #include "AppLog.h"
+#include "platform/RuntimeDir.h"
 #include "calibration/FixtureControl.h"
 #include "calibration/SixPositionPositionsPage.h"
 #include "acquisition/DeviceProbe.h"
@@ -41,7 +42,7 @@ template <typename F> void waitFor(F f, int ms)
 
 int main(int argc, char **argv)
 {
-    ui::ensureRuntimeDir();
+    platform::ensureRuntimeDir();
     ui::installMessageHandler();
     QApplication app(argc, argv);
     QApplication::setStyle(QStringLiteral("Fusion"));

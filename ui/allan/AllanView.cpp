@@ -151,9 +151,13 @@ AllanView::AllanView(QWidget *parent)
                                                 m_computing.t1, result, &error)) {
                 m_lastSaved = *id;
                 status += tr(", saved as result %1").arg(*id);
+                m_shownSources << tr("result %1, computed now from recording %2 of %3").arg(*id).arg(m_computing.recordingId).arg(m_computing.databasePath);
             } else {
                 status += tr(", NOT saved: %1").arg(error);
+                m_shownSources << tr("computed now from recording %1 of %2, not stored").arg(m_computing.recordingId).arg(m_computing.databasePath);
             }
+        } else {
+            m_shownSources << tr("computed now from the file %1").arg(m_path);
         }
         if (!result.warning.isEmpty()) // the same note imulab-cli allan prints
             status += QStringLiteral(". ") + tr("Warning: %1").arg(result.warning);
@@ -281,6 +285,7 @@ void AllanView::cancel() { m_job->cancel(); }
 void AllanView::clearCurves()
 {
     m_plot->setCurves({});
+    m_shownSources.clear();
     fillTable();
     m_status->setText(tr("Cleared"));
 }
@@ -399,18 +404,22 @@ bool AllanView::writeReport(const QString &path)
     r.notes << tr("Overlapping Allan deviation with 68.3 % confidence bands; the shaded span of each curve is its region below "
                   "√2·σ_min (De Pasquale & Somà §6); the coefficients are the IEEE 952 five-term fit with their 1σ.");
     r.provenance = report::provenanceTable();
+    // Where each set of curves came from, in the order they were drawn (they may overlay several).
+    for (const auto &source : m_shownSources)
+        r.provenance.add({tr("Curves from"), source});
     if (!m_databasePath.isEmpty() && m_recordingId > 0) {
         r.subject = tr("Recording %1 of %2").arg(m_recordingId).arg(m_databasePath);
         QString why;
-        if (const auto c = store::openForReading(m_databasePath, &why))
-            if (const auto rec = store::RecordingRepository(*c, store::defaultActor()).byId(m_recordingId, &why)) {
-                r.provenance.add({tr("Recording"), tr("%1, %2 Hz, %3 samples, %4 to %5").arg(rec->id).arg(rec->sampleRate).arg(rec->sampleCount).arg(rec->startedAt, rec->endedAt)});
-                r.provenance.add({tr("Content hash (SHA-256)"), rec->contentHash});
-            }
-        if (m_t1 > m_t0)
-            r.provenance.add({tr("Span"), tr("%1 s to %2 s of the recording's clock").arg(m_t0, 0, 'f', 3).arg(m_t1, 0, 'f', 3)});
-        if (m_lastSaved > 0)
-            r.provenance.add({tr("Stored as result"), QString::number(m_lastSaved)});
+        const auto c = store::openForReading(m_databasePath, &why);
+        const auto rec = c ? store::RecordingRepository(*c, store::defaultActor()).byId(m_recordingId, &why) : std::nullopt;
+        if (!rec) {
+            m_status->setText(tr("No report: recording %1 cannot be read: %2").arg(m_recordingId).arg(why));
+            return false;
+        }
+        r.provenance.add({tr("Recording"), tr("%1, %2 Hz, %3 samples, %4 to %5").arg(rec->id).arg(rec->sampleRate).arg(rec->sampleCount).arg(rec->startedAt, rec->endedAt)});
+        r.provenance.add({tr("Content hash (SHA-256)"), rec->contentHash});
+        if (m_t1 > m_t0 && m_t1 < 1e9)
+            r.provenance.add({tr("Span opened"), tr("%1 s to %2 s of the recording's clock").arg(m_t0, 0, 'f', 3).arg(m_t1, 0, 'f', 3)});
     } else {
         r.subject = m_path.isEmpty() ? tr("Curves shown") : tr("File %1").arg(m_path);
     }
@@ -441,6 +450,7 @@ bool AllanView::openStoredResult(qint64 resultId)
         return false;
     }
     showCurves(*curves);
+    m_shownSources << tr("result %1 of %2, as stored").arg(resultId).arg(m_databasePath);
     m_status->setText(tr("Result %1 reopened as it was computed (%n curve(s))", nullptr, int(curves->size())).arg(resultId));
     return true;
 }

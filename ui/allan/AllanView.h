@@ -87,6 +87,7 @@ private:
         double t0 = 0, t1 = 0;
     } m_computing;
     qint64 m_lastSaved = 0;
+    QStringList m_shownSources; ///< where each set of curves on the plot came from, for the report
     bool m_storesResults = true;
     QPushButton *m_stored = nullptr;
     void showStoredResultsMenu();

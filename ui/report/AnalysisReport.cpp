@@ -19,6 +19,7 @@ Table provenanceTable()
 {
     Table t;
     t.header = {tr("Item"), tr("Value")};
+    t.alignFigures = false;
     return t;
 }
 
@@ -96,9 +97,9 @@ Plot plotFromCustomPlot(const QCustomPlot *cp, const QString &title)
             s.hi = s.y;
             for (auto it = partner->data()->constBegin(); it != partner->data()->constEnd(); ++it)
                 s.lo.push_back(it->value);
-            // The band is the data (a min/max envelope): its middle is the line.
+            s.bandOnly = true; // a min/max envelope: its edges are the data
             for (std::size_t k = 0; k < s.y.size(); ++k)
-                s.y[k] = 0.5 * (s.hi[k] + s.lo[k]);
+                s.y[k] = 0.5 * (s.hi[k] + s.lo[k]); // only for the axis range
         }
         p.series.push_back(std::move(s));
     }

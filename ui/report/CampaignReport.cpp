@@ -18,8 +18,11 @@
 #include "units/Units.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QHash>
+#include <QRegularExpression>
 #include <QSet>
 
 #include <algorithm>
@@ -62,6 +65,49 @@ struct Campaign
     procedure::Campaign campaign;
     store::Unit unit;
     QString databasePath;
+    mutable QStringList errors; ///< what could not be read: the report is then refused, never wrong
+
+    [[nodiscard]] std::vector<store::Result> results(int position) const
+    {
+        QString e;
+        auto r = campaign.results(position, &e);
+        if (!e.isEmpty())
+            errors << e;
+        return r;
+    }
+    [[nodiscard]] std::vector<store::Recording> recordings(int position) const
+    {
+        QString e;
+        auto r = campaign.recordings(position, &e);
+        if (!e.isEmpty())
+            errors << e;
+        return r;
+    }
+    /// The step's current results of `kind` (a redone run's older ones left out).
+    [[nodiscard]] std::vector<store::Result> current(int position, ResultKind kind) const
+    {
+        const auto all = results(position);
+        std::vector<store::Result> out;
+        for (const auto &r : all) {
+            bool superseded = false;
+            for (const auto &other : all)
+                superseded = superseded || (other.supersedes && *other.supersedes == r.id);
+            if (r.kind == kind && !superseded)
+                out.push_back(r);
+        }
+        return out;
+    }
+    /// The first sample's time of a result's (first) recording, on the recording's clock.
+    [[nodiscard]] std::optional<store::Recording> inputRecording(const store::Result &r) const
+    {
+        if (r.inputs.empty())
+            return std::nullopt;
+        QString e;
+        auto rec = store::RecordingRepository(db, store::defaultActor()).byId(r.inputs.front().recordingId, &e);
+        if (!rec && !e.isEmpty())
+            errors << e;
+        return rec;
+    }
 
     [[nodiscard]] const store::Step *stepOf(StepKind kind) const
     {
@@ -97,8 +143,7 @@ void titlePage(ReportDocument &doc, const Campaign &c, const std::optional<store
     doc.paragraph(tr("Reliability report"), Paragraph::Style::Title);
     doc.paragraph(tr("Qualification of a MEMS inertial measurement unit for vibrating environments: static characterisation, "
                      "vibration after MIL-STD-810E and the same characterisation again (De Pasquale & Somà, 2010)."));
-    Table t;
-    t.header = {tr("Item"), tr("Value")};
+    Table t = provenanceTable();
     const auto range = [](const std::optional<double> &v, double unit, const QString &name, const QString &si) {
         return v ? tr("±%1 %2 (±%3 %4)").arg(g4(*v / unit), name, g4(*v), si) : QStringLiteral("—");
     };
@@ -112,7 +157,7 @@ void titlePage(ReportDocument &doc, const Campaign &c, const std::optional<store
     ops.sort();
     QSet<QString> versions;
     for (const auto &step : s.steps)
-        for (const auto &r : c.campaign.results(step.position))
+        for (const auto &r : c.results(step.position))
             versions.insert(r.softwareVersion);
     QStringList vs = versions.values();
     vs.sort();
@@ -306,8 +351,10 @@ void vibrationSection(ReportDocument &doc, const Campaign &c)
     for (const auto &[kind, name] : {std::pair{procedure::vibration::SectionKind::Functional1, tr("functional")},
                                      std::pair{procedure::vibration::SectionKind::Endurance, tr("endurance")}}) {
         const auto p = procedure::vibration::sectionProfile(step->parameters, kind, &why);
-        if (!p)
+        if (!p) {
+            doc.paragraph(tr("The profile of the %1 sections cannot be read from the step: %2").arg(name, why));
             continue;
+        }
         const auto f = vibration::computeFigures(*p);
         figures.add({name, p->name, tr("%1–%2").arg(vibration::formatFigure(p->fMinHz()), vibration::formatFigure(p->fMaxHz())),
                      vibration::formatFigure(f.grms), vibration::formatFigure(f.grmsBroadband), vibration::formatFigure(f.velocityRmsMPerS),
@@ -323,8 +370,12 @@ void vibrationSection(ReportDocument &doc, const Campaign &c)
         return;
     }
     const QDateTime end = QDateTime::fromString(step->endedAt, Qt::ISODateWithMs);
-    const auto state = tracker->state(end.isValid() ? end : QDateTime::currentDateTimeUtc());
+    const QDateTime asOf = end.isValid() ? end : QDateTime::currentDateTimeUtc();
+    const auto state = tracker->state(asOf);
     doc.heading(tr("Sections: planned and credited"), 2);
+    if (!end.isValid())
+        doc.paragraph(tr("The step has not ended: the credited time is as of %1 UTC, when this report was made.")
+                          .arg(asOf.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"))));
     Table sections;
     sections.header = {tr("Axis"), tr("Section"), tr("Profile"), tr("Planned"), tr("Credited"), tr("Runs"), tr("Interruptions"), tr("Status")};
     for (const auto &s : state.sections)
@@ -343,17 +394,16 @@ void vibrationSection(ReportDocument &doc, const Campaign &c)
     events.header = {tr("Time"), tr("Axis"), tr("Section"), tr("Event"), tr("Classification"), tr("Level (dB)"), tr("Text"), tr("Operator")};
     using procedure::vibration::EventType;
     for (const auto &e : tracker->events()) {
-        QString kind;
+        QStringList kind;
         if (e.type == EventType::Abort)
-            kind = procedure::vibration::isOvertest(e) ? tr("overtest: needs a decision") : tr("undertest: resumes");
-        else if (e.type == EventType::Decision || e.type == EventType::DutFailure)
-            kind = procedure::vibration::reasonName(e.reason);
-        if (e.reason != procedure::vibration::Reason::None && kind.isEmpty())
-            kind = procedure::vibration::reasonName(e.reason);
+            kind << (procedure::vibration::isOvertest(e) ? tr("overtest: needs a decision") : tr("undertest: resumes"));
+        if (e.reason != procedure::vibration::Reason::None)
+            kind << procedure::vibration::reasonName(e.reason);
+        const QString text = e.corrects ? tr("%1 (corrects event %2)").arg(e.text).arg(*e.corrects).trimmed() : e.text;
         const bool notable = e.type != EventType::Start && e.type != EventType::Complete;
-        events.add({e.utc.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), procedure::vibration::axisName(e.axis),
-                    procedure::vibration::sectionName(e.section), procedure::vibration::eventTypeName(e.type), kind,
-                    e.levelDb ? fixed(*e.levelDb, 1) : QString(), e.text, e.operatorName},
+        events.add({e.utc.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")), procedure::vibration::axisName(e.axis),
+                    procedure::vibration::sectionName(e.section), procedure::vibration::eventTypeName(e.type), kind.join(QStringLiteral("; ")),
+                    e.levelDb ? fixed(*e.levelDb, 1) : QString(), text, e.operatorName},
                    notable ? outcomeColour(QString()) : QColor());
     }
     if (events.empty())
@@ -363,21 +413,22 @@ void vibrationSection(ReportDocument &doc, const Campaign &c)
 
 /// A sine run's first three cycles as recorded (its axis, in g) and the fit stored with its result:
 /// R·cos(2πf·(t − t₀) + θ) + C, t₀ the recording's first sample (the fit's own clock, SineFit.h).
-void addWaveform(Plot &p, const Campaign &c, const store::Result &r, const QColor &colour)
+/// Empty, or why the waveform could not be drawn.
+QString addWaveform(Plot &p, const Campaign &c, const store::Result &r, const QColor &colour)
 {
     const QJsonObject &k = r.coefficients;
     const double f = k.value(QStringLiteral("frequency")).toDouble(), g = units::kStandardGravity;
     const int axis = QStringLiteral("xyz").indexOf(k.value(QStringLiteral("axis")).toString());
-    if (r.inputs.empty() || f <= 0 || axis < 0)
-        return;
-    QString why;
-    const auto rec = store::RecordingRepository(c.db, store::defaultActor()).byId(r.inputs.front().recordingId, &why);
+    if (f <= 0 || axis < 0)
+        return tr("result %1 holds no fitted frequency or axis").arg(r.id);
+    const auto rec = c.inputRecording(r);
     if (!rec || !rec->tFirst)
-        return;
+        return tr("result %1: its recording cannot be read").arg(r.id);
+    QString why;
     const double t0 = *rec->tFirst, t1 = t0 + 3 / f;
     const auto samples = store::readRecording(c.db, rec->id, &why, nullptr, valueChannelBit(axis) | kTimeChannel, nullptr, t0, t1);
     if (!samples || samples->t.empty())
-        return;
+        return tr("recording %1: %2").arg(rec->id).arg(why.isEmpty() ? tr("no samples in its first cycles") : why);
     const double R = k.value(QStringLiteral("amplitude")).toDouble(), theta = k.value(QStringLiteral("phase")).toDouble(),
                  C = k.value(QStringLiteral("offset")).toDouble();
     PlotSeries data, fit;
@@ -398,6 +449,7 @@ void addWaveform(Plot &p, const Campaign &c, const store::Result &r, const QColo
     }
     p.series.push_back(std::move(data));
     p.series.push_back(std::move(fit));
+    return {};
 }
 
 void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<ComparisonTables> &tables)
@@ -410,16 +462,7 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
                                               std::tuple{StepKind::SignalTestsAfter, kAfter, tr("After the vibration")}}) {
         doc.heading(phase, 2);
         const store::Step *step = c.stepOf(kind);
-        std::vector<store::Result> runs;
-        if (step)
-            for (const auto &r : c.campaign.results(step->position))
-                if (r.kind == ResultKind::SignalTest) {
-                    bool superseded = false;
-                    for (const auto &other : c.campaign.results(step->position))
-                        superseded = superseded || (other.supersedes && *other.supersedes == r.id);
-                    if (!superseded)
-                        runs.push_back(r);
-                }
+        const std::vector<store::Result> runs = step ? c.current(step->position, ResultKind::SignalTest) : std::vector<store::Result>{};
         if (runs.empty()) {
             doc.paragraph(c.missing(kind));
             continue;
@@ -457,27 +500,34 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
         wave.xLabel = tr("time from the run's first sample (s)");
         wave.yLabel = tr("acceleration (g)");
         bool sine = false;
+        QStringList problems;
         for (const auto &[r, colour] : byRun[name]) {
             const QJsonObject &k = r.coefficients;
             const bool sweep = k.value(QStringLiteral("kind")).toString() != QLatin1String("sine");
             sine = sine || !sweep;
-            amplitude.xLabel = sweep ? tr("frequency (Hz)") : tr("time in the run (s)");
+            amplitude.xLabel = sweep ? tr("frequency (Hz)") : tr("time from the run's first sample (s)");
+            // A window's time is on the recording's clock (a device's may start anywhere).
+            const auto rec = sweep ? std::nullopt : c.inputRecording(r);
+            const double t0 = rec && rec->tFirst ? *rec->tFirst : 0.0;
             PlotSeries s;
             s.name = colour == kBefore ? tr("before") : tr("after");
             s.colour = colour;
             for (const auto &w : arrayAt(k, "windows")) {
                 const QJsonObject o = w.toObject();
-                s.x.push_back(o.value(sweep ? QStringLiteral("frequency") : QStringLiteral("t")).toDouble());
+                s.x.push_back(sweep ? o.value(QStringLiteral("frequency")).toDouble() : o.value(QStringLiteral("t")).toDouble() - t0);
                 s.y.push_back(o.value(QStringLiteral("amplitude")).toDouble() / g);
             }
             amplitude.series.push_back(std::move(s));
             if (!sweep)
-                addWaveform(wave, c, r, colour);
+                if (const QString why = addWaveform(wave, c, r, colour); !why.isEmpty())
+                    problems << why;
         }
         if (sine)
             doc.plots({wave, amplitude});
         else
             doc.plots({amplitude});
+        for (const auto &why : problems)
+            doc.paragraph(tr("No waveform: %1").arg(why), Paragraph::Style::Small);
     }
     if (tables && !tables->signal.empty()) {
         doc.heading(tr("Before and after"), 2);
@@ -496,10 +546,20 @@ void verdictSection(ReportDocument &doc, const Campaign &c, const std::optional<
     doc.paragraph(comparison->coefficients.value(QStringLiteral("verdict")).toString(), Paragraph::Style::Verdict);
     doc.table(tables->criteria);
     Table used;
-    used.header = {tr("Criterion setting"), tr("Value (SI)")};
+    used.header = {tr("Criterion setting"), tr("Value"), tr("Unit")};
+    used.alignFigures = false;
+    const QHash<QString, QString> unit{{QStringLiteral("region_factor"), tr("× σ_min")},
+                                       {QStringLiteral("bias_spread_ratio"), tr("× (after/before)")},
+                                       {QStringLiteral("scale_spread_ratio"), tr("× (after/before)")},
+                                       {QStringLiteral("static_precision"), tr("m/s²")},
+                                       {QStringLiteral("region_change"), tr("fraction of the width before")},
+                                       {QStringLiteral("region_sigmas"), tr("σ")},
+                                       {QStringLiteral("coefficient_sigmas"), tr("σ")},
+                                       {QStringLiteral("signal_amplitude_change"), tr("fraction of the amplitude before")},
+                                       {QStringLiteral("signal_thd"), tr("fraction")}};
     const QJsonObject criteria = comparison->coefficients.value(QStringLiteral("criteria_used")).toObject();
     for (auto it = criteria.begin(); it != criteria.end(); ++it)
-        used.add({it.key(), QString::number(it.value().toDouble(), 'g', 10)});
+        used.add({it.key(), QString::number(it.value().toDouble(), 'g', 10), unit.value(it.key())});
     doc.table(used);
     doc.paragraph(comparison->coefficients.value(QStringLiteral("method")).toString(), Paragraph::Style::Small);
 }
@@ -511,7 +571,8 @@ void evidence(ReportDocument &doc, const Campaign &c)
     doc.heading(tr("Appendix: evidence"), 1, true);
     doc.paragraph(tr("Every recording and result this report shows, as stored. A recording's content hash is the SHA-256 over its "
                      "chunks' SHA-256 digests; a result's inputs hash is the SHA-256 over its inputs' content hashes. "
-                     "`imulab-cli db check` verifies both."),
+                     "`imulab-cli db check` verifies every recording's chunks against their digests and its content hash; a result's inputs "
+                     "hash follows from the content hashes listed here."),
                   Paragraph::Style::Small);
     Table recordings, hashes;
     recordings.header = {tr("Recording"), tr("Step"), tr("Source"), tr("Rate (Hz)"), tr("Samples"), tr("Gaps"), tr("Missing samples"), tr("Start"),
@@ -526,10 +587,13 @@ void evidence(ReportDocument &doc, const Campaign &c)
     parameters.monoColumns = {1};
     commands.header = {tr("Number"), tr("imulab-cli command that gives it again")};
     commands.monoColumns = {1};
-    const QString db = c.databasePath;
+    // Quoted for a shell when the path needs it (spaces, quotes).
+    static const QRegularExpression kPlain(QStringLiteral("^[A-Za-z0-9_./:+,-]+$"));
+    const QString db = kPlain.match(c.databasePath).hasMatch() ? c.databasePath
+                                                               : QStringLiteral("'%1'").arg(QString(c.databasePath).replace(QLatin1Char('\''), QStringLiteral("'\\''")));
     commands.add({tr("every hash"), QStringLiteral("imulab-cli db check --db %1").arg(db)});
     for (const auto &step : c.campaign.steps()) {
-        for (const auto &r : c.campaign.recordings(step.position)) {
+        for (const auto &r : c.recordings(step.position)) {
             QString source = store::keyword(r.sourceKind);
             if (r.source.contains(QStringLiteral("preset")))
                 source += QStringLiteral(" %1").arg(r.source.value(QStringLiteral("preset")).toString());
@@ -541,7 +605,7 @@ void evidence(ReportDocument &doc, const Campaign &c)
             hashes.add({QString::number(r.id), r.contentHash.isEmpty() ? tr("none (not complete)") : r.contentHash});
             commands.add({tr("recording %1, raw samples").arg(r.id), QStringLiteral("imulab-cli export --db %1 --recording %2 -o rec-%2.csv").arg(db).arg(r.id)});
         }
-        for (const auto &r : c.campaign.results(step.position)) {
+        for (const auto &r : c.results(step.position)) {
             results.add({QString::number(r.id), store::keyword(r.kind), QString::number(step.position), when(r.createdAt), r.createdBy, r.softwareVersion,
                          r.supersedes ? QString::number(*r.supersedes) : QString()});
             inputs.add({QString::number(r.id), r.inputsHash});
@@ -550,19 +614,36 @@ void evidence(ReportDocument &doc, const Campaign &c)
             QString cmd;
             switch (r.kind) {
             case ResultKind::Calibration: {
+                // The g the result used (it came from the bench's latitude and height), and the latitude for the gyros.
                 const double lat = r.parameters.value(QStringLiteral("latitude_rad")).toDouble(NAN) * 180 / M_PI;
-                cmd = QStringLiteral("imulab-cli calibrate --db %1 --recording %2").arg(db).arg(input) +
-                      (std::isfinite(lat) ? QStringLiteral(" --latitude %1").arg(lat, 0, 'g', 10) : QString());
+                cmd = QStringLiteral("imulab-cli calibrate --db %1 --recording %2").arg(db).arg(input);
+                if (r.parameters.value(QStringLiteral("g")).isDouble())
+                    cmd += QStringLiteral(" --g %1").arg(r.parameters.value(QStringLiteral("g")).toDouble(), 0, 'g', 12);
+                if (std::isfinite(lat))
+                    cmd += QStringLiteral(" --latitude %1").arg(lat, 0, 'g', 10);
                 break;
             }
             case ResultKind::Allan:
-                cmd = QStringLiteral("imulab-cli allan --db %1 --recording %2 --estimators oadev --taus 20 --ci --fit --format json").arg(db).arg(input);
+                cmd = !r.parameters.value(QStringLiteral("t0")).isNull() || !r.parameters.value(QStringLiteral("t1")).isNull() ||
+                              r.parameters.contains(QStringLiteral("joined_recordings")) || r.inputs.size() > 1
+                          ? tr("— (a span, or recordings joined: open result %1 in the Allan view)").arg(r.id)
+                          : QStringLiteral("imulab-cli allan --db %1 --recording %2 --estimators oadev --taus 20 --ci --fit --format json")
+                                .arg(db)
+                                .arg(input);
                 break;
             case ResultKind::SignalTest: {
+                // The run's own fit: 4-parameter with windows of whole cycles (≥ 1 s, ≥ 5 cycles), or the
+                // sweep's law from its estimated start, in 1 s windows overlapping by half.
                 const QJsonObject run = r.parameters.value(QStringLiteral("run")).toObject();
                 cmd = QStringLiteral("imulab-cli sinefit --db %1 --recording %2 --column acc_%3").arg(db).arg(input).arg(run.value(QStringLiteral("axis")).toString());
-                if (run.value(QStringLiteral("kind")).toString() == QLatin1String("sine"))
-                    cmd += QStringLiteral(" --freq %1 --window 1").arg(run.value(QStringLiteral("frequency_hz")).toDouble());
+                if (run.value(QStringLiteral("kind")).toString() == QLatin1String("sine")) {
+                    const double f = run.value(QStringLiteral("frequency_hz")).toDouble();
+                    cmd += QStringLiteral(" --model 4 --freq %1 --window %2").arg(f).arg(std::max(1.0, 5 / f), 0, 'g', 6);
+                } else {
+                    const double f1 = run.value(QStringLiteral("f1_hz")).toDouble(), f2 = run.value(QStringLiteral("f2_hz")).toDouble();
+                    const double rate = run.value(QStringLiteral("rate_hz_per_s")).toDouble() * (f2 >= f1 ? 1 : -1);
+                    cmd += QStringLiteral(" --model chirp --f0 %1 --rate %2 --start auto --f1 %3 --window 1 --overlap 0.5").arg(f1).arg(rate).arg(f2);
+                }
                 break;
             }
             case ResultKind::Comparison:
@@ -602,12 +683,18 @@ std::optional<ReportDocument> campaignReport(const store::Connection &db, qint64
             *error = why.isEmpty() ? tr("campaign %1: its unit cannot be read").arg(sessionId) : why;
         return std::nullopt;
     }
-    const Campaign c{db, std::move(*campaign), *unit, db.path()};
+    const Campaign c{db, std::move(*campaign), *unit, QFileInfo(db.path()).absoluteFilePath(), {}};
     const auto comparison = c.result(StepKind::Comparison, ResultKind::Comparison);
     std::optional<ComparisonTables> tables;
     if (comparison)
         tables = comparisonTables(comparison->coefficients);
 
+    // What the campaign holds is read once here: a database error refuses the report rather than
+    // printing "missing" where data is.
+    if (!c.campaign.steps().empty()) {
+        (void)c.results(c.campaign.steps().front().position);
+        (void)c.recordings(c.campaign.steps().front().position);
+    }
     ReportDocument doc;
     doc.title = tr("Reliability report · unit %1").arg(c.unit.serial);
     doc.headerRight = tr("campaign %1 · %2").arg(sessionId).arg(c.unit.model.isEmpty() ? c.unit.serial : c.unit.model);
@@ -621,6 +708,11 @@ std::optional<ReportDocument> campaignReport(const store::Connection &db, qint64
     signalSection(doc, c, tables);
     verdictSection(doc, c, comparison, tables);
     evidence(doc, c);
+    if (!c.errors.isEmpty()) {
+        if (error)
+            *error = tr("campaign %1 cannot be read whole: %2").arg(sessionId).arg(c.errors.join(QStringLiteral("; ")));
+        return std::nullopt;
+    }
     return doc;
 }
 

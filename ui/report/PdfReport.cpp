@@ -129,8 +129,8 @@ private:
             newPage();
         const QFont f = font(h.level == 1 ? 14 : 11, true);
         const double height = textHeight(h.text, f, m_width, Qt::TextWordWrap);
-        // A heading stays with the start of what it heads.
-        ensure(height + pt(h.level == 1 ? 120 : 90));
+        // A heading stays with the start of what it heads (a plot row is up to 200 pt tall).
+        ensure(height + pt(210));
         if (m_y > m_top + 1)
             m_y += pt(h.level == 1 ? 8 : 4);
         drawText(QRectF(m_left, m_y, m_width, height), h.text, f, Qt::TextWordWrap, QColor(0x1a, 0x3a, 0x6a));
@@ -147,7 +147,7 @@ private:
                                                    : font(9);
         const int flags = para.style == S::Mono ? Qt::TextWrapAnywhere : Qt::TextWordWrap;
         const double height = textHeight(para.text, f, m_width, flags);
-        ensure(height);
+        ensure(height + (para.style == S::Verdict ? pt(10) : 0));
         if (para.style == S::Verdict && m_p) {
             m_p->fillRect(QRectF(m_left, m_y, m_width, height + pt(10)), QColor(0xee, 0xf2, 0xf8));
             drawText(QRectF(m_left + pt(6), m_y + pt(5), m_width - pt(12), height), para.text, f, flags);
@@ -224,7 +224,7 @@ private:
                 const QFont &f = header ? bold : isMono(c) ? mono : body;
                 // Figures right, words left (a figure starts with a digit, a sign or a dash).
                 const QChar first = cells[c].isEmpty() ? QChar() : cells[c].front();
-                const bool figure = !header && c > 0 && !isMono(c) &&
+                const bool figure = t.alignFigures && !header && c > 0 && !isMono(c) &&
                                     (first.isDigit() || first == QLatin1Char('-') || first == QChar(0x2212) || first == QChar(0x2014));
                 drawText(QRectF(x + pad, m_y + pad, widths[std::size_t(c)] - 2 * pad, height - 2 * pad), cells[c], f,
                          (isMono(c) && !header ? Qt::TextWrapAnywhere : Qt::TextWordWrap) | (figure ? Qt::AlignRight : Qt::AlignLeft) |
@@ -307,6 +307,14 @@ private:
                     seen(s.x[i], s.lo[i]);
                     seen(s.x[i], s.hi[i]);
                 }
+            }
+            if (s.bandOnly && !s.lo.empty()) { // a min/max envelope: its edges are the data, there is no line
+                QCPGraph *upper = cp.graph(cp.graphCount() - 2), *lower = cp.graph(cp.graphCount() - 1);
+                upper->setPen(QPen(s.colour, 1.0));
+                lower->setPen(QPen(s.colour, 1.0));
+                upper->setName(s.name);
+                upper->addToLegend();
+                continue;
             }
             QCPGraph *g = cp.addGraph();
             g->setName(s.name);
@@ -466,8 +474,12 @@ std::optional<PdfOutput> renderPdf(const ReportDocument &doc, Paper paper, QStri
         painter.setRenderHint(QPainter::Antialiasing);
         const int drawn = Renderer(writer, doc, &painter, out.pages).run();
         painter.end();
-        if (drawn != out.pages)
+        if (drawn != out.pages) { // "page n of m" would be wrong on every page
             qCWarning(lcReport) << "page count changed between passes:" << out.pages << "then" << drawn;
+            if (error)
+                *error = tr("the layout came out at %1 pages, then %2: no report").arg(out.pages).arg(drawn);
+            return std::nullopt;
+        }
     }
     return out;
 }

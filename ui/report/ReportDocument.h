@@ -34,6 +34,8 @@ struct Table
     std::vector<QColor> shading;
     /// Columns shown in the monospaced face (hashes, commands): never wrapped inside a word.
     std::vector<int> monoColumns;
+    /// Figures right-aligned in their cells (off for a list of items and values).
+    bool alignFigures = true;
     void add(QStringList row, QColor shade = QColor())
     {
         rows.push_back(std::move(row));
@@ -50,6 +52,7 @@ struct PlotSeries
     std::vector<double> x, y;
     std::vector<double> lo, hi; ///< a confidence band, when not empty (same size as y)
     bool dashed = false;
+    bool bandOnly = false; ///< a min/max envelope: the band's edges are drawn, y is not
 };
 
 /// A 2-D plot drawn as vectors: lines, bands and shaded x spans (the Allan region).

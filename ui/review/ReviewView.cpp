@@ -182,6 +182,7 @@ ReviewView::ReviewView(LabDatabase *database, QWidget *parent)
     m_allan->setShortcut(QKeySequence(tr("Ctrl+L")));
     connect(m_allan, &QPushButton::clicked, this, &ReviewView::requestAllan);
     m_report = new QPushButton(tr("Report (PDF)…"), this);
+    m_report->setEnabled(false); // until a recording is open
     m_report->setObjectName(QStringLiteral("reviewReport"));
     m_report->setToolTip(tr("The span in view, its statistics and the recording's provenance as a PDF report"));
     connect(m_report, &QPushButton::clicked, this, [this] {
