@@ -35,6 +35,7 @@ add_custom_target(imulab_desktop_files ALL DEPENDS ${icon_pngs} ${generated_docs
 
 install(TARGETS imulab imulab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES linux/${IMULAB_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES linux/${IMULAB_APP_ID}.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${IMULAB_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES linux/${IMULAB_APP_ID}.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 foreach(s ${icon_sizes})

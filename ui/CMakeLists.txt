@@ -1,7 +1,7 @@
 # imulab_ui: Widgets and QCustomPlot on top of imulab_core and the reports.
 add_subdirectory(report)
 imulab_module(ui RECURSE KEYWORDS ROOT ${CMAKE_CURRENT_SOURCE_DIR} EXCLUDE report DEPENDS core report
-              LIBS Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
+              LIBS Qt6::Widgets Qt6::Network Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
 
 # Every user-visible string of the GUI: its own, the widgets' and the core's messages it shows.
 # English is the source language: its file holds only the plural forms (%n), which English needs.

@@ -22,6 +22,8 @@
 #include "lab/LabDatabase.h"
 
 #include <QActionGroup>
+#include "store/SessionTransfer.h"
+
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -362,6 +364,28 @@ void MainWindow::showSerialPorts()
     dialog->refresh();
     dialog->show();
     dialog->raise();
+}
+
+bool MainWindow::importSessionFile(const QString &path)
+{
+    store::Connection *c = m_database->connection();
+    if (!c) {
+        m_notices->post(QStringLiteral("import"), NoticeBar::Level::Error, tr("%1 was not imported: no lab database is open").arg(path));
+        return false;
+    }
+    QString error;
+    const auto imported = store::SessionTransfer::importSessions(*c, path, &error);
+    if (!imported) {
+        m_notices->post(QStringLiteral("import"), NoticeBar::Level::Error, tr("%1 was not imported: %2").arg(path, error));
+        return false;
+    }
+    QStringList sessions;
+    for (const auto &r : *imported)
+        sessions << tr("session %1 (%n recording(s))", nullptr, int(r.recordingIds.size())).arg(r.sessionId);
+    m_notices->post(QStringLiteral("import"), NoticeBar::Level::Info,
+                    tr("Imported from %1 into %2: %3").arg(path, m_database->path(), sessions.join(QStringLiteral(", "))));
+    m_database->notifyChanged();
+    return true;
 }
 
 bool MainWindow::openDatabase(const QString &path)

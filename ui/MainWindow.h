@@ -37,6 +37,9 @@ public:
 
     /// Opens the lab database at `path` (remembered for the next start); an empty one gets the demo offer.
     bool openDatabase(const QString &path);
+    /// Imports the sessions of a session-transfer file (.imulab) into the open lab database; says
+    /// what came in (or why nothing did) in the notice bar.
+    bool importSessionFile(const QString &path);
     [[nodiscard]] LabDatabase *database() const { return m_database; }
     [[nodiscard]] NoticeBar *notices() const { return m_notices; }
     /// Fills the open database with the demo unit and its recordings, in the background.

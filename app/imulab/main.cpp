@@ -4,6 +4,7 @@
 #include "Theme.h"
 #include "SettingsDialog.h"
 #include "Translations.h"
+#include "SingleInstance.h"
 #include "lab/LabDatabase.h"
 
 #include "imulab/version.h"
@@ -11,6 +12,9 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
+
+#include <cstdio>
 #include <QLocale>
 #include <QTimer>
 
@@ -43,12 +47,39 @@ int main(int argc, char **argv)
                                                                 "else the application's data folder)."),
                                 QStringLiteral("FILE"));
     parser.addOption(db);
+    parser.addPositionalArgument(QStringLiteral("files"),
+                                 QApplication::translate("main", "Session-transfer files (.imulab) to import into the lab database."),
+                                 QStringLiteral("[FILE.imulab...]"));
     parser.process(app);
+
+    // One window per lab database: a second start on the same file hands its files to the first.
+    const QString databasePath = parser.isSet(db) ? parser.value(db) : imulab::ui::LabDatabase::rememberedPath();
+    QStringList files;
+    for (const QString &f : parser.positionalArguments())
+        files << QFileInfo(f).absoluteFilePath();
+    imulab::ui::SingleInstance instance(databasePath);
+    if (instance.forward(QStringList{QStringLiteral("raise")} + files)) {
+        std::fprintf(stderr, "%s\n",
+                     qPrintable(QApplication::translate("main", "imulab: %1 is already open in another window; it was brought to the front%2")
+                                    .arg(databasePath, files.isEmpty() ? QString() : QApplication::translate("main", " and given the files"))));
+        return 0;
+    }
+    if (QString why; !instance.listen(&why))
+        std::fprintf(stderr, "%s\n", qPrintable(QApplication::translate("main", "imulab: a second window on %1 will not be noticed: %2").arg(databasePath, why)));
 
     imulab::ui::Theme::instance().restore();
     imulab::ui::MainWindow window;
     window.show();
-    window.openDatabase(parser.isSet(db) ? parser.value(db) : imulab::ui::LabDatabase::rememberedPath());
+    window.openDatabase(databasePath);
+    for (const QString &f : files)
+        window.importSessionFile(f);
+    QObject::connect(&instance, &imulab::ui::SingleInstance::messageReceived, &window, [&window](const QStringList &message) {
+        window.setWindowState((window.windowState() & ~Qt::WindowMinimized) | Qt::WindowActive);
+        window.raise();
+        window.activateWindow();
+        for (const QString &f : message.mid(1))
+            window.importSessionFile(f);
+    });
     if (parser.isSet(quitAfter))
         QTimer::singleShot(parser.value(quitAfter).toInt(), &window, &QWidget::close);
     return QApplication::exec();

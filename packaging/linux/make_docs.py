@@ -77,7 +77,7 @@ def main():
     write_man(outdir, 'imulab.1', '\n'.join([
         '.TH IMULAB 1 "" "imulab %s" "User Commands"' % version,
         '.SH NAME', 'imulab \\- the bench application of IMU Reliability Lab',
-        '.SH SYNOPSIS', '.B imulab', '[\\-\\-db FILE]',
+        '.SH SYNOPSIS', '.B imulab', '[\\-\\-db FILE] [FILE.imulab...]',
         '.SH DESCRIPTION',
         'Runs the reliability procedure of MEMS inertial measurement units at a test bench (De Pasquale & Soma 2010):',
         'the six\\-position test, the static recording and its Allan deviation, the vibration schedule, the signal tests,',

@@ -6,7 +6,7 @@ foreach(t tst_allanview tst_liveview tst_sixpositionwizard tst_sixpositiondevice
 endforeach()
 imulab_add_test(tst_translations tst_translations.cpp LIBS imulab_ui)
 # These also start the imulab binary.
-foreach(t tst_mainwindow tst_labdatabase)
+foreach(t tst_mainwindow tst_labdatabase tst_singleinstance)
   imulab_add_test(${t} ${t}.cpp GUI LIBS imulab_ui)
   add_dependencies(${t} imulab)
 endforeach()
