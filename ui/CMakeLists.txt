@@ -12,3 +12,12 @@ file(GLOB_RECURSE imulab_i18n_sources CONFIGURE_DEPENDS
 qt_add_translations(imulab_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/imulab_en.ts
                     SOURCES ${imulab_i18n_sources}
                     LUPDATE_OPTIONS -pluralonly -no-obsolete -locations none)
+
+# The technician's manual and the screenshot tour's pictures it shows, inside the binary (Help ▸ User manual).
+qt_add_resources(imulab_ui "manual" PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/docs
+                 FILES ${PROJECT_SOURCE_DIR}/docs/manual/README.md
+                       ${PROJECT_SOURCE_DIR}/docs/screenshots/campaign-start.png ${PROJECT_SOURCE_DIR}/docs/screenshots/step-editor.png
+                       ${PROJECT_SOURCE_DIR}/docs/screenshots/calibration-result.png ${PROJECT_SOURCE_DIR}/docs/screenshots/campaign-interrupted.png
+                       ${PROJECT_SOURCE_DIR}/docs/screenshots/signal-tests-sine.png ${PROJECT_SOURCE_DIR}/docs/screenshots/vibration-tracker.png
+                       ${PROJECT_SOURCE_DIR}/docs/screenshots/comparison-verdict.png ${PROJECT_SOURCE_DIR}/docs/screenshots/comparison-allan.png
+                       ${PROJECT_SOURCE_DIR}/docs/screenshots/report-title.png)

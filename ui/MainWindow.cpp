@@ -22,6 +22,7 @@
 #include "lab/LabDatabase.h"
 
 #include <QActionGroup>
+#include "ManualWindow.h"
 #include "store/SessionTransfer.h"
 
 #include <QApplication>
@@ -251,6 +252,17 @@ void MainWindow::createMenus()
     }
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    QAction *manual = help->addAction(tr("&User manual"), this, [this] {
+        auto *w = findChild<ManualWindow *>(QStringLiteral("manualWindow"));
+        if (!w) {
+            w = new ManualWindow(this);
+            w->setAttribute(Qt::WA_DeleteOnClose);
+        }
+        w->show();
+        w->raise();
+    });
+    manual->setObjectName(QStringLiteral("actionManual"));
+    manual->setShortcut(QKeySequence::HelpContents);
     QAction *about = help->addAction(tr("&About IMU Reliability Lab"), this, &MainWindow::showAbout);
     about->setObjectName(QStringLiteral("actionAbout"));
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);

@@ -5,6 +5,7 @@
 #include "AppLog.h"
 #include "platform/RuntimeDir.h"
 #include "MainWindow.h"
+#include "ManualWindow.h"
 #include "Shots.h"
 #include "NoticeBar.h"
 #include "SettingsDialog.h"
@@ -146,5 +147,13 @@ int main(int argc, char **argv)
     device->setSettings(text);
     tabs->setCurrentWidget(window.benchPage());
     shoot(&window, out, QStringLiteral("09-live-text-device-settings.png"));
+
+    // Help ▸ User manual
+    window.findChild<QAction *>(QStringLiteral("actionManual"))->trigger();
+    if (auto *manual = window.findChild<ui::ManualWindow *>()) {
+        pause(500);
+        shoot(manual, out, QStringLiteral("10-user-manual.png"));
+        manual->close();
+    }
     return 0;
 }

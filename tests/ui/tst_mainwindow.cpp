@@ -1,4 +1,6 @@
 #include "MainWindow.h"
+#include "ManualWindow.h"
+#include "imulab/version.h"
 #include "Theme.h"
 #include "WelcomePage.h"
 #include "calibration/SixPositionWizard.h"
@@ -11,6 +13,10 @@
 #include "procedure/SignalTestPage.h"
 
 #include <QApplication>
+#include <QFile>
+#include <QImage>
+#include <QRegularExpression>
+#include <QTextBrowser>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QProcess>
@@ -77,10 +83,36 @@ private Q_SLOTS:
         QCOMPARE(QSettings().value(QStringLiteral("ui/theme")).toString(), QStringLiteral("light"));
     }
 
+    void helpOpensTheManualWithItsPictures()
+    {
+        imulab::ui::MainWindow w;
+        auto *action = w.findChild<QAction *>(QStringLiteral("actionManual"));
+        QVERIFY(action);
+        QCOMPARE(action->shortcut(), QKeySequence(QKeySequence::HelpContents));
+        action->trigger();
+        action->trigger(); // one window, not two
+        QCOMPARE(w.findChildren<imulab::ui::ManualWindow *>().size(), 1);
+        auto *browser = w.findChild<imulab::ui::ManualWindow *>()->browser();
+        QVERIFY(browser->toPlainText().contains(QLatin1String("the technician's manual")));
+        QVERIFY(browser->toPlainText().contains(QLatin1String("Run the six-position test")));
+        // Every picture it names is there (a missing one would be an empty box).
+        const QString markdown = [] {
+            QFile f(QStringLiteral(":/manual/README.md"));
+            return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+        }();
+        const auto pictures = QRegularExpression(QStringLiteral("\\(\\.\\./screenshots/([a-z0-9-]+\\.png)\\)")).globalMatch(markdown);
+        int n = 0;
+        for (auto it = pictures; it.hasNext(); ++n) {
+            const QString name = it.next().captured(1);
+            QVERIFY2(!QImage(QStringLiteral(":/screenshots/") + name).isNull(), qPrintable(name));
+        }
+        QVERIFY(n >= 8);
+    }
+
     void aboutNamesVersionAndLicence()
     {
         const QString text = imulab::ui::MainWindow::aboutText();
-        QVERIFY(text.contains(QLatin1String("0.1.0")));
+        QVERIFY(text.contains(QLatin1String(imulab::kVersion)));
         QVERIFY(text.contains(QLatin1String("General Public License")));
     }
 

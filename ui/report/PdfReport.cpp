@@ -177,7 +177,7 @@ private:
             take(t.header[qsizetype(c)], bold, false);
             for (const auto &r : t.rows)
                 if (qsizetype(c) < r.size())
-                    take(r[qsizetype(c)], isMono ? mono : body, isMono);
+                    take(r[qsizetype(c)], isMono ? mono : body, isMono && !r[qsizetype(c)].contains(QLatin1Char(' ')));
             least[c] = std::min(least[c], natural[c]);
         }
         double wanted = 0, floor = 0;
@@ -203,12 +203,16 @@ private:
         const auto widths = columnWidths(t, body, bold, mono);
         const double pad = pt(kCellPadPt);
         const auto isMono = [&](int c) { return std::find(t.monoColumns.begin(), t.monoColumns.end(), c) != t.monoColumns.end(); };
+        // A hash breaks anywhere; a command at its spaces, so that what a reader copies still runs.
+        const auto wrap = [&](int c, const QString &cell, bool header) {
+            return isMono(c) && !header && !cell.contains(QLatin1Char(' ')) ? int(Qt::TextWrapAnywhere) : int(Qt::TextWordWrap);
+        };
         const auto rowHeight = [&](const QStringList &cells, bool header) {
             double h = 0;
             for (int c = 0; c < cells.size() && c < int(widths.size()); ++c) {
                 const QFont &f = header ? bold : isMono(c) ? mono : body;
                 h = std::max(h, textHeight(cells[c], f, widths[std::size_t(c)] - 2 * pad,
-                                           isMono(c) && !header ? Qt::TextWrapAnywhere : Qt::TextWordWrap));
+                                           wrap(c, cells[c], header)));
             }
             return h + 2 * pad;
         };
@@ -227,7 +231,7 @@ private:
                 const bool figure = t.alignFigures && !header && c > 0 && !isMono(c) &&
                                     (first.isDigit() || first == QLatin1Char('-') || first == QChar(0x2212) || first == QChar(0x2014));
                 drawText(QRectF(x + pad, m_y + pad, widths[std::size_t(c)] - 2 * pad, height - 2 * pad), cells[c], f,
-                         (isMono(c) && !header ? Qt::TextWrapAnywhere : Qt::TextWordWrap) | (figure ? Qt::AlignRight : Qt::AlignLeft) |
+                         wrap(c, cells[c], header) | (figure ? Qt::AlignRight : Qt::AlignLeft) |
                              Qt::AlignTop);
                 x += widths[std::size_t(c)];
             }
