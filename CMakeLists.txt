@@ -76,10 +76,14 @@ function(imulab_module name)
   endif()
 endfunction()
 
-# imulab_program(NAME FOLDER DIR [DEPENDS module...] [LIBS target...]): an executable of DIR's sources.
+# imulab_program(NAME FOLDER DIR [DEPENDS module...] [LIBS target...] [EXCLUDE file...]): an executable
+# of DIR's sources, but the EXCLUDEd files.
 function(imulab_program name)
-  cmake_parse_arguments(M "" "FOLDER" "DEPENDS;LIBS" ${ARGN})
+  cmake_parse_arguments(M "" "FOLDER" "DEPENDS;LIBS;EXCLUDE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${M_FOLDER}/*.h ${M_FOLDER}/*.cpp)
+  foreach(f ${M_EXCLUDE}) # files of the folder another program of it builds instead
+    list(FILTER sources EXCLUDE REGEX "/${f}$")
+  endforeach()
   qt_add_executable(${name} ${sources})
   list(TRANSFORM M_DEPENDS PREPEND imulab_)
   target_link_libraries(${name} PRIVATE ${M_DEPENDS} ${M_LIBS})

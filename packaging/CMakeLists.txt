@@ -34,6 +34,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz
 add_custom_target(imulab_desktop_files ALL DEPENDS ${icon_pngs} ${generated_docs} ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
 
 install(TARGETS imulab imulab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS imulab-report RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/imulab) # run by `imulab-cli report`
 install(FILES linux/${IMULAB_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES linux/${IMULAB_APP_ID}.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${IMULAB_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)

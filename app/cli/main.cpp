@@ -1,12 +1,12 @@
 // imulab-cli: the batch face of IMU Reliability Lab. Machine-readable output on stdout,
 // messages on stderr, a one-line reason and a non-zero exit on bad input.
 #include "cli/Command.h"
+#include "cli/ReportRun.h"
 
 #include "imulab/version.h"
 #include "platform/OutputFile.h"
-#include "platform/RuntimeDir.h"
 
-#include <QApplication>
+#include <QCoreApplication>
 
 #include <cstring>
 #include <memory>
@@ -62,21 +62,21 @@ int run(QCoreApplication &app, const QStringList &arguments, QTextStream &out, Q
 
 int main(int argc, char **argv)
 {
-    // `report` draws plots with QCustomPlot, a widget: it gets a QApplication on the offscreen
-    // platform (no display needed, none touched); every other command stays a plain core application.
-    // A QApplication takes the arguments it knows (--session among them, X11 session management), so
-    // it is given none: the command line is read here, before.
+    // `report` draws plots with QCustomPlot, a widget: imulab-cli hands it to imulab-report, which
+    // draws on a QApplication on the offscreen platform (ReportRun.h); every other command stays a
+    // plain core application. The command line is read here, before any application object takes
+    // what it knows of it (a QApplication would take --session).
     QStringList arguments;
     for (int i = 0; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);
-    const bool drawing = argc > 1 && std::strcmp(argv[1], "report") == 0;
-    int guiArgc = 1;
-    if (drawing) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-        imulab::platform::ensureRuntimeDir();
-    }
-    const std::unique_ptr<QCoreApplication> application(drawing ? new QApplication(guiArgc, argv) : new QCoreApplication(argc, argv));
+    const bool report = argc > 1 && std::strcmp(argv[1], "report") == 0;
+    const bool drawing = report && reportDrawsHere();
+    const std::unique_ptr<QCoreApplication> application = makeApplication(argc, argv, drawing);
     QCoreApplication &app = *application;
+    if (report && !drawing) { // imulab-cli: imulab-report draws it (ReportRun.h)
+        QTextStream err(stderr);
+        return execReport(arguments, err);
+    }
     imulab::platform::OutputFile::installSignalHandlers();
     // Help and version text is gathered and written once, so a write error has its reason.
     QString text;

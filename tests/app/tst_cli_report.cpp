@@ -5,7 +5,10 @@
 // missing; Letter paper; wrong command lines refused.
 #include "TestSupport.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
+#include <QProcess>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -165,6 +168,15 @@ private Q_SLOTS:
         QCOMPARE(cli({"report", "--session", id}).code, 2);
         QCOMPARE(cli({"report", "--session", id, "-o", pdf, "--paper", "a5"}).code, 2);
         QCOMPARE(cli({"report", "--session", "999", "-o", pdf}).code, 1);
+        // imulab-cli hands `report` to imulab-report beside it; without one it says so.
+        const QString lone = m_dir.filePath(QStringLiteral("lone/imulab-cli"));
+        QVERIFY(QDir().mkpath(QFileInfo(lone).path()) && QFile::copy(QStringLiteral(IMULAB_CLI_PATH), lone));
+        QProcess p;
+        p.start(lone, {QStringLiteral("report"), QStringLiteral("--session"), id, QStringLiteral("-o"), pdf, QStringLiteral("--db"), lab()});
+        QVERIFY(p.waitForFinished(20000));
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY2(QString::fromUtf8(p.readAllStandardError()).contains(QLatin1String("imulab-report, which draws the reports, is not installed")),
+                 "the missing helper is named");
         // Never onto the lab database.
         const Run onto = cli({"report", "--session", id, "-o", lab()});
         QVERIFY(onto.code != 0);

@@ -37,7 +37,7 @@ def declarations(root):
                 if kind == 'program':
                     folder = os.path.join(folder, words(body, 'FOLDER')[0])
                 mods[name] = {'folder': folder.replace(os.sep, '/'), 'deps': words(body, 'DEPENDS'),
-                              'library': kind == 'module'}
+                              'library': kind == 'module', 'exclude': set(words(body, 'EXCLUDE'))}
     return mods
 
 
@@ -75,12 +75,23 @@ def order(mods):
 
 
 def owner(mods, path):
-    best = None
-    for n, m in mods.items():
+    """The module of the deepest folder holding `path`. Two programs may build one folder, each
+    EXCLUDEing the files of the other: a file then belongs to each program that builds it, and its
+    includes must be declared by all of them (the first is named)."""
+    return next(iter(owners(mods, path)), None)
+
+
+def owners(mods, path):
+    best, found = -1, []
+    for n, m in sorted(mods.items()):
         f = m['folder'] + '/'
-        if path.startswith(f) and (best is None or len(f) > len(mods[best]['folder']) + 1):
-            best = n
-    return best
+        if not path.startswith(f) or os.path.basename(path) in m.get('exclude', ()):
+            continue
+        if len(f) > best:
+            best, found = len(f), [n]
+        elif len(f) == best:
+            found.append(n)
+    return found
 
 
 def main():
@@ -98,11 +109,11 @@ def main():
                 if not f.endswith(('.h', '.cpp')):
                     continue
                 rel = os.path.relpath(os.path.join(d, f), root).replace(os.sep, '/')
-                me = owner(mods, rel)
-                if me is None:
+                mine = owners(mods, rel)
+                if not mine:
                     problems.append('%s: belongs to no declared module' % rel)
                     continue
-                for lineno, line in enumerate(open(os.path.join(d, f), encoding='utf-8'), 1):
+                for me, (lineno, line) in [(me, l) for me in mine for l in enumerate(open(os.path.join(d, f), encoding='utf-8'), 1)]:
                     m = re.match(r'\s*#\s*include\s+"([^"]+)"', line)
                     if not m:
                         continue
@@ -113,7 +124,7 @@ def main():
                     if target is None:
                         continue  # generated (version.h) or outside the tree
                     other = owner(mods, target.replace(os.sep, '/'))
-                    if other in (None, me):
+                    if other is None or me in owners(mods, target.replace(os.sep, '/')):
                         continue
                     edges[(me, other)] = edges.get((me, other), 0) + 1
                     if other not in mods[me]['deps']:

@@ -21,7 +21,7 @@ dpkg-deb -f "$deb" Depends | grep -q 'libqcustomplot' || fail "Depends lacks QCu
 
 root="$work/root"
 dpkg-deb -x "$deb" "$root"
-for f in usr/bin/imulab usr/bin/imulab-cli usr/share/applications/org.imulab.ImuLab.desktop \
+for f in usr/bin/imulab usr/bin/imulab-cli usr/libexec/imulab/imulab-report usr/share/applications/org.imulab.ImuLab.desktop \
          usr/share/metainfo/org.imulab.ImuLab.metainfo.xml usr/share/icons/hicolor/scalable/apps/org.imulab.ImuLab.svg \
          usr/share/icons/hicolor/48x48/apps/org.imulab.ImuLab.png usr/share/icons/hicolor/256x256/apps/org.imulab.ImuLab.png \
          usr/share/man/man1/imulab-cli.1.gz usr/share/man/man1/imulab.1.gz usr/share/bash-completion/completions/imulab-cli \
@@ -35,6 +35,11 @@ got="$("$root/usr/bin/imulab-cli" --version)"
 "$root/usr/bin/imulab-cli" help | grep -q '^  report ' || fail "imulab-cli help lists no report command"
 zcat "$root/usr/share/man/man1/imulab-cli.1.gz" | grep -q '^\.SS report' || fail "the man page has no report command"
 grep -q ' report) COMPREPLY' "$root/usr/share/bash-completion/completions/imulab-cli" || fail "the completion knows no report"
+# `report` is handed to the installed imulab-report (../libexec/imulab from imulab-cli).
+cli_db="$work/cli.sqlite"
+HOME="$work/home" "$root/usr/bin/imulab-cli" campaign new --unit PKG-1 --template quick --db "$cli_db" >/dev/null 2>&1 || fail "campaign new"
+HOME="$work/home" "$root/usr/bin/imulab-cli" report --session 1 -o "$work/r.pdf" --db "$cli_db" 2>"$work/report.log" || { cat "$work/report.log"; fail "imulab-cli report"; }
+head -c 5 "$work/r.pdf" | grep -q '%PDF-' || fail "imulab-cli report wrote no PDF"
 gui="$(QT_QPA_PLATFORM=offscreen "$root/usr/bin/imulab" --version)"
 [ "$gui" = "imulab $version" ] || fail "imulab --version said '$gui', not 'imulab $version'"
 log="$work/gui.log"
