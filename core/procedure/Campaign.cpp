@@ -430,15 +430,21 @@ std::optional<store::Result> Campaign::currentResult(int position, store::Result
 std::optional<store::Result> Campaign::currentResult(int position, store::ResultKind kind,
                                                      const std::function<bool(const store::Result &)> &which) const
 {
-    const auto all = results(position);
-    for (auto it = all.rbegin(); it != all.rend(); ++it) {
-        if (it->kind != kind || !which(*it))
-            continue;
-        const bool superseded = std::any_of(all.begin(), all.end(), [&](const store::Result &r) { return r.supersedes == it->id; });
-        if (!superseded)
+    const auto current = currentResults(position, kind);
+    for (auto it = current.rbegin(); it != current.rend(); ++it)
+        if (which(*it))
             return *it;
-    }
     return std::nullopt;
+}
+
+std::vector<store::Result> Campaign::currentResults(int position, store::ResultKind kind) const
+{
+    const auto all = results(position);
+    std::vector<store::Result> out;
+    for (const auto &r : all)
+        if (r.kind == kind && std::none_of(all.begin(), all.end(), [&](const store::Result &o) { return o.supersedes == r.id; }))
+            out.push_back(r);
+    return out;
 }
 
 

@@ -102,6 +102,8 @@ public:
     /// The same among the results `which` accepts (one of a step's several signal-test runs).
     [[nodiscard]] std::optional<store::Result> currentResult(int position, store::ResultKind kind,
                                                              const std::function<bool(const store::Result &)> &which) const;
+    /// Every current result of `kind` of the step (a step's signal-test runs), oldest first.
+    [[nodiscard]] std::vector<store::Result> currentResults(int position, store::ResultKind kind) const;
 
     /// Where the campaign stands, for a list and the campaign page.
     struct Progress

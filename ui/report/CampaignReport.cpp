@@ -83,21 +83,7 @@ struct Campaign
             errors << e;
         return r;
     }
-    /// The step's current results of `kind` (a redone run's older ones left out).
-    [[nodiscard]] std::vector<store::Result> current(int position, ResultKind kind) const
-    {
-        const auto all = results(position);
-        std::vector<store::Result> out;
-        for (const auto &r : all) {
-            bool superseded = false;
-            for (const auto &other : all)
-                superseded = superseded || (other.supersedes && *other.supersedes == r.id);
-            if (r.kind == kind && !superseded)
-                out.push_back(r);
-        }
-        return out;
-    }
-    /// The first sample's time of a result's (first) recording, on the recording's clock.
+    /// A result's (first) input recording; a read error is kept in `errors`.
     [[nodiscard]] std::optional<store::Recording> inputRecording(const store::Result &r) const
     {
         if (r.inputs.empty())
@@ -414,14 +400,13 @@ void vibrationSection(ReportDocument &doc, const Campaign &c)
 /// A sine run's first three cycles as recorded (its axis, in g) and the fit stored with its result:
 /// R·cos(2πf·(t − t₀) + θ) + C, t₀ the recording's first sample (the fit's own clock, SineFit.h).
 /// Empty, or why the waveform could not be drawn.
-QString addWaveform(Plot &p, const Campaign &c, const store::Result &r, const QColor &colour)
+QString addWaveform(Plot &p, const Campaign &c, const store::Result &r, const std::optional<store::Recording> &rec, const QColor &colour)
 {
     const QJsonObject &k = r.coefficients;
     const double f = k.value(QStringLiteral("frequency")).toDouble(), g = units::kStandardGravity;
     const int axis = QStringLiteral("xyz").indexOf(k.value(QStringLiteral("axis")).toString());
     if (f <= 0 || axis < 0)
         return tr("result %1 holds no fitted frequency or axis").arg(r.id);
-    const auto rec = c.inputRecording(r);
     if (!rec || !rec->tFirst)
         return tr("result %1: its recording cannot be read").arg(r.id);
     QString why;
@@ -462,7 +447,7 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
                                               std::tuple{StepKind::SignalTestsAfter, kAfter, tr("After the vibration")}}) {
         doc.heading(phase, 2);
         const store::Step *step = c.stepOf(kind);
-        const std::vector<store::Result> runs = step ? c.current(step->position, ResultKind::SignalTest) : std::vector<store::Result>{};
+        const std::vector<store::Result> runs = step ? c.campaign.currentResults(step->position, ResultKind::SignalTest) : std::vector<store::Result>{};
         if (runs.empty()) {
             doc.paragraph(c.missing(kind));
             continue;
@@ -507,7 +492,7 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
             sine = sine || !sweep;
             amplitude.xLabel = sweep ? tr("frequency (Hz)") : tr("time from the run's first sample (s)");
             // A window's time is on the recording's clock (a device's may start anywhere).
-            const auto rec = sweep ? std::nullopt : c.inputRecording(r);
+            const std::optional<store::Recording> rec = sweep ? std::nullopt : c.inputRecording(r);
             const double t0 = rec && rec->tFirst ? *rec->tFirst : 0.0;
             PlotSeries s;
             s.name = colour == kBefore ? tr("before") : tr("after");
@@ -519,7 +504,7 @@ void signalSection(ReportDocument &doc, const Campaign &c, const std::optional<C
             }
             amplitude.series.push_back(std::move(s));
             if (!sweep)
-                if (const QString why = addWaveform(wave, c, r, colour); !why.isEmpty())
+                if (const QString why = addWaveform(wave, c, r, rec, colour); !why.isEmpty())
                     problems << why;
         }
         if (sine)

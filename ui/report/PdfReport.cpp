@@ -45,7 +45,6 @@ public:
         m_top = pt(kTopPt);
         m_bottom = pt(page.height() - kBottomPt);
         m_pageHeight = pt(page.height());
-        m_pageWidth = pt(page.width());
     }
 
     int run()
@@ -428,7 +427,7 @@ private:
     QCPPainter *m_p;
     int m_total;
     double m_k;
-    double m_left = 0, m_width = 0, m_top = 0, m_bottom = 0, m_pageHeight = 0, m_pageWidth = 0;
+    double m_left = 0, m_width = 0, m_top = 0, m_bottom = 0, m_pageHeight = 0;
     double m_y = 0;
     int m_page = 0;
 };
